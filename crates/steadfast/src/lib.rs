@@ -1,0 +1,12 @@
+//! steadfast: does a modular robot stay put on the ground, and how sure is that?
+//!
+//! The engine of the thesis "Dynamic stability analysis of modular,
+//! self-reconfigurable robotic systems" (METU, 2005), chapters 4–6.
+#![deny(missing_docs)]
+
+pub mod error;
+pub mod loads;
+mod vec3;
+
+pub use error::{Error, Result};
+pub use loads::{GroundReaction, Loads, PointForce};

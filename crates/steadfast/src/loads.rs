@@ -1,0 +1,114 @@
+//! Loads on the body and the ground reaction they require, thesis eq. (4.1).
+//!
+//! F_R = −(F_ex + m_b g) and M_O = −(Σ r × F + M_ex) about the reference
+//! point O: the force and moment the ground must supply for equilibrium.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{finite, finite3, Error, Result};
+use crate::vec3::{add, cross, scale, sub};
+
+/// Standard gravity, m/s², pointing along −z of the ground frame.
+pub const STANDARD_GRAVITY: f64 = 9.80665;
+
+/// F_R and M_O of eq. (4.1): the resultant force and the accompanying moment
+/// (about O) that the ground must apply to the body.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GroundReaction {
+    /// F_R, N, in the ground frame.
+    pub force: [f64; 3],
+    /// M_O, N·m, about the reference point O.
+    pub moment: [f64; 3],
+}
+
+impl GroundReaction {
+    /// A ground reaction given directly (as the thesis often does).
+    pub fn new(force: [f64; 3], moment: [f64; 3]) -> Result<Self> {
+        Ok(Self {
+            force: finite3("reaction.F_R", force)?,
+            moment: finite3("reaction.M_O", moment)?,
+        })
+    }
+
+    /// The same wrench expressed about another point `o_new` (both points in
+    /// the ground frame): M_new = M_O + (O − O_new) × F_R.
+    pub fn about(&self, o_old: [f64; 3], o_new: [f64; 3]) -> Self {
+        Self {
+            force: self.force,
+            moment: add(self.moment, cross(sub(o_old, o_new), self.force)),
+        }
+    }
+
+    /// The six components as (F_R, M_O) stacked.
+    pub fn as_array(&self) -> [f64; 6] {
+        let [fx, fy, fz] = self.force;
+        let [mx, my, mz] = self.moment;
+        [fx, fy, fz, mx, my, mz]
+    }
+}
+
+/// An external force F_ex applied at a point O_1.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PointForce {
+    /// Force, N.
+    pub force: [f64; 3],
+    /// Point of application, m, ground frame.
+    pub point: [f64; 3],
+}
+
+/// Everything acting on the body except the ground: its weight and the
+/// external forces and moments (the left side of eq. 4.1).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Loads {
+    /// m_b, kg (≥ 0).
+    pub mass: f64,
+    /// C_m, the centre of mass, m.
+    pub center_of_mass: [f64; 3],
+    /// g, m/s²; the default is standard gravity along −z.
+    pub gravity: [f64; 3],
+    /// External forces at points.
+    pub forces: Vec<PointForce>,
+    /// External free moments M_ex, N·m.
+    pub moments: Vec<[f64; 3]>,
+}
+
+impl Loads {
+    /// A body of mass `mass` with centre of mass `com` under standard gravity
+    /// and no other load.
+    pub fn weight(mass: f64, com: [f64; 3]) -> Self {
+        Self {
+            mass,
+            center_of_mass: com,
+            gravity: [0.0, 0.0, -STANDARD_GRAVITY],
+            forces: Vec::new(),
+            moments: Vec::new(),
+        }
+    }
+
+    /// Eq. (4.1): the ground reaction about `o` that balances these loads.
+    pub fn ground_reaction(&self, o: [f64; 3]) -> Result<GroundReaction> {
+        let m = finite("loads.mass", self.mass)?;
+        if m < 0.0 {
+            return Err(Error::invalid("loads.mass", "must be non-negative"));
+        }
+        let c = finite3("loads.center_of_mass", self.center_of_mass)?;
+        let g = finite3("loads.gravity", self.gravity)?;
+        finite3("reference_point", o)?;
+        let weight = scale(g, m);
+        let mut f = weight;
+        let mut mom = cross(sub(c, o), weight);
+        for (k, pf) in self.forces.iter().enumerate() {
+            let fe = finite3(&format!("loads.forces[{k}].force"), pf.force)?;
+            let p = finite3(&format!("loads.forces[{k}].point"), pf.point)?;
+            f = add(f, fe);
+            mom = add(mom, cross(sub(p, o), fe));
+        }
+        for (k, me) in self.moments.iter().enumerate() {
+            mom = add(mom, finite3(&format!("loads.moments[{k}]"), *me)?);
+        }
+        Ok(GroundReaction {
+            force: scale(f, -1.0),
+            moment: scale(mom, -1.0),
+        })
+    }
+}
