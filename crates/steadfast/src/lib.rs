@@ -10,3 +10,8 @@ mod vec3;
 
 pub use error::{Error, Result};
 pub use loads::{GroundReaction, Loads, PointForce};
+pub mod contact;
+pub mod stability;
+
+pub use contact::{Contact, ContactProblem, ContactSet, FrictionModel};
+pub use stability::{potential_stability, Verdict};

@@ -1,0 +1,278 @@
+//! Contact points P_i, their inward normals and friction coefficients
+//! (thesis §4, Fig. 4.2), and the friction models of §4.2.
+
+pub mod friction;
+pub mod problem;
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{finite, finite3, Error, Result};
+use crate::vec3::{cross, dot, norm, scale, sub};
+
+pub use friction::FrictionModel;
+pub use problem::ContactProblem;
+
+/// One contact point as given by the user.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Contact {
+    /// P_i, m, in the ground frame.
+    pub position: [f64; 3],
+    /// Inward unit normal (from the surface into the body); +z for the ground.
+    #[serde(default = "up")]
+    pub normal: [f64; 3],
+    /// μ at this contact; `None` takes the common μ of the problem.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mu: Option<f64>,
+    /// First tangent direction t₁, which orients the friction pyramid. `None`
+    /// takes the world x axis projected on the tangent plane (world y when x
+    /// is normal to it), so ground contacts get t₁ = x, t₂ = y as in (4.16).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tangent: Option<[f64; 3]>,
+}
+
+fn up() -> [f64; 3] {
+    [0.0, 0.0, 1.0]
+}
+
+impl Contact {
+    /// A ground contact (normal +z) at `position` with the common μ.
+    pub fn ground(position: [f64; 3]) -> Self {
+        Self {
+            position,
+            normal: up(),
+            mu: None,
+            tangent: None,
+        }
+    }
+
+    /// The same contact with a given inward normal.
+    pub fn with_normal(mut self, normal: [f64; 3]) -> Self {
+        self.normal = normal;
+        self
+    }
+}
+
+/// A validated contact: unit normal, orthonormal tangent frame, μ ≥ 0.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct ContactFrame {
+    /// P_i, m.
+    pub position: [f64; 3],
+    /// t₁ (unit).
+    pub t1: [f64; 3],
+    /// t₂ = n × t₁ (unit).
+    pub t2: [f64; 3],
+    /// n (unit, inward).
+    pub normal: [f64; 3],
+    /// μ_i ≥ 0.
+    pub mu: f64,
+}
+
+impl ContactFrame {
+    /// World force of local components (λ₁, λ₂, λₙ).
+    pub fn force(&self, local: [f64; 3]) -> [f64; 3] {
+        let mut f = [0.0; 3];
+        for (k, fk) in f.iter_mut().enumerate() {
+            *fk = self.t1[k] * local[0] + self.t2[k] * local[1] + self.normal[k] * local[2];
+        }
+        f
+    }
+
+    /// Local components (λ₁, λ₂, λₙ) of a world force.
+    pub fn local(&self, f: [f64; 3]) -> [f64; 3] {
+        [dot(self.t1, f), dot(self.t2, f), dot(self.normal, f)]
+    }
+}
+
+/// The contact region: n_c ≥ 3 validated contacts, not all on one line.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ContactSet {
+    frames: Vec<ContactFrame>,
+    length: f64,
+    centroid: [f64; 3],
+}
+
+/// Relative size below which two directions count as parallel, or a set of
+/// points as collinear.
+const DEGENERATE: f64 = 1e-9;
+
+impl ContactSet {
+    /// Validates contacts; `mu` is the common coefficient for contacts that
+    /// give none. Errors name the field (`contacts[i].normal`, `mu`, …).
+    pub fn new(contacts: &[Contact], mu: f64) -> Result<Self> {
+        let mu = finite("mu", mu)?;
+        if mu < 0.0 {
+            return Err(Error::invalid(
+                "mu",
+                format!("must be non-negative, got {mu}"),
+            ));
+        }
+        if contacts.len() < 3 {
+            return Err(Error::invalid(
+                "contacts",
+                format!(
+                    "at least 3 non-collinear contacts are needed, got {}",
+                    contacts.len()
+                ),
+            ));
+        }
+        let mut frames = Vec::with_capacity(contacts.len());
+        for (i, c) in contacts.iter().enumerate() {
+            frames.push(frame(i, c, mu)?);
+        }
+        let n = frames.len() as f64;
+        let mut centroid = [0.0; 3];
+        for f in &frames {
+            for (c, p) in centroid.iter_mut().zip(f.position) {
+                *c += p / n;
+            }
+        }
+        let length = frames
+            .iter()
+            .map(|f| norm(sub(f.position, centroid)))
+            .fold(0.0, f64::max);
+        if length == 0.0 || !spans_a_plane(&frames, length) {
+            return Err(Error::invalid(
+                "contacts",
+                "all contact points lie on one straight line (or coincide): at least 3 must be non-collinear",
+            ));
+        }
+        Ok(Self {
+            frames,
+            length,
+            centroid,
+        })
+    }
+
+    /// Ground contacts at `points` (normal +z) with a common μ.
+    pub fn on_ground(points: &[[f64; 3]], mu: f64) -> Result<Self> {
+        let contacts: Vec<Contact> = points.iter().map(|&p| Contact::ground(p)).collect();
+        Self::new(&contacts, mu)
+    }
+
+    /// The validated contacts.
+    pub fn frames(&self) -> &[ContactFrame] {
+        &self.frames
+    }
+
+    /// n_c.
+    pub fn len(&self) -> usize {
+        self.frames.len()
+    }
+
+    /// Never true: a set holds at least 3 contacts.
+    pub fn is_empty(&self) -> bool {
+        self.frames.is_empty()
+    }
+
+    /// Characteristic length L: the largest distance of a contact from the
+    /// centroid of the contacts (> 0). Moments are divided by it to compare
+    /// them with forces.
+    pub fn length(&self) -> f64 {
+        self.length
+    }
+
+    /// Centroid of the contact points.
+    pub fn centroid(&self) -> [f64; 3] {
+        self.centroid
+    }
+
+    /// The same contacts with every μ_i replaced by `mu` (for μ_min sweeps).
+    pub fn with_common_mu(&self, mu: f64) -> Self {
+        let mut s = self.clone();
+        for f in &mut s.frames {
+            f.mu = mu;
+        }
+        s
+    }
+
+    /// True when all normals are equal and all points lie in one plane
+    /// normal to them: the decoupled case of §4.1 (eqs. 4.8, 4.9).
+    pub fn is_planar_ground(&self) -> bool {
+        let n0 = self.frames[0].normal;
+        let p0 = self.frames[0].position;
+        self.frames.iter().all(|f| {
+            norm(sub(f.normal, n0)) <= DEGENERATE
+                && dot(sub(f.position, p0), n0).abs() <= DEGENERATE * self.length
+        })
+    }
+}
+
+fn frame(i: usize, c: &Contact, mu_common: f64) -> Result<ContactFrame> {
+    let position = finite3(&format!("contacts[{i}].position"), c.position)?;
+    let n = finite3(&format!("contacts[{i}].normal"), c.normal)?;
+    let nn = norm(n);
+    if nn == 0.0 {
+        return Err(Error::invalid(
+            format!("contacts[{i}].normal"),
+            "must be a non-zero vector",
+        ));
+    }
+    let normal = scale(n, 1.0 / nn);
+    let mu = match c.mu {
+        Some(m) => {
+            let m = finite(&format!("contacts[{i}].mu"), m)?;
+            if m < 0.0 {
+                return Err(Error::invalid(
+                    format!("contacts[{i}].mu"),
+                    format!("must be non-negative, got {m}"),
+                ));
+            }
+            m
+        }
+        None => mu_common,
+    };
+    let t1 = match c.tangent {
+        Some(t) => {
+            let field = format!("contacts[{i}].tangent");
+            let t = finite3(&field, t)?;
+            project(t, normal).ok_or_else(|| {
+                Error::invalid(
+                    field,
+                    "must be a non-zero vector not parallel to the normal",
+                )
+            })?
+        }
+        None => project([1.0, 0.0, 0.0], normal)
+            .or_else(|| project([0.0, 1.0, 0.0], normal))
+            .expect("x or y is not parallel to a unit normal"),
+    };
+    let t2 = cross(normal, t1);
+    Ok(ContactFrame {
+        position,
+        t1,
+        t2,
+        normal,
+        mu,
+    })
+}
+
+/// Unit component of `v` orthogonal to the unit vector `n`, if not tiny.
+fn project(v: [f64; 3], n: [f64; 3]) -> Option<[f64; 3]> {
+    let nv = norm(v);
+    if nv == 0.0 {
+        return None;
+    }
+    let w = sub(v, scale(n, dot(v, n)));
+    let nw = norm(w);
+    (nw > 1e-6 * nv).then(|| scale(w, 1.0 / nw))
+}
+
+fn spans_a_plane(frames: &[ContactFrame], length: f64) -> bool {
+    let p0 = frames[0].position;
+    // The farthest point from P_0 fixes a direction; any point off that line
+    // by more than DEGENERATE·L makes the set non-collinear.
+    let far = frames
+        .iter()
+        .map(|f| sub(f.position, p0))
+        .max_by(|a, b| norm(*a).total_cmp(&norm(*b)))
+        .unwrap_or([0.0; 3]);
+    let nf = norm(far);
+    if nf <= DEGENERATE * length {
+        return false;
+    }
+    let u = scale(far, 1.0 / nf);
+    frames
+        .iter()
+        .any(|f| norm(cross(u, sub(f.position, p0))) > DEGENERATE * length)
+}

@@ -1,0 +1,119 @@
+//! Robustness margin: how far the load may move before potential stability
+//! is lost (in the spirit of the equilibrium robustness of
+//! hpp-centroidal-dynamics, measured here in wrench space).
+//!
+//! The norm: moments are taken about the contacts' centroid C and divided by
+//! their size L, and everything per unit reference force W = ‖F_R‖ (1 N for
+//! a zero load): ‖δw‖ = max(|δF_x|, |δF_y|, |δF_z|, |δM_x|/L, |δM_y|/L,
+//! |δM_z|/L) / W. The margin ε ≥ 0 is the largest radius of such a box
+//! around the load that stays potentially stable (all 64 corners, since the
+//! stable set is a convex cone); for an unstable load it is −(distance to the
+//! nearest stable load). Zero on the boundary.
+
+use serde::Serialize;
+
+use crate::contact::ContactProblem;
+use crate::loads::GroundReaction;
+use crate::stability::conic::{wrench_block, Conic};
+use crate::stability::potential::Verdict;
+use crate::vec3::norm;
+
+/// Margins are capped here (a load that can be changed by 1000 times its
+/// own size in every component is robust enough to say so).
+pub const MARGIN_CAP: f64 = 1e3;
+
+/// The answer of [`robustness_margin`].
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", content = "value", rename_all = "lowercase")]
+pub enum Margin {
+    /// Signed margin ε in the norm of the module docs (capped at
+    /// [`MARGIN_CAP`]).
+    Value(f64),
+    /// The solver could not decide.
+    Unknown(String),
+}
+
+/// The margin of `reaction`, whose verdict is `verdict` (its sign comes from
+/// the verdict: no margin for an unknown one).
+pub fn robustness_margin(
+    problem: &ContactProblem,
+    reaction: &GroundReaction,
+    verdict: &Verdict,
+) -> Margin {
+    let set = problem.contacts();
+    let (c, l) = (set.centroid(), set.length());
+    let w = reaction.about(problem.origin(), c);
+    let wref = match norm(w.force) {
+        x if x > 0.0 => x,
+        _ => 1.0,
+    };
+    let target = [
+        w.force[0] / wref,
+        w.force[1] / wref,
+        w.force[2] / wref,
+        w.moment[0] / (l * wref),
+        w.moment[1] / (l * wref),
+        w.moment[2] / (l * wref),
+    ];
+    let frames = set.frames();
+    let blocks: Vec<_> = frames.iter().map(|f| wrench_block(f, c, l)).collect();
+    let nx = 3 * frames.len();
+    let row = |k: usize, off: usize| -> Vec<(usize, f64)> {
+        blocks
+            .iter()
+            .enumerate()
+            .flat_map(|(i, b)| (0..3).map(move |j| (off + 3 * i + j, b[k][j])))
+            .collect()
+    };
+    let (lp, eps) = match verdict {
+        Verdict::Unknown { reason } => return Margin::Unknown(reason.clone()),
+        Verdict::Stable { .. } => {
+            // One copy of the contact forces per corner of the box.
+            let eps = 64 * nx;
+            let mut lp = Conic::new(eps + 1);
+            for corner in 0..64usize {
+                let off = corner * nx;
+                for (k, &t) in target.iter().enumerate() {
+                    let sign = if corner >> k & 1 == 1 { 1.0 } else { -1.0 };
+                    let mut a = row(k, off);
+                    a.push((eps, -sign));
+                    lp.zero.push((a, t));
+                }
+                for (i, f) in frames.iter().enumerate() {
+                    lp.push_friction(problem.model(), f.mu, off + 3 * i);
+                }
+            }
+            lp.nonneg.push((vec![(eps, 1.0)], MARGIN_CAP));
+            lp.q[eps] = -1.0;
+            (lp, eps)
+        }
+        Verdict::Unstable { .. } => {
+            let eps = nx;
+            let mut lp = Conic::new(eps + 1);
+            for (k, &t) in target.iter().enumerate() {
+                let mut a = row(k, 0);
+                a.push((eps, -1.0));
+                lp.nonneg.push((a, t));
+                let mut a: Vec<_> = row(k, 0).into_iter().map(|(j, v)| (j, -v)).collect();
+                a.push((eps, -1.0));
+                lp.nonneg.push((a, -t));
+            }
+            for (i, f) in frames.iter().enumerate() {
+                lp.push_friction(problem.model(), f.mu, 3 * i);
+            }
+            lp.q[eps] = 1.0;
+            (lp, eps)
+        }
+    };
+    use clarabel::solver::SolverStatus as S;
+    match lp.solve(false) {
+        Ok(sol) => match sol.status {
+            S::Solved | S::AlmostSolved => {
+                let e = sol.x[eps].max(0.0);
+                Margin::Value(if verdict.is_stable() { e } else { -e })
+            }
+            other => Margin::Unknown(format!("clarabel stopped with status {other:?}")),
+        },
+        Err(e) => Margin::Unknown(e),
+    }
+}

@@ -1,0 +1,14 @@
+//! Stability of a body on its contacts: potential (§4.1–4.3), μ_min
+//! (Fig. 4.11) and the robustness margin.
+
+pub(crate) mod conic;
+pub mod margin;
+pub mod mu_min;
+pub mod potential;
+
+pub use margin::{robustness_margin, Margin};
+pub use mu_min::{mu_min, MuMin};
+pub use potential::{
+    potential_stability, potential_stability_with, Certificate, Clarabel, PotentialSolver,
+    RawOutcome, Verdict, TOLERANCE,
+};

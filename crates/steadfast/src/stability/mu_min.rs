@@ -1,0 +1,125 @@
+//! μ_min (thesis Fig. 4.11): the smallest common friction coefficient for
+//! which the body is potentially stable under a given load and model.
+//!
+//! For contacts on one plane the equations decouple (§4.1): the normal
+//! forces meet (F_Rz, M_Ox, M_Oy) alone and the tangential forces
+//! (F_Rx, F_Ry, M_Oz) alone. Writing λₜ' = λₜ/μ and σ = 1/μ turns the
+//! bilinear friction constraints into linear ones, so μ_min = 1/σ_max from a
+//! single LP (SOCP for the cone). With general normals, bisection on μ over
+//! certified verdicts.
+
+use serde::Serialize;
+
+use crate::contact::ContactProblem;
+use crate::loads::GroundReaction;
+use crate::stability::conic::{wrench_block, Conic};
+use crate::stability::potential::potential_stability;
+use crate::vec3::{cross, dot};
+
+/// The answer of [`mu_min`].
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(tag = "kind", content = "value", rename_all = "lowercase")]
+pub enum MuMin {
+    /// The smallest μ (to about 1e-9) for which the body is potentially stable.
+    Value(f64),
+    /// No μ makes it stable: the normal forces alone cannot balance the load
+    /// (the body tips).
+    Never,
+    /// The solver could not decide.
+    Unknown(String),
+}
+
+/// Largest μ tried by bisection before answering [`MuMin::Never`].
+const MU_CEILING: f64 = 1e6;
+
+/// μ_min for the problem's friction model; per-contact μ values are replaced
+/// by the common μ being sought.
+pub fn mu_min(problem: &ContactProblem, reaction: &GroundReaction) -> MuMin {
+    let at = |mu: f64| {
+        let p = ContactProblem::new(problem.contacts().with_common_mu(mu), problem.model())
+            .with_origin(problem.origin())
+            .expect("origin already validated");
+        potential_stability(&p, reaction)
+    };
+    let zero = at(0.0);
+    if zero.is_stable() {
+        return MuMin::Value(0.0);
+    }
+    if problem.contacts().is_planar_ground() {
+        return decoupled(problem, reaction);
+    }
+    // Bisection over certified verdicts; an unknown verdict counts as not
+    // (yet) stable, so the reported μ is one where stability was shown.
+    let mut hi = 1.0;
+    while !at(hi).is_stable() {
+        hi *= 4.0;
+        if hi > MU_CEILING {
+            return MuMin::Never;
+        }
+    }
+    let mut lo = 0.0;
+    while hi - lo > 1e-10 * hi.max(1e-3) {
+        let mid = 0.5 * (lo + hi);
+        if at(mid).is_stable() {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    MuMin::Value(hi)
+}
+
+/// μ_min = 1/σ_max for contacts on one plane.
+fn decoupled(problem: &ContactProblem, reaction: &GroundReaction) -> MuMin {
+    let set = problem.contacts();
+    let frames = set.frames();
+    let c = set.centroid();
+    let l = set.length();
+    let w = reaction.about(problem.origin(), c);
+    let s = crate::vec3::norm(w.force).max(crate::vec3::norm(w.moment) / l);
+    let n0 = frames[0].normal;
+    let (e1, e2) = (frames[0].t1, frames[0].t2);
+    // Row directions: normal rows (n·F, e1·M, e2·M), tangential rows
+    // (e1·F, e2·F, n·M); the wrench is [F; M/L].
+    let zero3 = [0.0; 3];
+    let normal_rows = [(n0, zero3), (zero3, e1), (zero3, e2)];
+    let tangential_rows = [(e1, zero3), (e2, zero3), (zero3, n0)];
+    let nv = 3 * frames.len() + 1;
+    let sigma = nv - 1;
+    let mut lp = Conic::new(nv);
+    lp.q[sigma] = -1.0;
+    let blocks: Vec<_> = frames.iter().map(|f| wrench_block(f, c, l)).collect();
+    let load = |(df, dm): ([f64; 3], [f64; 3])| (dot(df, w.force) + dot(dm, w.moment) / l) / s;
+    let coeffs = |(df, dm): ([f64; 3], [f64; 3]), cols: std::ops::Range<usize>| {
+        let mut v = Vec::new();
+        for (i, b) in blocks.iter().enumerate() {
+            for j in cols.clone() {
+                let a: f64 = (0..3).map(|k| df[k] * b[k][j] + dm[k] * b[3 + k][j]).sum();
+                v.push((3 * i + j, a));
+            }
+        }
+        v
+    };
+    for r in normal_rows {
+        lp.zero.push((coeffs(r, 2..3), load(r)));
+    }
+    for r in tangential_rows {
+        let mut a = coeffs(r, 0..2);
+        a.push((sigma, -load(r)));
+        lp.zero.push((a, 0.0));
+    }
+    lp.nonneg.push((vec![(sigma, -1.0)], 0.0));
+    for i in 0..frames.len() {
+        lp.push_friction(problem.model(), 1.0, 3 * i);
+    }
+    let _ = cross; // the decoupling above relies on r ⟂ n, checked by is_planar_ground
+    use clarabel::solver::SolverStatus as S;
+    match lp.solve(true) {
+        Ok(sol) => match sol.status {
+            S::Solved | S::AlmostSolved if sol.x[sigma] > 0.0 => MuMin::Value(1.0 / sol.x[sigma]),
+            S::PrimalInfeasible | S::AlmostPrimalInfeasible => MuMin::Never,
+            other => MuMin::Unknown(format!("clarabel stopped with status {other:?}")),
+        },
+        Err(e) => MuMin::Unknown(e),
+    }
+}

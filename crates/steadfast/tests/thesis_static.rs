@@ -1,0 +1,155 @@
+//! Thesis chapter 4 and Cases 1 and 6 (§6.3, §6.6) as acceptance tests.
+
+use steadfast::contact::{Contact, ContactProblem, ContactSet, FrictionModel};
+use steadfast::loads::{GroundReaction, Loads, PointForce};
+use steadfast::stability::{mu_min, potential_stability, robustness_margin, Margin, MuMin};
+
+const D: f64 = 0.06;
+
+fn models() -> Vec<FrictionModel> {
+    let mut v: Vec<_> = [4, 6, 8, 10, 12]
+        .iter()
+        .map(|&n| FrictionModel::pyramid(n).unwrap())
+        .collect();
+    v.extend([4, 8, 12].iter().map(|&n| FrictionModel::outer(n).unwrap()));
+    v.push(FrictionModel::Cone);
+    v
+}
+
+fn case1() -> (ContactProblem, GroundReaction) {
+    let pts = [
+        [0.0, 0.0, 0.0],
+        [0.0, D, 0.0],
+        [D, D, 0.0],
+        [D, 0.0, 0.0],
+        [D / 2.0, D / 2.0, 0.0],
+    ];
+    let set = ContactSet::on_ground(&pts, 0.3).unwrap();
+    let mut loads = Loads::weight(1.0 / 9.81, [D / 2.0, D / 2.0, D / 2.0]);
+    loads.gravity = [0.0, 0.0, -9.81];
+    loads.moments.push([0.0, 0.0, 0.01]);
+    let r = loads.ground_reaction([0.0; 3]).unwrap();
+    (
+        ContactProblem::new(set, FrictionModel::pyramid(4).unwrap()),
+        r,
+    )
+}
+
+#[test]
+fn case1_loads_match_the_thesis() {
+    let (_, r) = case1();
+    let want = [0.0, 0.0, 1.0, 0.03, -0.03, -0.01];
+    for (a, b) in r.as_array().iter().zip(want) {
+        assert!((a - b).abs() < 1e-12, "{a} vs {b}");
+    }
+}
+
+#[test]
+fn case1_is_potentially_stable_under_every_model() {
+    let (p, r) = case1();
+    for m in models() {
+        let v = potential_stability(&p.with_model(m), &r);
+        assert!(v.is_stable(), "{m}: {v:?}");
+    }
+}
+
+fn case6() -> (ContactProblem, GroundReaction) {
+    let floor = [[0.0, 0.0, 0.0], [0.0, D, 0.0], [D, D, 0.0], [D, 0.0, 0.0]];
+    let wall = [[0.0, D, 0.0], [0.0, D, D], [D, D, D], [D, D, 0.0]];
+    let mut contacts: Vec<Contact> = floor.iter().map(|&p| Contact::ground(p)).collect();
+    contacts.extend(
+        wall.iter()
+            .map(|&p| Contact::ground(p).with_normal([0.0, -1.0, 0.0])),
+    );
+    let set = ContactSet::new(&contacts, 0.3).unwrap();
+    let mut loads = Loads::weight(1.0 / 9.81, [D / 2.0, D / 2.0, D / 2.0]);
+    loads.gravity = [0.0, 0.0, -9.81];
+    loads.forces.push(PointForce {
+        force: [0.01, 5.0, -5.0],
+        point: [D / 2.0, D / 2.0, D],
+    });
+    let r = loads.ground_reaction([0.0; 3]).unwrap();
+    (
+        ContactProblem::new(set, FrictionModel::pyramid(4).unwrap()),
+        r,
+    )
+}
+
+#[test]
+fn case6_loads_match_the_thesis_to_printed_precision() {
+    let (_, r) = case6();
+    let want = [-0.01, -5.0, 6.0, 0.48, -0.1806, -0.1497];
+    for (a, b) in r.as_array().iter().zip(want) {
+        assert!((a - b).abs() < 5e-5, "{a} vs {b}");
+    }
+}
+
+#[test]
+fn case6_is_potentially_stable_under_every_model() {
+    let (p, r) = case6();
+    for m in models() {
+        let v = potential_stability(&p.with_model(m), &r);
+        assert!(v.is_stable(), "{m}: {v:?}");
+    }
+}
+
+fn fig47(centred: bool) -> (ContactProblem, GroundReaction) {
+    let h = if centred { D / 2.0 } else { 0.0 };
+    let pts = [
+        [-h, -h, 0.0],
+        [-h, D - h, 0.0],
+        [D - h, D - h, 0.0],
+        [D - h, -h, 0.0],
+    ];
+    let set = ContactSet::on_ground(&pts, 0.3).unwrap();
+    let r = GroundReaction::new([0.2, 0.1, 5.0], [0.01, 0.01, 0.05]).unwrap();
+    let p = ContactProblem::new(set, FrictionModel::pyramid(4).unwrap())
+        .with_origin([0.0; 3])
+        .unwrap();
+    (p, r)
+}
+
+#[test]
+fn fig47_with_p1_at_a_corner_is_infeasible_for_every_mu() {
+    let (p, r) = fig47(false);
+    assert_eq!(mu_min(&p, &r), MuMin::Never);
+    let v = potential_stability(&p, &r);
+    assert!(v.is_unstable(), "{v:?}");
+}
+
+#[test]
+fn fig47_centred_mu_min_is_bracketed_by_certified_verdicts() {
+    let (p, r) = fig47(true);
+    for m in models() {
+        let p = p.with_model(m);
+        let MuMin::Value(mu) = mu_min(&p, &r) else {
+            panic!("{m}: no mu_min")
+        };
+        let at = |mu: f64| {
+            let q = ContactProblem::new(p.contacts().with_common_mu(mu), m)
+                .with_origin([0.0; 3])
+                .unwrap();
+            potential_stability(&q, &r)
+        };
+        assert!(at(mu + 1e-6).is_stable(), "{m} {mu}");
+        let below = at(mu - 1e-6);
+        assert!(below.is_unstable(), "{m} {mu} {below:?}");
+        eprintln!("{m}: mu_min = {mu:.10}");
+    }
+}
+
+#[test]
+fn margin_signs() {
+    let (p, r) = case1();
+    let v = potential_stability(&p, &r);
+    let Margin::Value(m) = robustness_margin(&p, &r, &v) else {
+        panic!()
+    };
+    assert!(m > 0.0, "{m}");
+    let (p, r) = fig47(false);
+    let v = potential_stability(&p, &r);
+    let Margin::Value(m) = robustness_margin(&p, &r, &v) else {
+        panic!()
+    };
+    assert!(m < 0.0, "{m}");
+}
