@@ -6,6 +6,7 @@
 
 pub mod error;
 pub mod loads;
+pub mod scenario;
 mod vec3;
 
 pub use error::{Error, Result};

@@ -1,0 +1,276 @@
+//! `check`, `mu-min` and `efficiency`: static contact stability.
+
+use std::fmt::Write;
+
+use serde::Serialize;
+use steadfast::contact::ContactProblem;
+use steadfast::scenario::Scenario;
+use steadfast::stability::{
+    mu_min as compute_mu_min, potential_stability, robustness_margin, Margin, MuMin, Verdict,
+    TOLERANCE,
+};
+use steadfast::{FrictionModel, GroundReaction};
+
+use crate::input::read;
+use crate::output::{json, num, table, vec, Format};
+use crate::Failure;
+
+#[derive(Serialize)]
+#[allow(non_snake_case)]
+struct LoadsOut {
+    F_R: [f64; 3],
+    M_O: [f64; 3],
+    reference_point: [f64; 3],
+}
+
+#[derive(Serialize)]
+struct PotentialOut {
+    friction: String,
+    #[serde(flatten)]
+    verdict: Verdict,
+    solver: &'static str,
+    tolerance: f64,
+}
+
+#[derive(Serialize)]
+struct CheckOut {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    scenario: Option<String>,
+    contacts: usize,
+    loads: LoadsOut,
+    potential: PotentialOut,
+    margin: Option<f64>,
+    margin_norm: &'static str,
+    mu_min: Option<f64>,
+    mu_min_status: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    bounds: Option<Vec<PotentialOut>>,
+}
+
+const MARGIN_NORM: &str =
+    "max(|dF|, |dM_C|/L) per unit |F_R|, moments about the contacts' centroid, L = contact radius";
+
+fn load(
+    file: &str,
+    friction: Option<FrictionModel>,
+) -> Result<(Scenario, ContactProblem, GroundReaction), Failure> {
+    let sc: Scenario = read(file)?;
+    let problem = sc.problem_with(friction.unwrap_or(sc.friction))?;
+    let reaction = sc.reaction(&problem)?;
+    Ok((sc, problem, reaction))
+}
+
+fn potential(problem: &ContactProblem, reaction: &GroundReaction) -> PotentialOut {
+    PotentialOut {
+        friction: problem.model().to_string(),
+        verdict: potential_stability(problem, reaction),
+        solver: "clarabel",
+        tolerance: TOLERANCE,
+    }
+}
+
+fn mu_fields(m: MuMin) -> (Option<f64>, &'static str) {
+    match m {
+        MuMin::Value(v) => (Some(v), "value"),
+        MuMin::Never => (None, "never"),
+        MuMin::Unknown(_) => (None, "unknown"),
+    }
+}
+
+/// `steadfast check FILE`.
+pub fn check(
+    file: &str,
+    friction: Option<FrictionModel>,
+    bounds: bool,
+    format: Format,
+) -> Result<String, Failure> {
+    let (sc, problem, reaction) = load(file, friction)?;
+    let pot = potential(&problem, &reaction);
+    let margin = match robustness_margin(&problem, &reaction, &pot.verdict) {
+        Margin::Value(v) => Some(v),
+        Margin::Unknown(_) => None,
+    };
+    let (mu_min, mu_min_status) = mu_fields(compute_mu_min(&problem, &reaction));
+    let bounds = bounds.then(|| {
+        let faces = problem.model().faces().unwrap_or(8);
+        [
+            FrictionModel::Pyramid { faces },
+            FrictionModel::Cone,
+            FrictionModel::Outer { faces },
+        ]
+        .into_iter()
+        .map(|m| potential(&problem.with_model(m), &reaction))
+        .collect()
+    });
+    let out = CheckOut {
+        scenario: sc.name.clone(),
+        contacts: problem.contacts().len(),
+        loads: LoadsOut {
+            F_R: reaction.force,
+            M_O: reaction.moment,
+            reference_point: problem.origin(),
+        },
+        potential: pot,
+        margin,
+        margin_norm: MARGIN_NORM,
+        mu_min,
+        mu_min_status,
+        bounds,
+    };
+    match format {
+        Format::Json => json(&out),
+        Format::Table => Ok(check_table(&out, &problem)),
+    }
+}
+
+fn verdict_line(p: &PotentialOut) -> String {
+    match &p.verdict {
+        Verdict::Stable { .. } => format!(
+            "potentially stable under {} (witness forces re-checked, tolerance {:e})",
+            p.friction, p.tolerance
+        ),
+        Verdict::Unstable { certificate } => format!(
+            "NOT potentially stable under {} (certificate re-checked: c·w = {} N < 0)",
+            p.friction,
+            num(certificate.load_value)
+        ),
+        Verdict::Unknown { reason } => format!("unknown under {}: {reason}", p.friction),
+    }
+}
+
+fn check_table(out: &CheckOut, problem: &ContactProblem) -> String {
+    let mut s = String::new();
+    if let Some(name) = &out.scenario {
+        let _ = writeln!(s, "scenario   {name}");
+    }
+    let _ = writeln!(
+        s,
+        "loads      F_R = {} N   M_O = {} N·m about O = {}",
+        vec(&out.loads.F_R),
+        vec(&out.loads.M_O),
+        vec(&out.loads.reference_point)
+    );
+    let _ = writeln!(s, "potential  {}", verdict_line(&out.potential));
+    match &out.potential.verdict {
+        Verdict::Stable { forces } => {
+            let mut rows = vec![vec![
+                "  contact".into(),
+                "position (m)".into(),
+                "Fx (N)".into(),
+                "Fy (N)".into(),
+                "Fz (N)".into(),
+            ]];
+            for (i, (f, c)) in forces.iter().zip(problem.contacts().frames()).enumerate() {
+                rows.push(vec![
+                    format!("  P{}", i + 1),
+                    vec(&c.position),
+                    num(f[0]),
+                    num(f[1]),
+                    num(f[2]),
+                ]);
+            }
+            s.push_str(&table(&rows));
+        }
+        Verdict::Unstable { certificate } => {
+            let _ = writeln!(
+                s,
+                "  certificate c = {} (c·W >= 0 for every admissible contact wrench W about O)",
+                vec(&certificate.direction)
+            );
+        }
+        Verdict::Unknown { .. } => {}
+    }
+    let _ = writeln!(
+        s,
+        "margin     {}   ({})",
+        out.margin.map_or("unknown".into(), num),
+        out.margin_norm
+    );
+    let _ = writeln!(
+        s,
+        "mu_min     {}",
+        match out.mu_min_status {
+            "value" => num(out.mu_min.unwrap_or(f64::NAN)),
+            "never" =>
+                "none: no friction coefficient suffices (the normal forces cannot balance the load)"
+                    .into(),
+            _ => "unknown".into(),
+        }
+    );
+    if let Some(b) = &out.bounds {
+        for p in b {
+            let _ = writeln!(s, "bound      {}", verdict_line(p));
+        }
+    }
+    s
+}
+
+#[derive(Serialize)]
+struct MuMinOut {
+    friction: String,
+    mu_min: Option<f64>,
+    mu_min_status: &'static str,
+}
+
+/// `steadfast mu-min FILE`.
+pub fn mu_min(
+    file: &str,
+    friction: Option<FrictionModel>,
+    format: Format,
+) -> Result<String, Failure> {
+    let (_, problem, reaction) = load(file, friction)?;
+    let (mu_min, mu_min_status) = mu_fields(compute_mu_min(&problem, &reaction));
+    let out = MuMinOut {
+        friction: problem.model().to_string(),
+        mu_min,
+        mu_min_status,
+    };
+    match format {
+        Format::Json => json(&out),
+        Format::Table => Ok(format!(
+            "mu_min under {}: {}\n",
+            out.friction,
+            match mu_min {
+                Some(v) => format!("{v:.10}"),
+                None => mu_min_status.to_string(),
+            }
+        )),
+    }
+}
+
+#[derive(Serialize)]
+struct EfficiencyRow {
+    faces: usize,
+    inscribed: f64,
+    outer: f64,
+}
+
+/// `steadfast efficiency`.
+pub fn efficiency(faces: &[usize], format: Format) -> Result<String, Failure> {
+    let mut rows = Vec::new();
+    for &n in faces {
+        rows.push(EfficiencyRow {
+            faces: n,
+            inscribed: FrictionModel::pyramid(n)?.efficiency(),
+            outer: FrictionModel::outer(n)?.efficiency(),
+        });
+    }
+    match format {
+        Format::Json => json(&rows),
+        Format::Table => {
+            let mut t = vec![vec![
+                "faces".to_string(),
+                "eta inscribed".to_string(),
+                "eta outer".to_string(),
+            ]];
+            for r in &rows {
+                t.push(vec![
+                    r.faces.to_string(),
+                    format!("{:.6}", r.inscribed),
+                    format!("{:.6}", r.outer),
+                ]);
+            }
+            Ok(table(&t))
+        }
+    }
+}

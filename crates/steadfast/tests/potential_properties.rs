@@ -1,0 +1,268 @@
+//! Properties of potential stability: two independent solvers agree,
+//! monotone in μ, inner ⇒ exact ⇒ outer, invariant under rigid motions and
+//! permutations of the contacts.
+
+mod common;
+
+use common::{all_models, random_instance, rng};
+use microlp::{ComparisonOp, OptimizationDirection, Problem};
+use proptest::prelude::*;
+use steadfast::contact::{Contact, ContactProblem, ContactSet, FrictionModel};
+use steadfast::stability::potential::check_witness;
+use steadfast::stability::{potential_stability, Verdict};
+use steadfast::GroundReaction;
+
+/// The same LP, posed to the simplex solver microlp: `Ok(Some(forces))` when
+/// feasible, `Ok(None)` when it proves infeasibility, `Err` when it fails.
+fn microlp_solve(p: &ContactProblem, r: &GroundReaction) -> Result<Option<Vec<[f64; 3]>>, String> {
+    let model = p.model();
+    let l = p.lever();
+    let mut lp = Problem::new(OptimizationDirection::Minimize);
+    let frames = p.contacts().frames();
+    let vars: Vec<_> = frames
+        .iter()
+        .map(|_| {
+            let inf = f64::INFINITY;
+            [
+                lp.add_var(0.0, (-inf, inf)),
+                lp.add_var(0.0, (-inf, inf)),
+                lp.add_var(0.0, (0.0, inf)),
+            ]
+        })
+        .collect();
+    let want = [
+        r.force[0],
+        r.force[1],
+        r.force[2],
+        r.moment[0] / l,
+        r.moment[1] / l,
+        r.moment[2] / l,
+    ];
+    for (row, &w) in want.iter().enumerate() {
+        let mut terms = Vec::new();
+        for (f, v) in frames.iter().zip(&vars) {
+            let rr = [
+                f.position[0] - p.origin()[0],
+                f.position[1] - p.origin()[1],
+                f.position[2] - p.origin()[2],
+            ];
+            for (j, e) in [f.t1, f.t2, f.normal].iter().enumerate() {
+                let m = [
+                    rr[1] * e[2] - rr[2] * e[1],
+                    rr[2] * e[0] - rr[0] * e[2],
+                    rr[0] * e[1] - rr[1] * e[0],
+                ];
+                let a = if row < 3 { e[row] } else { m[row - 3] / l };
+                // Round-off residue (1e-17) breaks a simplex's scaling.
+                if a.abs() > 1e-12 {
+                    terms.push((v[j], a));
+                }
+            }
+        }
+        lp.add_constraint(terms, ComparisonOp::Eq, w);
+    }
+    for (f, v) in frames.iter().zip(&vars) {
+        let c = f.mu * model.apothem();
+        for a in model.facet_normals() {
+            let terms: Vec<_> = [(v[0], a[0]), (v[1], a[1]), (v[2], -c)]
+                .into_iter()
+                .filter(|t| t.1.abs() > 1e-12)
+                .collect();
+            lp.add_constraint(terms, ComparisonOp::Le, 0.0);
+        }
+    }
+    match lp.solve() {
+        Ok(out) => {
+            let sol = out.solution().ok_or("interrupted")?.clone();
+            Ok(Some(
+                frames
+                    .iter()
+                    .zip(&vars)
+                    .map(|(f, v)| {
+                        f.force([
+                            sol.var_value(v[0]),
+                            sol.var_value(v[1]),
+                            sol.var_value(v[2]),
+                        ])
+                    })
+                    .collect(),
+            ))
+        }
+        Err(microlp::Error::Infeasible) => Ok(None),
+        Err(e) => Err(format!("{e:?}")),
+    }
+}
+
+#[test]
+fn clarabel_and_microlp_agree_on_ten_thousand_random_instances() {
+    let models: Vec<FrictionModel> = all_models()
+        .into_iter()
+        .filter(|m| m.is_polyhedral())
+        .collect();
+    let mut rng = rng(2005);
+    let (mut stable, mut unstable, mut unknown, mut failed) = (0, 0, 0, 0);
+    for k in 0..10_000 {
+        let model = models[k % models.len()];
+        let (p, r) = random_instance(&mut rng, model);
+        let v = potential_stability(&p, &r);
+        let Ok(other) = microlp_solve(&p, &r) else {
+            failed += 1;
+            continue;
+        };
+        match (&v, &other) {
+            (Verdict::Stable { .. }, Some(_)) => stable += 1,
+            (Verdict::Unstable { .. }, None) => unstable += 1,
+            (Verdict::Unknown { .. }, _) => unknown += 1,
+            _ => panic!("instance {k} ({model}): clarabel {v:?}, microlp {other:?}\n{p:?}\n{r:?}"),
+        }
+        if let Some(f) = &other {
+            check_witness(&p, &r, f)
+                .unwrap_or_else(|e| panic!("instance {k}: microlp witness {e}"));
+        }
+    }
+    eprintln!("stable {stable}, unstable {unstable}, unknown {unknown}, microlp failed {failed}");
+    assert!(failed <= 100, "microlp failed on {failed} instances");
+    assert!(
+        stable > 2_000 && unstable > 2_000,
+        "the instances must exercise both verdicts"
+    );
+    assert!(unknown <= 10, "{unknown} unknown verdicts");
+}
+
+fn label(v: &Verdict) -> Option<bool> {
+    match v {
+        Verdict::Stable { .. } => Some(true),
+        Verdict::Unstable { .. } => Some(false),
+        Verdict::Unknown { .. } => None,
+    }
+}
+
+#[test]
+fn more_friction_never_hurts() {
+    let mut rng = rng(1);
+    for k in 0..600 {
+        let model = all_models()[k % 10];
+        let (p, r) = random_instance(&mut rng, model);
+        let mu = 0.02 * (k % 40) as f64;
+        let lo = ContactProblem::new(p.contacts().with_common_mu(mu), model)
+            .with_origin([0.0; 3])
+            .unwrap();
+        let hi = ContactProblem::new(p.contacts().with_common_mu(mu + 0.05), model)
+            .with_origin([0.0; 3])
+            .unwrap();
+        if label(&potential_stability(&lo, &r)) == Some(true) {
+            assert_ne!(
+                label(&potential_stability(&hi, &r)),
+                Some(false),
+                "instance {k}"
+            );
+        }
+    }
+}
+
+#[test]
+fn inner_pyramid_implies_cone_implies_outer_pyramid() {
+    let mut rng = rng(2);
+    for k in 0..500 {
+        let faces = [4, 6, 8, 10, 12][k % 5];
+        let (p, r) = random_instance(&mut rng, FrictionModel::Cone);
+        let inner = label(&potential_stability(
+            &p.with_model(FrictionModel::Pyramid { faces }),
+            &r,
+        ));
+        let cone = label(&potential_stability(&p, &r));
+        let outer = label(&potential_stability(
+            &p.with_model(FrictionModel::Outer { faces }),
+            &r,
+        ));
+        if inner == Some(true) {
+            assert_ne!(cone, Some(false), "instance {k}");
+        }
+        if cone == Some(true) {
+            assert_ne!(outer, Some(false), "instance {k}");
+        }
+        if outer == Some(false) {
+            assert_ne!(cone, Some(true), "instance {k}");
+        }
+    }
+}
+
+fn rotation(axis: [f64; 3], angle: f64) -> [[f64; 3]; 3] {
+    let n = (axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]).sqrt();
+    let [x, y, z] = axis.map(|a| a / n);
+    let (s, c) = angle.sin_cos();
+    let t = 1.0 - c;
+    [
+        [t * x * x + c, t * x * y - s * z, t * x * z + s * y],
+        [t * x * y + s * z, t * y * y + c, t * y * z - s * x],
+        [t * x * z - s * y, t * y * z + s * x, t * z * z + c],
+    ]
+}
+
+fn apply(r: &[[f64; 3]; 3], v: [f64; 3]) -> [f64; 3] {
+    [0, 1, 2].map(|i| r[i][0] * v[0] + r[i][1] * v[1] + r[i][2] * v[2])
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    #[test]
+    fn verdicts_are_invariant_under_a_rigid_motion(
+        seed in 0u64..1_000_000,
+        axis in prop::array::uniform3(-1.0f64..1.0),
+        angle in -3.2f64..3.2,
+        shift in prop::array::uniform3(-1.0f64..1.0),
+        m in 0usize..10,
+    ) {
+        prop_assume!(axis.iter().map(|a| a * a).sum::<f64>() > 1e-3);
+        let model = all_models()[m];
+        let (p, r) = random_instance(&mut rng(seed), model);
+        let rot = rotation(axis, angle);
+        let moved: Vec<Contact> = p.contacts().frames().iter().map(|f| {
+            let q = apply(&rot, f.position);
+            Contact {
+                position: [q[0] + shift[0], q[1] + shift[1], q[2] + shift[2]],
+                normal: apply(&rot, f.normal),
+                mu: Some(f.mu),
+                tangent: Some(apply(&rot, f.t1)),
+            }
+        }).collect();
+        let o = apply(&rot, p.origin());
+        let q = ContactProblem::new(ContactSet::new(&moved, 0.5).unwrap(), model)
+            .with_origin([o[0] + shift[0], o[1] + shift[1], o[2] + shift[2]]).unwrap();
+        let rr = GroundReaction::new(apply(&rot, r.force), apply(&rot, r.moment)).unwrap();
+        let (a, b) = (label(&potential_stability(&p, &r)), label(&potential_stability(&q, &rr)));
+        if a.is_some() && b.is_some() {
+            prop_assert_eq!(a, b);
+        }
+    }
+
+    #[test]
+    fn verdicts_are_invariant_under_permuting_contacts(seed in 0u64..1_000_000, m in 0usize..10) {
+        let model = all_models()[m];
+        let mut g = rng(seed);
+        let (p, r) = random_instance(&mut g, model);
+        let mut order: Vec<usize> = (0..p.contacts().len()).collect();
+        order.reverse();
+        let k = seed as usize % order.len();
+        order.rotate_left(k);
+        let frames = p.contacts().frames();
+        let shuffled: Vec<Contact> = order.iter().map(|&i| {
+            let f = frames[i];
+            Contact { position: f.position, normal: f.normal, mu: Some(f.mu), tangent: Some(f.t1) }
+        }).collect();
+        let q = ContactProblem::new(ContactSet::new(&shuffled, 0.5).unwrap(), model)
+            .with_origin(p.origin()).unwrap();
+        let (a, b) = (potential_stability(&p, &r), potential_stability(&q, &r));
+        if let (Some(x), Some(y)) = (label(&a), label(&b)) {
+            prop_assert_eq!(x, y);
+        }
+        // The witness follows the permutation.
+        if let (Verdict::Stable { .. }, Verdict::Stable { forces }) = (&a, &b) {
+            let back: Vec<[f64; 3]> = (0..order.len())
+                .map(|i| forces[order.iter().position(|&j| j == i).unwrap()])
+                .collect();
+            prop_assert!(check_witness(&p, &r, &back).is_ok());
+        }
+    }
+}
