@@ -4,8 +4,10 @@
 //! self-reconfigurable robotic systems" (METU, 2005), chapters 4–6.
 #![deny(missing_docs)]
 
+pub mod dynamics;
 pub mod error;
 pub mod loads;
+pub mod modules;
 mod vec3;
 
 pub use error::{Error, Result};

@@ -1,0 +1,16 @@
+//! Dynamics of the I-Cubes (thesis chapter 5): D-H frames, the passive and
+//! active body systems, the recursive Newton–Euler ground loads, the joint
+//! motion (quintic or sampled) and its time discretisation.
+
+pub mod body_system_chain;
+pub mod denavit_hartenberg;
+pub mod discretisation;
+pub mod trajectory;
+
+pub use body_system_chain::{
+    ActiveBodySystem, BodySystemChain, BodySystemChainSpec, ChainLink, NewtonEulerWorkspace,
+    PassiveBodySystem, THESIS_GRAVITY,
+};
+pub use denavit_hartenberg::{dh_rotation, DhJoint};
+pub use discretisation::{Discretisation, TimeGrid};
+pub use trajectory::{Interpolation, JointState, Quintic, SampledTrajectory, Trajectory};
