@@ -1,5 +1,6 @@
 //! Cases 2–5 of chapter 6: statics at rest, contact selection (§5.6), and
 //! the evidence for the errata about Case 5's printed data.
+#![allow(clippy::needless_range_loop)] // index loops read like the matrix algebra
 
 mod dynamics_support;
 

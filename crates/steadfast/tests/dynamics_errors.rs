@@ -1,4 +1,5 @@
 //! Bad input is an error naming the field, never a panic.
+#![allow(clippy::needless_range_loop)] // index loops read like the matrix algebra
 
 mod dynamics_support;
 

@@ -5,6 +5,7 @@
 //! d²/dt², exact to rounding), giving P_k, Ṗ_k, P̈_k and Φ_k, Φ̇_k, Φ̈_k.
 //! Then F_R = Σ m_k P̈_k − m g and M_O = dH_O/dt − Σ P_k × m_k g with
 //! H_O = Σ m_k P_k × Ṗ_k + Φ_k Î_k ω_k^body, ω^body = vee(Φᵀ Φ̇).
+#![allow(clippy::needless_range_loop)] // index loops read like the matrix algebra
 
 use proptest::prelude::*;
 use steadfast::dynamics::{

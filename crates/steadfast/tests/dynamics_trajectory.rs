@@ -1,4 +1,5 @@
 //! Sampled trajectories: linear and natural cubic interpolation.
+#![allow(clippy::needless_range_loop)] // index loops read like the matrix algebra
 
 use steadfast::dynamics::{Interpolation, Quintic, SampledTrajectory, Trajectory};
 
