@@ -227,3 +227,53 @@ fn inertias_with_the_one_twelfth_factor() {
     close("I_zz", abs.inertia[2][2], 0.00031515, 5e-9);
     assert_eq!(abs.products_of_inertia(), [0.0, 0.0, 0.0]);
 }
+
+/// Erratum D2 evidence: the printed eq. (5.7) (sums of squares) gives the
+/// Case 2 ABS I_xy = I_zx = m_l d²/2. That tensor is not a physical inertia
+/// (indefinite, so the library rejects it), and its extra terms
+/// Φ̂_2 (ΔÎ ᾱ + ω̃ ΔÎ ω̄) would move Table 6.2's row t = 2 s off the printed
+/// M_Ox and M_Oz: the thesis' own program used the correct products (zero).
+#[test]
+fn printed_eq_5_7_contradicts_table_6_2() {
+    use nalgebra::{Matrix3, Vector3};
+    use steadfast::modules::{Body, BodyInertia};
+    let (spec, quintic) = case2();
+    let abs = RigidBody::combine("abs", &spec.active[0].bodies).unwrap();
+    let p = SUB_LINK_MASS * D * D / 2.0;
+    let mut printed = Matrix3::from_fn(|r, c| abs.inertia[r][c]);
+    printed[(0, 1)] = -p;
+    printed[(1, 0)] = -p;
+    printed[(0, 2)] = -p;
+    printed[(2, 0)] = -p;
+    assert!(printed.symmetric_eigenvalues().min() < 0.0);
+    let body = Body {
+        mass: abs.mass,
+        center_of_mass: abs.center_of_mass,
+        orientation: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+        inertia: BodyInertia::Tensor {
+            tensor: [0, 1, 2].map(|r| [0, 1, 2].map(|c| printed[(r, c)])),
+        },
+    };
+    assert!(body.resolved("abs").is_err());
+    // The extra moment at t = 2 s against the printed digits.
+    let chain = BodySystemChain::new(&spec).unwrap();
+    let mut ws = chain.workspace();
+    let w = chain
+        .ground_loads_at(&mut ws, &[Trajectory::from(quintic)], 2.0)
+        .unwrap();
+    let l = ws.link(0).unwrap();
+    let phi = l.rotation;
+    let (om, al) = (phi.transpose() * l.omega, phi.transpose() * l.alpha);
+    let delta = printed - Matrix3::from_fn(|r, c| abs.inertia[r][c]);
+    let extra: Vector3<f64> = phi * (delta * al + om.cross(&(delta * om)));
+    let m_ox = w.moment[0] + extra[0];
+    let m_oz = w.moment[2] + extra[2];
+    assert!(
+        (m_ox - 0.23259).abs() > printed_tolerance("0.23259"),
+        "{m_ox}"
+    );
+    assert!(
+        (m_oz - 0.0000239173).abs() > 10.0 * printed_tolerance("0.0000239173"),
+        "{m_oz}"
+    );
+}
