@@ -38,3 +38,26 @@ fn cubic_spline_reproduces_samples_and_is_smooth() {
     let (l, r) = (s.eval(0.5 - 1e-12), s.eval(0.5 + 1e-12));
     assert!((l.qd - r.qd).abs() < 1e-8 && (l.qdd - r.qdd).abs() < 1e-6);
 }
+
+#[test]
+fn trajectory_spec_builds_both_kinds() {
+    use steadfast::dynamics::TrajectorySpec;
+    let q = TrajectorySpec::Quintic {
+        q0: 0.0,
+        qf: 1.0,
+        t_f: 2.0,
+    }
+    .build()
+    .unwrap();
+    assert_eq!(q.eval(2.0).q, 1.0);
+    let s = TrajectorySpec::Samples {
+        samples: vec![[0.0, 0.0], [1.0, 1.0]],
+        interpolation: Interpolation::Linear,
+    };
+    assert_eq!(s.build().unwrap().eval(0.5).q, 0.5);
+    let bad = TrajectorySpec::Samples {
+        samples: vec![[1.0, 0.0], [0.0, 1.0]],
+        interpolation: Interpolation::Cubic,
+    };
+    assert_eq!(bad.build().unwrap_err().field(), "samples[1].t");
+}

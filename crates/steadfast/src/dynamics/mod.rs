@@ -8,9 +8,11 @@ pub mod discretisation;
 pub mod trajectory;
 
 pub use body_system_chain::{
-    ActiveBodySystem, BodySystemChain, BodySystemChainSpec, ChainLink, NewtonEulerWorkspace,
-    PassiveBodySystem, THESIS_GRAVITY,
+    ActiveBodySystem, BodySystemChain, BodySystemChainSpec, ChainLink, LinkState,
+    NewtonEulerWorkspace, PassiveBodySystem, THESIS_GRAVITY,
 };
 pub use denavit_hartenberg::{dh_rotation, DhJoint};
 pub use discretisation::{Discretisation, TimeGrid};
-pub use trajectory::{Interpolation, JointState, Quintic, SampledTrajectory, Trajectory};
+pub use trajectory::{
+    Interpolation, JointState, Quintic, SampledTrajectory, Trajectory, TrajectorySpec,
+};

@@ -254,3 +254,42 @@ impl From<SampledTrajectory> for Trajectory {
         Trajectory::Sampled(s)
     }
 }
+
+/// A joint motion as it appears in a scenario file: the quintic of
+/// eq. (5.32), or (t, q) samples with their interpolation.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum TrajectorySpec {
+    /// Eq. (5.32) with q_0, q_f, t_f.
+    Quintic {
+        /// q_0, rad.
+        q0: f64,
+        /// q_f, rad.
+        qf: f64,
+        /// t_f, s.
+        t_f: f64,
+    },
+    /// Samples [t, q] (s, rad), t strictly increasing.
+    Samples {
+        /// The samples.
+        samples: Vec<[f64; 2]>,
+        /// Linear or cubic.
+        interpolation: Interpolation,
+    },
+}
+
+impl TrajectorySpec {
+    /// Checks the input and builds the trajectory.
+    pub fn build(&self) -> Result<Trajectory> {
+        match self {
+            TrajectorySpec::Quintic { q0, qf, t_f } => Ok(Quintic::new(*q0, *qf, *t_f)?.into()),
+            TrajectorySpec::Samples {
+                samples,
+                interpolation,
+            } => {
+                let s: Vec<(f64, f64)> = samples.iter().map(|p| (p[0], p[1])).collect();
+                Ok(SampledTrajectory::new(&s, *interpolation)?.into())
+            }
+        }
+    }
+}
