@@ -1,4 +1,4 @@
-//! The I-Cubes cube (thesis §5.1.2, data from its reference [37]).
+//! The I-Cubes cube (thesis §5.1.2, data from its reference \[37\]).
 
 use crate::error::Result;
 use crate::modules::homogeneous_box::box_centroidal_inertia;
