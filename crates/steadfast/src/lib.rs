@@ -1,18 +1,41 @@
 //! steadfast: does a modular robot stay put on the ground, and how sure is that?
 //!
 //! The engine of the thesis "Dynamic stability analysis of modular,
-//! self-reconfigurable robotic systems" (METU, 2005), chapters 4–6.
+//! self-reconfigurable robotic systems" (METU, 2005), chapters 4–6: contact
+//! stability of a rigid body on Coulomb-friction contacts (potential,
+//! percentage and guaranteed stability) and the ground loads of an I-Cubes
+//! robot during a joint motion.
+//!
+//! ```
+//! use steadfast::{ContactProblem, ContactSet, FrictionModel, GroundReaction};
+//! use steadfast::stability::{potential_stability, Verdict};
+//!
+//! // Thesis Case 1: a 6 cm cube, W = 1 N, τ = 0.01 N·m about z.
+//! let d = 0.06;
+//! let contacts = ContactSet::on_ground(
+//!     &[[0., 0., 0.], [0., d, 0.], [d, d, 0.], [d, 0., 0.], [d / 2., d / 2., 0.]],
+//!     0.3,
+//! )?;
+//! let problem = ContactProblem::new(contacts, "pyramid:4".parse()?);
+//! let load = GroundReaction::new([0., 0., 1.], [0.03, -0.03, -0.01])?;
+//! match potential_stability(&problem, &load) {
+//!     Verdict::Stable { forces } => assert_eq!(forces.len(), 5),
+//!     other => panic!("{other:?}"),
+//! }
+//! # Ok::<(), steadfast::Error>(())
+//! ```
 #![deny(missing_docs)]
 
+pub mod contact;
+pub mod dynamics;
 pub mod error;
 pub mod loads;
+pub mod modules;
 pub mod scenario;
+pub mod stability;
 mod vec3;
 
+pub use contact::{Contact, ContactProblem, ContactSet, FrictionModel};
 pub use error::{Error, Result};
 pub use loads::{GroundReaction, Loads, PointForce};
-pub mod contact;
-pub mod stability;
-
-pub use contact::{Contact, ContactProblem, ContactSet, FrictionModel};
 pub use stability::{potential_stability, Verdict};
