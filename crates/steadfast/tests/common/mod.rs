@@ -1,6 +1,7 @@
 //! Random contact problems shared by the property tests.
 #![allow(dead_code)]
 
+use microlp::{ComparisonOp, OptimizationDirection, Problem};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use steadfast::contact::{Contact, ContactProblem, ContactSet, FrictionModel};
@@ -76,4 +77,101 @@ pub fn all_models() -> Vec<FrictionModel> {
     );
     v.push(FrictionModel::Cone);
     v
+}
+
+/// The same LP, posed to the simplex solver microlp: `Ok(Some(forces))` when
+/// feasible, `Ok(None)` when it proves infeasibility, `Err` when it fails.
+pub fn microlp_solve(
+    p: &ContactProblem,
+    r: &GroundReaction,
+) -> Result<Option<Vec<[f64; 3]>>, String> {
+    let model = p.model();
+    let l = p.lever();
+    let mut lp = Problem::new(OptimizationDirection::Minimize);
+    let frames = p.contacts().frames();
+    let vars: Vec<_> = frames
+        .iter()
+        .map(|_| {
+            let inf = f64::INFINITY;
+            [
+                lp.add_var(0.0, (-inf, inf)),
+                lp.add_var(0.0, (-inf, inf)),
+                lp.add_var(0.0, (0.0, inf)),
+            ]
+        })
+        .collect();
+    let want = [
+        r.force[0],
+        r.force[1],
+        r.force[2],
+        r.moment[0] / l,
+        r.moment[1] / l,
+        r.moment[2] / l,
+    ];
+    for (row, &w) in want.iter().enumerate() {
+        let mut terms = Vec::new();
+        for (f, v) in frames.iter().zip(&vars) {
+            let rr = [
+                f.position[0] - p.origin()[0],
+                f.position[1] - p.origin()[1],
+                f.position[2] - p.origin()[2],
+            ];
+            for (j, e) in [f.t1, f.t2, f.normal].iter().enumerate() {
+                let m = [
+                    rr[1] * e[2] - rr[2] * e[1],
+                    rr[2] * e[0] - rr[0] * e[2],
+                    rr[0] * e[1] - rr[1] * e[0],
+                ];
+                let a = if row < 3 { e[row] } else { m[row - 3] / l };
+                // Round-off residue (1e-17) breaks a simplex's scaling.
+                if a.abs() > 1e-12 {
+                    terms.push((v[j], a));
+                }
+            }
+        }
+        lp.add_constraint(terms, ComparisonOp::Eq, w);
+    }
+    for (f, v) in frames.iter().zip(&vars) {
+        let c = f.mu * model.apothem();
+        for a in model.facet_normals() {
+            let terms: Vec<_> = [(v[0], a[0]), (v[1], a[1]), (v[2], -c)]
+                .into_iter()
+                .filter(|t| t.1.abs() > 1e-12)
+                .collect();
+            lp.add_constraint(terms, ComparisonOp::Le, 0.0);
+        }
+    }
+    // Tight feasibility, so that its verdicts near the boundary are sharp;
+    // the simplex sometimes stalls on degenerate instances, so a second try
+    // goes without presolve.
+    let mut options = microlp::SolveOptions::default();
+    options.tolerances.feasibility = 1e-9;
+    let first = lp.solve_with(options.clone());
+    let outcome = match first {
+        Err(microlp::Error::InternalError(_)) => {
+            options.presolve = false;
+            lp.solve_with(options)
+        }
+        other => other,
+    };
+    match outcome {
+        Ok(out) => {
+            let sol = out.solution().ok_or("interrupted")?.clone();
+            Ok(Some(
+                frames
+                    .iter()
+                    .zip(&vars)
+                    .map(|(f, v)| {
+                        f.force([
+                            sol.var_value(v[0]),
+                            sol.var_value(v[1]),
+                            sol.var_value(v[2]),
+                        ])
+                    })
+                    .collect(),
+            ))
+        }
+        Err(microlp::Error::Infeasible) => Ok(None),
+        Err(e) => Err(format!("{e:?}")),
+    }
 }
