@@ -153,3 +153,51 @@ fn margin_signs() {
     };
     assert!(m < 0.0, "{m}");
 }
+
+/// The thesis' printed LP solution of Case 6 (its 18 free variables, the
+/// other six from eqs. 6.2), checked against (6.1) and the friction
+/// pyramids (4.16), (6.4) to the 6 digits it prints.
+#[test]
+fn case6_printed_solution_is_a_witness_to_printed_precision() {
+    let (p, r) = case6();
+    // [F_x, F_y, F_z] of P1..P8; P1..P3's components solved from (6.2).
+    let d = D;
+    let (fz4, fz5, fz7) = (1.10897e-15, -0.768973, -0.624388);
+    let (fx3, fx4, fx5, fx7) = (0.638517, -1.20692e-17, -0.553733, -0.624388);
+    let (fy2, fy3, fy5, fy6, fy7) = (0.729727, 0.638517, -3.62498, -7.61448e-16, -2.94339);
+    let fz1 = 6.0 - 0.48 / d - fy6 - fy7 - fz4;
+    let fx1 = -0.01 - 0.1497 / d - fx4 - fy3 - fy7;
+    let fy1 = -5.0 - fy2 - fy3 - fy5 - fy6 - fy7;
+    let fz2 = 0.2994 / d - fx7 + fy6 + fy7 + fz4 - fz5;
+    let fx2 = 0.1497 / d - fx3 - fx5 - fx7 + fy3 + fy7;
+    let fz3 = 0.1806 / d + fx7 - fz4 - fz7;
+    let forces = [
+        [fx1, fy1, fz1],
+        [fx2, fy2, fz2],
+        [fx3, fy3, fz3],
+        [fx4, 0.0, fz4],
+        [fx5, fy5, fz5],
+        [0.0, fy6, 0.0],
+        [fx7, fy7, fz7],
+        [0.0, 0.0, 0.0],
+    ];
+    let (mut f, mut m) = ([0.0; 3], [0.0; 3]);
+    for (fr, x) in p.contacts().frames().iter().zip(&forces) {
+        let q = fr.position;
+        let mm = [
+            q[1] * x[2] - q[2] * x[1],
+            q[2] * x[0] - q[0] * x[2],
+            q[0] * x[1] - q[1] * x[0],
+        ];
+        for k in 0..3 {
+            f[k] += x[k];
+            m[k] += mm[k];
+        }
+        let v = steadfast::stability::potential::friction_violation(p.model(), fr, fr.local(*x));
+        assert!(v < 5e-6, "{:?}: violation {v}", fr.position);
+    }
+    for k in 0..3 {
+        assert!((f[k] - r.force[k]).abs() < 1e-5);
+        assert!((m[k] - r.moment[k]).abs() < 1e-5);
+    }
+}
