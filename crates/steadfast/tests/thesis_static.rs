@@ -201,3 +201,45 @@ fn case6_printed_solution_is_a_witness_to_printed_precision() {
         assert!((m[k] - r.moment[k]).abs() < 1e-5);
     }
 }
+
+/// (4.7) as printed equals the general 6×3n_c route: A·x reproduces the
+/// wrench of the forces, and the blocks are as printed for Case 1.
+#[test]
+fn coefficient_matrix_4_7_matches_the_wrench_of_the_forces() {
+    use steadfast::stability::statical_equivalence::{coefficient_matrix, right_hand_side};
+    let (p, _) = case1();
+    let a = coefficient_matrix(&p).unwrap();
+    let n = 5;
+    // Row 2 of (4.7) is (r_y1 … r_yn, 0 …): 0, d, d, 0, d/2 for Case 1.
+    assert_eq!(&a[1][..n], &[0.0, D, D, 0.0, D / 2.0]);
+    assert!(a[1][n..].iter().all(|&x| x == 0.0));
+    let forces: Vec<[f64; 3]> = (0..n)
+        .map(|i| [0.1 * i as f64 - 0.2, 0.05 * (i * i) as f64, 1.0 + i as f64])
+        .collect();
+    let mut x = vec![0.0; 3 * n];
+    for (i, f) in forces.iter().enumerate() {
+        x[i] = f[2];
+        x[n + i] = f[0];
+        x[2 * n + i] = f[1];
+    }
+    let (mut fsum, mut msum) = ([0.0; 3], [0.0; 3]);
+    for (fr, f) in p.contacts().frames().iter().zip(&forces) {
+        let r = fr.position;
+        let m = [
+            r[1] * f[2] - r[2] * f[1],
+            r[2] * f[0] - r[0] * f[2],
+            r[0] * f[1] - r[1] * f[0],
+        ];
+        for k in 0..3 {
+            fsum[k] += f[k];
+            msum[k] += m[k];
+        }
+    }
+    let b = right_hand_side(&GroundReaction::new(fsum, msum).unwrap());
+    for k in 0..6 {
+        let ax: f64 = a[k].iter().zip(&x).map(|(p, q)| p * q).sum();
+        assert!((ax - b[k]).abs() < 1e-12, "row {k}");
+    }
+    let (q, _) = case6();
+    assert!(coefficient_matrix(&q).is_err(), "Case 6 has wall contacts");
+}

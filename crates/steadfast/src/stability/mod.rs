@@ -5,6 +5,7 @@ pub(crate) mod conic;
 pub mod margin;
 pub mod mu_min;
 pub mod potential;
+pub mod statical_equivalence;
 
 pub use margin::{robustness_margin, Margin};
 pub use mu_min::{mu_min, MuMin};
