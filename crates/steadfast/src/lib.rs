@@ -11,6 +11,7 @@ mod vec3;
 pub use error::{Error, Result};
 pub use loads::{GroundReaction, Loads, PointForce};
 pub mod contact;
+pub mod polytope;
 pub mod stability;
 
 pub use contact::{Contact, ContactProblem, ContactSet, FrictionModel};

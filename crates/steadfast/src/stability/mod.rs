@@ -2,12 +2,18 @@
 //! (Fig. 4.11) and the robustness margin.
 
 pub(crate) mod conic;
+pub mod guaranteed;
 pub mod margin;
+pub(crate) mod membership;
 pub mod mu_min;
+pub mod percentage;
 pub mod potential;
+pub(crate) mod tangential;
 
+pub use guaranteed::{guaranteed_stability, Counterexample, Guaranteed};
 pub use margin::{robustness_margin, Margin};
 pub use mu_min::{mu_min, MuMin};
+pub use percentage::{percentage_stability, Method, Percentage, PercentageOptions};
 pub use potential::{
     potential_stability, potential_stability_with, Certificate, Clarabel, PotentialSolver,
     RawOutcome, Verdict, TOLERANCE,

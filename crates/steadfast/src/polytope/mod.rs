@@ -1,0 +1,13 @@
+//! The normal-force polytope V_N (eq. 4.22) of a body on the ground, the
+//! stable set S ⊆ V_N (§4.3, Fig. 4.12) as an explicit H-polytope through the
+//! tangential zonotope, exact low-dimensional volumes and uniform sampling.
+
+pub mod ground;
+pub mod sampling;
+pub mod stable_set;
+pub mod valid_normal_forces;
+pub mod volume;
+
+pub use ground::GroundProblem;
+pub use stable_set::StableSet;
+pub use valid_normal_forces::{Chart, Vertex};

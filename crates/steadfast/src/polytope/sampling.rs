@@ -1,0 +1,172 @@
+//! Exact uniform sampling of V_N by rejection, for Monte Carlo percentage
+//! stability in any dimension n_z.
+//!
+//! Samples are drawn uniformly in a bounding box of V_N in a chart f_z and
+//! kept when the solved forces are ≥ 0: every kept sample is exactly uniform
+//! on V_N (a chart is affine, so uniform in f_z is uniform on V_N), unlike
+//! hit-and-run, which is only asymptotically uniform. The chart is the one
+//! that maximises the acceptance rate |det A_D| · Π_{j∈D} range_j (the box's
+//! volume is Π_{j∈J} range_j, V_N's volume in the chart ∝ 1/|det A_D|). The
+//! generator is xoshiro256++ seeded through SplitMix64, written out here so
+//! that a seed gives the same samples on every platform and crate version.
+
+use crate::polytope::ground::GroundProblem;
+use crate::polytope::valid_normal_forces::{vertices, Chart};
+
+/// xoshiro256++, a small fast generator (Blackman & Vigna).
+#[derive(Clone, Debug)]
+pub struct Rng {
+    s: [u64; 4],
+}
+
+impl Rng {
+    /// Seeds the state from `seed` by SplitMix64.
+    pub fn new(seed: u64) -> Self {
+        let mut z = seed;
+        let mut next = || {
+            z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut x = z;
+            x = (x ^ (x >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            x = (x ^ (x >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            x ^ (x >> 31)
+        };
+        Self {
+            s: [next(), next(), next(), next()],
+        }
+    }
+
+    /// The next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        let s = &mut self.s;
+        let r = s[0].wrapping_add(s[3]).rotate_left(23).wrapping_add(s[0]);
+        let t = s[1] << 17;
+        s[2] ^= s[0];
+        s[3] ^= s[1];
+        s[1] ^= s[2];
+        s[0] ^= s[3];
+        s[2] ^= t;
+        s[3] = s[3].rotate_left(45);
+        r
+    }
+
+    /// Uniform in [0, 1) with 53 random bits.
+    pub fn uniform(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+    }
+}
+
+/// A rejection sampler of V_N.
+#[derive(Clone, Debug)]
+pub struct Sampler {
+    chart: Chart,
+    lo: Vec<f64>,
+    width: Vec<f64>,
+    /// Row i of F_D = F₀_D + M f (the dependent rows of N), per dependent.
+    dep_rows: [Vec<f64>; 3],
+    dep_f0: [f64; 3],
+}
+
+impl Sampler {
+    /// The sampler in the best chart; `None` when V_N is empty or has no
+    /// vertices to bound it.
+    pub fn new(g: &GroundProblem) -> Option<Self> {
+        let vs = vertices(g);
+        if vs.is_empty() {
+            return None;
+        }
+        let nc = g.len();
+        let (mut lo, mut hi) = (vec![f64::INFINITY; nc], vec![0.0f64; nc]);
+        for v in &vs {
+            let mut f = vec![0.0; nc];
+            for (k, &i) in v.support.iter().enumerate() {
+                f[i] = v.forces[k];
+            }
+            for i in 0..nc {
+                lo[i] = lo[i].min(f[i]);
+                hi[i] = hi[i].max(f[i]);
+            }
+        }
+        let range: Vec<f64> = (0..nc).map(|i| hi[i] - lo[i]).collect();
+        let mut best: Option<(f64, [usize; 3])> = None;
+        for i in 0..nc {
+            for j in i + 1..nc {
+                for k in j + 1..nc {
+                    let d =
+                        crate::polytope::valid_normal_forces::det3([g.a_z(i), g.a_z(j), g.a_z(k)])
+                            .abs();
+                    if d < 1e-9 {
+                        continue;
+                    }
+                    let score =
+                        d * range[i].max(1e-300) * range[j].max(1e-300) * range[k].max(1e-300);
+                    if best.is_none_or(|(s, _)| score > s) {
+                        best = Some((score, [i, j, k]));
+                    }
+                }
+            }
+        }
+        let (_, dep) = best?;
+        let indep: Vec<usize> = (0..nc).filter(|i| !dep.contains(i)).collect();
+        let chart = Chart::new(g, Some(&indep)).ok()?;
+        let dep_rows = dep.map(|d| chart.cols.iter().map(|c| c[d]).collect());
+        let dep_f0 = dep.map(|d| chart.f0[d]);
+        Some(Self {
+            lo: indep.iter().map(|&j| lo[j]).collect(),
+            width: indep.iter().map(|&j| range[j]).collect(),
+            chart,
+            dep_rows,
+            dep_f0,
+        })
+    }
+
+    /// The chart sampled in.
+    pub fn chart(&self) -> &Chart {
+        &self.chart
+    }
+
+    /// Draws one uniform point of V_N into `fz` (scaled normal forces, n_c
+    /// entries); returns the number of draws it took, `None` if `max_draws`
+    /// ran out.
+    pub fn sample(&self, rng: &mut Rng, fz: &mut [f64], max_draws: u64) -> Option<u64> {
+        let nz = self.lo.len();
+        let mut f = [0.0f64; 64];
+        let mut fv = vec![];
+        let f: &mut [f64] = if nz <= 64 {
+            &mut f[..nz]
+        } else {
+            fv.resize(nz, 0.0);
+            &mut fv
+        };
+        for draws in 1..=max_draws {
+            for k in 0..nz {
+                f[k] = self.lo[k] + self.width[k] * rng.uniform();
+            }
+            let mut ok = true;
+            let mut d = [0.0; 3];
+            for r in 0..3 {
+                let x = self.dep_f0[r]
+                    + self.dep_rows[r]
+                        .iter()
+                        .zip(f.iter())
+                        .map(|(a, b)| a * b)
+                        .sum::<f64>();
+                if x < 0.0 {
+                    ok = false;
+                    break;
+                }
+                d[r] = x;
+            }
+            if ok {
+                fz.fill(0.0);
+                for (k, &j) in self.chart.independent.iter().enumerate() {
+                    fz[j] = f[k];
+                }
+                for (r, &i) in self.chart.dependent.iter().enumerate() {
+                    fz[i] = d[r];
+                }
+                return Some(draws);
+            }
+        }
+        None
+    }
+}

@@ -1,0 +1,133 @@
+//! S, the potentially stable part of V_N (§4.3, Fig. 4.12), as an explicit
+//! H-polytope in normal-force space.
+//!
+//! With the normal forces F_z fixed, the tangential wrenches (F_x, F_y, M_z)
+//! the contacts can supply under an even-faced pyramid form the zonotope
+//! Z(F_z) = Σ_i F_zi μ_i Σ_j [−d_ij, d_ij], d_ij = B_i R_i g_j. Its facet
+//! normals are cross products of generator directions, which do not depend
+//! on F_z, so w_t ∈ Z(F_z) ⟺ |a·w_t| ≤ Σ_i F_zi h_i(a) for every such a, with
+//! h_i(a) = μ_i Σ_j |a·d_ij|: linear in F_z. Taking the cross products of
+//! *all* directions (zero normal forces and μ_i = 0 included) keeps the
+//! test exact when Z(F_z) is flat or a segment: the directions span R³, so
+//! the extra normals pin w_t to the lower-dimensional span.
+
+use std::collections::HashSet;
+
+use crate::contact::FrictionModel;
+use crate::polytope::ground::GroundProblem;
+use crate::vec3::{cross, dot, norm};
+
+/// The H-representation of S: rows Σ_i F_zi h_i(a) ≥ |a·w_t| (scaled units).
+#[derive(Clone, Debug, PartialEq)]
+pub struct StableSet {
+    /// n_c.
+    pub(crate) nc: usize,
+    /// h_i(a) for every row, row-major (rows × n_c).
+    pub(crate) h: Vec<f64>,
+    /// |a·w_t| for every row.
+    pub(crate) rhs: Vec<f64>,
+    /// The facet normals a (unit).
+    pub(crate) normals: Vec<[f64; 3]>,
+}
+
+/// Rounds a unit direction, sign-canonicalised, to a hashable key.
+fn key(a: [f64; 3]) -> [i64; 3] {
+    let s = if a[0].abs() > 1e-12 {
+        a[0].signum()
+    } else if a[1].abs() > 1e-12 {
+        a[1].signum()
+    } else {
+        a[2].signum()
+    };
+    a.map(|x| (s * x * 1e9).round() as i64)
+}
+
+/// Unit vector, or `None` when (relatively) zero.
+fn unit(a: [f64; 3], scale: f64) -> Option<[f64; 3]> {
+    let n = norm(a);
+    (n > 1e-10 * scale).then(|| a.map(|x| x / n))
+}
+
+/// Facet normals of every zonotope spanned by (subsets of) `dirs`:
+/// deduplicated unit cross products of all pairs.
+pub(crate) fn facet_normals(dirs: &[[f64; 3]]) -> Vec<[f64; 3]> {
+    let mut seen = HashSet::new();
+    let mut units = Vec::new();
+    for d in dirs {
+        if let Some(u) = unit(*d, 1.0) {
+            if seen.insert(key(u)) {
+                units.push(u);
+            }
+        }
+    }
+    let mut out = Vec::new();
+    let mut seen = HashSet::new();
+    for (p, a) in units.iter().enumerate() {
+        for b in &units[p + 1..] {
+            if let Some(c) = unit(cross(*a, *b), 1.0) {
+                if seen.insert(key(c)) {
+                    out.push(c);
+                }
+            }
+        }
+    }
+    out
+}
+
+impl StableSet {
+    /// S for a pyramid model (`pyramid:N` or `outer:N`); `None` for the cone,
+    /// whose S is bracketed by the inner and outer pyramids instead.
+    pub fn new(g: &GroundProblem, model: FrictionModel) -> Option<Self> {
+        model.faces()?;
+        let nc = g.len();
+        let gens: Vec<Vec<[f64; 3]>> = (0..nc).map(|i| g.generators(i, model)).collect();
+        let all: Vec<[f64; 3]> = gens.iter().flatten().copied().collect();
+        let normals = facet_normals(&all);
+        let mut h = Vec::with_capacity(normals.len() * nc);
+        let mut rhs = Vec::with_capacity(normals.len());
+        for a in &normals {
+            for (i, gi) in gens.iter().enumerate() {
+                h.push(g.mu[i] * gi.iter().map(|d| dot(*a, *d).abs()).sum::<f64>());
+            }
+            rhs.push(dot(*a, g.wt).abs());
+        }
+        Some(Self {
+            nc,
+            h,
+            rhs,
+            normals,
+        })
+    }
+
+    /// Number of rows (facet normals).
+    pub fn rows(&self) -> usize {
+        self.rhs.len()
+    }
+
+    /// min over rows of Σ_i F_zi h_i(a) − |a·w_t|: ≥ 0 iff friction can
+    /// balance the tangential load with these normal forces (scaled units).
+    pub fn margin(&self, fz: &[f64]) -> f64 {
+        let mut m = f64::INFINITY;
+        for (row, r) in self.h.chunks_exact(self.nc).zip(&self.rhs) {
+            let s: f64 = row.iter().zip(fz).map(|(h, f)| h * f).sum();
+            m = m.min(s - r);
+        }
+        m
+    }
+
+    /// Whether `fz` (scaled) lies in S up to the relative tolerance `tol`.
+    pub fn contains(&self, fz: &[f64], tol: f64) -> bool {
+        for (row, r) in self.h.chunks_exact(self.nc).zip(&self.rhs) {
+            let s: f64 = row.iter().zip(fz).map(|(h, f)| h * f).sum();
+            if s < r - tol {
+                return false;
+            }
+        }
+        true
+    }
+
+    /// The rows as halfspaces c·F_z ≥ r: (h_i(a))_i and |a·w_t|.
+    pub fn halfspaces(&self) -> impl Iterator<Item = (&[f64], f64)> {
+        self.h.chunks_exact(self.nc).zip(self.rhs.iter().copied())
+    }
+}

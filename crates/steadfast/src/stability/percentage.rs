@@ -1,0 +1,590 @@
+//! Percentage stability PS = vol(S)/vol(V_N) × 100, thesis eq. (4.23), for a
+//! body on the ground (§4.3, Case 1 of §6.3): by the thesis' grid, exactly
+//! (n_z ≤ 3; a certified interval for the cone) or by Monte Carlo.
+
+use serde::Serialize;
+
+use crate::contact::{ContactProblem, FrictionModel};
+use crate::error::{Error, Result};
+use crate::loads::GroundReaction;
+use crate::polytope::sampling::{Rng, Sampler};
+use crate::polytope::valid_normal_forces::{vertices, Vertex};
+use crate::polytope::volume::{clip_all, Clipped, Halfspace};
+use crate::polytope::{Chart, GroundProblem, StableSet};
+use crate::stability::membership::Membership;
+use crate::stability::potential::potential_stability;
+use crate::stability::tangential::tangential_witness;
+
+/// How PS is computed.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Method {
+    /// [`Method::Exact`] when n_z ≤ 3, else [`Method::MonteCarlo`] with 10⁵
+    /// samples and seed 0.
+    Auto,
+    /// The thesis' search (§4.3, Case 1): grid points k·h_s in the
+    /// independent F_z's, counted in V_N and in S.
+    Grid {
+        /// h_s, N (the thesis prints metres; it is a force step).
+        hs: f64,
+        /// The independent contacts (0-based); `None` takes the thesis'
+        /// F_z4 … F_zn, solving F_z1, F_z2, F_z3.
+        independent: Option<Vec<usize>>,
+    },
+    /// The exact volume ratio (n_z ≤ 3); for the cone a certified interval
+    /// from inner and outer pyramids.
+    Exact,
+    /// Uniform samples of V_N (exact rejection sampling), with a 95 %
+    /// Wilson interval.
+    MonteCarlo {
+        /// Number of samples of V_N.
+        samples: u64,
+        /// Seed of the generator: equal seeds give equal results.
+        seed: u64,
+    },
+}
+
+/// Options of [`percentage_stability`].
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PercentageOptions {
+    /// The method.
+    pub method: Method,
+    /// Largest width (in PS points) of the cone's certified interval.
+    pub cone_width: f64,
+    /// Most pyramid faces tried while narrowing the cone's interval.
+    pub max_faces: usize,
+    /// Independent contacts of the chart used by `Exact` for its plot
+    /// coordinates (`None`: the thesis' choice); PS does not depend on it.
+    pub independent: Option<Vec<usize>>,
+}
+
+impl Default for PercentageOptions {
+    fn default() -> Self {
+        Self {
+            method: Method::Auto,
+            cone_width: 1e-6,
+            max_faces: 256,
+            independent: None,
+        }
+    }
+}
+
+impl PercentageOptions {
+    /// Default options with the given method.
+    pub fn with_method(method: Method) -> Self {
+        Self {
+            method,
+            ..Self::default()
+        }
+    }
+}
+
+/// Whether V_N has positive n_z-volume.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Measure {
+    /// V_N is full-dimensional: PS is a ratio of volumes.
+    Full,
+    /// V_N is empty: no normal forces ≥ 0 balance the load, the body tips;
+    /// PS = 0 and it is not potentially stable.
+    Empty,
+    /// V_N is a single point: PS is 100 or 0.
+    Point,
+    /// V_N is non-empty with zero volume: PS is 100 when all of V_N is
+    /// stable, 0 when none is, and undefined (`value: null`) otherwise.
+    Degenerate,
+}
+
+/// One grid point of the thesis' search (a row of Table 6.1).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct GridPoint {
+    /// The independent F_z's, N.
+    pub coordinates: Vec<f64>,
+    /// All F_z1 … F_zn, N.
+    pub normal_forces: Vec<f64>,
+    /// Whether the point lies in S.
+    pub stable: bool,
+    /// Witness friction forces (F_xi, F_yi) in the plane frame, N, for
+    /// stable points (when the grid has at most 10⁴ points).
+    pub tangential: Option<Vec<[f64; 2]>>,
+}
+
+/// The thesis' grid search.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Grid {
+    /// h_s, N.
+    pub hs: f64,
+    /// Grid points in V_N.
+    pub points: usize,
+    /// Of which stable.
+    pub stable: usize,
+    /// Every grid point in V_N, in lexicographic order of the coordinates.
+    pub nodes: Vec<GridPoint>,
+}
+
+/// Monte Carlo counts.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Samples {
+    /// Samples of V_N.
+    pub samples: u64,
+    /// Of which stable.
+    pub stable: u64,
+    /// Box draws needed (rejections included).
+    pub draws: u64,
+    /// The seed.
+    pub seed: u64,
+    /// The independent contacts of the sampling chart.
+    pub independent: Vec<usize>,
+}
+
+/// For plotting Fig. 6.3 (n_z = 2): V_N and S in the chart's coordinates, N.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Plot {
+    /// The independent contacts (axes), 0-based.
+    pub independent: Vec<usize>,
+    /// Vertices of V_N, counter-clockwise.
+    pub valid_normal_forces: Vec<[f64; 2]>,
+    /// Vertices of S, counter-clockwise (empty when S has no area).
+    pub stable_set: Vec<[f64; 2]>,
+}
+
+/// Percentage stability, eq. (4.23).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Percentage {
+    /// PS in percent; `None` only for a degenerate V_N part stable, part not.
+    pub value: Option<f64>,
+    /// "exact", "exact_bracket" (cone), "grid" or "monte_carlo".
+    pub method: &'static str,
+    /// Cone: certified [PS(pyramid:N), PS(outer:N)]; Monte Carlo: the 95 %
+    /// Wilson interval; exact pyramids: [PS, PS]; grid: none.
+    pub interval: Option<[f64; 2]>,
+    /// S ≠ ∅ (the body can stand; PS may still be 0).
+    pub potentially_stable: bool,
+    /// Whether V_N is full-dimensional.
+    pub measure: Measure,
+    /// n_z = n_c − 3.
+    pub dimension: usize,
+    /// The friction model.
+    pub model: FrictionModel,
+    /// Cone: the N of the bracketing pyramids.
+    pub faces: Option<usize>,
+    /// Grid results.
+    pub grid: Option<Grid>,
+    /// Monte Carlo counts.
+    pub samples: Option<Samples>,
+    /// V_N and S for plotting when n_z = 2 (exact method).
+    pub plot: Option<Plot>,
+}
+
+/// PS of the body on its contacts under `reaction` (thesis §4.3). Errors
+/// name the field: `contacts` (not on one plane, fewer than 4),
+/// `method.hs`, `method.independent`, `method.samples`, `method` (exact
+/// volume beyond n_z = 3).
+pub fn percentage_stability(
+    problem: &ContactProblem,
+    reaction: &GroundReaction,
+    options: &PercentageOptions,
+) -> Result<Percentage> {
+    let g = GroundProblem::new(problem, reaction)?;
+    let nc = g.len();
+    if nc < 4 {
+        return Err(Error::invalid(
+            "contacts",
+            format!("percentage stability needs n_c ≥ 4 contacts (n_z = n_c − 3 ≥ 1), got {nc}"),
+        ));
+    }
+    let nz = nc - 3;
+    let model = problem.model();
+    let method = match &options.method {
+        Method::Auto if nz <= 3 => Method::Exact,
+        Method::Auto => Method::MonteCarlo {
+            samples: 100_000,
+            seed: 0,
+        },
+        m => m.clone(),
+    };
+    let base = Percentage {
+        value: None,
+        method: match method {
+            Method::Exact if model == FrictionModel::Cone => "exact_bracket",
+            Method::Exact => "exact",
+            Method::Grid { .. } => "grid",
+            _ => "monte_carlo",
+        },
+        interval: None,
+        potentially_stable: false,
+        measure: Measure::Full,
+        dimension: nz,
+        model,
+        faces: None,
+        grid: None,
+        samples: None,
+        plot: None,
+    };
+    let verts = vertices(&g);
+    if verts.is_empty() {
+        return Ok(Percentage {
+            value: Some(0.0),
+            interval: Some([0.0, 0.0]),
+            measure: Measure::Empty,
+            ..base
+        });
+    }
+    if let Some(p) = single_point(&g, &verts) {
+        let stable = Membership::new(&g, model).contains(&g, &p);
+        let v = if stable { 100.0 } else { 0.0 };
+        return Ok(Percentage {
+            value: Some(v),
+            interval: Some([v, v]),
+            potentially_stable: stable,
+            measure: Measure::Point,
+            ..base
+        });
+    }
+    let mut out = match method {
+        Method::Exact => exact(problem, &g, &verts, options, base),
+        Method::Grid { hs, independent } => grid(
+            &g,
+            hs,
+            independent.as_deref().or(options.independent.as_deref()),
+            base,
+        ),
+        Method::MonteCarlo { samples, seed } => monte_carlo(&g, samples, seed, base),
+        Method::Auto => unreachable!("resolved above"),
+    }?;
+    // S may be non-empty with zero volume (or missed by every sample): the
+    // general solver, with re-checked evidence, settles potential stability.
+    if !out.potentially_stable {
+        out.potentially_stable = potential_stability(problem, reaction).is_stable();
+        if !out.potentially_stable && out.value.is_none() {
+            out.value = Some(0.0);
+            out.interval = Some([0.0, 0.0]);
+        }
+    }
+    Ok(out)
+}
+
+/// V_N as a single point when all its vertices coincide.
+fn single_point(g: &GroundProblem, verts: &[Vertex]) -> Option<Vec<f64>> {
+    let full = |v: &Vertex| {
+        let mut f = vec![0.0; g.len()];
+        for (k, &i) in v.support.iter().enumerate() {
+            f[i] = v.forces[k];
+        }
+        f
+    };
+    let p = full(&verts[0]);
+    let tol = 1e-9 * (1.0 + g.b[0].abs());
+    verts[1..]
+        .iter()
+        .all(|v| full(v).iter().zip(&p).all(|(a, b)| (a - b).abs() <= tol))
+        .then_some(p)
+}
+
+/// The chart asked for, or, when its solved contacts are collinear and none
+/// was asked for, the best-conditioned one.
+fn chart(g: &GroundProblem, independent: Option<&[usize]>) -> Result<Chart> {
+    match Chart::new(g, independent) {
+        Ok(c) if independent.is_some() || c.det > 1e-9 => Ok(c),
+        Err(e) if independent.is_some() => Err(e),
+        _ => {
+            let nc = g.len();
+            let mut best = None;
+            for i in 0..nc {
+                for j in i + 1..nc {
+                    for k in j + 1..nc {
+                        let d = crate::polytope::valid_normal_forces::det3([
+                            g.a_z(i),
+                            g.a_z(j),
+                            g.a_z(k),
+                        ])
+                        .abs();
+                        if best.is_none_or(|(b, _)| d > b) {
+                            best = Some((d, [i, j, k]));
+                        }
+                    }
+                }
+            }
+            let dep = best.map(|b| b.1).unwrap_or([0, 1, 2]);
+            let indep: Vec<usize> = (0..nc).filter(|i| !dep.contains(i)).collect();
+            Chart::new(g, Some(&indep))
+        }
+    }
+}
+
+/// S's rows pulled back into the chart.
+fn s_halfspaces(chart: &Chart, s: &StableSet) -> Vec<Halfspace> {
+    s.halfspaces().map(|(c, r)| chart.pull_back(c, r)).collect()
+}
+
+/// vol(V_N) and vol(S) in the chart, with their clipped shapes.
+fn volumes(g: &GroundProblem, chart: &Chart, s: &StableSet) -> (f64, f64, Clipped, Clipped) {
+    let side = g.b[0].max(0.0);
+    let vn = clip_all(chart.dim(), side, &chart.vn_halfspaces()).expect("n_z in 1..=3");
+    let mut sp = vn.clone();
+    for (a, h) in s_halfspaces(chart, s) {
+        if sp.is_empty() {
+            break;
+        }
+        sp.clip(&a, h);
+    }
+    (vn.measure(), sp.measure(), vn, sp)
+}
+
+fn exact(
+    problem: &ContactProblem,
+    g: &GroundProblem,
+    verts: &[Vertex],
+    options: &PercentageOptions,
+    base: Percentage,
+) -> Result<Percentage> {
+    let nz = base.dimension;
+    if nz > 3 {
+        return Err(Error::invalid(
+            "method",
+            format!("exact volumes are implemented for n_z ≤ 3, here n_z = {nz}: use monte_carlo"),
+        ));
+    }
+    let chart = chart(g, options.independent.as_deref())?;
+    let model = problem.model();
+    let ratio = |m: FrictionModel| {
+        let s = StableSet::new(g, m).expect("a pyramid model");
+        let (vv, vs, vn, sp) = volumes(g, &chart, &s);
+        (vv, vs, vn, sp)
+    };
+    let (value, interval, faces, vv, vs, vn, sp) = match model {
+        FrictionModel::Cone => {
+            let mut n = 8;
+            loop {
+                let (vv, vs_in, vn, sp) = ratio(FrictionModel::Pyramid { faces: n });
+                let (_, vs_out, _, _) = ratio(FrictionModel::Outer { faces: n });
+                let (lo, hi) = (100.0 * vs_in / vv, (100.0 * vs_out / vv).min(100.0));
+                if hi - lo <= options.cone_width || 2 * n > options.max_faces.max(8) {
+                    break ((lo + hi) / 2.0, [lo, hi], Some(n), vv, vs_out, vn, sp);
+                }
+                n *= 2;
+            }
+        }
+        m => {
+            let (vv, vs, vn, sp) = ratio(m);
+            let v = (100.0 * vs / vv).min(100.0);
+            (v, [v, v], None, vv, vs, vn, sp)
+        }
+    };
+    let side = g.b[0].max(0.0);
+    if vv <= 1e-12 * side.powi(nz as i32) {
+        return Ok(degenerate(g, verts, model, base));
+    }
+    let potentially_stable = vs > 0.0;
+    let plot = (nz == 2).then(|| {
+        let pts = |c: &Clipped| -> Vec<[f64; 2]> {
+            c.vertices()
+                .iter()
+                .map(|v| [v[0] * g.scale, v[1] * g.scale])
+                .collect()
+        };
+        Plot {
+            independent: chart.independent.clone(),
+            valid_normal_forces: pts(&vn),
+            stable_set: if sp.measure() > 0.0 {
+                pts(&sp)
+            } else {
+                Vec::new()
+            },
+        }
+    });
+    Ok(Percentage {
+        value: Some(value),
+        interval: Some(interval),
+        potentially_stable,
+        faces,
+        plot,
+        ..base
+    })
+}
+
+/// V_N non-empty with zero volume: decided from its vertices (S is convex).
+fn degenerate(
+    g: &GroundProblem,
+    verts: &[Vertex],
+    model: FrictionModel,
+    base: Percentage,
+) -> Percentage {
+    let m = Membership::new(g, model);
+    let ins: Vec<bool> = verts
+        .iter()
+        .map(|v| {
+            let mut f = vec![0.0; g.len()];
+            for (k, &i) in v.support.iter().enumerate() {
+                f[i] = v.forces[k];
+            }
+            m.contains(g, &f)
+        })
+        .collect();
+    let all = ins.iter().all(|x| *x);
+    let any = ins.iter().any(|x| *x);
+    // Not all stable: PS is undefined unless no point of V_N is stable,
+    // which the caller settles with the potential-stability check.
+    let value = all.then_some(100.0);
+    Percentage {
+        value,
+        interval: value.map(|v| [v, v]),
+        potentially_stable: any,
+        measure: Measure::Degenerate,
+        ..base
+    }
+}
+
+/// Largest number of grid points searched.
+const MAX_GRID: f64 = 1e7;
+
+fn grid(
+    g: &GroundProblem,
+    hs: f64,
+    independent: Option<&[usize]>,
+    base: Percentage,
+) -> Result<Percentage> {
+    if !(hs.is_finite() && hs > 0.0) {
+        return Err(Error::invalid(
+            "method.hs",
+            format!("must be a positive number of newtons, got {hs}"),
+        ));
+    }
+    let chart = Chart::new(g, independent)?;
+    let nz = chart.dim();
+    let h = hs / g.scale;
+    let side = g.b[0].max(0.0);
+    let k_max = (side / h + 1e-9).floor();
+    if (k_max + 1.0).powi(nz as i32) > MAX_GRID {
+        return Err(Error::invalid(
+            "method.hs",
+            format!("h_s = {hs} N gives more than {MAX_GRID} grid points in {nz} dimensions"),
+        ));
+    }
+    let k_max = k_max as usize;
+    let member = Membership::new(g, base.model);
+    let tol = 1e-9 * (1.0 + side);
+    let mut nodes = Vec::new();
+    let mut idx = vec![0usize; nz];
+    let mut f = vec![0.0; nz];
+    'outer: loop {
+        for (x, k) in f.iter_mut().zip(&idx) {
+            *x = *k as f64 * h;
+        }
+        let mut fz = chart.forces(&f);
+        if fz.iter().all(|x| *x >= -tol) {
+            fz.iter_mut().for_each(|x| *x = x.max(0.0));
+            let stable = member.contains(g, &fz);
+            nodes.push((f.clone(), fz, stable));
+        }
+        // Next multi-index, last coordinate fastest.
+        let mut d = nz;
+        loop {
+            if d == 0 {
+                break 'outer;
+            }
+            d -= 1;
+            idx[d] += 1;
+            if idx[d] <= k_max {
+                break;
+            }
+            idx[d] = 0;
+        }
+    }
+    let witnesses = nodes.len() <= 10_000;
+    let nodes: Vec<GridPoint> = nodes
+        .into_iter()
+        .map(|(f, fz, stable)| {
+            let tangential = (stable && witnesses)
+                .then(|| tangential_witness(g, base.model, &fz))
+                .flatten()
+                .map(|lam| {
+                    lam.iter()
+                        .enumerate()
+                        .map(|(i, l)| {
+                            let w = g.tangential_wrench(i, *l);
+                            [w[0] * g.scale, w[1] * g.scale]
+                        })
+                        .collect()
+                });
+            GridPoint {
+                coordinates: g.newtons(&f),
+                normal_forces: g.newtons(&fz),
+                stable,
+                tangential,
+            }
+        })
+        .collect();
+    let points = nodes.len();
+    let stable = nodes.iter().filter(|n| n.stable).count();
+    let value = (points > 0).then(|| 100.0 * stable as f64 / points as f64);
+    Ok(Percentage {
+        value,
+        potentially_stable: stable > 0,
+        grid: Some(Grid {
+            hs,
+            points,
+            stable,
+            nodes,
+        }),
+        ..base
+    })
+}
+
+/// z_{0.975}, for 95 % intervals.
+const Z95: f64 = 1.959_963_984_540_054;
+
+/// The Wilson score interval of k successes in n trials, in percent.
+pub fn wilson(k: u64, n: u64) -> [f64; 2] {
+    if n == 0 {
+        return [0.0, 100.0];
+    }
+    let (k, n) = (k as f64, n as f64);
+    let p = k / n;
+    let z2 = Z95 * Z95;
+    let den = 1.0 + z2 / n;
+    let c = (p + z2 / (2.0 * n)) / den;
+    let half = Z95 * (p * (1.0 - p) / n + z2 / (4.0 * n * n)).sqrt() / den;
+    [100.0 * (c - half).max(0.0), 100.0 * (c + half).min(1.0)]
+}
+
+fn monte_carlo(g: &GroundProblem, samples: u64, seed: u64, base: Percentage) -> Result<Percentage> {
+    if samples == 0 {
+        return Err(Error::invalid("method.samples", "must be at least 1"));
+    }
+    let sampler = Sampler::new(g)
+        .ok_or_else(|| Error::invalid("contacts", "V_N has no vertices to bound it"))?;
+    let member = Membership::new(g, base.model);
+    let mut rng = Rng::new(seed);
+    let mut fz = vec![0.0; g.len()];
+    let budget = samples.saturating_mul(10_000).max(10_000_000);
+    let (mut draws, mut stable) = (0u64, 0u64);
+    for _ in 0..samples {
+        let Some(d) = sampler.sample(&mut rng, &mut fz, budget.saturating_sub(draws)) else {
+            return Err(Error::invalid(
+                "method.samples",
+                format!(
+                    "rejection sampling of V_N ran out of {budget} draws: V_N fills too little of its bounding box (or has zero volume); use the exact method"
+                ),
+            ));
+        };
+        draws += d;
+        if member.contains(g, &fz) {
+            stable += 1;
+        }
+    }
+    let interval = wilson(stable, samples);
+    Ok(Percentage {
+        value: Some(100.0 * stable as f64 / samples as f64),
+        interval: Some(interval),
+        potentially_stable: stable > 0,
+        samples: Some(Samples {
+            samples,
+            stable,
+            draws,
+            seed,
+            independent: sampler.chart().independent.clone(),
+        }),
+        ..base
+    })
+}
