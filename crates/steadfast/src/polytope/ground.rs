@@ -134,6 +134,11 @@ impl GroundProblem {
             .collect()
     }
 
+    /// s, N: forces in this problem's scaled units are multiples of it.
+    pub fn scale(&self) -> f64 {
+        self.scale
+    }
+
     /// F_z in newtons from scaled normal forces.
     pub(crate) fn newtons(&self, f: &[f64]) -> Vec<f64> {
         f.iter().map(|x| x * self.scale).collect()
