@@ -260,7 +260,7 @@ fn case1_is_not_guaranteed_and_the_counterexample_is_a_vertex() {
     assert!(loaded <= 3);
     assert!(c.shortfall.unwrap() > 0.0);
     let json =
-        serde_json::to_value(&steadfast::stability::guaranteed_stability(&p, &r).unwrap()).unwrap();
+        serde_json::to_value(steadfast::stability::guaranteed_stability(&p, &r).unwrap()).unwrap();
     assert_eq!(json["verdict"], false);
     assert!(json["counterexample"].is_object());
 }

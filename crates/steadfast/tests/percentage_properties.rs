@@ -221,7 +221,7 @@ fn lp_feasible(
         .collect();
     for (i, &(x, y)) in vars.iter().enumerate() {
         for a in model.facet_normals() {
-            lp.add_constraint(&[(x, a[0]), (y, a[1])], ComparisonOp::Le, mu[i] * c * fz[i]);
+            lp.add_constraint([(x, a[0]), (y, a[1])], ComparisonOp::Le, mu[i] * c * fz[i]);
         }
     }
     let p0 = pts[0];
@@ -241,10 +241,6 @@ fn lp_feasible(
 
 #[test]
 fn zonotope_test_agrees_with_an_lp() {
-    let mut runner = proptest::test_runner::TestRunner::new(proptest::test_runner::Config {
-        cases: 1,
-        ..Default::default()
-    });
     use rand::{Rng, SeedableRng};
     let mut rng = rand::rngs::StdRng::seed_from_u64(42);
     let (mut checked, mut skipped, mut stable) = (0, 0, 0);
@@ -254,7 +250,6 @@ fn zonotope_test_agrees_with_an_lp() {
         FrictionModel::pyramid(8).unwrap(),
         FrictionModel::outer(4).unwrap(),
     ];
-    let _ = &mut runner;
     while checked < 10_000 {
         let nc = rng.random_range(4..8);
         let mut pts: Vec<[f64; 2]> = Vec::new();

@@ -138,12 +138,12 @@ impl Sampler {
             &mut fv
         };
         for draws in 1..=max_draws {
-            for k in 0..nz {
-                f[k] = self.lo[k] + self.width[k] * rng.uniform();
+            for ((x, lo), w) in f.iter_mut().zip(&self.lo).zip(&self.width) {
+                *x = lo + w * rng.uniform();
             }
             let mut ok = true;
             let mut d = [0.0; 3];
-            for r in 0..3 {
+            for (r, dr) in d.iter_mut().enumerate() {
                 let x = self.dep_f0[r]
                     + self.dep_rows[r]
                         .iter()
@@ -154,7 +154,7 @@ impl Sampler {
                     ok = false;
                     break;
                 }
-                d[r] = x;
+                *dr = x;
             }
             if ok {
                 fz.fill(0.0);

@@ -53,59 +53,136 @@ pub struct Counterexample {
 /// Faces of the polygons bracketing the cone in the vertex test.
 const CONE_FACES: usize = 16;
 
-/// Per-contact zonotope generators (unit-μ directions, then μ_i).
-struct Gens {
-    k: usize,
-    dirs: Vec<[f64; 3]>,
+/// One facet normal of a vertex zonotope, precomputed: its unit direction,
+/// the support h_p(a), h_q(a) of its two owner contacts (μ included) and
+/// |a·w_t|.
+#[derive(Clone, Copy)]
+struct Normal {
+    a: [f64; 3],
+    hp: f64,
+    hq: f64,
+    aw: f64,
 }
 
-impl Gens {
-    fn new(g: &GroundProblem, model: FrictionModel) -> Self {
-        let per: Vec<Vec<[f64; 3]>> = (0..g.len()).map(|i| g.generators(i, model)).collect();
-        Self {
-            k: per[0].len(),
-            dirs: per.into_iter().flatten().collect(),
-        }
-    }
+/// Per-contact zonotope generators and the facet normals of every pair of
+/// contacts (cross products of one generator of each) and of every single
+/// contact (pairs of its own generators). A vertex on contacts {i, j, k}
+/// needs the normals of (i, j), (i, k), (j, k), i, j and k; only the third
+/// contact's support has to be computed per vertex.
+struct Table {
+    nc: usize,
+    k: usize,
+    dirs: Vec<[f64; 3]>,
+    mu: Vec<f64>,
+    pair: Vec<Normal>,
+    pair_start: Vec<usize>,
+    own: Vec<Vec<Normal>>,
+}
 
-    /// min over the vertex's facet normals a of Σ F h(a) − |a·w_t| per
-    /// unit ‖a‖, and the minimising a; stops at the first violation.
-    fn margin(&self, g: &GroundProblem, v: &Vertex) -> (f64, [f64; 3]) {
-        let k = self.k;
-        let mut d = [[0.0f64; 3]; 48];
-        let mut c = [0.0f64; 48];
-        let n = 3 * k;
-        let mut dv = Vec::new();
-        let mut cv = Vec::new();
-        let (d, c): (&mut [[f64; 3]], &mut [f64]) = if n <= 48 {
-            (&mut d[..n], &mut c[..n])
-        } else {
-            dv.resize(n, [0.0; 3]);
-            cv.resize(n, 0.0);
-            (&mut dv, &mut cv)
+impl Table {
+    fn new(g: &GroundProblem, model: FrictionModel) -> Self {
+        let nc = g.len();
+        let per: Vec<Vec<[f64; 3]>> = (0..nc).map(|i| g.generators(i, model)).collect();
+        let k = per[0].len();
+        let dirs: Vec<[f64; 3]> = per.into_iter().flatten().collect();
+        let mut t = Self {
+            nc,
+            k,
+            dirs,
+            mu: g.mu.clone(),
+            pair: Vec::with_capacity(nc * nc / 2 * k * k),
+            pair_start: vec![0; nc * nc + 1],
+            own: Vec::with_capacity(nc),
         };
-        for (t, &i) in v.support.iter().enumerate() {
-            for j in 0..k {
-                d[t * k + j] = self.dirs[i * k + j];
-                c[t * k + j] = v.forces[t] * g.mu[i];
-            }
-        }
         let w = g.wt;
-        let mut worst = (f64::INFINITY, [0.0; 3]);
-        for p in 0..n {
-            for q in p + 1..n {
-                let a = cross(d[p], d[q]);
-                let an = norm(a);
-                if an < 1e-10 {
+        let mk = |t: &Self, a: [f64; 3], p: usize, q: usize| -> Option<Normal> {
+            let an = norm(a);
+            (an > 1e-10).then(|| {
+                let a = a.map(|x| x / an);
+                Normal {
+                    a,
+                    hp: t.support(p, a),
+                    hq: t.support(q, a),
+                    aw: dot(a, w).abs(),
+                }
+            })
+        };
+        for i in 0..nc {
+            let mut own = Vec::new();
+            for p in 0..k {
+                for q in p + 1..k {
+                    let a = cross(t.dirs[i * k + p], t.dirs[i * k + q]);
+                    own.extend(mk(&t, a, i, i));
+                }
+            }
+            t.own.push(own);
+        }
+        for i in 0..nc {
+            for j in 0..nc {
+                t.pair_start[i * nc + j] = t.pair.len();
+                if j <= i {
                     continue;
                 }
-                let mut h = 0.0;
-                for (dr, cr) in d.iter().zip(c.iter()) {
-                    h += cr * dot(a, *dr).abs();
+                for p in 0..k {
+                    for q in 0..k {
+                        let a = cross(t.dirs[i * k + p], t.dirs[j * k + q]);
+                        if let Some(n) = mk(&t, a, i, j) {
+                            t.pair.push(n);
+                        }
+                    }
                 }
-                let m = (h - dot(a, w).abs()) / an;
+            }
+        }
+        t.pair_start[nc * nc] = t.pair.len();
+        t
+    }
+
+    /// h_c(a) = μ_c Σ_j |a·d_cj| per unit normal force.
+    #[inline]
+    fn support(&self, c: usize, a: [f64; 3]) -> f64 {
+        let d = &self.dirs[c * self.k..(c + 1) * self.k];
+        self.mu[c] * d.iter().map(|d| dot(a, *d).abs()).sum::<f64>()
+    }
+
+    fn pair(&self, i: usize, j: usize) -> &[Normal] {
+        let s = i * self.nc + j;
+        &self.pair[self.pair_start[s]..self.pair_start[s + 1]]
+    }
+
+    /// min over the vertex's facet normals a (unit) of Σ F h(a) − |a·w_t|,
+    /// and the minimising a; stops at the first violation.
+    fn margin(&self, v: &Vertex) -> (f64, [f64; 3]) {
+        let [i, j, k] = v.support;
+        let [fi, fj, fk] = v.forces;
+        let mut worst = (f64::INFINITY, [0.0; 3]);
+        // (owners p, q with loads, third contact and its load)
+        let groups = [
+            (self.pair(i, j), fi, fj, k, fk),
+            (self.pair(i, k), fi, fk, j, fj),
+            (self.pair(j, k), fj, fk, i, fi),
+        ];
+        for (normals, fp, fq, r, fr) in groups {
+            for n in normals {
+                let h = fp * n.hp + fq * n.hq + fr * self.support(r, n.a);
+                let m = h - n.aw;
                 if m < worst.0 {
-                    worst = (m, a.map(|x| x / an));
+                    worst = (m, n.a);
+                    if m < -MEMBER_TOL {
+                        return worst;
+                    }
+                }
+            }
+        }
+        for (c, fc, o1, f1, o2, f2) in [
+            (i, fi, j, fj, k, fk),
+            (j, fj, i, fi, k, fk),
+            (k, fk, i, fi, j, fj),
+        ] {
+            for n in &self.own[c] {
+                let h = fc * n.hp + f1 * self.support(o1, n.a) + f2 * self.support(o2, n.a);
+                let m = h - n.aw;
+                if m < worst.0 {
+                    worst = (m, n.a);
                     if m < -MEMBER_TOL {
                         return worst;
                     }
@@ -127,16 +204,16 @@ pub fn guaranteed_stability(
     let model = problem.model();
     let (gens, outer) = match model {
         FrictionModel::Cone => (
-            Gens::new(&g, FrictionModel::Pyramid { faces: CONE_FACES }),
-            Some(Gens::new(&g, FrictionModel::Outer { faces: CONE_FACES })),
+            Table::new(&g, FrictionModel::Pyramid { faces: CONE_FACES }),
+            Some(Table::new(&g, FrictionModel::Outer { faces: CONE_FACES })),
         ),
-        m => (Gens::new(&g, m), None),
+        m => (Table::new(&g, m), None),
     };
     let mut checked = 0usize;
     let mut failure: Option<Counterexample> = None;
     for_each_vertex(&g, |v| {
         checked += 1;
-        let (m, a) = gens.margin(&g, &v);
+        let (m, a) = gens.margin(&v);
         if m >= -MEMBER_TOL {
             return true;
         }
@@ -150,7 +227,7 @@ pub fn guaranteed_stability(
         let fail = match &outer {
             None => Some((Some(a), Some(-m * g.scale))),
             Some(o) => {
-                let (mo, ao) = o.margin(&g, &v);
+                let (mo, ao) = o.margin(&v);
                 if mo < -MEMBER_TOL {
                     Some((Some(ao), None))
                 } else if tangential_witness(&g, model, &full()).is_none() {
