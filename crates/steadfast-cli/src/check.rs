@@ -6,13 +6,14 @@ use serde::Serialize;
 use steadfast::contact::ContactProblem;
 use steadfast::scenario::Scenario;
 use steadfast::stability::{
-    mu_min as compute_mu_min, potential_stability, robustness_margin, Margin, MuMin, Verdict,
-    TOLERANCE,
+    guaranteed_stability, mu_min as compute_mu_min, percentage_stability, potential_stability,
+    robustness_margin, Guaranteed, Margin, MuMin, Percentage, Verdict, TOLERANCE,
 };
 use steadfast::{FrictionModel, GroundReaction};
 
 use crate::input::read;
 use crate::output::{json, num, table, vec, Format};
+use crate::percentage::PercentageArgs;
 use crate::Failure;
 
 #[derive(Serialize)]
@@ -43,6 +44,11 @@ struct CheckOut {
     margin_norm: &'static str,
     mu_min: Option<f64>,
     mu_min_status: &'static str,
+    percentage: Option<Percentage>,
+    guaranteed: Option<Guaranteed>,
+    /// Why percentage and guaranteed stability are `null` (general normals).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    percentage_unavailable: Option<String>,
     #[serde(skip_serializing_if = "Option::is_none")]
     bounds: Option<Vec<PotentialOut>>,
 }
@@ -82,9 +88,28 @@ pub fn check(
     file: &str,
     friction: Option<FrictionModel>,
     bounds: bool,
+    percentage: &PercentageArgs,
     format: Format,
 ) -> Result<String, Failure> {
     let (sc, problem, reaction) = load(file, friction)?;
+    let options = percentage.options(sc.h_s)?;
+    // Percentage stability is defined for n_c ≥ 4 contacts on one plane
+    // (§4.3); elsewhere it is reported as unavailable, not as an error.
+    let unavailable = if !problem.contacts().is_planar_ground() {
+        Some("percentage and guaranteed stability need every contact on one plane (thesis §4.3)")
+    } else if problem.contacts().len() < 4 {
+        Some("percentage stability needs n_c ≥ 4 contacts (n_z = n_c − 3 ≥ 1, thesis §4.3)")
+    } else {
+        None
+    };
+    let (percentage, guaranteed) = match unavailable {
+        None => (
+            Some(percentage_stability(&problem, &reaction, &options)?),
+            Some(guaranteed_stability(&problem, &reaction)?),
+        ),
+        Some(_) => (None, None),
+    };
+    let percentage_unavailable = unavailable.map(String::from);
     let pot = potential(&problem, &reaction);
     let margin = match robustness_margin(&problem, &reaction, &pot.verdict) {
         Margin::Value(v) => Some(v),
@@ -115,6 +140,9 @@ pub fn check(
         margin_norm: MARGIN_NORM,
         mu_min,
         mu_min_status,
+        percentage,
+        guaranteed,
+        percentage_unavailable,
         bounds,
     };
     match format {
@@ -197,6 +225,19 @@ fn check_table(out: &CheckOut, problem: &ContactProblem) -> String {
             _ => "unknown".into(),
         }
     );
+    match (&out.percentage, &out.guaranteed) {
+        (Some(p), Some(g)) => {
+            let _ = writeln!(s, "percentage {}", percentage_line(p));
+            let _ = writeln!(s, "guaranteed {}", guaranteed_line(g));
+        }
+        _ => {
+            let why = out
+                .percentage_unavailable
+                .as_deref()
+                .unwrap_or("unavailable");
+            let _ = writeln!(s, "percentage {why}");
+        }
+    }
     if let Some(b) = &out.bounds {
         for p in b {
             let _ = writeln!(s, "bound      {}", verdict_line(p));
@@ -272,5 +313,63 @@ pub fn efficiency(faces: &[usize], format: Format) -> Result<String, Failure> {
             }
             Ok(table(&t))
         }
+    }
+}
+
+fn percentage_line(p: &Percentage) -> String {
+    let value = p
+        .value
+        .map_or("undefined".into(), |v| format!("{} %", num(v)));
+    let mut line = format!("{value} ({}", p.method);
+    if let Some(g) = &p.grid {
+        line += &format!(
+            ", h_s = {} N: {} of {} grid points stable",
+            num(g.hs),
+            g.stable,
+            g.points
+        );
+    }
+    if let Some(s) = &p.samples {
+        line += &format!(", {} samples, seed {}", s.samples, s.seed);
+    }
+    if let Some([lo, hi]) = p.interval {
+        line += &format!(", interval [{}, {}] %", num(lo), num(hi));
+    }
+    line += &format!("; n_z = {}, V_N {:?})", p.dimension, p.measure);
+    if p.potentially_stable && p.value == Some(0.0) {
+        line += " — potentially stable on a set of zero volume";
+    }
+    line.replace("Full", "full")
+        .replace("Empty", "empty")
+        .replace("Point", "a point")
+        .replace("Degenerate", "degenerate")
+}
+
+fn guaranteed_line(g: &Guaranteed) -> String {
+    if g.verdict {
+        format!(
+            "yes: every one of the {} vertices of V_N is stable (PS = 100 %)",
+            g.vertices_checked
+        )
+    } else if g.valid_normal_forces_empty {
+        "no: V_N is empty, the body tips".into()
+    } else if let Some(c) = &g.counterexample {
+        let loaded: Vec<String> = c
+            .normal_forces
+            .iter()
+            .enumerate()
+            .filter(|(_, &f)| f != 0.0)
+            .map(|(i, &f)| format!("P{}: {} N", i + 1, num(f)))
+            .collect();
+        format!(
+            "no: the vertex of V_N with F_z = {} (all others 0) is not stable{}",
+            loaded.join(", "),
+            c.shortfall.map_or(String::new(), |s| format!(
+                " (friction falls short by {} N)",
+                num(s)
+            ))
+        )
+    } else {
+        "no".into()
     }
 }

@@ -3,6 +3,7 @@
 mod check;
 mod input;
 mod output;
+mod percentage;
 
 use std::process::ExitCode;
 
@@ -32,6 +33,8 @@ enum Command {
         /// Also report the inscribed pyramid, the cone and the outer pyramid.
         #[arg(long)]
         bounds: bool,
+        #[command(flatten)]
+        percentage: percentage::PercentageArgs,
         /// Output format.
         #[arg(long, value_enum, default_value_t = Format::Table)]
         format: Format,
@@ -83,8 +86,9 @@ fn main() -> ExitCode {
             file,
             friction,
             bounds,
+            percentage,
             format,
-        } => check::check(&file, friction, bounds, format),
+        } => check::check(&file, friction, bounds, &percentage, format),
         Command::MuMin {
             file,
             friction,

@@ -329,3 +329,73 @@ fn zero_mass_is_a_valid_and_trivially_stable_load() {
     let v = json(&["check", f.to_str().unwrap()]);
     assert_eq!(v["potential"]["verdict"], "stable");
 }
+
+#[test]
+fn case1_percentage_grid_reproduces_the_thesis_36_points_16_stable() {
+    let v = json(&[
+        "check",
+        "scenarios/thesis/case1-torque.toml",
+        "--method",
+        "grid",
+    ]);
+    let p = &v["percentage"];
+    assert_eq!(p["method"], "grid");
+    assert_eq!(p["grid"]["points"], 36);
+    assert_eq!(p["grid"]["stable"], 16);
+    assert!((p["value"].as_f64().unwrap() - 1600.0 / 36.0).abs() < 1e-9);
+    assert_eq!(v["guaranteed"]["verdict"], false);
+    assert!(v["guaranteed"]["counterexample"]["normal_forces"].is_array());
+}
+
+#[test]
+fn case1_exact_percentage_is_31_over_81() {
+    let v = json(&["check", "scenarios/thesis/case1-torque.toml"]);
+    assert_eq!(v["percentage"]["method"], "exact");
+    assert!((v["percentage"]["value"].as_f64().unwrap() - 3100.0 / 81.0).abs() < 1e-9);
+    let v = json(&[
+        "check",
+        "scenarios/thesis/case1-torque.toml",
+        "--friction",
+        "cone",
+    ]);
+    let [lo, hi] = [0, 1].map(|k| v["percentage"]["interval"][k].as_f64().unwrap());
+    assert!(lo <= hi && hi <= 3100.0 / 81.0 + 1e-9);
+}
+
+#[test]
+fn monte_carlo_is_reproducible_with_a_seed() {
+    let args = [
+        "check",
+        "scenarios/thesis/case1-torque.toml",
+        "--method",
+        "monte-carlo",
+        "--samples",
+        "20000",
+        "--seed",
+        "7",
+    ];
+    let (a, b) = (json(&args), json(&args));
+    assert_eq!(a["percentage"], b["percentage"]);
+    let [lo, hi] = [0, 1].map(|k| a["percentage"]["interval"][k].as_f64().unwrap());
+    assert!(lo < 3100.0 / 81.0 && 3100.0 / 81.0 < hi);
+}
+
+#[test]
+fn percentage_is_unavailable_with_general_normals() {
+    let v = json(&["check", "scenarios/thesis/case6-two-face.toml"]);
+    assert!(v["percentage"].is_null() && v["guaranteed"].is_null());
+    assert!(v["percentage_unavailable"]
+        .as_str()
+        .unwrap()
+        .contains("one plane"));
+}
+
+#[test]
+fn grid_without_a_spacing_is_bad_input() {
+    let out = steadfast()
+        .args(["check", "scenarios/thesis/fig4-7.toml", "--method", "grid"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--hs"));
+}

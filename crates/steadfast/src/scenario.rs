@@ -26,6 +26,10 @@ pub struct Scenario {
     /// O, the point about which M_O is taken (default: the first contact).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reference_point: Option<[f64; 3]>,
+    /// h_s, N: the grid spacing of the thesis' percentage search (used by
+    /// `--method grid` when no spacing is given on the command line).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub h_s: Option<f64>,
     /// The contact points P_i.
     pub contacts: Vec<Contact>,
     /// Loads on the body (eq. 4.1); exclusive with `reaction`.

@@ -1,0 +1,89 @@
+//! Command-line options of percentage stability (thesis §4.3) and their
+//! mapping onto the library's [`PercentageOptions`].
+
+use clap::{Args, ValueEnum};
+use steadfast::stability::{Method, PercentageOptions};
+
+use crate::Failure;
+
+/// How PS is computed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum MethodArg {
+    /// Exact where n_z ≤ 3, Monte Carlo beyond.
+    Auto,
+    /// The exact volume ratio (a certified interval for the cone).
+    Exact,
+    /// The thesis' grid search with spacing --hs.
+    Grid,
+    /// Uniform samples of V_N with a 95 % confidence interval.
+    MonteCarlo,
+}
+
+/// Options shared by every command that reports percentage stability.
+#[derive(Args, Clone, Debug)]
+pub struct PercentageArgs {
+    /// Method for percentage stability.
+    #[arg(long, value_enum, default_value_t = MethodArg::Auto)]
+    pub method: MethodArg,
+    /// Grid spacing h_s in newtons (default: the scenario's `h_s`).
+    #[arg(long)]
+    pub hs: Option<f64>,
+    /// Monte Carlo samples.
+    #[arg(long, default_value_t = 100_000)]
+    pub samples: u64,
+    /// Monte Carlo seed (equal seeds give equal results).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Independent normal forces, as 1-based contact numbers (default: the
+    /// thesis' F_z4 … F_zn).
+    #[arg(long, value_delimiter = ',')]
+    pub independent: Option<Vec<usize>>,
+    /// Width in PS points of the cone's certified interval.
+    #[arg(long, default_value_t = 1e-6)]
+    pub cone_width: f64,
+}
+
+impl PercentageArgs {
+    /// The library options; `scenario_hs` is the scenario's h_s, if any.
+    pub fn options(&self, scenario_hs: Option<f64>) -> Result<PercentageOptions, Failure> {
+        let independent = match &self.independent {
+            None => None,
+            Some(v) => Some(
+                v.iter()
+                    .map(|&i| {
+                        i.checked_sub(1).ok_or_else(|| {
+                            Failure::Input("--independent: contact numbers start at 1".into())
+                        })
+                    })
+                    .collect::<Result<Vec<_>, _>>()?,
+            ),
+        };
+        let method = match self.method {
+            MethodArg::Auto => Method::Auto,
+            MethodArg::Exact => Method::Exact,
+            MethodArg::Grid => Method::Grid {
+                hs: self.hs.or(scenario_hs).ok_or_else(|| {
+                    Failure::Input(
+                        "--hs: the grid method needs a spacing (or `h_s` in the scenario)".into(),
+                    )
+                })?,
+                independent: independent.clone(),
+            },
+            MethodArg::MonteCarlo => Method::MonteCarlo {
+                samples: self.samples,
+                seed: self.seed,
+            },
+        };
+        if !(self.cone_width.is_finite() && self.cone_width > 0.0) {
+            return Err(Failure::Input(
+                "--cone-width: must be a positive number".into(),
+            ));
+        }
+        Ok(PercentageOptions {
+            method,
+            cone_width: self.cone_width,
+            independent,
+            ..PercentageOptions::default()
+        })
+    }
+}
