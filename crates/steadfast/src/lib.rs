@@ -31,6 +31,7 @@ pub mod dynamics;
 pub mod error;
 pub mod loads;
 pub mod modules;
+pub mod motion;
 pub mod scenario;
 pub mod stability;
 mod vec3;

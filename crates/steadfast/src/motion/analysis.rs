@@ -1,0 +1,136 @@
+//! Stability analysis of a motion, thesis Fig. 6.1: at each instant of the
+//! grid the ground load → contact problem → an [`Assessment`], then the
+//! maximal intervals of each class with refined boundaries. The motion is
+//! executable only if it is never unstable and never undecided.
+
+use serde::Serialize;
+
+use crate::error::{finite, Error, Result};
+use crate::loads::GroundReaction;
+use crate::motion::assessment::{Assessment, InstantAssessor, InstantClass};
+use crate::motion::intervals::{class_intervals, ClassInterval, DEFAULT_TOLERANCE};
+use crate::motion::model::MotionModel;
+
+/// Options of [`MotionModel::analyze`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AnalysisOptions {
+    /// Bisection tolerance on each class boundary, s (> 0).
+    pub tolerance: f64,
+}
+
+impl Default for AnalysisOptions {
+    fn default() -> Self {
+        Self {
+            tolerance: DEFAULT_TOLERANCE,
+        }
+    }
+}
+
+/// One instant t_k of the grid.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct InstantRecord {
+    /// t_k, s.
+    pub t: f64,
+    /// F_R(t_k), M_O(t_k) about O_0.
+    pub reaction: GroundReaction,
+    /// The assessment of the instant.
+    pub assessment: Assessment,
+}
+
+impl InstantRecord {
+    /// The class of the instant.
+    pub fn class(&self) -> InstantClass {
+        self.assessment.class()
+    }
+}
+
+/// The outcome of a motion analysis.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MotionAnalysis {
+    steps: Vec<InstantRecord>,
+    theta: Vec<f64>,
+    joints: usize,
+    intervals: Vec<ClassInterval>,
+}
+
+impl MotionAnalysis {
+    /// The grid instants, in order.
+    pub fn steps(&self) -> &[InstantRecord] {
+        &self.steps
+    }
+
+    /// θ_k(t) of every moving joint at grid instant `k` (empty past the end).
+    pub fn theta(&self, k: usize) -> &[f64] {
+        self.theta
+            .get(k * self.joints..(k + 1) * self.joints)
+            .unwrap_or(&[])
+    }
+
+    /// The maximal intervals of constant class over [0, t_f].
+    pub fn intervals(&self) -> &[ClassInterval] {
+        &self.intervals
+    }
+
+    /// True when no interval is unstable or unknown: the motion may be
+    /// executed (at the resolution of the grid).
+    pub fn executable(&self) -> bool {
+        self.intervals.iter().all(|i| i.class.is_executable())
+    }
+}
+
+impl MotionModel {
+    /// Assesses every instant of the grid with `assessor` and refines the
+    /// class boundaries by bisection (re-evaluating the loads in between).
+    pub fn analyze(
+        &self,
+        assessor: &dyn InstantAssessor,
+        options: &AnalysisOptions,
+    ) -> Result<MotionAnalysis> {
+        self.analyze_with_progress(assessor, options, &mut |_, _| {})
+    }
+
+    /// [`Self::analyze`], calling `progress(done, total)` after each grid
+    /// instant (for a progress bar; the library itself prints nothing).
+    pub fn analyze_with_progress(
+        &self,
+        assessor: &dyn InstantAssessor,
+        options: &AnalysisOptions,
+        progress: &mut dyn FnMut(usize, usize),
+    ) -> Result<MotionAnalysis> {
+        let tolerance = finite("tolerance", options.tolerance)?;
+        if tolerance <= 0.0 {
+            return Err(Error::invalid("tolerance", "must be positive"));
+        }
+        let grid = self.grid();
+        let n = grid.len();
+        let joints = self.joint_count();
+        let mut ws = self.workspace();
+        let mut steps = Vec::with_capacity(n);
+        let mut theta = vec![0.0; n * joints];
+        let mut times = Vec::with_capacity(n);
+        let mut classes = Vec::with_capacity(n);
+        for (k, t) in grid.times().enumerate() {
+            let reaction = self.ground_reaction(&mut ws, t)?;
+            let assessment = assessor.assess(self.problem(), &reaction);
+            self.joint_angles(t, &mut theta[k * joints..(k + 1) * joints]);
+            times.push(t);
+            classes.push(assessment.class());
+            steps.push(InstantRecord {
+                t,
+                reaction,
+                assessment,
+            });
+            progress(k + 1, n);
+        }
+        let intervals = class_intervals(&times, &classes, tolerance, |t| {
+            let reaction = self.ground_reaction(&mut ws, t)?;
+            Ok(assessor.assess(self.problem(), &reaction).class())
+        })?;
+        Ok(MotionAnalysis {
+            steps,
+            theta,
+            joints,
+            intervals,
+        })
+    }
+}

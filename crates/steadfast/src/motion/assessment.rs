@@ -1,0 +1,94 @@
+//! The per-instant assessment of thesis Fig. 6.1: at one instant of the
+//! motion, the ground reaction (F_R, M_O) of eqs. (5.24)–(5.31) meets the
+//! contact problem, and the instant is classed by potential, percentage and
+//! guaranteed stability (§4.1, §4.4).
+
+use serde::Serialize;
+
+use crate::contact::ContactProblem;
+use crate::loads::GroundReaction;
+use crate::stability::{potential_stability, Verdict};
+
+/// What an [`InstantAssessor`] found at one instant.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Assessment {
+    /// Potential stability (§4.1) with its re-checked evidence.
+    pub potential: Verdict,
+    /// PS, the percentage stability (§4.4), 0–100; `None` when not computed.
+    pub percentage: Option<f64>,
+    /// Guaranteed stability (PS = 100 %); `None` when not computed.
+    pub guaranteed: Option<bool>,
+}
+
+/// The class of an instant, from which the intervals of a motion are built.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum InstantClass {
+    /// Not potentially stable (PS = 0): the robot tips or slides.
+    Unstable,
+    /// Potentially stable, but not shown guaranteed stable.
+    Partial,
+    /// Guaranteed stable (PS = 100 %): every admissible distribution of the
+    /// normal forces holds the robot.
+    Guaranteed,
+    /// The potential check could not decide. Never counted as stable.
+    Unknown,
+}
+
+impl InstantClass {
+    /// "unstable", "partial", "guaranteed" or "unknown".
+    pub fn label(&self) -> &'static str {
+        match self {
+            InstantClass::Unstable => "unstable",
+            InstantClass::Partial => "partial",
+            InstantClass::Guaranteed => "guaranteed",
+            InstantClass::Unknown => "unknown",
+        }
+    }
+
+    /// True for the classes a motion may pass through (Partial, Guaranteed).
+    pub fn is_executable(&self) -> bool {
+        matches!(self, InstantClass::Partial | InstantClass::Guaranteed)
+    }
+}
+
+impl Assessment {
+    /// The class: Unknown and Unstable follow the potential verdict; a
+    /// potentially stable instant is Guaranteed only when `guaranteed` says
+    /// so (a percentage of 100 on a grid is not a proof), else Partial.
+    pub fn class(&self) -> InstantClass {
+        match self.potential {
+            Verdict::Unknown { .. } => InstantClass::Unknown,
+            Verdict::Unstable { .. } => InstantClass::Unstable,
+            Verdict::Stable { .. } => match self.guaranteed {
+                Some(true) => InstantClass::Guaranteed,
+                _ => InstantClass::Partial,
+            },
+        }
+    }
+}
+
+/// Assesses one instant of a motion. Called once per grid instant and again
+/// at the bisection times of every class boundary, so it should be cheap and
+/// should not allocate beyond its [`Assessment`]. It must never class an
+/// undecided instant as stable: report [`Verdict::Unknown`] instead.
+pub trait InstantAssessor {
+    /// The assessment of `reaction` (about the problem's origin O_0) on
+    /// `problem`.
+    fn assess(&self, problem: &ContactProblem, reaction: &GroundReaction) -> Assessment;
+}
+
+/// Potential stability alone (the general solver, evidence re-checked):
+/// classes Unstable, Partial and Unknown; never Guaranteed.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct PotentialOnly;
+
+impl InstantAssessor for PotentialOnly {
+    fn assess(&self, problem: &ContactProblem, reaction: &GroundReaction) -> Assessment {
+        Assessment {
+            potential: potential_stability(problem, reaction),
+            percentage: None,
+            guaranteed: None,
+        }
+    }
+}

@@ -1,0 +1,15 @@
+//! Stability of a motion (thesis Fig. 6.1, §5.4–5.6): the scenario schema,
+//! the motion model, the per-instant assessment and the intervals of each
+//! stability class with bisection-refined boundaries.
+
+pub mod analysis;
+pub mod assessment;
+pub mod intervals;
+pub mod model;
+pub mod scenario;
+
+pub use analysis::{AnalysisOptions, InstantRecord, MotionAnalysis};
+pub use assessment::{Assessment, InstantAssessor, InstantClass, PotentialOnly};
+pub use intervals::{class_intervals, refine_boundary, ClassInterval, DEFAULT_TOLERANCE};
+pub use model::{MotionModel, GROUND_ORIGIN};
+pub use scenario::{ContactsSpec, DiscretisationSpec, MotionScenario};

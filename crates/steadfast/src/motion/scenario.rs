@@ -1,0 +1,263 @@
+//! The motion scenario file schema (TOML or JSON; the CLI parses, the
+//! library validates): the inputs I-1…I-5 of thesis Fig. 6.1. Every error
+//! names its field (`motion[0].t_f`, `discretisation.h`, `robot.passive.origin[2]`).
+
+use std::fmt;
+
+use serde::de::{self, Deserializer, SeqAccess, Visitor};
+use serde::ser::Serializer;
+use serde::{Deserialize, Serialize};
+
+use crate::contact::{Contact, ContactSet, FrictionModel};
+use crate::dynamics::{
+    BodySystemChain, BodySystemChainSpec, Discretisation, TimeGrid, Trajectory, TrajectorySpec,
+};
+use crate::error::{finite, Error, Result};
+use crate::modules::{contact_points, BodyInertia};
+use crate::motion::model::MotionModel;
+
+/// A motion scenario: the robot, its joint motions, the time grid and the
+/// contact problem.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MotionScenario {
+    /// Short title.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// Free text: where the data come from.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub description: Option<String>,
+    /// The passive and active body systems (I-1, I-2, I-4) and g.
+    pub robot: BodySystemChainSpec,
+    /// θ_k(t), one per active body system in `robot.active`, in order (I-3).
+    pub motion: Vec<TrajectorySpec>,
+    /// h or N_d, and t_f (§5.5, I-3).
+    pub discretisation: DiscretisationSpec,
+    /// μ, the common coefficient of static friction (I-2).
+    pub mu: f64,
+    /// Friction model: `pyramid:N`, `outer:N` or `cone` (default `pyramid:4`,
+    /// the four-sided pyramid of eqs. 4.16–4.20).
+    #[serde(default = "default_friction")]
+    pub friction: FrictionModel,
+    /// The contact points r_i (I-5): a list, or `"hull"` (§5.6).
+    pub contacts: ContactsSpec,
+    /// h_s, m: the grid spacing of the percentage-stability computation (I-5).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub h_s: Option<f64>,
+}
+
+fn default_friction() -> FrictionModel {
+    FrictionModel::Pyramid { faces: 4 }
+}
+
+/// The discretisation of §5.5: exactly one of the step h and the number of
+/// intervals N_d; t_f defaults to the end of the longest joint motion.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DiscretisationSpec {
+    /// h, s (> 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub h: Option<f64>,
+    /// N_d (≥ 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub n_d: Option<usize>,
+    /// t_f, s (> 0): the motion is checked on [0, t_f].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub t_f: Option<f64>,
+}
+
+/// The contact points (I-5): given, or the §5.6 convex hull of the bottom
+/// corners of the passive cubes that rest on the ground.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ContactsSpec {
+    /// `contacts = "hull"`.
+    Hull,
+    /// `[[contacts]]`, as in the static scenario.
+    List(Vec<Contact>),
+}
+
+impl Serialize for ContactsSpec {
+    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        match self {
+            ContactsSpec::Hull => s.serialize_str("hull"),
+            ContactsSpec::List(list) => list.serialize(s),
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for ContactsSpec {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = ContactsSpec;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str(r#""hull" or a list of contacts"#)
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> std::result::Result<ContactsSpec, E> {
+                if v == "hull" {
+                    Ok(ContactsSpec::Hull)
+                } else {
+                    Err(E::invalid_value(de::Unexpected::Str(v), &self))
+                }
+            }
+            fn visit_seq<A: SeqAccess<'de>>(
+                self,
+                mut seq: A,
+            ) -> std::result::Result<ContactsSpec, A::Error> {
+                let mut list = Vec::with_capacity(seq.size_hint().unwrap_or(0));
+                while let Some(c) = seq.next_element::<Contact>()? {
+                    list.push(c);
+                }
+                Ok(ContactsSpec::List(list))
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+/// Renames a library error's field into the scenario's namespace.
+fn under(prefix: &str, e: Error) -> Error {
+    match e {
+        Error::Invalid { field, reason } => Error::invalid(format!("{prefix}{field}"), reason),
+    }
+}
+
+impl MotionScenario {
+    /// Checks every field and builds the motion model.
+    pub fn build(&self) -> Result<MotionModel> {
+        let chain = BodySystemChain::new(&self.robot).map_err(|e| under("robot.", e))?;
+        if self.motion.len() != self.robot.active.len() {
+            return Err(Error::invalid(
+                "motion",
+                format!(
+                    "expected one trajectory per active body system ({} in `robot.active`), got {}",
+                    self.robot.active.len(),
+                    self.motion.len()
+                ),
+            ));
+        }
+        let motion = self.trajectories()?;
+        let grid = self.grid()?;
+        if let Some(h_s) = self.h_s {
+            if finite("h_s", h_s)? <= 0.0 {
+                return Err(Error::invalid("h_s", "must be positive"));
+            }
+        }
+        MotionModel::new(chain, motion, grid, self.contact_set()?, self.friction)
+    }
+
+    /// The joint motions, checked.
+    pub fn trajectories(&self) -> Result<Vec<Trajectory>> {
+        self.motion
+            .iter()
+            .enumerate()
+            .map(|(k, spec)| {
+                let field = format!("motion[{k}]");
+                if let TrajectorySpec::Quintic { q0, qf, t_f } = *spec {
+                    crate::dynamics::Quintic { q0, qf, t_f }.validate(&field)?;
+                }
+                spec.build().map_err(|e| under(&format!("{field}."), e))
+            })
+            .collect()
+    }
+
+    /// The end of the longest joint motion, s.
+    fn motion_end(&self) -> f64 {
+        self.motion
+            .iter()
+            .map(|m| match m {
+                TrajectorySpec::Quintic { t_f, .. } => *t_f,
+                TrajectorySpec::Samples { samples, .. } => samples.last().map_or(0.0, |s| s[0]),
+            })
+            .fold(0.0, f64::max)
+    }
+
+    /// The instants of §5.5.
+    pub fn grid(&self) -> Result<TimeGrid> {
+        let d = &self.discretisation;
+        let t_f = match d.t_f {
+            Some(t) => t,
+            None => self.motion_end(),
+        };
+        let disc = match (d.h, d.n_d) {
+            (Some(_), Some(_)) => {
+                return Err(Error::invalid(
+                    "discretisation",
+                    "give either `h` or `n_d`, not both",
+                ))
+            }
+            (None, None) => {
+                return Err(Error::invalid(
+                    "discretisation",
+                    "missing `h` (step, s) or `n_d` (number of intervals)",
+                ))
+            }
+            (Some(h), None) => Discretisation::Step(h),
+            (None, Some(n)) => Discretisation::Intervals(n),
+        };
+        TimeGrid::new(t_f, disc).map_err(|e| match e {
+            Error::Invalid { field, reason } => {
+                let field = if field == "N_d" { "n_d".into() } else { field };
+                let reason = if field == "t_f" && d.t_f.is_none() {
+                    format!("{reason} (taken from the end of the joint motions)")
+                } else {
+                    reason
+                };
+                Error::invalid(format!("discretisation.{field}"), reason)
+            }
+        })
+    }
+
+    /// The contact points r_i as listed, or from the hull of §5.6.
+    pub fn contact_points(&self) -> Result<Vec<Contact>> {
+        match &self.contacts {
+            ContactsSpec::List(list) => Ok(list.clone()),
+            ContactsSpec::Hull => Ok(self
+                .hull_points()?
+                .into_iter()
+                .map(Contact::ground)
+                .collect()),
+        }
+    }
+
+    /// §5.6: the vertices of the convex hull of the bottom corners of the
+    /// passive cubes (bodies with a cubic box inertia) on the ground z = 0.
+    pub fn hull_points(&self) -> Result<Vec<[f64; 3]>> {
+        let mut edge: Option<f64> = None;
+        let mut centres = Vec::new();
+        for (i, b) in self.robot.passive.bodies.iter().enumerate() {
+            if let BodyInertia::Box { dims: [a, b2, c] } = b.inertia {
+                let cubic = a > 0.0 && (a - b2).abs() <= 1e-12 * a && (a - c).abs() <= 1e-12 * a;
+                if !cubic {
+                    continue;
+                }
+                match edge {
+                    Some(d) if (d - a).abs() > 1e-12 * d => {
+                        return Err(Error::invalid(
+                            format!("robot.passive.bodies[{i}].inertia.dims"),
+                            "contacts = \"hull\" needs passive cubes of one size",
+                        ))
+                    }
+                    _ => edge = Some(a),
+                }
+                centres.push(b.center_of_mass);
+            }
+        }
+        let no_cube = || {
+            Error::invalid(
+                "contacts",
+                "\"hull\": no passive cube (box inertia with equal edges) rests on the ground",
+            )
+        };
+        let d = edge.ok_or_else(no_cube)?;
+        contact_points(&centres, d).map_err(|e| match e.field() {
+            "cube_centers" => no_cube(),
+            _ => Error::invalid("contacts", e.to_string()),
+        })
+    }
+
+    /// The validated contact set.
+    pub fn contact_set(&self) -> Result<ContactSet> {
+        ContactSet::new(&self.contact_points()?, self.mu)
+    }
+}
