@@ -22,7 +22,11 @@ pub fn read<T: DeserializeOwned>(path: &str) -> Result<T, Failure> {
         let de = &mut serde_json::Deserializer::from_str(&text);
         serde_path_to_error::deserialize(de).map_err(|e| {
             let (line, col) = (e.inner().line(), e.inner().column());
-            Failure::Input(format!("{path}:{line}:{col}: {}{}", field(e.path()), e.inner()))
+            Failure::Input(format!(
+                "{path}:{line}:{col}: {}{}",
+                field(e.path()),
+                e.inner()
+            ))
         })
     } else {
         let de = toml::Deserializer::parse(&text)

@@ -1,5 +1,6 @@
 //! `steadfast`: thin command-line front end of the steadfast library.
 
+mod analyze;
 mod check;
 mod input;
 mod output;
@@ -56,6 +57,8 @@ enum Command {
         #[arg(long, value_enum, default_value_t = Format::Table)]
         format: Format,
     },
+    /// Stability of a motion: every instant, the intervals of each class.
+    Analyze(analyze::AnalyzeArgs),
 }
 
 fn parse_model(s: &str) -> Result<FrictionModel, String> {
@@ -91,6 +94,7 @@ fn main() -> ExitCode {
             format,
         } => check::mu_min(&file, friction, format),
         Command::Efficiency { faces, format } => check::efficiency(&faces, format),
+        Command::Analyze(args) => analyze::run(&args),
     };
     match result {
         Ok(text) => {

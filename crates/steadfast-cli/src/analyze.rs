@@ -1,0 +1,300 @@
+//! `analyze`: stability of a motion (thesis Fig. 6.1), instant by instant,
+//! and the intervals of each class with refined boundaries.
+
+use std::collections::BTreeSet;
+use std::fmt::Write;
+use std::io::IsTerminal;
+
+use clap::{Args, ValueEnum};
+use indicatif::{ProgressBar, ProgressDrawTarget};
+use serde::Serialize;
+use steadfast::motion::{
+    AnalysisOptions, InstantRecord, MotionAnalysis, MotionModel, MotionScenario, PotentialOnly,
+    DEFAULT_TOLERANCE,
+};
+use steadfast::FrictionModel;
+
+use crate::input::read;
+use crate::output::{json, num, table, vec};
+use crate::Failure;
+
+/// Instants above which a progress bar is worth drawing.
+const PROGRESS_FROM: usize = 2000;
+/// About how many evenly spaced instants the table shows.
+const TABLE_ROWS: usize = 25;
+
+/// How `analyze` prints its result.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum AnalyzeFormat {
+    /// A readable subset of the instants and the interval summary.
+    Table,
+    /// Every instant, the intervals and the verdict, as one JSON document.
+    Json,
+    /// Every instant, one CSV row each (the intervals are in table and JSON).
+    Csv,
+}
+
+/// Arguments of `steadfast analyze`.
+#[derive(Args)]
+pub struct AnalyzeArgs {
+    /// Motion scenario file (.toml, or .json).
+    file: String,
+    /// Step size h, s, overriding the scenario's discretisation.
+    #[arg(long)]
+    step: Option<f64>,
+    /// Friction model overriding the scenario's: pyramid:N, outer:N, cone.
+    #[arg(long, value_parser = crate::parse_model)]
+    friction: Option<FrictionModel>,
+    /// Bisection tolerance on each class boundary, s.
+    #[arg(long, default_value_t = DEFAULT_TOLERANCE)]
+    tolerance: f64,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = AnalyzeFormat::Table)]
+    format: AnalyzeFormat,
+}
+
+#[derive(Serialize)]
+#[allow(non_snake_case)]
+struct StepOut<'a> {
+    t: f64,
+    theta: &'a [f64],
+    F_R: [f64; 3],
+    M_O: [f64; 3],
+    potential: &'static str,
+    percentage: Option<f64>,
+    guaranteed: Option<bool>,
+    class: &'static str,
+}
+
+#[derive(Serialize)]
+struct IntervalOut {
+    from: f64,
+    to: f64,
+    class: &'static str,
+}
+
+#[derive(Serialize)]
+struct AnalyzeOut<'a> {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    scenario: Option<&'a str>,
+    friction: String,
+    mu: f64,
+    contacts: Vec<[f64; 3]>,
+    h: f64,
+    instants: usize,
+    tolerance: f64,
+    assessor: &'static str,
+    steps: Vec<StepOut<'a>>,
+    intervals: Vec<IntervalOut>,
+    executable: bool,
+}
+
+/// `steadfast analyze FILE`.
+pub fn run(args: &AnalyzeArgs) -> Result<String, Failure> {
+    let mut sc: MotionScenario = read(&args.file)?;
+    if let Some(h) = args.step {
+        sc.discretisation.h = Some(h);
+        sc.discretisation.n_d = None;
+    }
+    if let Some(f) = args.friction {
+        sc.friction = f;
+    }
+    let model = sc.build()?;
+    let options = AnalysisOptions {
+        tolerance: args.tolerance,
+    };
+    let analysis = analyze_with_bar(&model, &options)?;
+    let steps = steps_out(&analysis);
+    match args.format {
+        AnalyzeFormat::Json => json(&AnalyzeOut {
+            scenario: sc.name.as_deref(),
+            friction: model.problem().model().to_string(),
+            mu: sc.mu,
+            contacts: model
+                .problem()
+                .contacts()
+                .frames()
+                .iter()
+                .map(|f| f.position)
+                .collect(),
+            h: model.grid().step(),
+            instants: model.grid().len(),
+            tolerance: options.tolerance,
+            assessor: "potential",
+            steps,
+            intervals: intervals_out(&analysis),
+            executable: analysis.executable(),
+        }),
+        AnalyzeFormat::Csv => Ok(csv(&model, &steps)),
+        AnalyzeFormat::Table => Ok(text(&sc, &model, &analysis, &options, &steps)),
+    }
+}
+
+/// Runs the analysis, with a progress bar on stderr for long runs when
+/// stderr is a terminal.
+fn analyze_with_bar(
+    model: &MotionModel,
+    options: &AnalysisOptions,
+) -> Result<MotionAnalysis, Failure> {
+    let n = model.grid().len();
+    let bar = (n >= PROGRESS_FROM && std::io::stderr().is_terminal())
+        .then(|| ProgressBar::with_draw_target(Some(n as u64), ProgressDrawTarget::stderr()));
+    let mut progress = |done: usize, _total: usize| {
+        if let Some(b) = &bar {
+            b.set_position(done as u64);
+        }
+    };
+    let result = model.analyze_with_progress(&PotentialOnly, options, &mut progress);
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    Ok(result?)
+}
+
+fn steps_out(a: &MotionAnalysis) -> Vec<StepOut<'_>> {
+    a.steps()
+        .iter()
+        .enumerate()
+        .map(|(k, s): (usize, &InstantRecord)| StepOut {
+            t: s.t,
+            theta: a.theta(k),
+            F_R: s.reaction.force,
+            M_O: s.reaction.moment,
+            potential: s.assessment.potential.label(),
+            percentage: s.assessment.percentage,
+            guaranteed: s.assessment.guaranteed,
+            class: s.class().label(),
+        })
+        .collect()
+}
+
+fn intervals_out(a: &MotionAnalysis) -> Vec<IntervalOut> {
+    a.intervals()
+        .iter()
+        .map(|i| IntervalOut {
+            from: i.from,
+            to: i.to,
+            class: i.class.label(),
+        })
+        .collect()
+}
+
+fn opt<T: ToString>(x: Option<T>) -> String {
+    x.map_or_else(String::new, |v| v.to_string())
+}
+
+fn csv(model: &MotionModel, steps: &[StepOut]) -> String {
+    let mut out = String::from("t");
+    for k in 1..=model.joint_count() {
+        let _ = write!(out, ",theta_{k}");
+    }
+    out.push_str(",F_Rx,F_Ry,F_Rz,M_Ox,M_Oy,M_Oz,potential,percentage,guaranteed,class\n");
+    for s in steps {
+        let _ = write!(out, "{}", s.t);
+        for q in s.theta {
+            let _ = write!(out, ",{q}");
+        }
+        for x in s.F_R.iter().chain(&s.M_O) {
+            let _ = write!(out, ",{x}");
+        }
+        let _ = writeln!(
+            out,
+            ",{},{},{},{}",
+            s.potential,
+            opt(s.percentage),
+            opt(s.guaranteed),
+            s.class
+        );
+    }
+    out
+}
+
+/// The rows the table shows: about [`TABLE_ROWS`] evenly spaced instants
+/// plus the instants on either side of every interval boundary.
+fn table_rows(a: &MotionAnalysis) -> BTreeSet<usize> {
+    let n = a.steps().len();
+    let mut rows: BTreeSet<usize> = if n <= TABLE_ROWS {
+        (0..n).collect()
+    } else {
+        (0..TABLE_ROWS)
+            .map(|j| j * (n - 1) / (TABLE_ROWS - 1))
+            .collect()
+    };
+    for i in a.intervals() {
+        rows.insert(i.first_step);
+        rows.insert(i.last_step);
+    }
+    rows
+}
+
+fn text(
+    sc: &MotionScenario,
+    model: &MotionModel,
+    a: &MotionAnalysis,
+    options: &AnalysisOptions,
+    steps: &[StepOut],
+) -> String {
+    let mut out = String::new();
+    if let Some(name) = &sc.name {
+        let _ = writeln!(out, "{name}");
+    }
+    let grid = model.grid();
+    let _ = writeln!(
+        out,
+        "friction {}, μ = {}, {} contacts, h = {} s ({} instants), boundaries refined to {} s",
+        model.problem().model(),
+        num(sc.mu),
+        model.problem().contacts().len(),
+        num(grid.step()),
+        grid.len(),
+        num(options.tolerance)
+    );
+    let rows = table_rows(a);
+    if rows.len() < steps.len() {
+        let _ = writeln!(
+            out,
+            "showing {} of {} instants (every instant: --format csv or json)",
+            rows.len(),
+            steps.len()
+        );
+    }
+    out.push('\n');
+    let mut cells = vec![{
+        let mut h = vec!["t (s)".to_string()];
+        h.extend((1..=model.joint_count()).map(|k| format!("θ_{} (rad)", k + 1)));
+        h.extend(
+            ["F_R (N)", "M_O (N·m)", "potential", "PS (%)", "guaranteed"]
+                .iter()
+                .map(|s| s.to_string()),
+        );
+        h
+    }];
+    for &k in &rows {
+        let s = &steps[k];
+        let mut r = vec![num(s.t)];
+        r.extend(s.theta.iter().map(|&q| num(q)));
+        r.push(vec(&s.F_R));
+        r.push(vec(&s.M_O));
+        r.push(s.potential.to_string());
+        r.push(s.percentage.map_or_else(|| "-".into(), num));
+        r.push(s.guaranteed.map_or_else(|| "-".into(), |g| g.to_string()));
+        cells.push(r);
+    }
+    out.push_str(&table(&cells));
+    out.push_str("\nintervals (potential stability only: PS and guaranteed not computed)\n");
+    let mut iv = vec![vec!["from (s)".into(), "to (s)".into(), "class".into()]];
+    for i in a.intervals() {
+        iv.push(vec![num(i.from), num(i.to), i.class.label().into()]);
+    }
+    out.push_str(&table(&iv));
+    let _ = writeln!(
+        out,
+        "\nexecutable: {}",
+        if a.executable() {
+            "yes (never unstable or unknown)"
+        } else {
+            "no"
+        }
+    );
+    out
+}
