@@ -1,0 +1,26 @@
+//! Thesis Case 3 (2C1L) at h = 1 ms (10 001 instants) with potential
+//! stability alone: the whole motion analysis, boundaries refined to 1e-6 s.
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use steadfast::motion::{AnalysisOptions, MotionScenario, PotentialOnly};
+
+fn case3_h_1ms(c: &mut Criterion) {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../scenarios/thesis/case3-2c1l.toml"
+    );
+    let mut sc: MotionScenario = toml::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    sc.discretisation.h = Some(1e-3);
+    let model = sc.build().unwrap();
+    assert_eq!(model.grid().len(), 10_001);
+    let options = AnalysisOptions::default();
+    let mut group = c.benchmark_group("motion");
+    group.sample_size(10);
+    group.bench_function("case3_h1ms_potential_only", |b| {
+        b.iter(|| model.analyze(&PotentialOnly, &options).unwrap())
+    });
+    group.finish();
+}
+
+criterion_group!(benches, case3_h_1ms);
+criterion_main!(benches);
