@@ -40,13 +40,13 @@ pub struct AnalyzeArgs {
     /// Motion scenario file (.toml, or .json).
     file: String,
     /// Step size h, s, overriding the scenario's discretisation.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     step: Option<f64>,
     /// Friction model overriding the scenario's: pyramid:N, outer:N, cone.
     #[arg(long, value_parser = crate::parse_model)]
     friction: Option<FrictionModel>,
     /// Bisection tolerance on each class boundary, s.
-    #[arg(long, default_value_t = DEFAULT_TOLERANCE)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = DEFAULT_TOLERANCE)]
     tolerance: f64,
     /// Output format.
     #[arg(long, value_enum, default_value_t = AnalyzeFormat::Table)]
