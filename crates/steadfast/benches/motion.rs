@@ -2,7 +2,31 @@
 //! stability alone: the whole motion analysis, boundaries refined to 1e-6 s.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use steadfast::motion::{AnalysisOptions, MotionScenario, PotentialOnly};
+use steadfast::motion::{
+    AnalysisOptions, Assessment, InstantAssessor, MotionScenario, PotentialOnly,
+};
+use steadfast::{ContactProblem, GroundReaction, Verdict};
+
+/// Classes by the sign of M_Oy + 0.356 (the tipping edge x = d of Case 3):
+/// the pipeline's own cost, without a contact solver.
+struct EdgeOnly;
+
+impl InstantAssessor for EdgeOnly {
+    fn assess(&self, _: &ContactProblem, r: &GroundReaction) -> Assessment {
+        let potential = if r.moment[1] + 0.06 * r.force[2] >= 0.0 {
+            Verdict::Stable { forces: Vec::new() }
+        } else {
+            Verdict::Unknown {
+                reason: String::new(),
+            }
+        };
+        Assessment {
+            potential,
+            percentage: None,
+            guaranteed: None,
+        }
+    }
+}
 
 fn case3_h_1ms(c: &mut Criterion) {
     let path = concat!(
@@ -18,6 +42,10 @@ fn case3_h_1ms(c: &mut Criterion) {
     group.sample_size(10);
     group.bench_function("case3_h1ms_potential_only", |b| {
         b.iter(|| model.analyze(&PotentialOnly, &options).unwrap())
+    });
+    group.sample_size(20);
+    group.bench_function("case3_h1ms_pipeline_only", |b| {
+        b.iter(|| model.analyze(&EdgeOnly, &options).unwrap())
     });
     group.finish();
 }
