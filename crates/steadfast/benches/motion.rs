@@ -7,7 +7,7 @@ use steadfast::motion::{
 };
 use steadfast::{ContactProblem, GroundReaction, Verdict};
 
-/// Classes by the sign of M_Oy + 0.356 (the tipping edge x = d of Case 3):
+/// Classes by the sign of M_Oy + d·F_Rz (the tipping edge x = d of Case 3):
 /// the pipeline's own cost, without a contact solver.
 struct EdgeOnly;
 
