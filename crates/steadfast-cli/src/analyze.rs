@@ -9,13 +9,14 @@ use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget};
 use serde::Serialize;
 use steadfast::motion::{
-    AnalysisOptions, InstantRecord, MotionAnalysis, MotionModel, MotionScenario, PotentialOnly,
-    DEFAULT_TOLERANCE,
+    AnalysisOptions, Complete, InstantAssessor, InstantRecord, MotionAnalysis, MotionModel,
+    MotionScenario, PotentialOnly, DEFAULT_TOLERANCE,
 };
 use steadfast::FrictionModel;
 
 use crate::input::read;
 use crate::output::{json, num, table, vec};
+use crate::percentage::PercentageArgs;
 use crate::Failure;
 
 /// Instants above which a progress bar is worth drawing.
@@ -48,6 +49,11 @@ pub struct AnalyzeArgs {
     /// Bisection tolerance on each class boundary, s.
     #[arg(long, allow_negative_numbers = true, default_value_t = DEFAULT_TOLERANCE)]
     tolerance: f64,
+    /// Potential stability only (skip percentage and guaranteed stability).
+    #[arg(long)]
+    potential_only: bool,
+    #[command(flatten)]
+    percentage: PercentageArgs,
     /// Output format.
     #[arg(long, value_enum, default_value_t = AnalyzeFormat::Table)]
     format: AnalyzeFormat,
@@ -103,7 +109,15 @@ pub fn run(args: &AnalyzeArgs) -> Result<String, Failure> {
     let options = AnalysisOptions {
         tolerance: args.tolerance,
     };
-    let analysis = analyze_with_bar(&model, &options)?;
+    let complete = Complete {
+        options: args.percentage.options(sc.h_s)?,
+    };
+    let (assessor, assessor_name): (&dyn InstantAssessor, &'static str) = if args.potential_only {
+        (&PotentialOnly, "potential")
+    } else {
+        (&complete, "complete")
+    };
+    let analysis = analyze_with_bar(&model, assessor, &options)?;
     let steps = steps_out(&analysis);
     match args.format {
         AnalyzeFormat::Json => json(&AnalyzeOut {
@@ -120,13 +134,20 @@ pub fn run(args: &AnalyzeArgs) -> Result<String, Failure> {
             h: model.grid().step(),
             instants: model.grid().len(),
             tolerance: options.tolerance,
-            assessor: "potential",
+            assessor: assessor_name,
             steps,
             intervals: intervals_out(&analysis),
             executable: analysis.executable(),
         }),
         AnalyzeFormat::Csv => Ok(csv(&model, &steps)),
-        AnalyzeFormat::Table => Ok(text(&sc, &model, &analysis, &options, &steps)),
+        AnalyzeFormat::Table => Ok(text(
+            &sc,
+            &model,
+            &analysis,
+            &options,
+            &steps,
+            assessor_name,
+        )),
     }
 }
 
@@ -134,6 +155,7 @@ pub fn run(args: &AnalyzeArgs) -> Result<String, Failure> {
 /// stderr is a terminal.
 fn analyze_with_bar(
     model: &MotionModel,
+    assessor: &dyn InstantAssessor,
     options: &AnalysisOptions,
 ) -> Result<MotionAnalysis, Failure> {
     let n = model.grid().len();
@@ -144,7 +166,7 @@ fn analyze_with_bar(
             b.set_position(done as u64);
         }
     };
-    let result = model.analyze_with_progress(&PotentialOnly, options, &mut progress);
+    let result = model.analyze_with_progress(assessor, options, &mut progress);
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
@@ -233,6 +255,7 @@ fn text(
     a: &MotionAnalysis,
     options: &AnalysisOptions,
     steps: &[StepOut],
+    assessor: &str,
 ) -> String {
     let mut out = String::new();
     if let Some(name) = &sc.name {
@@ -281,7 +304,11 @@ fn text(
         cells.push(r);
     }
     out.push_str(&table(&cells));
-    out.push_str("\nintervals (potential stability only: PS and guaranteed not computed)\n");
+    out.push_str(if assessor == "potential" {
+        "\nintervals (potential stability only: PS and guaranteed not computed)\n"
+    } else {
+        "\nintervals (unstable: PS = 0; partial: 0 < PS < 100 %; guaranteed: PS = 100 %)\n"
+    });
     let mut iv = vec![vec!["from (s)".into(), "to (s)".into(), "class".into()]];
     for i in a.intervals() {
         iv.push(vec![num(i.from), num(i.to), i.class.label().into()]);

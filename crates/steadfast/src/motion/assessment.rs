@@ -7,7 +7,9 @@ use serde::Serialize;
 
 use crate::contact::ContactProblem;
 use crate::loads::GroundReaction;
-use crate::stability::{potential_stability, Verdict};
+use crate::stability::{
+    guaranteed_stability, percentage_stability, potential_stability, PercentageOptions, Verdict,
+};
 
 /// What an [`InstantAssessor`] found at one instant.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -89,6 +91,60 @@ impl InstantAssessor for PotentialOnly {
             potential: potential_stability(problem, reaction),
             percentage: None,
             guaranteed: None,
+        }
+    }
+}
+
+/// Potential, percentage and guaranteed stability together (§4.1–4.4),
+/// where they apply: contacts on one plane with n_c ≥ 4. Elsewhere it
+/// reports potential stability alone. The three answers come from
+/// independent computations, so they are cross-checked: a percentage above
+/// zero or a guaranteed verdict on a load the potential check calls
+/// unstable (or the reverse) makes the instant Unknown, never stable.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Complete {
+    /// How PS is computed.
+    pub options: PercentageOptions,
+}
+
+impl InstantAssessor for Complete {
+    fn assess(&self, problem: &ContactProblem, reaction: &GroundReaction) -> Assessment {
+        let potential = potential_stability(problem, reaction);
+        let set = problem.contacts();
+        if !set.is_planar_ground() || set.len() < 4 {
+            return Assessment {
+                potential,
+                percentage: None,
+                guaranteed: None,
+            };
+        }
+        let pct = percentage_stability(problem, reaction, &self.options);
+        let guaranteed = guaranteed_stability(problem, reaction)
+            .ok()
+            .map(|g| g.verdict);
+        let (percentage, stable_set_empty) = match &pct {
+            Ok(p) => (p.value, Some(!p.potentially_stable)),
+            Err(_) => (None, None),
+        };
+        let contradiction = match &potential {
+            Verdict::Unstable { .. } => stable_set_empty == Some(false) || guaranteed == Some(true),
+            Verdict::Stable { .. } => stable_set_empty == Some(true),
+            Verdict::Unknown { .. } => false,
+        };
+        let potential = if contradiction {
+            Verdict::Unknown {
+                reason: format!(
+                    "the potential check ({}) and the percentage/guaranteed tests disagree",
+                    potential.label()
+                ),
+            }
+        } else {
+            potential
+        };
+        Assessment {
+            potential,
+            percentage,
+            guaranteed,
         }
     }
 }
