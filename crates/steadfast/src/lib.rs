@@ -10,7 +10,9 @@ mod vec3;
 
 pub use error::{Error, Result};
 pub use loads::{GroundReaction, Loads, PointForce};
+pub mod bench_instance;
 pub mod contact;
+pub mod fast;
 pub mod stability;
 
 pub use contact::{Contact, ContactProblem, ContactSet, FrictionModel};

@@ -1,0 +1,105 @@
+//! Fixed contacts, many loads: the face matrix answers each load with one
+//! mat-vec; the evidence is produced on demand.
+
+use crate::contact::ContactProblem;
+use crate::loads::GroundReaction;
+use crate::stability::Verdict;
+
+use super::faces::{FaceMatrix, FaceMatrixError};
+use super::recheck::{self, ModelCache};
+use super::simplex::{EdgeSimplex, FastAnswer};
+
+/// The fast boolean answer for one load.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Query {
+    /// Potentially stable (up to the re-check's tolerance).
+    pub stable: bool,
+    /// The face that rejects the load, when the face matrix decided; its
+    /// negated row is the Farkas certificate
+    /// ([`FaceMatrix::certificate_direction`]).
+    pub face: Option<usize>,
+}
+
+/// Checks many loads against one fixed problem.
+///
+/// [`RepeatedChecker::query`] is the hot path: a mat-vec with the face
+/// matrix, no evidence. [`RepeatedChecker::verdict`] gives the full,
+/// re-checked verdict: the violated face is re-checked as a certificate, and
+/// for "stable" the simplex (then clarabel) produces the witness lazily.
+/// Without a face matrix (exact cone, μ = 0, too many faces) both go through
+/// the simplex, loaded once.
+#[derive(Clone, Debug)]
+pub struct RepeatedChecker<'p> {
+    problem: &'p ContactProblem,
+    faces: Result<FaceMatrix, FaceMatrixError>,
+    lp: EdgeSimplex,
+    cache: ModelCache,
+}
+
+impl<'p> RepeatedChecker<'p> {
+    /// Set-up: builds the face matrix when there is one and loads the simplex.
+    pub fn new(problem: &'p ContactProblem) -> Self {
+        let mut lp = EdgeSimplex::new();
+        lp.load(problem);
+        let mut cache = ModelCache::default();
+        cache.set(problem.model());
+        Self {
+            problem,
+            faces: FaceMatrix::new(problem),
+            lp,
+            cache,
+        }
+    }
+
+    /// The problem being checked.
+    pub fn problem(&self) -> &'p ContactProblem {
+        self.problem
+    }
+
+    /// The face matrix, or why there is none.
+    pub fn face_matrix(&self) -> Result<&FaceMatrix, &FaceMatrixError> {
+        self.faces.as_ref()
+    }
+
+    /// "face-matrix" or "edge-simplex": which method answers queries.
+    pub fn path(&self) -> &'static str {
+        if self.faces.is_ok() {
+            "face-matrix"
+        } else {
+            "edge-simplex"
+        }
+    }
+
+    /// The fast answer. With a face matrix it is a mat-vec; otherwise the
+    /// simplex runs (an `Unknown` simplex answer counts as not stable).
+    pub fn query(&mut self, reaction: &GroundReaction) -> Query {
+        match &self.faces {
+            Ok(f) => {
+                let face = f.violated_face(reaction);
+                Query {
+                    stable: face.is_none(),
+                    face,
+                }
+            }
+            Err(_) => Query {
+                stable: self.lp.solve_loaded(self.problem, reaction) == FastAnswer::Stable,
+                face: None,
+            },
+        }
+    }
+
+    /// The full verdict with re-checked evidence (allocates the witness).
+    pub fn verdict(&mut self, reaction: &GroundReaction) -> Verdict {
+        if let Ok(f) = &self.faces {
+            if let Some(face) = f.violated_face(reaction) {
+                let dir = f.certificate_direction(face);
+                if let Ok(certificate) =
+                    recheck::certificate(&self.cache, self.problem, reaction, dir)
+                {
+                    return Verdict::Unstable { certificate };
+                }
+            }
+        }
+        self.lp.verdict_loaded(self.problem, reaction)
+    }
+}

@@ -1,0 +1,491 @@
+//! The one-shot fast path: a dense revised simplex on the 6-row LP
+//! Σ_j λ_j ĝ_j = ŵ, λ ≥ 0, whose columns ĝ_j are the wrenches of the friction
+//! cones' generators (edges (μ·e_k, 1) in a contact's local frame, moments
+//! divided by the lever L_O, everything divided by the load's scale).
+//!
+//! Phase 1 only: artificials a ≥ 0 with B₀ = diag(sign ŵ) start feasible and
+//! Σ a is minimised. Σ a = 0 gives the witness; at an optimum with Σ a > 0 the
+//! simplex multipliers y satisfy y·ĝ_j ≤ 0 for every generator and y·ŵ = Σ a,
+//! so c = −y is the Farkas certificate. Pricing never forms the columns:
+//! y·ĝ for a force f at r̂ is f·(y_F + y_M × r̂), so each contact costs one
+//! cross product, its frame and a scan of its edges (for the exact cone the
+//! best generator is found in closed form, which turns the method into
+//! column generation). Dantzig pricing with a Harris ratio test; after a run
+//! of degenerate pivots it switches to Bland's rule, which cannot cycle.
+
+use crate::contact::{ContactProblem, FrictionModel};
+use crate::loads::GroundReaction;
+use crate::stability::potential::{load_scale, Certificate, PotentialSolver, RawOutcome};
+use crate::stability::{potential_stability, Verdict};
+use crate::vec3::{cross, dot};
+
+use super::recheck::{self, ModelCache};
+
+const ROWS: usize = 6;
+/// Phase-1 objective (in units of the load's scale) below which the basis
+/// is taken as feasible.
+const FEASIBLE: f64 = 1e-12;
+/// Reduced-cost tolerance, relative to ‖y‖∞.
+const OPTIMAL: f64 = 1e-12;
+/// Smallest pivot element accepted by the ratio test, relative to ‖d‖∞.
+const PIVOT: f64 = 1e-9;
+/// Harris' primal feasibility slack.
+const HARRIS: f64 = 1e-12;
+/// Degenerate pivots in a row before switching to Bland's rule.
+const DEGENERATE_RUN: usize = 12;
+/// Iterations between refactorisations of B⁻¹.
+const REFACTOR: usize = 24;
+
+/// A basic variable: an artificial (row r) or a generator of a contact
+/// (world force `world`, wrench `col`); `id` orders variables for Bland's rule.
+#[derive(Clone, Copy, Debug, Default)]
+struct Slot {
+    id: usize,
+    contact: usize,
+    world: [f64; 3],
+    col: [f64; ROWS],
+}
+
+const ARTIFICIAL: usize = usize::MAX;
+
+/// What a fast check found. For [`FastAnswer::Stable`] the witness forces are
+/// in [`EdgeSimplex::forces`]; both kinds of evidence have passed the re-check.
+#[derive(Clone, Debug, PartialEq)]
+pub enum FastAnswer {
+    /// Potentially stable; the re-checked witness is in the workspace.
+    Stable,
+    /// Not potentially stable; the re-checked Farkas certificate.
+    Unstable(Certificate),
+    /// The fast path could not produce evidence that survives the re-check
+    /// (numerical trouble, iteration limit, a load on the boundary).
+    Unknown(&'static str),
+}
+
+/// The reusable workspace of the one-shot fast path (the mutable "Data" to
+/// the immutable [`ContactProblem`]): after the first call with a given size
+/// and friction model, a check allocates nothing.
+#[derive(Clone, Debug, Default)]
+pub struct EdgeSimplex {
+    cache: ModelCache,
+    cone: bool,
+    faces: usize,
+    lever: f64,
+    scale: f64,
+    /// (P_i − O)/L_O.
+    r: Vec<[f64; 3]>,
+    /// (t₁, t₂, n) per contact.
+    axes: Vec<[[f64; 3]; 3]>,
+    mu: Vec<f64>,
+    /// Every frame is (x, y, z): u = v needs no rotation.
+    aligned: bool,
+    w: [f64; ROWS],
+    basis: [Slot; ROWS],
+    binv: [[f64; ROWS]; ROWS],
+    x: [f64; ROWS],
+    forces: Vec<[f64; 3]>,
+    iterations: usize,
+}
+
+impl EdgeSimplex {
+    /// An empty workspace.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// The witness forces of the last [`FastAnswer::Stable`] (world frame, N,
+    /// one per contact).
+    pub fn forces(&self) -> &[[f64; 3]] {
+        &self.forces
+    }
+
+    /// Simplex iterations of the last check.
+    pub fn iterations(&self) -> usize {
+        self.iterations
+    }
+
+    /// One-shot check: loads the problem's contacts into the workspace and
+    /// solves; the answer's evidence is re-checked.
+    pub fn check(&mut self, problem: &ContactProblem, reaction: &GroundReaction) -> FastAnswer {
+        self.load(problem);
+        self.solve_loaded(problem, reaction)
+    }
+
+    /// Like [`EdgeSimplex::check`], but a full [`Verdict`]; when the fast path
+    /// answers [`FastAnswer::Unknown`] the general solver (clarabel) decides.
+    pub fn verdict(&mut self, problem: &ContactProblem, reaction: &GroundReaction) -> Verdict {
+        self.load(problem);
+        self.verdict_loaded(problem, reaction)
+    }
+
+    /// The raw outcome for [`crate::stability::potential::verify`].
+    pub fn raw(&mut self, problem: &ContactProblem, reaction: &GroundReaction) -> RawOutcome {
+        match self.check(problem, reaction) {
+            FastAnswer::Stable => RawOutcome::Feasible(self.forces.clone()),
+            FastAnswer::Unstable(c) => RawOutcome::Infeasible(c.direction),
+            FastAnswer::Unknown(why) => RawOutcome::Failed(why.to_string()),
+        }
+    }
+
+    /// Verdict for a problem already loaded by [`EdgeSimplex::load`].
+    pub(crate) fn verdict_loaded(
+        &mut self,
+        problem: &ContactProblem,
+        reaction: &GroundReaction,
+    ) -> Verdict {
+        match self.solve_loaded(problem, reaction) {
+            FastAnswer::Stable => Verdict::Stable {
+                forces: self.forces.clone(),
+            },
+            FastAnswer::Unstable(certificate) => Verdict::Unstable { certificate },
+            FastAnswer::Unknown(_) => potential_stability(problem, reaction),
+        }
+    }
+
+    /// Copies the per-contact data of `problem` into the workspace.
+    pub(crate) fn load(&mut self, problem: &ContactProblem) {
+        let model = problem.model();
+        self.cache.set(model);
+        self.cone = matches!(model, FrictionModel::Cone);
+        self.faces = model.faces().unwrap_or(0);
+        let l = problem.lever();
+        self.lever = l;
+        let o = problem.origin();
+        let frames = problem.contacts().frames();
+        self.r.clear();
+        self.axes.clear();
+        self.mu.clear();
+        self.aligned = true;
+        for f in frames {
+            self.r.push([
+                (f.position[0] - o[0]) / l,
+                (f.position[1] - o[1]) / l,
+                (f.position[2] - o[2]) / l,
+            ]);
+            self.axes.push([f.t1, f.t2, f.normal]);
+            self.mu.push(f.mu);
+            self.aligned &=
+                f.t1 == [1.0, 0.0, 0.0] && f.t2 == [0.0, 1.0, 0.0] && f.normal == [0.0, 0.0, 1.0];
+        }
+        self.forces.clear();
+        self.forces.resize(frames.len(), [0.0; 3]);
+    }
+
+    /// Solves for a problem already loaded by [`EdgeSimplex::load`].
+    pub(crate) fn solve_loaded(
+        &mut self,
+        problem: &ContactProblem,
+        reaction: &GroundReaction,
+    ) -> FastAnswer {
+        self.iterations = 0;
+        let s = load_scale(problem, reaction);
+        self.scale = s;
+        if s == 0.0 {
+            self.forces.iter_mut().for_each(|f| *f = [0.0; 3]);
+            return FastAnswer::Stable;
+        }
+        let l = self.lever;
+        let [fx, fy, fz] = reaction.force;
+        let [mx, my, mz] = reaction.moment;
+        self.w = [
+            fx / s,
+            fy / s,
+            fz / s,
+            mx / (l * s),
+            my / (l * s),
+            mz / (l * s),
+        ];
+        if let Err(why) = self.phase1() {
+            return FastAnswer::Unknown(why);
+        }
+        self.conclude(problem, reaction)
+    }
+
+    fn phase1(&mut self) -> Result<(), &'static str> {
+        self.binv = [[0.0; ROWS]; ROWS];
+        let m = self.r.len() * self.faces.max(1);
+        for r in 0..ROWS {
+            let sign = if self.w[r] < 0.0 { -1.0 } else { 1.0 };
+            self.binv[r][r] = sign;
+            self.x[r] = self.w[r].abs();
+            let mut col = [0.0; ROWS];
+            col[r] = sign;
+            self.basis[r] = Slot {
+                id: m + r,
+                contact: ARTIFICIAL,
+                col,
+                ..Slot::default()
+            };
+        }
+        let limit = if self.cone { 4000 } else { 200 + 4 * m };
+        let (mut bland, mut degenerate) = (false, 0);
+        loop {
+            if self.objective() <= FEASIBLE {
+                return Ok(());
+            }
+            if self.iterations >= limit {
+                return Err("the simplex reached its iteration limit");
+            }
+            if self.iterations > 0 && self.iterations.is_multiple_of(REFACTOR) {
+                self.refactor()?;
+            }
+            let y = self.multipliers();
+            let Some(enter) = self.price(&y, bland) else {
+                return Ok(());
+            };
+            let d = mat_vec(&self.binv, &enter.col);
+            let theta = self.pivot(enter, &d, bland)?;
+            self.iterations += 1;
+            if theta <= HARRIS {
+                degenerate += 1;
+                bland |= !self.cone && degenerate > DEGENERATE_RUN;
+            } else {
+                degenerate = 0;
+            }
+        }
+    }
+
+    fn objective(&self) -> f64 {
+        (0..ROWS)
+            .filter(|&r| self.basis[r].contact == ARTIFICIAL)
+            .map(|r| self.x[r])
+            .sum()
+    }
+
+    /// y = c_Bᵀ B⁻¹ with c = 1 on the artificials.
+    fn multipliers(&self) -> [f64; ROWS] {
+        let mut y = [0.0; ROWS];
+        for r in 0..ROWS {
+            if self.basis[r].contact == ARTIFICIAL {
+                for (yj, b) in y.iter_mut().zip(&self.binv[r]) {
+                    *yj += b;
+                }
+            }
+        }
+        y
+    }
+
+    /// The entering generator: largest y·ĝ (Dantzig) or, under Bland's rule,
+    /// the first with y·ĝ above the tolerance; `None` at the optimum.
+    fn price(&self, y: &[f64; ROWS], bland: bool) -> Option<Slot> {
+        let tol = OPTIMAL * y.iter().fold(1.0f64, |a, b| a.max(b.abs()));
+        let yf = [y[0], y[1], y[2]];
+        let ym = [y[3], y[4], y[5]];
+        let mut best = tol;
+        let mut pick: Option<(usize, [f64; 2], usize)> = None;
+        for i in 0..self.r.len() {
+            let c = cross(ym, self.r[i]);
+            let v = [yf[0] + c[0], yf[1] + c[1], yf[2] + c[2]];
+            let u = if self.aligned {
+                v
+            } else {
+                let a = &self.axes[i];
+                [dot(a[0], v), dot(a[1], v), dot(a[2], v)]
+            };
+            let mu = self.mu[i];
+            if self.cone {
+                let t = u[0].hypot(u[1]);
+                let score = u[2] + mu * t;
+                if score > best {
+                    let e = if t > 0.0 {
+                        [u[0] / t, u[1] / t]
+                    } else {
+                        [1.0, 0.0]
+                    };
+                    best = score;
+                    pick = Some((i, e, 0));
+                }
+                continue;
+            }
+            for (k, e) in self.cache.edges.iter().enumerate() {
+                let score = u[2] + mu * (e[0] * u[0] + e[1] * u[1]);
+                if score > best {
+                    best = score;
+                    pick = Some((i, *e, i * self.faces + k));
+                    if bland {
+                        break;
+                    }
+                }
+            }
+            if bland && pick.is_some() {
+                break;
+            }
+        }
+        pick.map(|(i, e, id)| self.slot(i, e, id))
+    }
+
+    fn slot(&self, i: usize, e: [f64; 2], id: usize) -> Slot {
+        let mu = self.mu[i];
+        let local = [mu * e[0], mu * e[1], 1.0];
+        let a = &self.axes[i];
+        let mut world = [0.0; 3];
+        for (k, wk) in world.iter_mut().enumerate() {
+            *wk = a[0][k] * local[0] + a[1][k] * local[1] + a[2][k] * local[2];
+        }
+        let m = cross(self.r[i], world);
+        Slot {
+            id,
+            contact: i,
+            world,
+            col: [world[0], world[1], world[2], m[0], m[1], m[2]],
+        }
+    }
+
+    /// Ratio test and basis update; returns the step length.
+    fn pivot(&mut self, enter: Slot, d: &[f64; ROWS], bland: bool) -> Result<f64, &'static str> {
+        let dmax = d.iter().fold(0.0f64, |a, b| a.max(b.abs()));
+        let tol = PIVOT * dmax.max(1.0);
+        let mut leave = None;
+        if bland {
+            // Smallest ratio; ties go to the smallest variable index.
+            let ratio = |r: usize| self.x[r].max(0.0) / d[r];
+            let best = (0..ROWS)
+                .filter(|&r| d[r] > tol)
+                .map(ratio)
+                .fold(f64::INFINITY, f64::min);
+            leave = (0..ROWS)
+                .filter(|&r| d[r] > tol && ratio(r) <= best + HARRIS * (1.0 + best))
+                .min_by_key(|&r| self.basis[r].id);
+        } else {
+            let mut bound = f64::INFINITY;
+            for r in 0..ROWS {
+                if d[r] > tol {
+                    bound = bound.min((self.x[r] + HARRIS) / d[r]);
+                }
+            }
+            let mut size = 0.0;
+            for r in 0..ROWS {
+                if d[r] > tol && self.x[r] / d[r] <= bound && d[r] > size {
+                    size = d[r];
+                    leave = Some(r);
+                }
+            }
+        }
+        let r = leave.ok_or("phase 1 found an unbounded direction (numerical trouble)")?;
+        let theta = (self.x[r] / d[r]).max(0.0);
+        for (xi, di) in self.x.iter_mut().zip(d) {
+            *xi -= theta * di;
+        }
+        self.x[r] = theta;
+        let inv = 1.0 / d[r];
+        let pivot_row = self.binv[r].map(|b| b * inv);
+        for (i, row) in self.binv.iter_mut().enumerate() {
+            if i != r {
+                for (b, p) in row.iter_mut().zip(&pivot_row) {
+                    *b -= d[i] * p;
+                }
+            }
+        }
+        self.binv[r] = pivot_row;
+        self.basis[r] = enter;
+        Ok(theta)
+    }
+
+    /// Recomputes B⁻¹ from the basic columns and x_B = B⁻¹ŵ.
+    fn refactor(&mut self) -> Result<(), &'static str> {
+        let mut b = [[0.0; ROWS]; ROWS];
+        for (c, slot) in self.basis.iter().enumerate() {
+            for (r, row) in b.iter_mut().enumerate() {
+                row[c] = slot.col[r];
+            }
+        }
+        self.binv = invert(b).ok_or("the simplex basis became singular")?;
+        self.x = mat_vec(&self.binv, &self.w);
+        Ok(())
+    }
+
+    /// Turns the final basis into re-checked evidence.
+    fn conclude(&mut self, problem: &ContactProblem, reaction: &GroundReaction) -> FastAnswer {
+        if self.refactor().is_err() {
+            return FastAnswer::Unknown("the final simplex basis is singular");
+        }
+        let objective = self.objective();
+        if objective <= 1e-9 {
+            self.write_forces();
+            if recheck::witness(&self.cache, problem, reaction, &self.forces).is_ok() {
+                return FastAnswer::Stable;
+            }
+        }
+        let y = self.multipliers();
+        let l = self.lever;
+        let dir = [-y[0], -y[1], -y[2], -y[3] / l, -y[4] / l, -y[5] / l];
+        match recheck::certificate(&self.cache, problem, reaction, dir) {
+            Ok(c) => FastAnswer::Unstable(c),
+            Err(why) => {
+                if objective > 1e-9 && objective < 1e-6 {
+                    // A load on the boundary: the near-feasible basis may
+                    // still pass the witness tolerance.
+                    self.write_forces();
+                    if recheck::witness(&self.cache, problem, reaction, &self.forces).is_ok() {
+                        return FastAnswer::Stable;
+                    }
+                }
+                FastAnswer::Unknown(why)
+            }
+        }
+    }
+
+    fn write_forces(&mut self) {
+        self.forces.iter_mut().for_each(|f| *f = [0.0; 3]);
+        for (slot, &x) in self.basis.iter().zip(&self.x) {
+            if slot.contact != ARTIFICIAL {
+                let lam = x.max(0.0) * self.scale;
+                let f = &mut self.forces[slot.contact];
+                for k in 0..3 {
+                    f[k] += lam * slot.world[k];
+                }
+            }
+        }
+    }
+}
+
+fn mat_vec(a: &[[f64; ROWS]; ROWS], v: &[f64; ROWS]) -> [f64; ROWS] {
+    a.map(|row| row.iter().zip(v).map(|(x, y)| x * y).sum())
+}
+
+/// Gauss–Jordan inverse with partial pivoting; `None` when singular.
+pub(crate) fn invert(mut a: [[f64; ROWS]; ROWS]) -> Option<[[f64; ROWS]; ROWS]> {
+    let mut inv = [[0.0; ROWS]; ROWS];
+    for (i, row) in inv.iter_mut().enumerate() {
+        row[i] = 1.0;
+    }
+    let scale = a.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+    for c in 0..ROWS {
+        let p = (c..ROWS).max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()))?;
+        if a[p][c].abs() <= 1e-14 * scale {
+            return None;
+        }
+        a.swap(c, p);
+        inv.swap(c, p);
+        let k = 1.0 / a[c][c];
+        a[c] = a[c].map(|x| x * k);
+        inv[c] = inv[c].map(|x| x * k);
+        for r in 0..ROWS {
+            if r != c {
+                let f = a[r][c];
+                if f != 0.0 {
+                    for j in 0..ROWS {
+                        a[r][j] -= f * a[c][j];
+                        inv[r][j] -= f * inv[c][j];
+                    }
+                }
+            }
+        }
+    }
+    Some(inv)
+}
+
+/// The one-shot fast path as a [`PotentialSolver`], so that
+/// [`crate::stability::potential_stability_with`] re-checks it like any other
+/// solver. Allocates a workspace per call.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct FastLp;
+
+impl PotentialSolver for FastLp {
+    fn name(&self) -> &'static str {
+        "edge-simplex"
+    }
+
+    fn solve(&self, problem: &ContactProblem, reaction: &GroundReaction) -> RawOutcome {
+        EdgeSimplex::new().raw(problem, reaction)
+    }
+}
