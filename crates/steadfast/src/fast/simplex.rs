@@ -394,10 +394,22 @@ impl EdgeSimplex {
     }
 
     /// Turns the final basis into re-checked evidence.
+    ///
+    /// The updated B⁻¹ is tried first: the re-check guards it, and only when
+    /// its evidence fails is B⁻¹ rebuilt from the basic columns and tried again.
     fn conclude(&mut self, problem: &ContactProblem, reaction: &GroundReaction) -> FastAnswer {
-        if self.refactor().is_err() {
-            return FastAnswer::Unknown("the final simplex basis is singular");
+        match self.evidence(problem, reaction) {
+            FastAnswer::Unknown(_) if self.iterations > 0 => {
+                if self.refactor().is_err() {
+                    return FastAnswer::Unknown("the final simplex basis is singular");
+                }
+                self.evidence(problem, reaction)
+            }
+            answer => answer,
         }
+    }
+
+    fn evidence(&mut self, problem: &ContactProblem, reaction: &GroundReaction) -> FastAnswer {
         let objective = self.objective();
         if objective <= 1e-9 {
             self.write_forces();
