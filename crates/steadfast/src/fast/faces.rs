@@ -175,7 +175,7 @@ fn polar_rays(gens: &[[f64; 6]]) -> Result<Vec<[f64; 6]>, FaceMatrixError> {
     let inv = invert(a).ok_or(FaceMatrixError::Degenerate(5))?;
     let mut rays: Vec<[f64; 6]> = Vec::new();
     let mut zs: Vec<u64> = Vec::new();
-    for k in 0..6 {
+    for (k, _) in basis.iter().enumerate() {
         rays.push(unit(std::array::from_fn(|i| -inv[i][k])));
         let start = zs.len();
         zs.resize(start + words, 0);

@@ -334,32 +334,27 @@ impl EdgeSimplex {
     fn pivot(&mut self, enter: Slot, d: &[f64; ROWS], bland: bool) -> Result<f64, &'static str> {
         let dmax = d.iter().fold(0.0f64, |a, b| a.max(b.abs()));
         let tol = PIVOT * dmax.max(1.0);
-        let mut leave = None;
-        if bland {
+        let leave = if bland {
             // Smallest ratio; ties go to the smallest variable index.
             let ratio = |r: usize| self.x[r].max(0.0) / d[r];
             let best = (0..ROWS)
                 .filter(|&r| d[r] > tol)
                 .map(ratio)
                 .fold(f64::INFINITY, f64::min);
-            leave = (0..ROWS)
+            (0..ROWS)
                 .filter(|&r| d[r] > tol && ratio(r) <= best + HARRIS * (1.0 + best))
-                .min_by_key(|&r| self.basis[r].id);
+                .min_by_key(|&r| self.basis[r].id)
         } else {
-            let mut bound = f64::INFINITY;
-            for r in 0..ROWS {
-                if d[r] > tol {
-                    bound = bound.min((self.x[r] + HARRIS) / d[r]);
-                }
-            }
-            let mut size = 0.0;
-            for r in 0..ROWS {
-                if d[r] > tol && self.x[r] / d[r] <= bound && d[r] > size {
-                    size = d[r];
-                    leave = Some(r);
-                }
-            }
-        }
+            // Harris: the largest pivot among the rows whose ratio is within
+            // the slackened bound, for a well-conditioned basis.
+            let bound = (0..ROWS)
+                .filter(|&r| d[r] > tol)
+                .map(|r| (self.x[r] + HARRIS) / d[r])
+                .fold(f64::INFINITY, f64::min);
+            (0..ROWS)
+                .filter(|&r| d[r] > tol && self.x[r] / d[r] <= bound)
+                .max_by(|&a, &b| d[a].total_cmp(&d[b]))
+        };
         let r = leave.ok_or("phase 1 found an unbounded direction (numerical trouble)")?;
         let theta = (self.x[r] / d[r]).max(0.0);
         for (xi, di) in self.x.iter_mut().zip(d) {
@@ -442,8 +437,8 @@ impl EdgeSimplex {
             if slot.contact != ARTIFICIAL {
                 let lam = x.max(0.0) * self.scale;
                 let f = &mut self.forces[slot.contact];
-                for k in 0..3 {
-                    f[k] += lam * slot.world[k];
+                for (fk, wk) in f.iter_mut().zip(&slot.world) {
+                    *fk += lam * wk;
                 }
             }
         }
