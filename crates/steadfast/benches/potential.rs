@@ -69,11 +69,15 @@ fn sweep(count: usize) -> Vec<GroundReaction> {
             let t = k as f64 / count as f64 * std::f64::consts::TAU;
             GroundReaction {
                 force: [
-                    base.force[0] + 1.5 * t.cos(),
-                    base.force[1] + 1.5 * t.sin(),
+                    base.force[0] + 0.6 * t.cos(),
+                    base.force[1] + 0.6 * t.sin(),
                     5.0,
                 ],
-                moment: [0.04 * (3.0 * t).sin(), 0.04 * (2.0 * t).cos(), 0.05],
+                moment: [
+                    0.02 * (3.0 * t).sin(),
+                    0.02 * (2.0 * t).cos(),
+                    0.05 * t.cos(),
+                ],
             }
         })
         .collect()

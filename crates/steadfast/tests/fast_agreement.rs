@@ -284,12 +284,56 @@ fn cone_column_generation_agrees_with_clarabel() {
 
 #[test]
 fn check_many_matches_one_by_one() {
+    use steadfast::bench_instance::standard;
+    use steadfast::stability::Verdict;
     let mut rng = StdRng::seed_from_u64(9);
-    let p = contacts(&mut rng, FrictionModel::pyramid(4).unwrap());
-    let loads: Vec<GroundReaction> = (0..2000).map(|_| load(&mut rng)).collect();
-    let batch = check_many(&p, &loads);
-    let mut lp = EdgeSimplex::new();
-    for (r, v) in loads.iter().zip(&batch) {
-        assert_eq!(v, &lp.verdict(&p, r));
+    let ring: Vec<[f64; 3]> = (0..5)
+        .map(|k| {
+            let a = k as f64 * 1.3;
+            [0.05 * a.cos(), 0.05 * a.sin(), 0.0]
+        })
+        .collect();
+    let ring = ContactSet::on_ground(&ring, 0.5).unwrap();
+    let problems = [
+        ContactProblem::new(ring, FrictionModel::pyramid(6).unwrap())
+            .with_origin([0.0; 3])
+            .unwrap(),
+        // Interior contacts are pruned from the batch's LP: the witness must
+        // still cover every contact.
+        standard(68, FrictionModel::pyramid(4).unwrap()).unwrap(),
+    ];
+    let (mut total, mut total_stable) = (0, 0);
+    for p in &problems {
+        let loads: Vec<GroundReaction> = (0..2000)
+            .map(|_| {
+                let mut r = load(&mut rng);
+                r.force[2] = r.force[2].abs() + 2.0;
+                r.force[0] *= 2.0;
+                r.force[1] *= 2.0;
+                r
+            })
+            .collect();
+        let batch = check_many(p, &loads);
+        let mut lp = EdgeSimplex::new();
+        let mut stable = 0;
+        for (r, v) in loads.iter().zip(&batch) {
+            assert_eq!(v.label(), lp.verdict(p, r).label());
+            match v {
+                Verdict::Stable { forces } => {
+                    stable += 1;
+                    check_witness(p, r, forces).unwrap();
+                }
+                Verdict::Unstable { certificate } => {
+                    check_certificate(p, r, certificate.direction).unwrap();
+                }
+                Verdict::Unknown { reason } => panic!("{reason}"),
+            }
+        }
+        total += loads.len();
+        total_stable += stable;
     }
+    assert!(
+        total_stable > total / 10 && total_stable < total * 9 / 10,
+        "{total_stable} of {total}"
+    );
 }

@@ -98,6 +98,11 @@ impl FaceMatrix {
         })
     }
 
+    /// L_O of the problem.
+    pub fn lever(&self) -> f64 {
+        self.lever
+    }
+
     /// Number of faces (rows).
     pub fn faces(&self) -> usize {
         self.cols[0].len()
@@ -122,7 +127,7 @@ impl FaceMatrix {
     /// tolerance (q_f·w > `TOLERANCE`·s), or `None`: potentially stable.
     pub fn violated_face(&self, reaction: &GroundReaction) -> Option<usize> {
         let w = reaction.as_array();
-        let s = norm(reaction.force).max(norm(reaction.moment) / self.lever);
+        let s = super::recheck::scale(reaction, self.lever);
         let limit = TOLERANCE * s;
         let [c0, c1, c2, c3, c4, c5] = &self.cols;
         let n = c0.len();

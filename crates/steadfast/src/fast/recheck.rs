@@ -5,7 +5,7 @@
 
 use crate::contact::{ContactFrame, ContactProblem, FrictionModel};
 use crate::loads::GroundReaction;
-use crate::stability::potential::{load_scale, Certificate, TOLERANCE};
+use crate::stability::potential::{Certificate, TOLERANCE};
 use crate::vec3::{add, cross, dot, norm, sub};
 
 /// A friction model's facet normals and edges, computed once per model.
@@ -43,10 +43,17 @@ impl ModelCache {
     }
 }
 
-/// `check_witness` without allocation.
+/// s = max(‖F_R‖, ‖M_O‖/L_O), as `load_scale`, with L_O given.
+pub(crate) fn scale(reaction: &GroundReaction, lever: f64) -> f64 {
+    norm(reaction.force).max(norm(reaction.moment) / lever)
+}
+
+/// `check_witness` without allocation; `l` is `problem.lever()`, passed in
+/// because computing it is O(n_c) square roots.
 pub(crate) fn witness(
     cache: &ModelCache,
     problem: &ContactProblem,
+    l: f64,
     reaction: &GroundReaction,
     forces: &[[f64; 3]],
 ) -> Result<(), &'static str> {
@@ -57,12 +64,8 @@ pub(crate) fn witness(
     if forces.iter().flatten().any(|x| !x.is_finite()) {
         return Err("a force is not finite");
     }
-    let l = problem.lever();
     let fmax = forces.iter().map(|f| norm(*f)).fold(0.0, f64::max);
-    let tol = TOLERANCE
-        * load_scale(problem, reaction)
-            .max(fmax)
-            .max(f64::MIN_POSITIVE);
+    let tol = TOLERANCE * scale(reaction, l).max(fmax).max(f64::MIN_POSITIVE);
     let (mut f_sum, mut m_sum) = ([0.0; 3], [0.0; 3]);
     let o = problem.origin();
     for (fr, f) in frames.iter().zip(forces) {
@@ -82,17 +85,17 @@ pub(crate) fn witness(
     Ok(())
 }
 
-/// `check_certificate` without allocation.
+/// `check_certificate` without allocation; `l` is `problem.lever()`.
 pub(crate) fn certificate(
     cache: &ModelCache,
     problem: &ContactProblem,
+    l: f64,
     reaction: &GroundReaction,
     dir: [f64; 6],
 ) -> Result<Certificate, &'static str> {
     if dir.iter().any(|x| !x.is_finite()) {
         return Err("the certificate is not finite");
     }
-    let l = problem.lever();
     let cf = [dir[0], dir[1], dir[2]];
     let cm = [dir[3], dir[4], dir[5]];
     let size = norm(cf).max(l * norm(cm));
@@ -101,7 +104,7 @@ pub(crate) fn certificate(
     }
     let c: [f64; 6] = dir.map(|x| x / size);
     let (cf, cm) = ([c[0], c[1], c[2]], [c[3], c[4], c[5]]);
-    let s = load_scale(problem, reaction);
+    let s = scale(reaction, l);
     let value = dot(cf, reaction.force) + dot(cm, reaction.moment);
     if value >= -TOLERANCE * s || s == 0.0 {
         return Err("the load lies within tolerance of the stability boundary");

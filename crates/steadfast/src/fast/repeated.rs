@@ -6,6 +6,7 @@ use crate::loads::GroundReaction;
 use crate::stability::Verdict;
 
 use super::faces::{FaceMatrix, FaceMatrixError};
+use super::hull::generating_contacts;
 use super::recheck::{self, ModelCache};
 use super::simplex::{EdgeSimplex, FastAnswer};
 
@@ -27,7 +28,8 @@ pub struct Query {
 /// re-checked verdict: the violated face is re-checked as a certificate, and
 /// for "stable" the simplex (then clarabel) produces the witness lazily.
 /// Without a face matrix (exact cone, μ = 0, too many faces) both go through
-/// the simplex, loaded once.
+/// the simplex, loaded once with only the contacts that generate the cone
+/// (the hull vertices of a uniform planar set).
 #[derive(Clone, Debug)]
 pub struct RepeatedChecker<'p> {
     problem: &'p ContactProblem,
@@ -40,7 +42,7 @@ impl<'p> RepeatedChecker<'p> {
     /// Set-up: builds the face matrix when there is one and loads the simplex.
     pub fn new(problem: &'p ContactProblem) -> Self {
         let mut lp = EdgeSimplex::new();
-        lp.load(problem);
+        lp.load_subset(problem, generating_contacts(problem));
         let mut cache = ModelCache::default();
         cache.set(problem.model());
         Self {
@@ -94,7 +96,7 @@ impl<'p> RepeatedChecker<'p> {
             if let Some(face) = f.violated_face(reaction) {
                 let dir = f.certificate_direction(face);
                 if let Ok(certificate) =
-                    recheck::certificate(&self.cache, self.problem, reaction, dir)
+                    recheck::certificate(&self.cache, self.problem, f.lever(), reaction, dir)
                 {
                     return Verdict::Unstable { certificate };
                 }

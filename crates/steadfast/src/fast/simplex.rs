@@ -15,7 +15,7 @@
 
 use crate::contact::{ContactProblem, FrictionModel};
 use crate::loads::GroundReaction;
-use crate::stability::potential::{load_scale, Certificate, PotentialSolver, RawOutcome};
+use crate::stability::potential::{Certificate, PotentialSolver, RawOutcome};
 use crate::stability::{potential_stability, Verdict};
 use crate::vec3::{cross, dot};
 
@@ -76,6 +76,8 @@ pub struct EdgeSimplex {
     /// (t₁, t₂, n) per contact.
     axes: Vec<[[f64; 3]; 3]>,
     mu: Vec<f64>,
+    /// The problem's index of each loaded contact.
+    index: Vec<usize>,
     /// Every frame is (x, y, z): u = v needs no rotation.
     aligned: bool,
     w: [f64; ROWS],
@@ -143,6 +145,16 @@ impl EdgeSimplex {
 
     /// Copies the per-contact data of `problem` into the workspace.
     pub(crate) fn load(&mut self, problem: &ContactProblem) {
+        self.load_subset(problem, 0..problem.contacts().len());
+    }
+
+    /// Loads only the contacts `subset` (e.g. those that generate the whole
+    /// wrench cone); witnesses still have one force per contact of `problem`.
+    pub(crate) fn load_subset(
+        &mut self,
+        problem: &ContactProblem,
+        subset: impl IntoIterator<Item = usize>,
+    ) {
         let model = problem.model();
         self.cache.set(model);
         self.cone = matches!(model, FrictionModel::Cone);
@@ -154,8 +166,10 @@ impl EdgeSimplex {
         self.r.clear();
         self.axes.clear();
         self.mu.clear();
+        self.index.clear();
         self.aligned = true;
-        for f in frames {
+        for i in subset {
+            let f = &frames[i];
             self.r.push([
                 (f.position[0] - o[0]) / l,
                 (f.position[1] - o[1]) / l,
@@ -163,6 +177,7 @@ impl EdgeSimplex {
             ]);
             self.axes.push([f.t1, f.t2, f.normal]);
             self.mu.push(f.mu);
+            self.index.push(i);
             self.aligned &=
                 f.t1 == [1.0, 0.0, 0.0] && f.t2 == [0.0, 1.0, 0.0] && f.normal == [0.0, 0.0, 1.0];
         }
@@ -177,7 +192,7 @@ impl EdgeSimplex {
         reaction: &GroundReaction,
     ) -> FastAnswer {
         self.iterations = 0;
-        let s = load_scale(problem, reaction);
+        let s = recheck::scale(reaction, self.lever);
         self.scale = s;
         if s == 0.0 {
             self.forces.iter_mut().for_each(|f| *f = [0.0; 3]);
@@ -408,21 +423,23 @@ impl EdgeSimplex {
         let objective = self.objective();
         if objective <= 1e-9 {
             self.write_forces();
-            if recheck::witness(&self.cache, problem, reaction, &self.forces).is_ok() {
+            if recheck::witness(&self.cache, problem, self.lever, reaction, &self.forces).is_ok() {
                 return FastAnswer::Stable;
             }
         }
         let y = self.multipliers();
         let l = self.lever;
         let dir = [-y[0], -y[1], -y[2], -y[3] / l, -y[4] / l, -y[5] / l];
-        match recheck::certificate(&self.cache, problem, reaction, dir) {
+        match recheck::certificate(&self.cache, problem, self.lever, reaction, dir) {
             Ok(c) => FastAnswer::Unstable(c),
             Err(why) => {
                 if objective > 1e-9 && objective < 1e-6 {
                     // A load on the boundary: the near-feasible basis may
                     // still pass the witness tolerance.
                     self.write_forces();
-                    if recheck::witness(&self.cache, problem, reaction, &self.forces).is_ok() {
+                    if recheck::witness(&self.cache, problem, self.lever, reaction, &self.forces)
+                        .is_ok()
+                    {
                         return FastAnswer::Stable;
                     }
                 }
@@ -436,7 +453,7 @@ impl EdgeSimplex {
         for (slot, &x) in self.basis.iter().zip(&self.x) {
             if slot.contact != ARTIFICIAL {
                 let lam = x.max(0.0) * self.scale;
-                let f = &mut self.forces[slot.contact];
+                let f = &mut self.forces[self.index[slot.contact]];
                 for (fk, wk) in f.iter_mut().zip(&slot.world) {
                     *fk += lam * wk;
                 }
