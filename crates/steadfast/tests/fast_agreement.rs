@@ -163,7 +163,7 @@ fn edge_simplex_and_face_matrix_agree_with_microlp_and_clarabel() {
     let models = models();
     let mut lp = EdgeSimplex::new();
     let (mut unknown, mut stable, mut disagree, mut clarabel_checks) = (0, 0, 0, 0);
-    let (mut face_queries, mut boundary) = (0, 0);
+    let (mut face_queries, mut boundary, mut microlp_wrong) = (0, 0, 0);
     let mut i = 0;
     while i < POLYHEDRAL {
         let m = models[rng.random_range(0..models.len())];
@@ -216,6 +216,7 @@ fn edge_simplex_and_face_matrix_agree_with_microlp_and_clarabel() {
                             "fast {a:?} vs microlp {reference} vs clarabel {v:?}: {p:?} {r:?}"
                         );
                         if !on_boundary {
+                            microlp_wrong += 1;
                             eprintln!("microlp disagrees (clarabel sides with fast): {a:?}");
                         }
                     }
@@ -251,7 +252,8 @@ fn edge_simplex_and_face_matrix_agree_with_microlp_and_clarabel() {
     }
     eprintln!(
         "{POLYHEDRAL} polyhedral: {stable} stable, {unknown} unknown (clarabel answers those), \
-         {disagree} boundary disagreements of {boundary} boundary loads, \
+         {disagree} disagreements with microlp ({microlp_wrong} off the boundary, where clarabel \
+         sided with the fast path) among {boundary} boundary loads, \
          {face_queries} face-matrix queries, {clarabel_checks} clarabel comparisons"
     );
     assert!(unknown * 1000 <= POLYHEDRAL, "too many unknowns: {unknown}");
