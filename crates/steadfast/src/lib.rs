@@ -26,9 +26,11 @@
 //! ```
 #![deny(missing_docs)]
 
+pub mod bench_instance;
 pub mod contact;
 pub mod dynamics;
 pub mod error;
+pub mod fast;
 pub mod loads;
 pub mod modules;
 pub mod motion;
