@@ -173,3 +173,162 @@ pub fn table(rows: &[BenchRow]) -> String {
     }
     s
 }
+
+/// The other benchmarks: percentage, guaranteed and motion analysis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Suite {
+    /// The potential check on the standard instance (the default).
+    Potential,
+    /// Exact PS of thesis Case 1, guaranteed stability at n_c = 64, Monte
+    /// Carlo with 10⁶ samples at n_c = 8.
+    Percentage,
+    /// Thesis Case 3 at h = 1 ms (10 001 instants): potential, percentage
+    /// and guaranteed stability at each, boundaries refined.
+    Motion,
+    /// `check_many` throughput on both cores.
+    Batch,
+}
+
+/// One timed task of the percentage, motion and batch suites.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct TaskRow {
+    /// `percentage`, `motion` or `batch`.
+    pub suite: &'static str,
+    /// What was timed.
+    pub task: String,
+    /// Median wall time of one run, µs.
+    pub median_us: f64,
+    /// For `batch`: checks per second.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub per_second: Option<f64>,
+}
+
+const CASE1: &str = include_str!("../../../scenarios/thesis/case1-torque.toml");
+const CASE3: &str = include_str!("../../../scenarios/thesis/case3-2c1l.toml");
+
+/// Runs a suite other than [`Suite::Potential`].
+pub fn run_suite(suite: Suite, samples: usize) -> Result<Vec<TaskRow>, String> {
+    use steadfast::motion::{AnalysisOptions, Complete, MotionScenario};
+    use steadfast::stability::{
+        guaranteed_stability, percentage_stability, Method, PercentageOptions,
+    };
+    use steadfast::GroundReaction;
+    let mut rows = Vec::new();
+    let mut push = |suite, task: &str, median_us, per_second| {
+        rows.push(TaskRow {
+            suite,
+            task: task.to_string(),
+            median_us,
+            per_second,
+        })
+    };
+    let err = |e: steadfast::Error| e.to_string();
+    match suite {
+        Suite::Potential => {}
+        Suite::Percentage => {
+            let sc: steadfast::scenario::Scenario =
+                toml::from_str(CASE1).map_err(|e| e.to_string())?;
+            let p = sc.problem().map_err(err)?;
+            let r = sc.reaction(&p).map_err(err)?;
+            let exact = PercentageOptions::with_method(Method::Exact);
+            let t = median_us(samples, 2000.0, || {
+                black_box(percentage_stability(&p, &r, &exact).ok());
+            });
+            push("percentage", "exact PS, thesis Case 1, pyramid:4", t, None);
+            // A light twist: guaranteed, so every vertex of V_N is examined.
+            let p64 = standard(64, FrictionModel::Pyramid { faces: 4 }).map_err(err)?;
+            let light = GroundReaction::new([0.0, 0.0, 5.0], [0.0, 0.0, 1e-6]).map_err(err)?;
+            let t = median_us(samples, 2000.0, || {
+                black_box(guaranteed_stability(&p64, &light).ok());
+            });
+            push(
+                "percentage",
+                "guaranteed stability, standard instance n_c = 64, pyramid:4 (all vertices)",
+                t,
+                None,
+            );
+            let p8 = standard(8, FrictionModel::Pyramid { faces: 4 }).map_err(err)?;
+            let twist = GroundReaction::new([0.0, 0.0, 5.0], [0.0, 0.0, 0.05]).map_err(err)?;
+            let mc = PercentageOptions::with_method(Method::MonteCarlo {
+                samples: 1_000_000,
+                seed: 1,
+            });
+            let t = median_us(samples.min(5), 0.0, || {
+                black_box(percentage_stability(&p8, &twist, &mc).ok());
+            });
+            push(
+                "percentage",
+                "Monte Carlo, 10^6 samples, standard instance n_c = 8, pyramid:4",
+                t,
+                None,
+            );
+        }
+        Suite::Motion => {
+            let sc: MotionScenario = toml::from_str(CASE3).map_err(|e| e.to_string())?;
+            let mut sc = sc;
+            sc.discretisation.h = Some(0.001);
+            sc.discretisation.n_d = None;
+            let model = sc.build().map_err(err)?;
+            let complete = Complete::default();
+            let options = AnalysisOptions::default();
+            let t = median_us(samples.min(11), 0.0, || {
+                black_box(model.analyze(&complete, &options).ok());
+            });
+            push(
+                "motion",
+                "thesis Case 3, h = 1 ms (10 001 instants), potential + exact PS + guaranteed",
+                t,
+                None,
+            );
+        }
+        Suite::Batch => {
+            let loads: Vec<GroundReaction> = (0..100_000)
+                .map(|k| {
+                    let a = k as f64 / 100_000.0 * std::f64::consts::TAU;
+                    GroundReaction {
+                        force: [0.2 + 0.6 * a.cos(), 0.1 + 0.6 * a.sin(), 5.0],
+                        moment: [
+                            0.02 * (3.0 * a).sin(),
+                            0.02 * (2.0 * a).cos(),
+                            0.05 * a.cos(),
+                        ],
+                    }
+                })
+                .collect();
+            for n in [4, 64, 256] {
+                let p = standard(n, FrictionModel::Pyramid { faces: 4 }).map_err(err)?;
+                let t = median_us(samples.min(5), 0.0, || {
+                    black_box(steadfast::fast::check_many(&p, &loads));
+                });
+                let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+                push(
+                    "batch",
+                    &format!(
+                        "check_many, 10^5 loads, standard instance n_c = {n}, {threads} threads"
+                    ),
+                    t,
+                    Some(loads.len() as f64 / (t * 1e-6)),
+                );
+            }
+        }
+    }
+    Ok(rows)
+}
+
+/// Task rows as an aligned text table.
+pub fn task_table(rows: &[TaskRow]) -> String {
+    let mut s = format!(
+        "{:<11}  {:>14}  {:>14}  task\n",
+        "suite", "median_us", "per_second"
+    );
+    for r in rows {
+        s.push_str(&format!(
+            "{:<11}  {:>14.3}  {:>14}  {}\n",
+            r.suite,
+            r.median_us,
+            r.per_second.map_or(String::new(), |x| format!("{x:.0}")),
+            r.task
+        ));
+    }
+    s
+}

@@ -1,6 +1,7 @@
 //! `steadfast`: thin command-line front end of the steadfast library.
 
 mod analyze;
+mod bench;
 mod check;
 mod input;
 mod output;
@@ -62,6 +63,34 @@ enum Command {
     },
     /// Stability of a motion: every instant, the intervals of each class.
     Analyze(analyze::AnalyzeArgs),
+    /// In-process timings (medians): the potential check on the standard
+    /// instance, or another suite.
+    Bench {
+        /// n_c values of the standard instance (square of side 0.06 m plus
+        /// grid-cell centres, loads (4.21), μ = 0.3).
+        #[arg(long, value_delimiter = ',', default_value = "4,64,256,1024")]
+        contacts: Vec<usize>,
+        /// Friction models, comma separated.
+        #[arg(long, value_delimiter = ',', value_parser = parse_model, default_value = "pyramid:4")]
+        friction: Vec<FrictionModel>,
+        /// Modes, comma separated.
+        #[arg(
+            long,
+            value_enum,
+            value_delimiter = ',',
+            default_value = "one-shot,repeated"
+        )]
+        mode: Vec<bench::Mode>,
+        /// Which benchmarks.
+        #[arg(long, value_enum, default_value_t = bench::Suite::Potential)]
+        suite: bench::Suite,
+        /// Timed samples per row (the median is reported).
+        #[arg(long, default_value_t = 31)]
+        samples: usize,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = Format::Table)]
+        format: Format,
+    },
 }
 
 fn parse_model(s: &str) -> Result<FrictionModel, String> {
@@ -82,6 +111,43 @@ impl From<steadfast::Error> for Failure {
     }
 }
 
+fn bench_command(
+    contacts: Vec<usize>,
+    friction: Vec<FrictionModel>,
+    modes: Vec<bench::Mode>,
+    suite: bench::Suite,
+    samples: usize,
+    format: Format,
+) -> Result<String, Failure> {
+    if samples == 0 {
+        return Err(Failure::Input("--samples: must be at least 1".into()));
+    }
+    if let Some(n) = contacts.iter().find(|&&n| n < 4) {
+        return Err(Failure::Input(format!(
+            "--contacts: the standard instance needs n_c ≥ 4, got {n}"
+        )));
+    }
+    if suite != bench::Suite::Potential {
+        let rows = bench::run_suite(suite, samples).map_err(Failure::Internal)?;
+        return match format {
+            Format::Json => output::json(&rows),
+            Format::Table => Ok(bench::task_table(&rows)),
+        };
+    }
+    let opts = bench::BenchOptions {
+        contacts,
+        friction,
+        modes,
+        samples,
+        ..bench::BenchOptions::default()
+    };
+    let rows = bench::run(&opts);
+    match format {
+        Format::Json => output::json(&rows),
+        Format::Table => Ok(bench::table(&rows)),
+    }
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
@@ -99,6 +165,14 @@ fn main() -> ExitCode {
         } => check::mu_min(&file, friction, format),
         Command::Efficiency { faces, format } => check::efficiency(&faces, format),
         Command::Analyze(args) => analyze::run(&args),
+        Command::Bench {
+            contacts,
+            friction,
+            mode,
+            suite,
+            samples,
+            format,
+        } => bench_command(contacts, friction, mode, suite, samples, format),
     };
     match result {
         Ok(text) => {

@@ -399,3 +399,42 @@ fn grid_without_a_spacing_is_bad_input() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--hs"));
 }
+
+#[test]
+fn bench_json_rows_have_the_documented_fields() {
+    let out = steadfast()
+        .args([
+            "bench",
+            "--contacts",
+            "4,8",
+            "--friction",
+            "pyramid:4,cone",
+            "--samples",
+            "1",
+            "--format",
+            "json",
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let rows = v.as_array().unwrap();
+    assert_eq!(rows.len(), 2 * 2 * 2);
+    for r in rows {
+        for k in [
+            "contacts",
+            "friction",
+            "mode",
+            "path",
+            "median_us",
+            "setup_us",
+        ] {
+            assert!(!r[k].is_null(), "{k} missing in {r}");
+        }
+    }
+    let out = steadfast()
+        .args(["bench", "--contacts", "3"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+}

@@ -7,9 +7,22 @@ use serde::Serialize;
 
 use crate::contact::ContactProblem;
 use crate::loads::GroundReaction;
-use crate::stability::{
-    guaranteed_stability, percentage_stability, potential_stability, PercentageOptions, Verdict,
-};
+use std::cell::RefCell;
+
+use crate::fast::EdgeSimplex;
+use crate::stability::{guaranteed_stability, percentage_stability, PercentageOptions, Verdict};
+
+thread_local! {
+    /// One simplex workspace per thread, so that assessing an instant does
+    /// not allocate one.
+    static SIMPLEX: RefCell<EdgeSimplex> = RefCell::new(EdgeSimplex::new());
+}
+
+/// Potential stability by the fast path (its evidence re-checked), with the
+/// general solver answering where the fast path cannot.
+fn potential(problem: &ContactProblem, reaction: &GroundReaction) -> Verdict {
+    SIMPLEX.with(|lp| lp.borrow_mut().verdict(problem, reaction))
+}
 
 /// What an [`InstantAssessor`] found at one instant.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -80,15 +93,16 @@ pub trait InstantAssessor {
     fn assess(&self, problem: &ContactProblem, reaction: &GroundReaction) -> Assessment;
 }
 
-/// Potential stability alone (the general solver, evidence re-checked):
-/// classes Unstable, Partial and Unknown; never Guaranteed.
+/// Potential stability alone (the fast path with the general solver behind
+/// it, evidence re-checked): classes Unstable, Partial and Unknown; never
+/// Guaranteed.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct PotentialOnly;
 
 impl InstantAssessor for PotentialOnly {
     fn assess(&self, problem: &ContactProblem, reaction: &GroundReaction) -> Assessment {
         Assessment {
-            potential: potential_stability(problem, reaction),
+            potential: potential(problem, reaction),
             percentage: None,
             guaranteed: None,
         }
@@ -109,7 +123,7 @@ pub struct Complete {
 
 impl InstantAssessor for Complete {
     fn assess(&self, problem: &ContactProblem, reaction: &GroundReaction) -> Assessment {
-        let potential = potential_stability(problem, reaction);
+        let potential = potential(problem, reaction);
         let set = problem.contacts();
         if !set.is_planar_ground() || set.len() < 4 {
             return Assessment {
