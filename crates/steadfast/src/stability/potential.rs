@@ -111,7 +111,8 @@ impl PotentialSolver for Clarabel {
     }
 
     fn solve(&self, problem: &ContactProblem, reaction: &GroundReaction) -> RawOutcome {
-        let (s, l) = (load_scale(problem, reaction), problem.lever());
+        let l = problem.lever();
+        let s = scale_with_lever(reaction, l);
         if s == 0.0 {
             return RawOutcome::Feasible(vec![[0.0; 3]; problem.contacts().len()]);
         }
@@ -202,7 +203,12 @@ pub fn verify(problem: &ContactProblem, reaction: &GroundReaction, raw: RawOutco
 
 /// The load's scale s = max(‖F_R‖, ‖M_O‖/L_O) in newtons; 0 for no load.
 pub fn load_scale(problem: &ContactProblem, reaction: &GroundReaction) -> f64 {
-    norm(reaction.force).max(norm(reaction.moment) / problem.lever())
+    scale_with_lever(reaction, problem.lever())
+}
+
+/// [`load_scale`] with L_O already known (it costs n_c square roots).
+fn scale_with_lever(reaction: &GroundReaction, lever: f64) -> f64 {
+    norm(reaction.force).max(norm(reaction.moment) / lever)
 }
 
 fn scaled_load(r: &GroundReaction, s: f64, l: f64) -> [f64; 6] {
@@ -221,18 +227,27 @@ fn scaled_load(r: &GroundReaction, s: f64, l: f64) -> [f64; 6] {
 /// Largest violation of one contact's friction model by local force
 /// (λ₁, λ₂, λₙ): positive means outside, in newtons.
 pub fn friction_violation(model: FrictionModel, frame: &ContactFrame, local: [f64; 3]) -> f64 {
+    violation(model, &model.facet_normals(), frame, local)
+}
+
+/// [`friction_violation`] with the model's facet normals computed once.
+fn violation(
+    model: FrictionModel,
+    normals: &[[f64; 2]],
+    frame: &ContactFrame,
+    local: [f64; 3],
+) -> f64 {
     let [l1, l2, ln] = local;
-    let mut v = -ln;
+    let v = -ln;
     match model {
-        FrictionModel::Cone => v = v.max(l1.hypot(l2) - frame.mu * ln),
+        FrictionModel::Cone => v.max(l1.hypot(l2) - frame.mu * ln),
         _ => {
             let c = frame.mu * model.apothem();
-            for a in model.facet_normals() {
-                v = v.max(a[0] * l1 + a[1] * l2 - c * ln);
-            }
+            normals
+                .iter()
+                .fold(v, |v, a| v.max(a[0] * l1 + a[1] * l2 - c * ln))
         }
     }
-    v
 }
 
 /// Re-checks witness forces: (4.7) holds and every force is admissible, to
@@ -256,14 +271,15 @@ pub fn check_witness(
     let l = problem.lever();
     let fmax = forces.iter().map(|f| norm(*f)).fold(0.0, f64::max);
     let tol = TOLERANCE
-        * load_scale(problem, reaction)
+        * scale_with_lever(reaction, l)
             .max(fmax)
             .max(f64::MIN_POSITIVE);
     let (mut f_sum, mut m_sum) = ([0.0; 3], [0.0; 3]);
+    let normals = problem.model().facet_normals();
     for (i, (fr, f)) in frames.iter().zip(forces).enumerate() {
         f_sum = add(f_sum, *f);
         m_sum = add(m_sum, cross(sub(fr.position, problem.origin()), *f));
-        let v = friction_violation(problem.model(), fr, fr.local(*f));
+        let v = violation(problem.model(), &normals, fr, fr.local(*f));
         if v > tol {
             return Err(format!(
                 "contact {i} violates {} by {v:.3e} N",
@@ -306,7 +322,7 @@ pub fn check_certificate(
     let dot6 = |a: &[f64; 6], f: [f64; 3], m: [f64; 3]| {
         a[0] * f[0] + a[1] * f[1] + a[2] * f[2] + a[3] * m[0] + a[4] * m[1] + a[5] * m[2]
     };
-    let s = load_scale(problem, reaction);
+    let s = scale_with_lever(reaction, l);
     let value = dot6(&c, reaction.force, reaction.moment);
     if value >= -TOLERANCE * s || s == 0.0 {
         return Err(format!(
@@ -314,17 +330,14 @@ pub fn check_certificate(
         ));
     }
     let model = problem.model();
+    let edges = model.edges();
     for (i, fr) in problem.contacts().frames().iter().enumerate() {
         let r = sub(fr.position, problem.origin());
         // u = W_iᵀc in the contact's local frame.
-        let u: Vec<f64> = [fr.t1, fr.t2, fr.normal]
-            .iter()
-            .map(|&e| dot6(&c, e, cross(r, e)))
-            .collect();
+        let u = [fr.t1, fr.t2, fr.normal].map(|e| dot6(&c, e, cross(r, e)));
         let worst = match model {
             FrictionModel::Cone => u[2] - fr.mu * u[0].hypot(u[1]),
-            _ => model
-                .edges()
+            _ => edges
                 .iter()
                 .map(|e| (u[2] + fr.mu * (e[0] * u[0] + e[1] * u[1])) / (1.0 + fr.mu))
                 .fold(u[2], f64::min),
