@@ -17,34 +17,34 @@ use crate::Failure;
 
 #[derive(Serialize)]
 #[allow(non_snake_case)]
-struct LoadsOut {
-    F_R: [f64; 3],
-    M_O: [f64; 3],
-    reference_point: [f64; 3],
+pub(crate) struct LoadsOut {
+    pub F_R: [f64; 3],
+    pub M_O: [f64; 3],
+    pub reference_point: [f64; 3],
 }
 
 #[derive(Serialize)]
-struct PotentialOut {
-    friction: String,
+pub(crate) struct PotentialOut {
+    pub friction: String,
     #[serde(flatten)]
-    verdict: Verdict,
-    solver: &'static str,
-    tolerance: f64,
+    pub verdict: Verdict,
+    pub solver: &'static str,
+    pub tolerance: f64,
 }
 
 #[derive(Serialize)]
-struct CheckOut {
+pub(crate) struct CheckOut {
     #[serde(skip_serializing_if = "Option::is_none")]
-    scenario: Option<String>,
-    contacts: usize,
-    loads: LoadsOut,
-    potential: PotentialOut,
-    margin: Option<f64>,
-    margin_norm: &'static str,
-    mu_min: Option<f64>,
-    mu_min_status: &'static str,
+    pub scenario: Option<String>,
+    pub contacts: usize,
+    pub loads: LoadsOut,
+    pub potential: PotentialOut,
+    pub margin: Option<f64>,
+    pub margin_norm: &'static str,
+    pub mu_min: Option<f64>,
+    pub mu_min_status: &'static str,
     #[serde(skip_serializing_if = "Option::is_none")]
-    bounds: Option<Vec<PotentialOut>>,
+    pub bounds: Option<Vec<PotentialOut>>,
 }
 
 const MARGIN_NORM: &str =
@@ -84,6 +84,19 @@ pub fn check(
     bounds: bool,
     format: Format,
 ) -> Result<String, Failure> {
+    let (_, problem, _, out) = check_out(file, friction, bounds)?;
+    match format {
+        Format::Json => json(&out),
+        Format::Table => Ok(check_table(&out, &problem)),
+    }
+}
+
+/// What `check` reports, as data (`report` renders the same result).
+pub(crate) fn check_out(
+    file: &str,
+    friction: Option<FrictionModel>,
+    bounds: bool,
+) -> Result<(Scenario, ContactProblem, GroundReaction, CheckOut), Failure> {
     let (sc, problem, reaction) = load(file, friction)?;
     let pot = potential(&problem, &reaction);
     let margin = match robustness_margin(&problem, &reaction, &pot.verdict) {
@@ -117,10 +130,7 @@ pub fn check(
         mu_min_status,
         bounds,
     };
-    match format {
-        Format::Json => json(&out),
-        Format::Table => Ok(check_table(&out, &problem)),
-    }
+    Ok((sc, problem, reaction, out))
 }
 
 fn verdict_line(p: &PotentialOut) -> String {

@@ -3,6 +3,8 @@
 mod check;
 mod input;
 mod output;
+mod plot;
+mod report;
 
 use std::process::ExitCode;
 
@@ -56,6 +58,58 @@ enum Command {
         #[arg(long, value_enum, default_value_t = Format::Table)]
         format: Format,
     },
+    /// SVG figures (standard output unless -o).
+    #[command(subcommand)]
+    Plot(PlotCommand),
+    /// A self-contained HTML report of a static scenario: DIR/report.html
+    /// and DIR/result.json (the output of `check --bounds --format json`).
+    Report {
+        /// Scenario file (.toml, or .json).
+        file: String,
+        /// Output directory (created if missing).
+        #[arg(short, long)]
+        out: String,
+        /// Friction model overriding the scenario's.
+        #[arg(long, value_parser = parse_model)]
+        friction: Option<FrictionModel>,
+    },
+}
+
+#[derive(Subcommand)]
+enum PlotCommand {
+    /// η vs number of faces, inscribed and outer pyramids (Fig. 4.6).
+    Efficiency {
+        /// Output file (.svg); standard output if omitted.
+        #[arg(short, long)]
+        out: Option<String>,
+        /// Numbers of faces, comma separated (even, ≥ 4).
+        #[arg(long, value_delimiter = ',', default_value = plot::DEFAULT_FACES)]
+        faces: Vec<usize>,
+    },
+    /// μ_min vs number of faces of a scenario, the cone as a line (Fig. 4.11).
+    MuMin {
+        /// Scenario file (.toml, or .json).
+        file: String,
+        /// Output file (.svg); standard output if omitted.
+        #[arg(short, long)]
+        out: Option<String>,
+        /// Numbers of faces, comma separated (even, ≥ 4).
+        #[arg(long, value_delimiter = ',', default_value = plot::DEFAULT_FACES)]
+        faces: Vec<usize>,
+    },
+    /// Potential-check time vs number of contacts, measured now (Fig. 4.8).
+    Timing {
+        /// Output file (.svg); standard output if omitted.
+        #[arg(short, long)]
+        out: Option<String>,
+        /// Numbers of contacts n_c, comma separated (4 ≤ n_c ≤ 1024).
+        #[arg(long, value_delimiter = ',', default_value = "4,16,64,256")]
+        contacts: Vec<usize>,
+        /// Friction models, comma separated.
+        #[arg(long, value_delimiter = ',', value_parser = parse_model,
+              default_value = "pyramid:4,pyramid:8,outer:8,cone")]
+        friction: Vec<FrictionModel>,
+    },
 }
 
 fn parse_model(s: &str) -> Result<FrictionModel, String> {
@@ -91,6 +145,22 @@ fn main() -> ExitCode {
             format,
         } => check::mu_min(&file, friction, format),
         Command::Efficiency { faces, format } => check::efficiency(&faces, format),
+        Command::Plot(PlotCommand::Efficiency { out, faces }) => {
+            plot::efficiency(&faces, out.as_deref())
+        }
+        Command::Plot(PlotCommand::MuMin { file, out, faces }) => {
+            plot::mu_min(&file, &faces, out.as_deref())
+        }
+        Command::Plot(PlotCommand::Timing {
+            out,
+            contacts,
+            friction,
+        }) => plot::timing(&contacts, &friction, out.as_deref()),
+        Command::Report {
+            file,
+            out,
+            friction,
+        } => report::report(&file, friction, &out),
     };
     match result {
         Ok(text) => {

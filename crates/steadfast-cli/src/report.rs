@@ -1,0 +1,319 @@
+//! `steadfast report FILE -o DIR`: one self-contained HTML page (inline CSS
+//! and SVG, no scripts, no links to other files) and the `check` JSON.
+
+use std::fmt::Write;
+use std::path::Path;
+
+use steadfast::contact::ContactProblem;
+use steadfast::scenario::Scenario;
+use steadfast::stability::{MuMin, Verdict};
+use steadfast::FrictionModel;
+
+use crate::check::{check_out, CheckOut, PotentialOut};
+use crate::output::{json, num, vec};
+use crate::plot::{self, svg};
+use crate::Failure;
+
+/// Writes `DIR/report.html` and `DIR/result.json`.
+pub fn report(file: &str, friction: Option<FrictionModel>, dir: &str) -> Result<String, Failure> {
+    let (sc, problem, reaction, out) = check_out(file, friction, true)?;
+    let result = json(&out)?;
+    let faces: Vec<usize> = (4..=20).step_by(2).collect();
+    let rows = plot::mu_min_rows(&problem, &reaction, &faces)?;
+    let mu_svg = svg::mu_min_svg(&plot::mu_min_plot(&rows, plot::scenario_title(&sc, file)))?;
+    let page = html(&Page {
+        file,
+        scenario: &sc,
+        problem: &problem,
+        out: &out,
+        mu_rows: &rows,
+        figures: &[("μ_min vs number of faces", &mu_svg)],
+    });
+    let dir_path = Path::new(dir);
+    std::fs::create_dir_all(dir_path)
+        .map_err(|e| Failure::Input(format!("{dir}: cannot create: {e}")))?;
+    for (name, text) in [("report.html", &page), ("result.json", &result)] {
+        let path = dir_path.join(name);
+        std::fs::write(&path, text)
+            .map_err(|e| Failure::Input(format!("{}: cannot write: {e}", path.display())))?;
+    }
+    Ok(format!(
+        "wrote {}/report.html and {}/result.json\n",
+        dir.trim_end_matches('/'),
+        dir.trim_end_matches('/')
+    ))
+}
+
+/// Everything the page shows.
+struct Page<'a> {
+    file: &'a str,
+    scenario: &'a Scenario,
+    problem: &'a ContactProblem,
+    out: &'a CheckOut,
+    mu_rows: &'a [(FrictionModel, MuMin)],
+    /// (caption, SVG text).
+    figures: &'a [(&'a str, &'a str)],
+}
+
+/// HTML text with `<`, `>`, `&` and quotes escaped.
+fn esc(s: &str) -> String {
+    let mut o = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '<' => o.push_str("&lt;"),
+            '>' => o.push_str("&gt;"),
+            '&' => o.push_str("&amp;"),
+            '"' => o.push_str("&quot;"),
+            '\'' => o.push_str("&#39;"),
+            c => o.push(c),
+        }
+    }
+    o
+}
+
+/// A table with a header row; cells are escaped.
+fn table(head: &[&str], rows: &[Vec<String>]) -> String {
+    let mut s = String::from("<table>\n<tr>");
+    for h in head {
+        let _ = write!(s, "<th>{}</th>", esc(h));
+    }
+    s.push_str("</tr>\n");
+    for r in rows {
+        s.push_str("<tr>");
+        for c in r {
+            let _ = write!(s, "<td>{}</td>", esc(c));
+        }
+        s.push_str("</tr>\n");
+    }
+    s.push_str("</table>\n");
+    s
+}
+
+/// Inline SVG: HTML puts `<svg>` in the SVG namespace by itself, so the
+/// namespace URL (the page's only `http:` string) is dropped.
+fn inline_svg(svg: &str) -> String {
+    svg.replacen(r#" xmlns="http://www.w3.org/2000/svg""#, "", 1)
+}
+
+fn verdict_word(v: &Verdict) -> (&'static str, &'static str) {
+    match v {
+        Verdict::Stable { .. } => ("stable", "potentially stable"),
+        Verdict::Unstable { .. } => ("unstable", "not potentially stable"),
+        Verdict::Unknown { .. } => ("unknown", "unknown"),
+    }
+}
+
+/// The evidence of one verdict: witness forces, certificate or reason.
+fn evidence(p: &PotentialOut, problem: &ContactProblem) -> String {
+    match &p.verdict {
+        Verdict::Stable { forces } => {
+            let rows: Vec<Vec<String>> = forces
+                .iter()
+                .zip(problem.contacts().frames())
+                .enumerate()
+                .map(|(i, (f, c))| {
+                    vec![
+                        format!("P{}", i + 1),
+                        vec(&c.position),
+                        num(f[0]),
+                        num(f[1]),
+                        num(f[2]),
+                    ]
+                })
+                .collect();
+            format!(
+                "<p>Witness contact forces (ground frame), re-checked against the \
+                 equilibrium and friction constraints to a relative tolerance of {:e}:</p>\n{}",
+                p.tolerance,
+                table(
+                    &["contact", "position (m)", "Fx (N)", "Fy (N)", "Fz (N)"],
+                    &rows
+                )
+            )
+        }
+        Verdict::Unstable { certificate } => {
+            let c = &certificate.direction;
+            format!(
+                "<p>Farkas certificate, re-checked: a wrench direction c with c·W ≥ 0 for \
+                 every admissible contact wrench W about O, yet c·w &lt; 0 for the load.</p>\n{}",
+                table(
+                    &["c_F", "c_M", "c·w (N)"],
+                    &[vec![
+                        vec(&c[..3]),
+                        vec(&c[3..]),
+                        num(certificate.load_value)
+                    ]]
+                )
+            )
+        }
+        Verdict::Unknown { reason } => {
+            format!("<p>The solver could not decide: {}</p>\n", esc(reason))
+        }
+    }
+}
+
+fn mu_text(m: &MuMin) -> String {
+    match m {
+        MuMin::Value(v) => format!("{v:.6}"),
+        MuMin::Never => "none suffices".into(),
+        MuMin::Unknown(_) => "unknown".into(),
+    }
+}
+
+const CSS: &str = "\
+body{font-family:system-ui,sans-serif;max-width:960px;margin:2em auto;padding:0 1em;color:#222;line-height:1.45}
+h1{font-size:1.6em;margin-bottom:.2em}h2{font-size:1.25em;margin-top:1.6em;border-bottom:1px solid #ccc}
+table{border-collapse:collapse;margin:.6em 0}th,td{border:1px solid #ccc;padding:.25em .6em;text-align:left}
+th{background:#f2f2f2}td{font-variant-numeric:tabular-nums}
+.verdict{display:inline-block;padding:.3em .8em;border-radius:4px;font-weight:bold}
+.stable{background:#d9f0d3;color:#1b7837}.unstable{background:#fddbc7;color:#b2182b}.unknown{background:#eee;color:#555}
+figure{margin:1em 0}figure svg{max-width:100%;height:auto;border:1px solid #eee}
+.muted{color:#666;font-size:.9em}";
+
+fn html(p: &Page) -> String {
+    let out = p.out;
+    let sc = p.scenario;
+    let title = plot::scenario_title(sc, p.file);
+    let mut s = String::new();
+    let _ = write!(
+        s,
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
+         <title>steadfast report: {t}</title>\n<style>\n{CSS}\n</style>\n</head>\n<body>\n\
+         <h1>{t}</h1>\n<p class=\"muted\">steadfast {v} report of <code>{f}</code></p>\n",
+        t = esc(&title),
+        v = env!("CARGO_PKG_VERSION"),
+        f = esc(p.file),
+    );
+
+    s.push_str("<h2>Scenario</h2>\n");
+    if let Some(d) = &sc.description {
+        let _ = writeln!(s, "<p>{}</p>", esc(d));
+    }
+    s.push_str(&table(
+        &["quantity", "value"],
+        &[
+            vec!["common μ".into(), num(sc.mu)],
+            vec!["friction model".into(), out.potential.friction.clone()],
+            vec!["contacts n_c".into(), out.contacts.to_string()],
+            vec![
+                "reference point O (m)".into(),
+                vec(&out.loads.reference_point),
+            ],
+        ],
+    ));
+    let contacts: Vec<Vec<String>> = p
+        .problem
+        .contacts()
+        .frames()
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            vec![
+                format!("P{}", i + 1),
+                vec(&c.position),
+                vec(&c.normal),
+                num(c.mu),
+            ]
+        })
+        .collect();
+    s.push_str(&table(
+        &["contact", "position (m)", "inward normal", "μ"],
+        &contacts,
+    ));
+
+    s.push_str("<h2>Loads</h2>\n<p>The ground reaction (thesis eq. 4.1), about O.</p>\n");
+    let (f, m) = (&out.loads.F_R, &out.loads.M_O);
+    s.push_str(&table(
+        &["", "x", "y", "z"],
+        &[
+            vec!["F_R (N)".into(), num(f[0]), num(f[1]), num(f[2])],
+            vec!["M_O (N·m)".into(), num(m[0]), num(m[1]), num(m[2])],
+        ],
+    ));
+
+    let (class, word) = verdict_word(&out.potential.verdict);
+    let _ = write!(
+        s,
+        "<h2>Potential stability</h2>\n<p><span class=\"verdict {class}\">{word}</span> \
+         under {} (solver {})</p>\n",
+        esc(&out.potential.friction),
+        esc(out.potential.solver)
+    );
+    s.push_str(&evidence(&out.potential, p.problem));
+
+    s.push_str("<h2>Margin and μ_min</h2>\n");
+    s.push_str(&table(
+        &["quantity", "value", "meaning"],
+        &[
+            vec![
+                "robustness margin ε".into(),
+                out.margin.map_or("unknown".into(), num),
+                out.margin_norm.into(),
+            ],
+            vec![
+                "μ_min".into(),
+                match out.mu_min {
+                    Some(v) => format!("{v:.6}"),
+                    None => out.mu_min_status.into(),
+                },
+                format!(
+                    "smallest common μ that keeps the body still under {}",
+                    out.potential.friction
+                ),
+            ],
+        ],
+    ));
+
+    if let Some(bounds) = &out.bounds {
+        s.push_str(
+            "<h2>Bounds by friction model</h2>\n<p>The inscribed pyramid says “stable” only \
+             when truly stable, the outer one says “unstable” only when truly unstable.</p>\n",
+        );
+        let rows: Vec<Vec<String>> = bounds
+            .iter()
+            .map(|b| {
+                let ev = match &b.verdict {
+                    Verdict::Stable { .. } => "witness forces re-checked".to_string(),
+                    Verdict::Unstable { certificate } => {
+                        format!("certificate, c·w = {} N", num(certificate.load_value))
+                    }
+                    Verdict::Unknown { reason } => reason.clone(),
+                };
+                vec![b.friction.clone(), verdict_word(&b.verdict).1.into(), ev]
+            })
+            .collect();
+        s.push_str(&table(&["model", "verdict", "evidence"], &rows));
+    }
+
+    s.push_str("<h2>μ_min by friction model</h2>\n");
+    let mut by_faces: Vec<Vec<String>> = Vec::new();
+    let mut cone = String::from("–");
+    for (model, mu) in p.mu_rows {
+        match model {
+            FrictionModel::Pyramid { faces } => {
+                by_faces.push(vec![faces.to_string(), mu_text(mu), String::new()])
+            }
+            FrictionModel::Outer { faces } => {
+                if let Some(r) = by_faces.iter_mut().find(|r| r[0] == faces.to_string()) {
+                    r[2] = mu_text(mu);
+                }
+            }
+            FrictionModel::Cone => cone = mu_text(mu),
+        }
+    }
+    let _ = writeln!(s, "<p>Exact cone: μ_min = {}</p>", esc(&cone));
+    s.push_str(&table(
+        &["faces N", "μ_min inscribed pyramid", "μ_min outer pyramid"],
+        &by_faces,
+    ));
+    for (caption, svg) in p.figures {
+        let _ = write!(
+            s,
+            "<figure>\n{}<figcaption>{}</figcaption>\n</figure>\n",
+            inline_svg(svg),
+            esc(caption)
+        );
+    }
+    s.push_str("</body>\n</html>\n");
+    s
+}
