@@ -4,7 +4,7 @@
 use plotters::prelude::*;
 
 use super::colour::{CONE, INSCRIBED, OUTER, PALETTE};
-use super::{extent, finite, padded, render, titled, PlotError, FONT};
+use super::{extent, finite, headroom, padded, render, titled, PlotError, FONT};
 
 /// η of the inscribed and the outer pyramid with `faces` faces.
 #[derive(Clone, Debug, PartialEq)]
@@ -39,7 +39,7 @@ pub fn efficiency_svg(rows: &[EfficiencyRow]) -> Result<String, PlotError> {
             .margin(15)
             .x_label_area_size(45)
             .y_label_area_size(60)
-            .build_cartesian_2d(padded(nlo, nhi, 0.05), padded(ylo, yhi, 0.08))?;
+            .build_cartesian_2d(padded(nlo, nhi, 0.05), headroom(ylo, yhi))?;
         chart
             .configure_mesh()
             .x_desc("number of pyramid faces N (–)")
@@ -146,7 +146,7 @@ pub fn mu_min_svg(p: &MuMinPlot) -> Result<String, PlotError> {
             .margin(15)
             .x_label_area_size(45)
             .y_label_area_size(70)
-            .build_cartesian_2d(padded(nlo, nhi, 0.05), padded(ylo, yhi, 0.15))?;
+            .build_cartesian_2d(padded(nlo, nhi, 0.05), headroom(ylo, yhi))?;
         chart
             .configure_mesh()
             .x_desc("number of pyramid faces N (–)")

@@ -148,6 +148,13 @@ fn padded(lo: f64, hi: f64, frac: f64) -> Range<f64> {
     (lo - frac * span)..(hi + frac * span)
 }
 
+/// Like [`padded`], with room at the top for an in-chart legend.
+fn headroom(lo: f64, hi: f64) -> Range<f64> {
+    let r = padded(lo, hi, 0.08);
+    let span = r.end - r.start;
+    r.start..(r.end + 0.45 * span)
+}
+
 /// The smallest and largest of `xs` (`(+inf, -inf)` when empty).
 fn extent(xs: impl IntoIterator<Item = f64>) -> (f64, f64) {
     xs.into_iter()
@@ -163,4 +170,38 @@ fn finite(field: impl FnOnce() -> String, x: f64) -> Result<(), PlotError> {
     } else {
         Err(PlotError(format!("{}: not a finite number ({x})", field())))
     }
+}
+
+/// A legend entry's sample.
+#[derive(Clone, Copy)]
+enum Mark {
+    /// A line segment.
+    Line(ShapeStyle),
+    /// A filled square.
+    Swatch(ShapeStyle),
+    /// A filled circle.
+    Dot(RGBColor),
+}
+
+/// A legend drawn beside the chart, in its own column, so that it never
+/// hides data (figures whose data fill the plotting area).
+fn side_legend(
+    area: &DrawingArea<SVGBackend<'_>, Shift>,
+    entries: &[(Mark, String)],
+) -> Result<(), PlotError> {
+    let left = Pos::new(HPos::Left, VPos::Center);
+    for (i, (mark, label)) in entries.iter().enumerate() {
+        let y = 30 + 22 * i as i32;
+        match *mark {
+            Mark::Line(s) => area.draw(&PathElement::new([(4, y), (26, y)], s))?,
+            Mark::Swatch(s) => area.draw(&Rectangle::new([(6, y - 7), (24, y + 7)], s))?,
+            Mark::Dot(c) => area.draw(&Circle::new((15, y), 4, c.filled()))?,
+        }
+        area.draw(&Text::new(
+            label.clone(),
+            (32, y),
+            TextStyle::from((FONT, 14).into_font()).pos(left),
+        ))?;
+    }
+    Ok(())
 }

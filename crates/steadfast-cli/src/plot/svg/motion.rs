@@ -4,7 +4,7 @@
 use plotters::prelude::*;
 
 use super::colour::{PARTIAL, STABLE, UNSTABLE, XYZ};
-use super::{extent, finite, padded, render, titled, PlotError, FONT};
+use super::{extent, finite, padded, render, side_legend, titled, Mark, PlotError, FONT};
 
 /// How stable the body is over an interval of the motion.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -124,11 +124,15 @@ pub fn motion_svg(p: &MotionPlot) -> Result<String, PlotError> {
     check(p)?;
     let (t0, t1) = extent(p.t.iter().copied());
     let trange = padded(t0, t1, 0.0);
-    render((900, 1000), |root| {
+    render((950, 1000), |root| {
         let area = titled(root, "Stability over a motion", &p.subtitle)?;
-        let panels = area.split_evenly((3, 1));
+        let panels: Vec<_> = area
+            .split_evenly((3, 1))
+            .into_iter()
+            .map(|a| a.split_horizontally(770))
+            .collect();
 
-        let mut ps = ChartBuilder::on(&panels[0])
+        let mut ps = ChartBuilder::on(&panels[0].0)
             .caption("percentage stability PS(t)", (FONT, 17))
             .margin(12)
             .x_label_area_size(40)
@@ -144,11 +148,7 @@ pub fn motion_svg(p: &MotionPlot) -> Result<String, PlotError> {
             let c = class.colour();
             ps.draw_series(p.intervals.iter().filter(move |iv| iv.class == class).map(
                 move |iv| Rectangle::new([(iv.start, 0.0), (iv.end, 105.0)], c.mix(0.25).filled()),
-            ))?
-            .label(class.label())
-            .legend(move |(x, y)| {
-                Rectangle::new([(x, y - 6), (x + 20, y + 6)], c.mix(0.25).filled())
-            });
+            ))?;
         }
         // One line per run of known values: unknown steps leave a gap.
         let mut runs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
@@ -160,20 +160,17 @@ pub fn motion_svg(p: &MotionPlot) -> Result<String, PlotError> {
             }
         }
         runs.retain(|r| !r.is_empty());
-        for (k, run) in runs.into_iter().enumerate() {
-            let s = ps.draw_series(LineSeries::new(run, BLACK.stroke_width(2)))?;
-            if k == 0 {
-                s.label("PS(t)").legend(|(x, y)| {
-                    PathElement::new([(x, y), (x + 20, y)], BLACK.stroke_width(2))
-                });
-            }
+        for run in runs {
+            ps.draw_series(LineSeries::new(run, BLACK.stroke_width(2)))?;
         }
-        ps.configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
-            .background_style(WHITE.mix(0.9))
-            .border_style(BLACK)
-            .label_font((FONT, 13))
-            .draw()?;
+        let mut entries = vec![(Mark::Line(BLACK.stroke_width(2)), "PS(t)".to_string())];
+        for class in StabilityClass::ALL {
+            entries.push((
+                Mark::Swatch(class.colour().mix(0.25).filled()),
+                class.label().to_string(),
+            ));
+        }
+        side_legend(&panels[0].1, &entries)?;
 
         for (panel, (series, what, unit, names)) in panels[1..].iter().zip([
             (
@@ -190,7 +187,7 @@ pub fn motion_svg(p: &MotionPlot) -> Result<String, PlotError> {
             ),
         ]) {
             let (lo, hi) = extent(series.iter().flatten().copied());
-            let mut chart = ChartBuilder::on(panel)
+            let mut chart = ChartBuilder::on(&panel.0)
                 .caption(what, (FONT, 17))
                 .margin(12)
                 .x_label_area_size(40)
@@ -203,25 +200,16 @@ pub fn motion_svg(p: &MotionPlot) -> Result<String, PlotError> {
                 .axis_desc_style((FONT, 15))
                 .label_style((FONT, 13))
                 .draw()?;
+            let mut entries = Vec::new();
             for (k, name) in names.iter().enumerate() {
                 let c = XYZ[k];
-                chart
-                    .draw_series(LineSeries::new(
-                        p.t.iter().zip(series.iter()).map(|(&t, v)| (t, v[k])),
-                        c.stroke_width(2),
-                    ))?
-                    .label(*name)
-                    .legend(move |(x, y)| {
-                        PathElement::new([(x, y), (x + 20, y)], c.stroke_width(2))
-                    });
+                chart.draw_series(LineSeries::new(
+                    p.t.iter().zip(series.iter()).map(|(&t, v)| (t, v[k])),
+                    c.stroke_width(2),
+                ))?;
+                entries.push((Mark::Line(c.stroke_width(2)), name.to_string()));
             }
-            chart
-                .configure_series_labels()
-                .position(SeriesLabelPosition::UpperRight)
-                .background_style(WHITE.mix(0.9))
-                .border_style(BLACK)
-                .label_font((FONT, 13))
-                .draw()?;
+            side_legend(&panel.1, &entries)?;
         }
         Ok(())
     })

@@ -4,7 +4,7 @@
 use plotters::prelude::*;
 
 use super::colour::{STABLE, STABLE_EDGE, STABLE_REGION, UNSTABLE, VALID, VALID_EDGE};
-use super::{extent, finite, padded, render, titled, PlotError, FONT};
+use super::{extent, finite, padded, render, side_legend, titled, Mark, PlotError, FONT};
 
 /// A grid point of the normal-force parameter space and its class.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -76,6 +76,26 @@ fn check_points2(field: &str, pts: &[[f64; 2]]) -> Result<(), PlotError> {
     Ok(())
 }
 
+/// The legend column shared by both forms.
+fn legend_entries(empty_s: bool, percentage: Option<f64>) -> Vec<(Mark, String)> {
+    vec![
+        (
+            Mark::Swatch(VALID.filled()),
+            "V_N, valid normal-force distributions".into(),
+        ),
+        (
+            Mark::Swatch(STABLE_REGION.filled()),
+            if empty_s {
+                "S = ∅: no stable distribution".into()
+            } else {
+                s_label(percentage)
+            },
+        ),
+        (Mark::Dot(STABLE), "stable grid point".into()),
+        (Mark::Dot(UNSTABLE), "unstable grid point".into()),
+    ]
+}
+
 /// Fig. 6.3 for n_z = 2.
 pub fn region_svg(p: &RegionPlot) -> Result<String, PlotError> {
     if p.valid.len() < 3 {
@@ -94,8 +114,9 @@ pub fn region_svg(p: &RegionPlot) -> Result<String, PlotError> {
     let xy = |v: &[f64; 2]| (v[0], v[1]);
     let closed =
         |vs: &[[f64; 2]]| -> Vec<(f64, f64)> { vs.iter().chain(vs.first()).map(xy).collect() };
-    render((700, 650), |root| {
+    render((950, 650), |root| {
         let area = titled(root, TITLE, &p.subtitle)?;
+        let (area, legend) = area.split_horizontally(640);
         let mut chart = ChartBuilder::on(&area)
             .margin(15)
             .x_label_area_size(45)
@@ -108,91 +129,34 @@ pub fn region_svg(p: &RegionPlot) -> Result<String, PlotError> {
             .axis_desc_style((FONT, 16))
             .label_style((FONT, 14))
             .draw()?;
-        chart
-            .draw_series(std::iter::once(Polygon::new(
-                p.valid.iter().map(xy).collect::<Vec<_>>(),
-                VALID.filled(),
-            )))?
-            .label("V_N, valid normal-force distributions")
-            .legend(|(x, y)| Rectangle::new([(x, y - 6), (x + 20, y + 6)], VALID.filled()));
+        chart.draw_series(std::iter::once(Polygon::new(
+            p.valid.iter().map(xy).collect::<Vec<_>>(),
+            VALID.filled(),
+        )))?;
         chart.draw_series(std::iter::once(PathElement::new(
             closed(&p.valid),
             VALID_EDGE.stroke_width(2),
         )))?;
-        // S may be degenerate (a point or an edge) or empty.
-        let label = s_label(p.percentage);
-        let swatch = |(x, y): (i32, i32)| {
-            Rectangle::new([(x, y - 6), (x + 20, y + 6)], STABLE_REGION.filled())
-        };
-        match p.stable.len() {
-            0 => {
-                chart
-                    .draw_series(std::iter::empty::<Polygon<(f64, f64)>>())?
-                    .label("S = ∅: no stable distribution")
-                    .legend(swatch);
-            }
-            1 | 2 => {
-                chart
-                    .draw_series(std::iter::once(PathElement::new(
-                        closed(&p.stable),
-                        STABLE_EDGE.stroke_width(3),
-                    )))?
-                    .label(label)
-                    .legend(swatch);
-            }
-            _ => {
-                chart
-                    .draw_series(std::iter::once(Polygon::new(
-                        p.stable.iter().map(xy).collect::<Vec<_>>(),
-                        STABLE_REGION.filled(),
-                    )))?
-                    .label(label)
-                    .legend(swatch);
-                chart.draw_series(std::iter::once(PathElement::new(
-                    closed(&p.stable),
-                    STABLE_EDGE.stroke_width(2),
-                )))?;
-            }
+        // S may be empty or degenerate (a point or an edge).
+        if p.stable.len() >= 3 {
+            chart.draw_series(std::iter::once(Polygon::new(
+                p.stable.iter().map(xy).collect::<Vec<_>>(),
+                STABLE_REGION.filled(),
+            )))?;
         }
-        draw_points(
-            &mut chart,
-            p.points.iter().map(|q| ((q.at[0], q.at[1]), q.stable)),
-        )?;
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.9))
-            .border_style(BLACK)
-            .label_font((FONT, 14))
-            .draw()?;
-        Ok(())
+        if !p.stable.is_empty() {
+            let width = if p.stable.len() >= 3 { 2 } else { 3 };
+            chart.draw_series(std::iter::once(PathElement::new(
+                closed(&p.stable),
+                STABLE_EDGE.stroke_width(width),
+            )))?;
+        }
+        chart.draw_series(p.points.iter().map(|q| {
+            let c = if q.stable { STABLE } else { UNSTABLE };
+            Circle::new((q.at[0], q.at[1]), 4, c.filled())
+        }))?;
+        side_legend(&legend, &legend_entries(p.stable.is_empty(), p.percentage))
     })
-}
-
-/// Grid points, stable and unstable, each class with one legend entry.
-fn draw_points<'a, 'b>(
-    chart: &mut ChartContext<
-        'a,
-        SVGBackend<'b>,
-        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
-    >,
-    points: impl Iterator<Item = ((f64, f64), bool)> + Clone,
-) -> Result<(), PlotError> {
-    for (stable, c, label) in [
-        (true, STABLE, "stable grid point"),
-        (false, UNSTABLE, "unstable grid point"),
-    ] {
-        chart
-            .draw_series(
-                points
-                    .clone()
-                    .filter(move |&(_, s)| s == stable)
-                    .map(move |(at, _)| Circle::new(at, 4, c.filled())),
-            )?
-            .label(label)
-            .legend(move |(x, y)| Circle::new((x + 10, y), 4, c.filled()));
-    }
-    Ok(())
 }
 
 /// Fig. 6.3 for n_z = 1: V_N and S as bands on the one parameter's axis.
@@ -221,13 +185,14 @@ pub fn segment_svg(p: &SegmentPlot) -> Result<String, PlotError> {
             .copied()
             .chain(p.points.iter().map(|q| q.at)),
     );
-    render((800, 320), |root| {
+    render((950, 300), |root| {
         let area = titled(root, TITLE, &p.subtitle)?;
+        let (area, legend) = area.split_horizontally(640);
         let mut chart = ChartBuilder::on(&area)
             .margin(15)
             .x_label_area_size(45)
             .y_label_area_size(20)
-            .build_cartesian_2d(padded(xlo, xhi, 0.05), -1.0..1.6)?;
+            .build_cartesian_2d(padded(xlo, xhi, 0.05), -1.0..1.0)?;
         chart
             .configure_mesh()
             .disable_y_axis()
@@ -237,41 +202,20 @@ pub fn segment_svg(p: &SegmentPlot) -> Result<String, PlotError> {
             .label_style((FONT, 14))
             .draw()?;
         let band = |lo: f64, hi: f64, h: f64| [(lo, -h), (hi, h)];
-        chart
-            .draw_series(std::iter::once(Rectangle::new(
-                band(p.valid[0], p.valid[1], 0.35),
-                VALID.filled(),
-            )))?
-            .label("V_N, valid normal-force distributions")
-            .legend(|(x, y)| Rectangle::new([(x, y - 6), (x + 20, y + 6)], VALID.filled()));
-        let swatch = |(x, y): (i32, i32)| {
-            Rectangle::new([(x, y - 6), (x + 20, y + 6)], STABLE_REGION.filled())
-        };
-        match p.stable {
-            Some(s) => {
-                chart
-                    .draw_series(std::iter::once(Rectangle::new(
-                        band(s[0], s[1], 0.2),
-                        STABLE_REGION.filled(),
-                    )))?
-                    .label(s_label(p.percentage))
-                    .legend(swatch);
-            }
-            None => {
-                chart
-                    .draw_series(std::iter::empty::<Rectangle<(f64, f64)>>())?
-                    .label("S = ∅: no stable distribution")
-                    .legend(swatch);
-            }
+        chart.draw_series(std::iter::once(Rectangle::new(
+            band(p.valid[0], p.valid[1], 0.5),
+            VALID.filled(),
+        )))?;
+        if let Some(s) = p.stable {
+            chart.draw_series(std::iter::once(Rectangle::new(
+                band(s[0], s[1], 0.3),
+                STABLE_REGION.filled(),
+            )))?;
         }
-        draw_points(&mut chart, p.points.iter().map(|q| ((q.at, 0.0), q.stable)))?;
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperRight)
-            .background_style(WHITE.mix(0.9))
-            .border_style(BLACK)
-            .label_font((FONT, 14))
-            .draw()?;
-        Ok(())
+        chart.draw_series(p.points.iter().map(|q| {
+            let c = if q.stable { STABLE } else { UNSTABLE };
+            Circle::new((q.at, 0.0), 4, c.filled())
+        }))?;
+        side_legend(&legend, &legend_entries(p.stable.is_none(), p.percentage))
     })
 }
