@@ -267,3 +267,21 @@ fn bad_report_input_exits_2() {
             .contains("no-such-file.toml")
     );
 }
+
+#[test]
+fn readme_pictures_are_current() {
+    // Regenerate with `bash docs/img/regenerate.sh`.
+    for (file, args) in [
+        ("docs/img/efficiency.svg", vec!["plot", "efficiency"]),
+        (
+            "docs/img/mu-min.svg",
+            vec!["plot", "mu-min", "scenarios/thesis/fig4-7.toml"],
+        ),
+    ] {
+        let committed = std::fs::read_to_string(root().join(file)).unwrap();
+        assert!(
+            committed == run(&args),
+            "{file} is stale: run docs/img/regenerate.sh"
+        );
+    }
+}
