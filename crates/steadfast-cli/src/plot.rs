@@ -176,7 +176,7 @@ pub fn timing(
         });
     }
     let build = if cfg!(debug_assertions) {
-        "debug build"
+        "build with debug assertions"
     } else {
         "release build"
     };
