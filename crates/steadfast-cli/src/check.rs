@@ -18,39 +18,39 @@ use crate::Failure;
 
 #[derive(Serialize)]
 #[allow(non_snake_case)]
-struct LoadsOut {
-    F_R: [f64; 3],
-    M_O: [f64; 3],
-    reference_point: [f64; 3],
+pub(crate) struct LoadsOut {
+    pub F_R: [f64; 3],
+    pub M_O: [f64; 3],
+    pub reference_point: [f64; 3],
 }
 
 #[derive(Serialize)]
-struct PotentialOut {
-    friction: String,
+pub(crate) struct PotentialOut {
+    pub friction: String,
     #[serde(flatten)]
-    verdict: Verdict,
-    solver: &'static str,
-    tolerance: f64,
+    pub verdict: Verdict,
+    pub solver: &'static str,
+    pub tolerance: f64,
 }
 
 #[derive(Serialize)]
-struct CheckOut {
+pub(crate) struct CheckOut {
     #[serde(skip_serializing_if = "Option::is_none")]
-    scenario: Option<String>,
-    contacts: usize,
-    loads: LoadsOut,
-    potential: PotentialOut,
-    margin: Option<f64>,
-    margin_norm: &'static str,
-    mu_min: Option<f64>,
-    mu_min_status: &'static str,
-    percentage: Option<Percentage>,
-    guaranteed: Option<Guaranteed>,
-    /// Why percentage and guaranteed stability are `null` (general normals).
+    pub scenario: Option<String>,
+    pub contacts: usize,
+    pub loads: LoadsOut,
+    pub potential: PotentialOut,
+    pub margin: Option<f64>,
+    pub margin_norm: &'static str,
+    pub mu_min: Option<f64>,
+    pub mu_min_status: &'static str,
+    pub percentage: Option<Percentage>,
+    pub guaranteed: Option<Guaranteed>,
+    /// Why percentage and guaranteed stability are `null`.
     #[serde(skip_serializing_if = "Option::is_none")]
-    percentage_unavailable: Option<String>,
+    pub percentage_unavailable: Option<String>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    bounds: Option<Vec<PotentialOut>>,
+    pub bounds: Option<Vec<PotentialOut>>,
 }
 
 const MARGIN_NORM: &str =
@@ -91,6 +91,20 @@ pub fn check(
     percentage: &PercentageArgs,
     format: Format,
 ) -> Result<String, Failure> {
+    let (_, problem, _, out) = check_out(file, friction, bounds, percentage)?;
+    match format {
+        Format::Json => json(&out),
+        Format::Table => Ok(check_table(&out, &problem)),
+    }
+}
+
+/// What `check` reports, as data (`report` renders the same result).
+pub(crate) fn check_out(
+    file: &str,
+    friction: Option<FrictionModel>,
+    bounds: bool,
+    percentage: &PercentageArgs,
+) -> Result<(Scenario, ContactProblem, GroundReaction, CheckOut), Failure> {
     let (sc, problem, reaction) = load(file, friction)?;
     let options = percentage.options(sc.h_s)?;
     // Percentage stability is defined for n_c ≥ 4 contacts on one plane
@@ -145,10 +159,7 @@ pub fn check(
         percentage_unavailable,
         bounds,
     };
-    match format {
-        Format::Json => json(&out),
-        Format::Table => Ok(check_table(&out, &problem)),
-    }
+    Ok((sc, problem, reaction, out))
 }
 
 fn verdict_line(p: &PotentialOut) -> String {

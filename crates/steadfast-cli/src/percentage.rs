@@ -43,6 +43,20 @@ pub struct PercentageArgs {
     pub cone_width: f64,
 }
 
+impl Default for PercentageArgs {
+    /// The defaults of the command line.
+    fn default() -> Self {
+        Self {
+            method: MethodArg::Auto,
+            hs: None,
+            samples: 100_000,
+            seed: 0,
+            independent: None,
+            cone_width: 1e-6,
+        }
+    }
+}
+
 impl PercentageArgs {
     /// The library options; `scenario_hs` is the scenario's h_s, if any.
     pub fn options(&self, scenario_hs: Option<f64>) -> Result<PercentageOptions, Failure> {

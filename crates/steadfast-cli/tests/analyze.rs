@@ -60,15 +60,19 @@ fn case3_json_has_every_step_and_the_unstable_interval() {
         for key in ["t", "theta", "F_R", "M_O", "potential"] {
             assert!(!s[key].is_null(), "{key}");
         }
-        assert!(s["percentage"].is_null() && s["guaranteed"].is_null());
         assert_eq!(s["F_R"].as_array().unwrap().len(), 3);
     }
     assert_eq!(steps[0]["potential"], "unstable");
+    assert_eq!(steps[0]["percentage"], 0.0);
+    assert_eq!(steps[0]["guaranteed"], false);
     assert_eq!(steps[3]["potential"], "stable");
+    assert_eq!(steps[3]["percentage"], 100.0);
+    assert_eq!(steps[3]["guaranteed"], true);
+    assert_eq!(v["assessor"], "complete");
     let iv = v["intervals"].as_array().unwrap();
     assert_eq!(iv.len(), 2);
     assert_eq!(iv[0]["class"], "unstable");
-    assert_eq!(iv[1]["class"], "partial");
+    assert_eq!(iv[1]["class"], "guaranteed");
     let t = iv[0]["to"].as_f64().unwrap();
     assert!((t - 5.90784).abs() < 1e-5, "{t}");
     assert_eq!(v["executable"], false);
@@ -78,7 +82,15 @@ fn case3_json_has_every_step_and_the_unstable_interval() {
 fn case2_is_executable_and_exit_0() {
     let v = json(&["analyze", "scenarios/thesis/case2-1c1l.toml"]);
     assert_eq!(v["executable"], true);
+    assert_eq!(v["intervals"][0]["class"], "guaranteed");
+    let v = json(&[
+        "analyze",
+        "scenarios/thesis/case2-1c1l.toml",
+        "--potential-only",
+    ]);
+    assert_eq!(v["assessor"], "potential");
     assert_eq!(v["intervals"][0]["class"], "partial");
+    assert!(v["steps"][0]["percentage"].is_null());
     // M_O at t = 2 s, Table 6.2.
     let m = v["steps"][1]["M_O"][1].as_f64().unwrap();
     assert!((m + 0.232153).abs() < 1e-6);
@@ -100,7 +112,13 @@ fn step_override_and_csv_print_every_instant() {
         lines[0],
         "t,theta_1,F_Rx,F_Ry,F_Rz,M_Ox,M_Oy,M_Oz,potential,percentage,guaranteed,class"
     );
-    assert!(lines[1..].iter().all(|l| l.contains(",stable,,,partial")));
+    assert!(
+        lines[1..]
+            .iter()
+            .all(|l| l.ends_with(",stable,100,true,guaranteed")),
+        "{}",
+        lines[1]
+    );
 }
 
 #[test]
