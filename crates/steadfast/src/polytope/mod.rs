@@ -2,6 +2,8 @@
 //! stable set S ⊆ V_N (§4.3, Fig. 4.12) as an explicit H-polytope through the
 //! tangential zonotope, exact low-dimensional volumes and uniform sampling.
 
+pub(crate) mod cone_stable_set;
+pub(crate) mod containing_triangles;
 pub mod ground;
 pub mod sampling;
 pub mod stable_set;

@@ -8,13 +8,17 @@
 //! generators (which span R³, the basis being non-collinear), so its facet
 //! normals are the cross products of those generators alone:
 //! O(k²) normals per vertex instead of the O(n_c²k²) of the full S.
+//!
+//! The vertices are listed as the contact triangles that contain the centre
+//! of pressure (`containing_triangles`), not by trying all C(n_c, 3) triples.
 
 use serde::Serialize;
 
 use crate::contact::{ContactProblem, FrictionModel};
 use crate::error::Result;
 use crate::loads::GroundReaction;
-use crate::polytope::valid_normal_forces::{for_each_vertex, Vertex};
+use crate::polytope::containing_triangles::for_each_vertex_by_angle;
+use crate::polytope::valid_normal_forces::Vertex;
 use crate::polytope::GroundProblem;
 use crate::stability::membership::MEMBER_TOL;
 use crate::stability::tangential::tangential_witness;
@@ -26,8 +30,9 @@ pub struct Guaranteed {
     /// True iff PS = 100 %: every valid normal-force distribution is stable.
     /// False when V_N is empty (the body tips).
     pub verdict: bool,
-    /// The first vertex of V_N (in the order of the contact triples) that
-    /// friction cannot hold, when there is one.
+    /// A vertex of V_N that friction cannot hold, when there is one: the
+    /// first one met (the search stops there, so `vertices_checked` then
+    /// counts the vertices examined up to it).
     pub counterexample: Option<Counterexample>,
     /// Vertices of V_N examined.
     pub vertices_checked: usize,
@@ -211,7 +216,7 @@ pub fn guaranteed_stability(
     };
     let mut checked = 0usize;
     let mut failure: Option<Counterexample> = None;
-    for_each_vertex(&g, |v| {
+    for_each_vertex_by_angle(&g, |v| {
         checked += 1;
         let (m, a) = gens.margin(&v);
         if m >= -MEMBER_TOL {

@@ -7,6 +7,7 @@ use serde::Serialize;
 use crate::contact::{ContactProblem, FrictionModel};
 use crate::error::{Error, Result};
 use crate::loads::GroundReaction;
+use crate::polytope::cone_stable_set::cone_bracket;
 use crate::polytope::sampling::{Rng, Sampler};
 use crate::polytope::valid_normal_forces::{vertices, Vertex};
 use crate::polytope::volume::{clip_all, Clipped, Halfspace};
@@ -51,8 +52,12 @@ pub struct PercentageOptions {
     pub method: Method,
     /// Largest width (in PS points) of the cone's certified interval.
     pub cone_width: f64,
-    /// Most pyramid faces tried while narrowing the cone's interval.
+    /// Most pyramid faces tried while narrowing the cone's interval
+    /// (n_z = 3; for n_z ≤ 2 the cone's boundary is located directly).
     pub max_faces: usize,
+    /// Most SOCPs spent locating the cone's S (n_z ≤ 2) before the interval
+    /// is returned wider than `cone_width`.
+    pub cone_max_solves: usize,
     /// Independent contacts of the chart used by `Exact` for its plot
     /// coordinates (`None`: the thesis' choice); PS does not depend on it.
     pub independent: Option<Vec<usize>>,
@@ -64,6 +69,7 @@ impl Default for PercentageOptions {
             method: Method::Auto,
             cone_width: 1e-6,
             max_faces: 256,
+            cone_max_solves: 20_000,
             independent: None,
         }
     }
@@ -148,6 +154,26 @@ pub struct Plot {
     pub stable_set: Vec<[f64; 2]>,
 }
 
+/// The certified PS interval under the exact cone for n_z ≤ 2 (see
+/// `polytope::cone_stable_set`): its lower end is the measure of the hull of
+/// points proven in S by friction forces re-checked in plain arithmetic, its
+/// upper end that of V_N cut by halfspaces h_F(a) ≥ |a·w_t|, each valid for
+/// S by the cone's support function.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ConeInterval {
+    /// Width of the interval reached, PS points (≤ `cone_width` unless
+    /// `cone_max_solves` ran out).
+    pub width: f64,
+    /// Whether `cone_width` was reached.
+    pub converged: bool,
+    /// Certified points of S on the inner hull.
+    pub inner_points: usize,
+    /// Halfspaces bounding S from outside.
+    pub cuts: usize,
+    /// SOCPs solved.
+    pub solves: usize,
+}
+
 /// Percentage stability, eq. (4.23).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Percentage {
@@ -160,14 +186,20 @@ pub struct Percentage {
     pub interval: Option<[f64; 2]>,
     /// S ≠ ∅ (the body can stand; PS may still be 0).
     pub potentially_stable: bool,
+    /// S ≠ ∅ with zero volume (exact methods): a face or a point of V_N, as
+    /// on a stability boundary. PS = 0 although the body can stand; a small
+    /// disturbance decides.
+    pub zero_volume_stable_set: bool,
     /// Whether V_N is full-dimensional.
     pub measure: Measure,
     /// n_z = n_c − 3.
     pub dimension: usize,
     /// The friction model.
     pub model: FrictionModel,
-    /// Cone: the N of the bracketing pyramids.
+    /// Cone with n_z = 3: the N of the bracketing pyramids.
     pub faces: Option<usize>,
+    /// Cone with n_z ≤ 2: how its certified interval was obtained.
+    pub cone: Option<ConeInterval>,
     /// Grid results.
     pub grid: Option<Grid>,
     /// Monte Carlo counts.
@@ -213,10 +245,12 @@ pub fn percentage_stability(
         },
         interval: None,
         potentially_stable: false,
+        zero_volume_stable_set: false,
         measure: Measure::Full,
         dimension: nz,
         model,
         faces: None,
+        cone: None,
         grid: None,
         samples: None,
         plot: None,
@@ -261,6 +295,10 @@ pub fn percentage_stability(
             out.interval = Some([0.0, 0.0]);
         }
     }
+    out.zero_volume_stable_set = out.potentially_stable
+        && out.measure == Measure::Full
+        && out.method.starts_with("exact")
+        && out.interval.is_some_and(|[_, hi]| hi <= 1e-9);
     Ok(out)
 }
 
@@ -352,6 +390,9 @@ fn exact(
         let (vv, vs, vn, sp) = volumes(g, &chart, &s);
         (vv, vs, vn, sp)
     };
+    if model == FrictionModel::Cone && nz <= 2 {
+        return Ok(cone_exact(g, verts, &chart, options, base));
+    }
     let (value, interval, faces, vv, vs, vn, sp) = match model {
         FrictionModel::Cone => {
             let mut n = 8;
@@ -401,6 +442,80 @@ fn exact(
         plot,
         ..base
     })
+}
+
+/// The cone for n_z ≤ 2: S's boundary located by gauge SOCPs until the
+/// certified interval is `cone_width` wide.
+fn cone_exact(
+    g: &GroundProblem,
+    verts: &[Vertex],
+    chart: &Chart,
+    options: &PercentageOptions,
+    base: Percentage,
+) -> Percentage {
+    let nz = base.dimension;
+    let side = g.b[0].max(0.0);
+    let vn = clip_all(nz, side, &chart.vn_halfspaces()).expect("n_z in 1..=2");
+    let vv = vn.measure();
+    if vv <= 1e-12 * side.powi(nz as i32) {
+        return degenerate(g, verts, base.model, base);
+    }
+    let width = options.cone_width.max(0.0);
+    let b = cone_bracket(g, chart, &vn, width / 100.0, options.cone_max_solves.max(1));
+    let Some(b) = b else {
+        // The solver failed at the centre: the pyramids' bracket is still
+        // certified (pyramid:N ⊂ cone ⊂ outer:N).
+        let s_in = StableSet::new(g, FrictionModel::Pyramid { faces: 256 }).expect("pyramid");
+        let s_out = StableSet::new(g, FrictionModel::Outer { faces: 256 }).expect("pyramid");
+        let (_, lo, _, _) = volumes(g, chart, &s_in);
+        let (_, hi, _, _) = volumes(g, chart, &s_out);
+        let (lo, hi) = (100.0 * lo / vv, (100.0 * hi / vv).min(100.0));
+        return Percentage {
+            value: Some((lo + hi) / 2.0),
+            interval: Some([lo, hi]),
+            potentially_stable: lo > 0.0,
+            faces: Some(256),
+            ..base
+        };
+    };
+    let (lo, hi) = (
+        (100.0 * b.inner / vv).min(100.0),
+        (100.0 * b.outer / vv).min(100.0),
+    );
+    let plot = (nz == 2).then(|| {
+        let pts = |c: &Clipped| -> Vec<[f64; 2]> {
+            c.vertices()
+                .iter()
+                .map(|v| [v[0] * g.scale, v[1] * g.scale])
+                .collect()
+        };
+        Plot {
+            independent: chart.independent.clone(),
+            valid_normal_forces: pts(&vn),
+            stable_set: if b.inner > 0.0 {
+                b.inner_points
+                    .iter()
+                    .map(|v| [v[0] * g.scale, v[1] * g.scale])
+                    .collect()
+            } else {
+                Vec::new()
+            },
+        }
+    });
+    Percentage {
+        value: Some((lo + hi) / 2.0),
+        interval: Some([lo, hi]),
+        potentially_stable: !b.inner_points.is_empty(),
+        cone: Some(ConeInterval {
+            width: hi - lo,
+            converged: hi - lo <= width,
+            inner_points: b.inner_points.len(),
+            cuts: b.cuts,
+            solves: b.solves,
+        }),
+        plot,
+        ..base
+    }
 }
 
 /// V_N non-empty with zero volume: decided from its vertices (S is convex).
