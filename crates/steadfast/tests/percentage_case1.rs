@@ -108,7 +108,7 @@ fn check_table_row(fz: &[f64], t: &[[f64; 2]]) {
 }
 
 /// Table 6.1's printed stable rows: F_z4, F_z5, F_x3, F_x4, F_x5, F_y2,
-/// F_y3, F_y4, F_y5 — with the two corrections of docs/errata-percentage.md
+/// F_y3, F_y4, F_y5 — with the two corrections of docs/errata.md (section "Percentage stability")
 /// (row (0, 0.1): F_x5 = 0.0212132, not 0.212132; rows (0.1, ·): F_y4 =
 /// −0.021213, not −0.21213).
 const TABLE: [[f64; 9]; 16] = [
