@@ -1,5 +1,5 @@
 //! The statical-equivalence equations (4.4) in the matrix form of the
-//! thesis: [A_nc]·x = b (eq. 4.7) and its decoupling (eqs. 4.8, 4.9) for
+//! thesis: \[A_nc\]·x = b (eq. 4.7) and its decoupling (eqs. 4.8, 4.9) for
 //! contacts on the ground plane z = O_z with normal +z.
 //!
 //! The general solver never needs these: it builds the 6×3n_c system from
@@ -26,7 +26,7 @@ pub fn right_hand_side(r: &GroundReaction) -> [f64; 6] {
 /// Three rows of a coefficient matrix, each a dense row.
 pub type Rows3 = [Vec<f64>; 3];
 
-/// [A_nc,11] (3×n_c, columns a_zi = (1, r_yi, −r_xi)) and [A_nc,22] (3×2n_c,
+/// \[A_nc,11\] (3×n_c, columns a_zi = (1, r_yi, −r_xi)) and \[A_nc,22\] (3×2n_c,
 /// columns for F_x1…F_xn then F_y1…F_yn) of eqs. (4.8), (4.9), with r_i
 /// taken from O. Errors unless every contact has normal +z and lies in the
 /// plane of O.
@@ -59,8 +59,8 @@ pub fn decoupled(problem: &ContactProblem) -> Result<(Rows3, Rows3)> {
     Ok((a11, a22))
 }
 
-/// [A_nc] of eq. (4.7): 6 rows × 3n_c columns ordered F_z1…F_zn, F_x1…F_xn,
-/// F_y1…F_yn; block diagonal with [A_nc,11] and [A_nc,22].
+/// \[A_nc\] of eq. (4.7): 6 rows × 3n_c columns ordered F_z1…F_zn, F_x1…F_xn,
+/// F_y1…F_yn; block diagonal with \[A_nc,11\] and \[A_nc,22\].
 pub fn coefficient_matrix(problem: &ContactProblem) -> Result<Vec<Vec<f64>>> {
     let (a11, a22) = decoupled(problem)?;
     let n = a11[0].len();
