@@ -32,8 +32,10 @@ pub enum Method {
         /// F_z4 … F_zn, solving F_z1, F_z2, F_z3.
         independent: Option<Vec<usize>>,
     },
-    /// The exact volume ratio (n_z ≤ 3); for the cone a certified interval
-    /// from inner and outer pyramids.
+    /// The exact volume ratio (n_z ≤ 3). For the cone a certified interval:
+    /// for n_z ≤ 2 from witnessed points of S (inner) and cuts of the cone's
+    /// support function (outer), refined to `cone_width`; for n_z = 3 from
+    /// the inscribed and circumscribed pyramids.
     Exact,
     /// Uniform samples of V_N (exact rejection sampling), with a 95 %
     /// Wilson interval.
@@ -97,7 +99,9 @@ pub enum Measure {
     /// V_N is a single point: PS is 100 or 0.
     Point,
     /// V_N is non-empty with zero volume: PS is 100 when all of V_N is
-    /// stable, 0 when none is, and undefined (`value: null`) otherwise.
+    /// stable, 0 when none is, and undefined (`value: null`) otherwise —
+    /// a ratio of n_z-volumes is 0/0 there, and we do not substitute a
+    /// lower-dimensional measure the thesis never defines.
     Degenerate,
 }
 
@@ -181,8 +185,8 @@ pub struct Percentage {
     pub value: Option<f64>,
     /// "exact", "exact_bracket" (cone), "grid" or "monte_carlo".
     pub method: &'static str,
-    /// Cone: certified [PS(pyramid:N), PS(outer:N)]; Monte Carlo: the 95 %
-    /// Wilson interval; exact pyramids: [PS, PS]; grid: none.
+    /// Cone: the certified interval (see [`Method::Exact`]); Monte Carlo: the
+    /// 95 % Wilson interval; exact pyramids: [PS, PS]; grid: none.
     pub interval: Option<[f64; 2]>,
     /// S ≠ ∅ (the body can stand; PS may still be 0).
     pub potentially_stable: bool,
