@@ -14,7 +14,7 @@ use steadfast::motion::{
 };
 use steadfast::FrictionModel;
 
-use crate::input::read;
+use crate::input::read_motion;
 use crate::output::{json, num, table, vec};
 use crate::percentage::PercentageArgs;
 use crate::Failure;
@@ -97,7 +97,7 @@ struct AnalyzeOut<'a> {
 
 /// `steadfast analyze FILE`.
 pub fn run(args: &AnalyzeArgs) -> Result<String, Failure> {
-    let mut sc: MotionScenario = read(&args.file)?;
+    let mut sc: MotionScenario = read_motion(&args.file)?;
     if let Some(h) = args.step {
         sc.discretisation.h = Some(h);
         sc.discretisation.n_d = None;

@@ -53,3 +53,74 @@ fn at(text: &str, e: &toml::de::Error) -> String {
         })
         .unwrap_or_default()
 }
+
+/// Reads a motion scenario. A `[[motion]]` entry may give its samples in a
+/// CSV file instead of inline: `csv = "theta.csv"` (path relative to the
+/// scenario file; two columns t (s), q (rad); a header line and `#` comments
+/// are allowed) with `interpolation = "linear" | "cubic"`. The file's rows
+/// become the entry's `samples`, so the library sees one schema.
+pub fn read_motion<T: DeserializeOwned>(path: &str) -> Result<T, Failure> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| Failure::Input(format!("{path}: cannot read: {e}")))?;
+    if path.ends_with(".json") || !text.contains("csv") {
+        return read(path);
+    }
+    let mut doc: toml::Table = match toml::from_str(&text) {
+        Ok(d) => d,
+        Err(_) => return read(path),
+    };
+    let dir = std::path::Path::new(path)
+        .parent()
+        .unwrap_or(std::path::Path::new("."));
+    if let Some(toml::Value::Array(motions)) = doc.get_mut("motion") {
+        for (k, m) in motions.iter_mut().enumerate() {
+            let Some(table) = m.as_table_mut() else {
+                continue;
+            };
+            let Some(csv) = table.remove("csv") else {
+                continue;
+            };
+            let field = format!("motion[{k}].csv");
+            let name = csv
+                .as_str()
+                .ok_or_else(|| Failure::Input(format!("{path}: {field}: must be a file name")))?;
+            let samples = read_csv(&dir.join(name), &field)?;
+            table.insert("kind".into(), toml::Value::String("samples".into()));
+            table.insert("samples".into(), toml::Value::Array(samples));
+        }
+    }
+    let field = |p: &serde_path_to_error::Path| p.to_string();
+    serde_path_to_error::deserialize(doc)
+        .map_err(|e| Failure::Input(format!("{path}: {}: {}", field(e.path()), e.inner())))
+}
+
+/// `[t, q]` rows of a two-column CSV file.
+fn read_csv(file: &std::path::Path, field: &str) -> Result<Vec<toml::Value>, Failure> {
+    let shown = file.display();
+    let text = std::fs::read_to_string(file)
+        .map_err(|e| Failure::Input(format!("{field}: {shown}: cannot read: {e}")))?;
+    let mut rows = Vec::new();
+    for (n, line) in text.lines().enumerate() {
+        let line = line.trim();
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
+        let parsed: Option<Vec<f64>> = cells.iter().map(|c| c.parse().ok()).collect();
+        match parsed {
+            Some(v) if v.len() == 2 => rows.push(toml::Value::Array(vec![
+                toml::Value::Float(v[0]),
+                toml::Value::Float(v[1]),
+            ])),
+            // A header line (text in the first row) is allowed.
+            None if rows.is_empty() && n == 0 => {}
+            _ => {
+                return Err(Failure::Input(format!(
+                    "{shown}:{}: expected two numbers `t, q`, got `{line}`",
+                    n + 1
+                )))
+            }
+        }
+    }
+    Ok(rows)
+}

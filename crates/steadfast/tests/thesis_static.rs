@@ -243,3 +243,29 @@ fn coefficient_matrix_4_7_matches_the_wrench_of_the_forces() {
     let (q, _) = case6();
     assert!(coefficient_matrix(&q).is_err(), "Case 6 has wall contacts");
 }
+
+/// The margin is zero on the stability boundary: at μ = μ_min the load (4.21)
+/// on the centred square is just stable, and just outside a little friction
+/// is missing.
+#[test]
+fn margin_is_zero_on_the_boundary() {
+    let (p, r) = fig47(true);
+    let MuMin::Value(mu) = mu_min(&p, &r) else {
+        panic!()
+    };
+    for (dmu, sign) in [(0.0, 0.0), (1e-3, 1.0), (-1e-3, -1.0)] {
+        let q = ContactProblem::new(p.contacts().with_common_mu(mu + dmu), p.model())
+            .with_origin([0.0; 3])
+            .unwrap();
+        let v = potential_stability(&q, &r);
+        if let Margin::Value(m) = robustness_margin(&q, &r, &v) {
+            if sign == 0.0 {
+                assert!(m.abs() < 1e-6, "at mu_min: {m}");
+            } else {
+                assert!(m * sign > 0.0 && m.abs() < 1e-2, "mu_min {dmu:+}: {m}");
+            }
+        } else {
+            assert_eq!(sign, 0.0, "only the boundary itself may be undecided");
+        }
+    }
+}
