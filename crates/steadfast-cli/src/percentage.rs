@@ -26,7 +26,7 @@ pub struct PercentageArgs {
     #[arg(long, value_enum, default_value_t = MethodArg::Auto)]
     pub method: MethodArg,
     /// Grid spacing h_s in newtons (default: the scenario's `h_s`).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     pub hs: Option<f64>,
     /// Monte Carlo samples.
     #[arg(long, default_value_t = 100_000)]
@@ -39,7 +39,7 @@ pub struct PercentageArgs {
     #[arg(long, value_delimiter = ',')]
     pub independent: Option<Vec<usize>>,
     /// Width in PS points of the cone's certified interval.
-    #[arg(long, default_value_t = 1e-6)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 1e-6)]
     pub cone_width: f64,
 }
 
