@@ -14,7 +14,10 @@ pub(crate) mod tangential;
 pub use guaranteed::{guaranteed_stability, Counterexample, Guaranteed};
 pub use margin::{robustness_margin, Margin};
 pub use mu_min::{mu_min, MuMin};
-pub use percentage::{percentage_stability, Method, Percentage, PercentageOptions};
+pub use percentage::{
+    percentage_stability, segment as percentage_segment, Method, Percentage, PercentageOptions,
+    Segment,
+};
 pub use potential::{
     potential_stability, potential_stability_with, Certificate, Clarabel, PotentialSolver,
     RawOutcome, Verdict, TOLERANCE,

@@ -703,3 +703,76 @@ fn monte_carlo(g: &GroundProblem, samples: u64, seed: u64, base: Percentage) -> 
         ..base
     })
 }
+
+/// For plotting Fig. 6.3 when n_z = 1: V_N and S as intervals of the one
+/// independent normal force, N (the companion of [`Plot`] for n_z = 2).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Segment {
+    /// The independent contact (the axis), 0-based.
+    pub independent: usize,
+    /// V_N = [lo, hi] of its normal force, N.
+    pub valid_normal_forces: [f64; 2],
+    /// S = [lo, hi] ⊆ V_N, N; `None` when S has no length. Under the cone
+    /// this is the certified inner interval (every point of it is stable).
+    pub stable_set: Option<[f64; 2]>,
+}
+
+/// V_N and S of a body on n_c = 4 ground contacts (n_z = 1) in the chart of
+/// `options.independent` (default: the thesis' F_z4); `Ok(None)` when
+/// n_z ≠ 1 or V_N is empty. Errors as [`percentage_stability`].
+pub fn segment(
+    problem: &ContactProblem,
+    reaction: &GroundReaction,
+    options: &PercentageOptions,
+) -> Result<Option<Segment>> {
+    let g = GroundProblem::new(problem, reaction)?;
+    if g.len() != 4 || vertices(&g).is_empty() {
+        return Ok(None);
+    }
+    let chart = chart(&g, options.independent.as_deref())?;
+    let side = g.b[0].max(0.0);
+    let Some(vn) = clip_all(1, side, &chart.vn_halfspaces()) else {
+        return Ok(None);
+    };
+    let ends = |c: &Clipped| -> Option<[f64; 2]> {
+        match *c {
+            Clipped::Interval(lo, hi) if lo <= hi => Some([lo * g.scale, hi * g.scale]),
+            _ => None,
+        }
+    };
+    let Some(valid) = ends(&vn) else {
+        return Ok(None);
+    };
+    let stable = match problem.model() {
+        FrictionModel::Cone => cone_bracket(
+            &g,
+            &chart,
+            &vn,
+            options.cone_width.max(0.0) / 100.0,
+            options.cone_max_solves.max(1),
+        )
+        .and_then(|b| {
+            let (lo, hi) = b
+                .inner_points
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                    (lo.min(p[0]), hi.max(p[0]))
+                });
+            (lo < hi).then_some([lo * g.scale, hi * g.scale])
+        }),
+        m => {
+            let s = StableSet::new(&g, m).expect("a pyramid model");
+            let (_, vs, _, sp) = volumes(&g, &chart, &s);
+            if vs > 0.0 {
+                ends(&sp)
+            } else {
+                None
+            }
+        }
+    };
+    Ok(Some(Segment {
+        independent: chart.independent[0],
+        valid_normal_forces: valid,
+        stable_set: stable,
+    }))
+}
