@@ -95,58 +95,124 @@ struct AnalyzeOut<'a> {
     executable: bool,
 }
 
-/// `steadfast analyze FILE`.
-pub fn run(args: &AnalyzeArgs) -> Result<String, Failure> {
-    let mut sc: MotionScenario = read(&args.file)?;
-    if let Some(h) = args.step {
+/// A motion analysed: what `analyze`, `plot motion` and `report` show.
+pub(crate) struct Motion {
+    pub scenario: MotionScenario,
+    pub model: MotionModel,
+    pub analysis: MotionAnalysis,
+    pub options: AnalysisOptions,
+    /// "complete" or "potential".
+    pub assessor: &'static str,
+}
+
+/// How a motion is analysed (the options `analyze` shares with `plot
+/// motion` and `report`).
+pub(crate) struct MotionRequest<'a> {
+    pub step: Option<f64>,
+    pub friction: Option<FrictionModel>,
+    pub tolerance: f64,
+    pub potential_only: bool,
+    pub percentage: &'a PercentageArgs,
+}
+
+impl MotionRequest<'_> {
+    /// The defaults of `analyze`.
+    pub fn defaults(percentage: &PercentageArgs) -> MotionRequest<'_> {
+        MotionRequest {
+            step: None,
+            friction: None,
+            tolerance: DEFAULT_TOLERANCE,
+            potential_only: false,
+            percentage,
+        }
+    }
+}
+
+/// Reads `file` as a motion scenario and analyses it.
+pub(crate) fn analyse(file: &str, req: &MotionRequest) -> Result<Motion, Failure> {
+    analyse_scenario(read(file)?, req)
+}
+
+/// Analyses a motion scenario already read.
+pub(crate) fn analyse_scenario(
+    mut sc: MotionScenario,
+    req: &MotionRequest,
+) -> Result<Motion, Failure> {
+    if let Some(h) = req.step {
         sc.discretisation.h = Some(h);
         sc.discretisation.n_d = None;
     }
-    if let Some(f) = args.friction {
+    if let Some(f) = req.friction {
         sc.friction = f;
     }
     let model = sc.build()?;
     let options = AnalysisOptions {
-        tolerance: args.tolerance,
+        tolerance: req.tolerance,
     };
     let complete = Complete {
-        options: args.percentage.options(sc.h_s)?,
+        options: req.percentage.options(sc.h_s)?,
     };
-    let (assessor, assessor_name): (&dyn InstantAssessor, &'static str) = if args.potential_only {
+    let (assessor, assessor_name): (&dyn InstantAssessor, &'static str) = if req.potential_only {
         (&PotentialOnly, "potential")
     } else {
         (&complete, "complete")
     };
     let analysis = analyze_with_bar(&model, assessor, &options)?;
-    let steps = steps_out(&analysis);
+    Ok(Motion {
+        scenario: sc,
+        model,
+        analysis,
+        options,
+        assessor: assessor_name,
+    })
+}
+
+/// `analyze --format json`: every instant, the intervals and the verdict.
+pub(crate) fn json_text(m: &Motion) -> Result<String, Failure> {
+    let (sc, model) = (&m.scenario, &m.model);
+    json(&AnalyzeOut {
+        scenario: sc.name.as_deref(),
+        friction: model.problem().model().to_string(),
+        mu: sc.mu,
+        contacts: model
+            .problem()
+            .contacts()
+            .frames()
+            .iter()
+            .map(|f| f.position)
+            .collect(),
+        h: model.grid().step(),
+        instants: model.grid().len(),
+        tolerance: m.options.tolerance,
+        assessor: m.assessor,
+        steps: steps_out(&m.analysis),
+        intervals: intervals_out(&m.analysis),
+        executable: m.analysis.executable(),
+    })
+}
+
+/// `steadfast analyze FILE`.
+pub fn run(args: &AnalyzeArgs) -> Result<String, Failure> {
+    let m = analyse(
+        &args.file,
+        &MotionRequest {
+            step: args.step,
+            friction: args.friction,
+            tolerance: args.tolerance,
+            potential_only: args.potential_only,
+            percentage: &args.percentage,
+        },
+    )?;
     match args.format {
-        AnalyzeFormat::Json => json(&AnalyzeOut {
-            scenario: sc.name.as_deref(),
-            friction: model.problem().model().to_string(),
-            mu: sc.mu,
-            contacts: model
-                .problem()
-                .contacts()
-                .frames()
-                .iter()
-                .map(|f| f.position)
-                .collect(),
-            h: model.grid().step(),
-            instants: model.grid().len(),
-            tolerance: options.tolerance,
-            assessor: assessor_name,
-            steps,
-            intervals: intervals_out(&analysis),
-            executable: analysis.executable(),
-        }),
-        AnalyzeFormat::Csv => Ok(csv(&model, &steps)),
+        AnalyzeFormat::Json => json_text(&m),
+        AnalyzeFormat::Csv => Ok(csv(&m.model, &steps_out(&m.analysis))),
         AnalyzeFormat::Table => Ok(text(
-            &sc,
-            &model,
-            &analysis,
-            &options,
-            &steps,
-            assessor_name,
+            &m.scenario,
+            &m.model,
+            &m.analysis,
+            &m.options,
+            &steps_out(&m.analysis),
+            m.assessor,
         )),
     }
 }
@@ -233,7 +299,7 @@ fn csv(model: &MotionModel, steps: &[StepOut]) -> String {
 
 /// The rows the table shows: about [`TABLE_ROWS`] evenly spaced instants
 /// plus the instants on either side of every interval boundary.
-fn table_rows(a: &MotionAnalysis) -> BTreeSet<usize> {
+pub(crate) fn table_rows(a: &MotionAnalysis) -> BTreeSet<usize> {
     let n = a.steps().len();
     let mut rows: BTreeSet<usize> = if n <= TABLE_ROWS {
         (0..n).collect()

@@ -96,8 +96,9 @@ enum Command {
     /// SVG figures (standard output unless -o).
     #[command(subcommand)]
     Plot(PlotCommand),
-    /// A self-contained HTML report of a static scenario: DIR/report.html
-    /// and DIR/result.json (the output of `check --bounds --format json`).
+    /// A self-contained HTML report: DIR/report.html and DIR/result.json
+    /// (static scenario: the output of `check --bounds --format json`;
+    /// motion scenario, one with `[robot]`: that of `analyze --format json`).
     Report {
         /// Scenario file (.toml, or .json).
         file: String,
@@ -131,6 +132,38 @@ enum PlotCommand {
         /// Numbers of faces, comma separated (even, ≥ 4).
         #[arg(long, value_delimiter = ',', default_value = plot::DEFAULT_FACES)]
         faces: Vec<usize>,
+    },
+    /// V_N, S and the thesis' grid points of a static scenario with
+    /// n_z = n_c − 3 ∈ {1, 2} contacts on one plane (Fig. 6.3).
+    Region {
+        /// Scenario file (.toml, or .json).
+        file: String,
+        /// Output file (.svg); standard output if omitted.
+        #[arg(short, long)]
+        out: Option<String>,
+        /// Friction model overriding the scenario's: pyramid:N, outer:N, cone.
+        #[arg(long, value_parser = parse_model)]
+        friction: Option<FrictionModel>,
+        #[command(flatten)]
+        percentage: percentage::PercentageArgs,
+    },
+    /// PS(t) over the shaded unstable / partial / guaranteed intervals and
+    /// the ground reaction over time, of a motion scenario.
+    Motion {
+        /// Motion scenario file (.toml, or .json).
+        file: String,
+        /// Output file (.svg); standard output if omitted.
+        #[arg(short, long)]
+        out: Option<String>,
+        /// Step size h, s, overriding the scenario's discretisation.
+        #[arg(long, allow_negative_numbers = true)]
+        step: Option<f64>,
+        /// Friction model overriding the scenario's: pyramid:N, outer:N, cone.
+        #[arg(long, value_parser = parse_model)]
+        friction: Option<FrictionModel>,
+        /// Potential stability only (no PS line, unstable/partial shading).
+        #[arg(long)]
+        potential_only: bool,
     },
     /// Potential-check time vs number of contacts, measured now (Fig. 4.8).
     Timing {
@@ -232,6 +265,28 @@ fn main() -> ExitCode {
         }
         Command::Plot(PlotCommand::MuMin { file, out, faces }) => {
             plot::mu_min(&file, &faces, out.as_deref())
+        }
+        Command::Plot(PlotCommand::Region {
+            file,
+            out,
+            friction,
+            percentage,
+        }) => plot::region_command(&file, friction, &percentage, out.as_deref()),
+        Command::Plot(PlotCommand::Motion {
+            file,
+            out,
+            step,
+            friction,
+            potential_only,
+        }) => {
+            let args = percentage::PercentageArgs::default();
+            let req = analyze::MotionRequest {
+                step,
+                friction,
+                potential_only,
+                ..analyze::MotionRequest::defaults(&args)
+            };
+            plot::motion(&file, &req, out.as_deref())
         }
         Command::Plot(PlotCommand::Timing {
             out,

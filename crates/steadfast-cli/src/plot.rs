@@ -6,14 +6,23 @@ pub mod svg;
 use std::time::Instant;
 
 use steadfast::contact::ContactProblem;
+use steadfast::motion::InstantClass;
 use steadfast::scenario::Scenario;
-use steadfast::stability::{mu_min as compute_mu_min, potential_stability, MuMin};
-use steadfast::{ContactSet, FrictionModel, GroundReaction};
+use steadfast::stability::{
+    mu_min as compute_mu_min, percentage_segment, percentage_stability, potential_stability,
+    Method, MuMin, PercentageOptions,
+};
+use steadfast::{FrictionModel, GroundReaction};
 
+use crate::analyze::{self, Motion, MotionRequest};
 use crate::input::read;
+use crate::percentage::{MethodArg, PercentageArgs};
 use crate::Failure;
 
-use self::svg::{EfficiencyRow, MuMinPlot, PlotError, TimingPlot, TimingSeries};
+use self::svg::{
+    EfficiencyRow, Interval, MotionPlot, MuMinPlot, PlotError, RegionPlot, RegionPoint,
+    SegmentPlot, SegmentPoint, StabilityClass, TimingPlot, TimingSeries,
+};
 
 impl From<PlotError> for Failure {
     // The data come from the engines, not from the user.
@@ -110,25 +119,6 @@ pub fn mu_min(file: &str, faces: &[usize], out: Option<&str>) -> Result<String, 
     emit(svg::mu_min_svg(&plot)?, out)
 }
 
-/// Side of the standard timing instance's square, m.
-const TIMING_SIDE: f64 = 0.06;
-
-/// The standard instance with `n` ≥ 4 contacts: the corners of the centred
-/// d-square, then the centres of the cells of the smallest k×k grid with
-/// k² ≥ n − 4, row by row, so that every requested n_c is met exactly.
-pub fn timing_instance(n: usize, model: FrictionModel) -> Result<ContactProblem, Failure> {
-    let h = TIMING_SIDE / 2.0;
-    let mut pts = vec![[-h, -h, 0.0], [-h, h, 0.0], [h, h, 0.0], [h, -h, 0.0]];
-    let m = n - 4;
-    let k = (1..).find(|k| k * k >= m).unwrap_or(0);
-    for c in 0..m {
-        let (i, j) = (c / k, c % k);
-        let at = |i: usize| -h + (i as f64 + 0.5) * TIMING_SIDE / k as f64;
-        pts.push([at(j), at(i), 0.0]);
-    }
-    Ok(ContactProblem::new(ContactSet::on_ground(&pts, 0.3)?, model).with_origin([0.0; 3])?)
-}
-
 /// Median wall time of `potential_stability`, repeated until about `budget`
 /// seconds are spent (at least 3, at most 25 runs, after one warm-up).
 fn median_time(problem: &ContactProblem, load: &GroundReaction, budget: f64) -> f64 {
@@ -160,14 +150,14 @@ pub fn timing(
             "--contacts and --friction need at least one value each".into(),
         ));
     }
-    let load = GroundReaction::new([0.2, 0.1, 5.0], [0.01, 0.01, 0.05])?;
+    let load = steadfast::bench_instance::standard_load();
     // Share about three seconds among the measurements.
     let budget = 3.0 / (contacts.len() * models.len()) as f64;
     let mut series = Vec::new();
     for &m in models {
         let mut points = Vec::new();
         for &n in contacts {
-            let problem = timing_instance(n, m)?;
+            let problem = steadfast::bench_instance::standard(n, m)?;
             points.push((n, median_time(&problem, &load, budget)));
         }
         series.push(TimingSeries {
@@ -187,4 +177,257 @@ pub fn timing(
         series,
     };
     emit(svg::timing_svg(&plot)?, out)
+}
+
+/// Fig. 6.3 of a static scenario, as data: the polygons (n_z = 2) or the
+/// segment (n_z = 1).
+pub enum Region {
+    /// n_z = 2.
+    Polygon(RegionPlot),
+    /// n_z = 1.
+    Segment(SegmentPlot),
+}
+
+impl Region {
+    /// The SVG.
+    pub fn svg(&self) -> Result<String, PlotError> {
+        match self {
+            Region::Polygon(p) => svg::region_svg(p),
+            Region::Segment(p) => svg::segment_svg(p),
+        }
+    }
+}
+
+/// The axis label of the independent contact `i` (0-based).
+fn axis(i: usize) -> String {
+    format!("F_z{} (N)", i + 1)
+}
+
+/// The grid of the thesis with spacing `hs` in the chart of `independent`.
+fn grid_nodes(
+    problem: &ContactProblem,
+    reaction: &GroundReaction,
+    options: &PercentageOptions,
+    hs: f64,
+    independent: &[usize],
+) -> Result<Vec<(Vec<f64>, bool)>, Failure> {
+    let grid = percentage_stability(
+        problem,
+        reaction,
+        &PercentageOptions {
+            method: Method::Grid {
+                hs,
+                independent: Some(independent.to_vec()),
+            },
+            ..options.clone()
+        },
+    )
+    .map_err(|e| Failure::Input(format!("--hs: {e}")))?;
+    Ok(grid
+        .grid
+        .map(|g| {
+            g.nodes
+                .into_iter()
+                .map(|n| (n.coordinates, n.stable))
+                .collect()
+        })
+        .unwrap_or_default())
+}
+
+/// Fig. 6.3 of `problem` under `reaction`, or `Ok(None)` when percentage
+/// stability has no picture (contacts not on one plane, n_z ∉ {1, 2}). The
+/// polygons come from the exact method; PS in the legend from `args`'
+/// method; the grid markers, when `--hs` or the scenario's `h_s` gives a
+/// spacing, from the thesis' grid.
+pub fn region(
+    problem: &ContactProblem,
+    reaction: &GroundReaction,
+    args: &PercentageArgs,
+    scenario_hs: Option<f64>,
+    subtitle: &str,
+) -> Result<Option<Region>, Failure> {
+    let nc = problem.contacts().len();
+    if !problem.contacts().is_planar_ground() || !(4..=5).contains(&nc) {
+        return Ok(None);
+    }
+    let options = args.options(scenario_hs)?;
+    let exact = PercentageOptions {
+        method: Method::Exact,
+        ..options.clone()
+    };
+    let shown = percentage_stability(problem, reaction, &options)?;
+    let hs = args.hs.or(scenario_hs);
+    let mut subtitle = format!("{subtitle}; {}", problem.model());
+    if let Some(hs) = hs {
+        subtitle.push_str(&format!("; grid h_s = {hs} N"));
+    }
+    if args.method != MethodArg::Auto {
+        subtitle.push_str(&format!("; PS by {}", shown.method));
+    }
+    if nc == 5 {
+        let p = percentage_stability(problem, reaction, &exact)?;
+        let Some(plot) = p.plot else {
+            // V_N empty or degenerate: nothing to draw as a polygon.
+            return Ok(None);
+        };
+        if plot.valid_normal_forces.len() < 3 {
+            return Ok(None);
+        }
+        let ind = plot.independent.clone();
+        let points = match hs {
+            Some(hs) => grid_nodes(problem, reaction, &options, hs, &ind)?
+                .into_iter()
+                .map(|(c, stable)| RegionPoint {
+                    at: [c[0], c[1]],
+                    stable,
+                })
+                .collect(),
+            None => Vec::new(),
+        };
+        return Ok(Some(Region::Polygon(RegionPlot {
+            subtitle,
+            axes: [axis(ind[0]), axis(ind[1])],
+            valid: plot.valid_normal_forces,
+            stable: plot.stable_set,
+            points,
+            percentage: shown.value,
+        })));
+    }
+    let Some(seg) = percentage_segment(problem, reaction, &exact)? else {
+        return Ok(None);
+    };
+    let points = match hs {
+        Some(hs) => grid_nodes(problem, reaction, &options, hs, &[seg.independent])?
+            .into_iter()
+            .map(|(c, stable)| SegmentPoint { at: c[0], stable })
+            .collect(),
+        None => Vec::new(),
+    };
+    Ok(Some(Region::Segment(SegmentPlot {
+        subtitle,
+        axis: axis(seg.independent),
+        valid: seg.valid_normal_forces,
+        stable: seg.stable_set,
+        points,
+        percentage: shown.value,
+    })))
+}
+
+/// `steadfast plot region FILE`.
+pub fn region_command(
+    file: &str,
+    friction: Option<FrictionModel>,
+    args: &PercentageArgs,
+    out: Option<&str>,
+) -> Result<String, Failure> {
+    let sc: Scenario = read(file)?;
+    let problem = sc.problem_with(friction.unwrap_or(sc.friction))?;
+    let reaction = sc.reaction(&problem)?;
+    let nc = problem.contacts().len();
+    match region(&problem, &reaction, args, sc.h_s, &scenario_title(&sc, file))? {
+        Some(r) => emit(r.svg()?, out),
+        None if !problem.contacts().is_planar_ground() => Err(Failure::Input(format!(
+            "{file}: contacts: plot region needs every contact on one plane (thesis §4.3)"
+        ))),
+        None if !(4..=5).contains(&nc) => Err(Failure::Input(format!(
+            "{file}: contacts: plot region needs n_z = n_c − 3 ∈ {{1, 2}}, got n_c = {nc}"
+        ))),
+        None => Err(Failure::Input(format!(
+            "{file}: reaction: V_N has no area (the body tips or the distribution is unique): nothing to plot"
+        ))),
+    }
+}
+
+/// The plot data of an analysed motion.
+pub fn motion_plot(m: &Motion, subtitle: String) -> MotionPlot {
+    let steps = m.analysis.steps();
+    let intervals = m
+        .analysis
+        .intervals()
+        .iter()
+        .filter_map(|i| {
+            let class = match i.class {
+                InstantClass::Unstable => StabilityClass::Unstable,
+                InstantClass::Partial => StabilityClass::Partial,
+                InstantClass::Guaranteed => StabilityClass::Guaranteed,
+                // Unknown instants stay unshaded.
+                InstantClass::Unknown => return None,
+            };
+            Some(Interval {
+                start: i.from,
+                end: i.to,
+                class,
+            })
+        })
+        .collect();
+    MotionPlot {
+        subtitle,
+        t: steps.iter().map(|s| s.t).collect(),
+        percentage: steps.iter().map(|s| s.assessment.percentage).collect(),
+        force: steps.iter().map(|s| s.reaction.force).collect(),
+        moment: steps.iter().map(|s| s.reaction.moment).collect(),
+        intervals,
+    }
+}
+
+/// The subtitle of a motion's figure.
+pub fn motion_subtitle(m: &Motion, file: &str) -> String {
+    format!(
+        "{}; {}, μ = {}, h = {} s{}",
+        m.scenario.name.clone().unwrap_or_else(|| file.to_string()),
+        m.model.problem().model(),
+        m.scenario.mu,
+        m.model.grid().step(),
+        if m.assessor == "potential" {
+            "; potential stability only (PS not computed)"
+        } else {
+            ""
+        }
+    )
+}
+
+/// `steadfast plot motion FILE`.
+pub fn motion(file: &str, req: &MotionRequest, out: Option<&str>) -> Result<String, Failure> {
+    let m = analyze::analyse(file, req)?;
+    emit(
+        svg::motion_svg(&motion_plot(&m, motion_subtitle(&m, file)))?,
+        out,
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn root(file: &str) -> String {
+        format!("{}/../../{file}", env!("CARGO_MANIFEST_DIR"))
+    }
+
+    #[test]
+    fn case3_motion_plot_shades_unstable_until_5_90784_s() {
+        let args = PercentageArgs::default();
+        let m = analyze::analyse(
+            &root("scenarios/thesis/case3-2c1l.toml"),
+            &MotionRequest::defaults(&args),
+        )
+        .unwrap();
+        let p = motion_plot(&m, String::new());
+        let unstable: Vec<_> = p
+            .intervals
+            .iter()
+            .filter(|i| i.class == StabilityClass::Unstable)
+            .collect();
+        assert_eq!(unstable.len(), 1, "{:?}", p.intervals);
+        assert!(unstable[0].start <= p.t[0] + 1e-12);
+        assert!(
+            (unstable[0].end - 5.90784).abs() < 1e-5,
+            "{:?}",
+            unstable[0]
+        );
+        assert_eq!(p.t.len(), m.analysis.steps().len());
+        // The intervals tile the motion.
+        for w in p.intervals.windows(2) {
+            assert!((w[0].end - w[1].start).abs() < 1e-9, "{w:?}");
+        }
+    }
 }

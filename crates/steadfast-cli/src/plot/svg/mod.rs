@@ -7,18 +7,11 @@
 //! an SVG needs: the viewer renders the glyphs), so no system fonts are used.
 
 mod figures;
-// `plot motion` and `plot region` are wired to the motion analysis and to
-// percentage stability when those engines land; until then only the tests
-// call these.
-#[allow(dead_code)]
 mod motion;
-#[allow(dead_code)]
 mod region;
 
 pub use figures::*;
-#[allow(unused_imports)]
 pub use motion::*;
-#[allow(unused_imports)]
 pub use region::*;
 
 use std::fmt;
