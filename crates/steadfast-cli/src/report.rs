@@ -1,35 +1,57 @@
 //! `steadfast report FILE -o DIR`: one self-contained HTML page (inline CSS
-//! and SVG, no scripts, no links to other files) and the `check` JSON.
+//! and SVG, no scripts, no links to other files) and the JSON result:
+//! `check --bounds` of a static scenario, `analyze` of a motion scenario
+//! (one with a `[robot]` table).
 
 use std::fmt::Write;
 use std::path::Path;
 
 use steadfast::contact::ContactProblem;
+use steadfast::motion::MotionScenario;
 use steadfast::scenario::Scenario;
 use steadfast::stability::{MuMin, Verdict};
 use steadfast::FrictionModel;
 
+use crate::analyze::{self, Motion, MotionRequest};
 use crate::check::{check_out, CheckOut, PotentialOut};
+use crate::input::read;
 use crate::output::{json, num, vec};
 use crate::percentage::PercentageArgs;
 use crate::plot::{self, svg};
 use crate::Failure;
 
+/// Whether `file` is a motion scenario: its top level has a `robot` table.
+/// A file that does not parse at all is left to the static reader, whose
+/// error names the line.
+fn is_motion(file: &str) -> bool {
+    let Ok(text) = std::fs::read_to_string(file) else {
+        return false;
+    };
+    if file.ends_with(".json") {
+        serde_json::from_str::<serde_json::Value>(&text).is_ok_and(|v| v.get("robot").is_some())
+    } else {
+        text.parse::<toml::Table>()
+            .is_ok_and(|t| t.contains_key("robot"))
+    }
+}
+
+/// Adds which schema the file was read against to an input error.
+fn as_kind(kind: &'static str) -> impl Fn(Failure) -> Failure {
+    move |f| match f {
+        Failure::Input(m) => Failure::Input(format!("{m} (read as a {kind})")),
+        other => other,
+    }
+}
+
 /// Writes `DIR/report.html` and `DIR/result.json`.
 pub fn report(file: &str, friction: Option<FrictionModel>, dir: &str) -> Result<String, Failure> {
-    let (sc, problem, reaction, out) = check_out(file, friction, true, &PercentageArgs::default())?;
-    let result = json(&out)?;
-    let faces: Vec<usize> = (4..=20).step_by(2).collect();
-    let rows = plot::mu_min_rows(&problem, &reaction, &faces)?;
-    let mu_svg = svg::mu_min_svg(&plot::mu_min_plot(&rows, plot::scenario_title(&sc, file)))?;
-    let page = html(&Page {
-        file,
-        scenario: &sc,
-        problem: &problem,
-        out: &out,
-        mu_rows: &rows,
-        figures: &[("μ_min vs number of faces", &mu_svg)],
-    });
+    let (page, result) = if is_motion(file) {
+        motion_report(file, friction)?
+    } else {
+        static_report(file, friction).map_err(as_kind(
+            "static scenario; a motion scenario has a [robot] table",
+        ))?
+    };
     let dir_path = Path::new(dir);
     std::fs::create_dir_all(dir_path)
         .map_err(|e| Failure::Input(format!("{dir}: cannot create: {e}")))?;
@@ -45,6 +67,175 @@ pub fn report(file: &str, friction: Option<FrictionModel>, dir: &str) -> Result<
     ))
 }
 
+/// The page and `check --bounds --format json` of a static scenario.
+fn static_report(file: &str, friction: Option<FrictionModel>) -> Result<(String, String), Failure> {
+    let args = PercentageArgs::default();
+    let (sc, problem, reaction, out) = check_out(file, friction, true, &args)?;
+    let result = json(&out)?;
+    let faces: Vec<usize> = (4..=20).step_by(2).collect();
+    let rows = plot::mu_min_rows(&problem, &reaction, &faces)?;
+    let title = plot::scenario_title(&sc, file);
+    let mu_svg = svg::mu_min_svg(&plot::mu_min_plot(&rows, title.clone()))?;
+    let region_svg = match plot::region(&problem, &reaction, &args, sc.h_s, &title)? {
+        Some(r) => Some(r.svg()?),
+        None => None,
+    };
+    let page = html(&Page {
+        file,
+        scenario: &sc,
+        problem: &problem,
+        out: &out,
+        mu_rows: &rows,
+        figures: &[("μ_min vs number of faces", &mu_svg)],
+        region: region_svg.as_deref(),
+    });
+    Ok((page, result))
+}
+
+/// The page and `analyze --format json` of a motion scenario.
+fn motion_report(file: &str, friction: Option<FrictionModel>) -> Result<(String, String), Failure> {
+    let sc: MotionScenario =
+        read(file).map_err(as_kind("motion scenario, since it has a [robot] table"))?;
+    let args = PercentageArgs::default();
+    let req = MotionRequest {
+        friction,
+        ..MotionRequest::defaults(&args)
+    };
+    let m = analyze::analyse_scenario(sc, &req)?;
+    let result = analyze::json_text(&m)?;
+    let figure = svg::motion_svg(&plot::motion_plot(&m, plot::motion_subtitle(&m, file)))?;
+    Ok((motion_html(file, &m, &figure), result))
+}
+
+/// The head of a page and its title.
+fn head(title: &str, file: &str) -> String {
+    format!(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
+         <title>steadfast report: {t}</title>\n<style>\n{CSS}\n</style>\n</head>\n<body>\n\
+         <h1>{t}</h1>\n<p class=\"muted\">steadfast {v} report of <code>{f}</code></p>\n",
+        t = esc(title),
+        v = env!("CARGO_PKG_VERSION"),
+        f = esc(file),
+    )
+}
+
+fn figure(svg: &str, caption: &str) -> String {
+    format!(
+        "<figure>\n{}<figcaption>{}</figcaption>\n</figure>\n",
+        inline_svg(svg),
+        esc(caption)
+    )
+}
+
+/// The motion page: scenario, intervals, verdict, a subset of the instants
+/// and the figure.
+fn motion_html(file: &str, m: &Motion, svg: &str) -> String {
+    let sc = &m.scenario;
+    let a = &m.analysis;
+    let grid = m.model.grid();
+    let title = sc.name.clone().unwrap_or_else(|| file.to_string());
+    let mut s = head(&title, file);
+    s.push_str("<h2>Scenario</h2>\n");
+    if let Some(d) = &sc.description {
+        let _ = writeln!(s, "<p>{}</p>", esc(d));
+    }
+    s.push_str(&table(
+        &["quantity", "value"],
+        &[
+            vec!["common μ".into(), num(sc.mu)],
+            vec![
+                "friction model".into(),
+                m.model.problem().model().to_string(),
+            ],
+            vec![
+                "contacts n_c".into(),
+                m.model.problem().contacts().len().to_string(),
+            ],
+            vec!["joints".into(), m.model.joint_count().to_string()],
+            vec!["step h (s)".into(), num(grid.step())],
+            vec!["instants".into(), grid.len().to_string()],
+            vec!["boundaries refined to (s)".into(), num(m.options.tolerance)],
+            vec![
+                "assessor".into(),
+                if m.assessor == "potential" {
+                    "potential stability only".into()
+                } else {
+                    "complete: potential, percentage and guaranteed stability".into()
+                },
+            ],
+        ],
+    ));
+    let executable = a.executable();
+    let _ = write!(
+        s,
+        "<h2>Verdict</h2>\n<p><span class=\"verdict {}\">{}</span></p>\n",
+        if executable { "stable" } else { "unstable" },
+        if executable {
+            "executable: never unstable or unknown"
+        } else {
+            "not executable: unstable or unknown somewhere"
+        }
+    );
+    s.push_str(
+        "<h2>Intervals</h2>\n<p>unstable: PS = 0; partial: 0 &lt; PS &lt; 100 %; \
+         guaranteed: PS = 100 %; unknown: the potential check could not decide.</p>\n",
+    );
+    let rows: Vec<Vec<String>> = a
+        .intervals()
+        .iter()
+        .map(|i| vec![num(i.from), num(i.to), i.class.label().into()])
+        .collect();
+    s.push_str(&table(&["from (s)", "to (s)", "class"], &rows));
+    s.push_str(&figure(
+        svg,
+        "PS(t) over the classified intervals; ground reaction F_R(t), M_O(t)",
+    ));
+    let shown = analyze::table_rows(a);
+    let _ = writeln!(
+        s,
+        "<h2>Instants</h2>\n<p>{} of {} instants: evenly spaced ones and those on either \
+         side of every interval boundary (all of them: <code>result.json</code>).</p>",
+        shown.len(),
+        a.steps().len()
+    );
+    let mut head_row = vec!["t (s)".to_string()];
+    head_row.extend((1..=m.model.joint_count()).map(|k| format!("θ_{} (rad)", k + 1)));
+    head_row.extend(
+        [
+            "F_R (N)",
+            "M_O (N·m)",
+            "potential",
+            "PS (%)",
+            "guaranteed",
+            "class",
+        ]
+        .map(String::from),
+    );
+    let heads: Vec<&str> = head_row.iter().map(String::as_str).collect();
+    let rows: Vec<Vec<String>> = shown
+        .iter()
+        .map(|&k| {
+            let st = &a.steps()[k];
+            let mut r = vec![num(st.t)];
+            r.extend(a.theta(k).iter().map(|&q| num(q)));
+            r.push(vec(&st.reaction.force));
+            r.push(vec(&st.reaction.moment));
+            r.push(st.assessment.potential.label().into());
+            r.push(st.assessment.percentage.map_or_else(|| "-".into(), num));
+            r.push(
+                st.assessment
+                    .guaranteed
+                    .map_or_else(|| "-".into(), |g| g.to_string()),
+            );
+            r.push(st.class().label().into());
+            r
+        })
+        .collect();
+    s.push_str(&table(&heads, &rows));
+    s.push_str("</body>\n</html>\n");
+    s
+}
+
 /// Everything the page shows.
 struct Page<'a> {
     file: &'a str,
@@ -54,6 +245,8 @@ struct Page<'a> {
     mu_rows: &'a [(FrictionModel, MuMin)],
     /// (caption, SVG text).
     figures: &'a [(&'a str, &'a str)],
+    /// Fig. 6.3 (n_z ∈ {1, 2}), SVG text.
+    region: Option<&'a str>,
 }
 
 /// HTML text with `<`, `>`, `&` and quotes escaped.
@@ -175,16 +368,7 @@ fn html(p: &Page) -> String {
     let out = p.out;
     let sc = p.scenario;
     let title = plot::scenario_title(sc, p.file);
-    let mut s = String::new();
-    let _ = write!(
-        s,
-        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
-         <title>steadfast report: {t}</title>\n<style>\n{CSS}\n</style>\n</head>\n<body>\n\
-         <h1>{t}</h1>\n<p class=\"muted\">steadfast {v} report of <code>{f}</code></p>\n",
-        t = esc(&title),
-        v = env!("CARGO_PKG_VERSION"),
-        f = esc(p.file),
-    );
+    let mut s = head(&title, p.file);
 
     s.push_str("<h2>Scenario</h2>\n");
     if let Some(d) = &sc.description {
@@ -286,6 +470,8 @@ fn html(p: &Page) -> String {
         s.push_str(&table(&["model", "verdict", "evidence"], &rows));
     }
 
+    s.push_str(&percentage_section(out, p.region));
+
     s.push_str("<h2>μ_min by friction model</h2>\n");
     let mut by_faces: Vec<Vec<String>> = Vec::new();
     let mut cone = String::from("–");
@@ -308,13 +494,64 @@ fn html(p: &Page) -> String {
         &by_faces,
     ));
     for (caption, svg) in p.figures {
-        let _ = write!(
-            s,
-            "<figure>\n{}<figcaption>{}</figcaption>\n</figure>\n",
-            inline_svg(svg),
-            esc(caption)
-        );
+        s.push_str(&figure(svg, caption));
     }
     s.push_str("</body>\n</html>\n");
+    s
+}
+
+/// Percentage stability (value, method, interval), guaranteed stability
+/// (verdict, counterexample) and Fig. 6.3, or why they are unavailable.
+fn percentage_section(out: &CheckOut, region: Option<&str>) -> String {
+    let mut s = String::from("<h2>Percentage and guaranteed stability</h2>\n");
+    let (Some(ps), Some(g)) = (&out.percentage, &out.guaranteed) else {
+        let why = out
+            .percentage_unavailable
+            .as_deref()
+            .unwrap_or("not computed");
+        let _ = writeln!(s, "<p>Unavailable: {}.</p>", esc(why));
+        return s;
+    };
+    let interval = ps.interval.map_or_else(
+        || "–".into(),
+        |[lo, hi]| format!("[{}, {}]", num(lo), num(hi)),
+    );
+    let mut rows = vec![
+        vec![
+            "PS (%)".into(),
+            ps.value.map_or_else(|| "undefined".into(), num),
+        ],
+        vec!["method".into(), ps.method.into()],
+        vec!["interval (%)".into(), interval],
+        vec!["n_z = n_c − 3".into(), ps.dimension.to_string()],
+        vec![
+            "V_N".into(),
+            serde_json::to_value(ps.measure)
+                .ok()
+                .and_then(|v| v.as_str().map(String::from))
+                .unwrap_or_default(),
+        ],
+        vec![
+            "guaranteed stable (PS = 100 %)".into(),
+            if g.verdict { "yes" } else { "no" }.into(),
+        ],
+    ];
+    if let Some(c) = &g.counterexample {
+        let f: Vec<String> = c.normal_forces.iter().map(|&x| num(x)).collect();
+        rows.push(vec![
+            "counterexample: F_z1 … F_zn (N)".into(),
+            format!("({})", f.join(", ")),
+        ]);
+        if let Some(sh) = c.shortfall {
+            rows.push(vec!["counterexample shortfall (N)".into(), num(sh)]);
+        }
+    }
+    s.push_str(&table(&["quantity", "value"], &rows));
+    if let Some(svg) = region {
+        s.push_str(&figure(
+            svg,
+            "V_N, S and the thesis' grid points (Fig. 6.3)",
+        ));
+    }
     s
 }
