@@ -406,11 +406,12 @@ mod tests {
     #[test]
     fn case3_motion_plot_shades_unstable_until_5_90784_s() {
         let args = PercentageArgs::default();
-        let m = analyze::analyse(
+        let Ok(m) = analyze::analyse(
             &root("scenarios/thesis/case3-2c1l.toml"),
             &MotionRequest::defaults(&args),
-        )
-        .unwrap();
+        ) else {
+            panic!("Case 3 does not analyse");
+        };
         let p = motion_plot(&m, String::new());
         let unstable: Vec<_> = p
             .intervals

@@ -518,7 +518,7 @@ fn percentage_section(out: &CheckOut, region: Option<&str>) -> String {
     );
     let mut rows = vec![
         vec![
-            "PS (%)".into(),
+            "percentage stability PS (%)".into(),
             ps.value.map_or_else(|| "undefined".into(), num),
         ],
         vec!["method".into(), ps.method.into()],

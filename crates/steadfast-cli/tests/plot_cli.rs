@@ -51,6 +51,10 @@ fn has_text(doc: &roxmltree::Document, want: &str) -> bool {
 
 const INSCRIBED: &str = "#1F77B4";
 const OUTER: &str = "#FF7F0E";
+const STABLE: &str = "#1A9850";
+const UNSTABLE: &str = "#D73027";
+const STABLE_REGION: &str = "#A6DBA0";
+const VALID: &str = "#D9D9D9";
 
 #[test]
 fn efficiency_plot_has_nine_inscribed_and_nine_outer_points() {
@@ -129,37 +133,142 @@ fn bad_plot_input_names_the_option_and_exits_2() {
     assert!(bad(&["plot", "efficiency", "-o", dir.to_str().unwrap()]).contains("cannot write"));
 }
 
-/// The static thesis scenarios: every `scenarios/thesis/*.toml` that
-/// `check` accepts.
-fn static_scenarios() -> Vec<String> {
-    let mut files: Vec<String> = std::fs::read_dir(root().join("scenarios/thesis"))
+#[test]
+fn region_plot_of_case1_has_v_n_s_and_36_grid_markers_16_stable() {
+    let text = run(&["plot", "region", "scenarios/thesis/case1-torque.toml"]);
+    let doc = parse(&text);
+    // The scenario's h_s = 0.1 N grid (Table 6.1), plus one legend marker each.
+    assert_eq!(count(&doc, "circle", "fill", STABLE), 16 + 1);
+    assert_eq!(count(&doc, "circle", "fill", UNSTABLE), 20 + 1);
+    // V_N and S as filled polygons (plus their legend swatches).
+    assert_eq!(count(&doc, "polygon", "fill", VALID), 1);
+    assert_eq!(count(&doc, "polygon", "fill", STABLE_REGION), 1);
+    assert!(has_text(&doc, "F_z4 (N)"));
+    assert!(has_text(&doc, "F_z5 (N)"));
+    assert!(has_text(&doc, "S, stable distributions (38.3 % of V_N)"));
+    insta::assert_snapshot!("region_case1", text);
+}
+
+#[test]
+fn region_plot_of_fig4_7_is_the_n_z_1_segment() {
+    let text = run(&[
+        "plot",
+        "region",
+        "scenarios/thesis/fig4-7.toml",
+        "--hs",
+        "0.25",
+    ]);
+    let doc = parse(&text);
+    // V_N and S as bands on the F_z4 axis (plus legend swatches).
+    assert_eq!(count(&doc, "rect", "fill", VALID), 1 + 1);
+    assert_eq!(count(&doc, "rect", "fill", STABLE_REGION), 1 + 1);
+    let markers =
+        count(&doc, "circle", "fill", STABLE) + count(&doc, "circle", "fill", UNSTABLE) - 2;
+    assert!(markers > 5, "{markers} grid markers");
+    assert!(has_text(&doc, "F_z4 (N)"));
+}
+
+#[test]
+fn bad_region_and_motion_input_names_the_field_and_exits_2() {
+    assert!(bad(&["plot", "region", "scenarios/thesis/case6-two-face.toml"]).contains("contacts"));
+    assert!(bad(&[
+        "plot",
+        "region",
+        "scenarios/thesis/case1-torque.toml",
+        "--method",
+        "grid",
+        "--hs=-1"
+    ])
+    .contains("hs"));
+    assert!(bad(&[
+        "plot",
+        "motion",
+        "scenarios/thesis/case3-2c1l.toml",
+        "--step",
+        "-1"
+    ])
+    .contains("h"));
+    assert!(bad(&["plot", "motion", "scenarios/thesis/case1-torque.toml"]).contains("robot"));
+}
+
+/// `<rect>`s of `fill` as (x, width, height) in pixels.
+fn rects(doc: &roxmltree::Document, fill: &str) -> Vec<(f64, f64, f64)> {
+    let num = |n: &roxmltree::Node, a: &str| n.attribute(a).unwrap().parse::<f64>().unwrap();
+    doc.descendants()
+        .filter(|n| n.has_tag_name("rect") && n.attribute("fill") == Some(fill))
+        .map(|n| (num(&n, "x"), num(&n, "width"), num(&n, "height")))
+        .collect()
+}
+
+#[test]
+fn motion_plot_of_case3_shades_unstable_until_5_90784_s() {
+    let text = run(&["plot", "motion", "scenarios/thesis/case3-2c1l.toml"]);
+    let doc = parse(&text);
+    // Bands are the tall rects; legend swatches are 14 px high.
+    let bands = |fill| -> Vec<(f64, f64, f64)> {
+        rects(&doc, fill)
+            .into_iter()
+            .filter(|r| r.2 > 50.0)
+            .collect()
+    };
+    let (unstable, guaranteed) = (bands(UNSTABLE), bands(STABLE));
+    assert_eq!(unstable.len(), 1, "{unstable:?}");
+    assert_eq!(guaranteed.len(), 1, "{guaranteed:?}");
+    assert!(bands("#FDAE61").is_empty(), "no partial interval");
+    // The two bands tile t ∈ [0, 10] s; the boundary in time:
+    let (x0, x1) = (unstable[0].0, guaranteed[0].0 + guaranteed[0].1);
+    let boundary = unstable[0].0 + unstable[0].1;
+    assert_eq!(boundary, guaranteed[0].0);
+    let t = 10.0 * (boundary - x0) / (x1 - x0);
+    assert!((t - 5.90784).abs() < 10.0 / (x1 - x0), "boundary at {t} s");
+    for want in ["percentage stability PS(t)", "F_z", "M_x"] {
+        assert!(has_text(&doc, want), "{want}");
+    }
+    insta::assert_snapshot!("motion_case3", text);
+}
+
+/// Every `scenarios/thesis/*.toml`, static and motion, with whether it is
+/// a motion (has a `[robot]` table).
+fn thesis_scenarios() -> Vec<(String, bool)> {
+    let mut files: Vec<(String, bool)> = std::fs::read_dir(root().join("scenarios/thesis"))
         .unwrap()
         .map(|e| e.unwrap().path())
         .filter(|p| p.extension().is_some_and(|e| e == "toml"))
         .map(|p| {
-            format!(
-                "scenarios/thesis/{}",
-                p.file_name().unwrap().to_str().unwrap()
+            let text = std::fs::read_to_string(&p).unwrap();
+            (
+                format!(
+                    "scenarios/thesis/{}",
+                    p.file_name().unwrap().to_str().unwrap()
+                ),
+                text.lines().any(|l| l.trim() == "[robot]"),
             )
-        })
-        .filter(|f| {
-            steadfast()
-                .args(["check", f])
-                .output()
-                .unwrap()
-                .status
-                .success()
         })
         .collect();
     files.sort();
     files
 }
 
+const BANNED: [&str; 8] = [
+    "http:", "https:", "src=", "href=", "<script", "<link", "url(", "@import",
+];
+
+/// The inline SVGs of a page, each parsed.
+fn svgs(html: &str) -> Vec<String> {
+    html.match_indices("<svg")
+        .map(|(i, _)| {
+            let end = i + html[i..].find("</svg>").unwrap() + "</svg>".len();
+            html[i..end].to_string()
+        })
+        .collect()
+}
+
 #[test]
-fn report_of_each_static_thesis_scenario_is_self_contained() {
-    let files = static_scenarios();
-    assert!(files.len() >= 3, "{files:?}");
-    for file in files {
+fn report_of_every_thesis_scenario_is_self_contained() {
+    let files = thesis_scenarios();
+    assert!(files.len() >= 7, "{files:?}");
+    assert!(files.iter().filter(|f| f.1).count() >= 4, "{files:?}");
+    for (file, motion) in files {
         let stem = Path::new(&file)
             .file_stem()
             .unwrap()
@@ -170,39 +279,93 @@ fn report_of_each_static_thesis_scenario_is_self_contained() {
         let _ = std::fs::remove_dir_all(&dir);
         run(&["report", &file, "-o", dir.to_str().unwrap()]);
         let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
-        for banned in [
-            "http:", "https:", "src=", "href=", "<script", "<link", "url(", "@import",
-        ] {
+        for banned in BANNED {
             assert!(!html.contains(banned), "{file}: report contains {banned:?}");
         }
         assert!(html.starts_with("<!DOCTYPE html>"));
         assert!(html.contains("<style>"));
-        for section in [
-            "Scenario",
-            "Loads",
-            "Potential stability",
-            "Margin and μ_min",
-            "Bounds by friction model",
-        ] {
-            assert!(
-                html.contains(&format!("<h2>{section}</h2>")),
-                "{file}: no {section}"
+        let figures = svgs(&html);
+        for svg in &figures {
+            parse(svg);
+        }
+        let json = std::fs::read_to_string(dir.join("result.json")).unwrap();
+        if motion {
+            for section in ["Scenario", "Verdict", "Intervals", "Instants"] {
+                assert!(
+                    html.contains(&format!("<h2>{section}</h2>")),
+                    "{file}: no {section}"
+                );
+            }
+            assert!(html.contains("executable"), "{file}");
+            assert_eq!(figures.len(), 1, "{file}: the motion plot");
+            assert!(has_text(&parse(&figures[0]), "percentage stability PS(t)"));
+            // result.json is exactly what `analyze --format json` prints.
+            assert_eq!(json, run(&["analyze", &file, "--format", "json"]), "{file}");
+        } else {
+            for section in [
+                "Scenario",
+                "Loads",
+                "Potential stability",
+                "Margin and μ_min",
+                "Bounds by friction model",
+                "Percentage and guaranteed stability",
+            ] {
+                assert!(
+                    html.contains(&format!("<h2>{section}</h2>")),
+                    "{file}: no {section}"
+                );
+            }
+            assert!(html.contains("potentially stable"), "{file}");
+            // The μ_min figure, and Fig. 6.3 where n_z ∈ {1, 2}.
+            let nz12 = file.contains("case1") || file.contains("fig4-7");
+            assert_eq!(figures.len(), 1 + nz12 as usize, "{file}");
+            assert!(figures.iter().any(|f| has_text(&parse(f), "μ_min (–)")));
+            if nz12 {
+                assert!(html.contains("Fig. 6.3"), "{file}");
+                assert!(
+                    html.contains("<td>percentage stability PS (%)</td>"),
+                    "{file}"
+                );
+            }
+            // result.json is exactly what `check --bounds --format json` prints.
+            assert_eq!(
+                json,
+                run(&["check", &file, "--bounds", "--format", "json"]),
+                "{file}"
             );
         }
-        assert!(html.contains("potentially stable"), "{file}");
-        // The μ_min figure, inline and well-formed.
-        assert_eq!(html.matches("<svg").count(), 1, "{file}");
-        let (start, end) = (html.find("<svg").unwrap(), html.find("</svg>").unwrap());
-        let doc = parse(&html[start..end + "</svg>".len()]);
-        assert!(has_text(&doc, "μ_min (–)"));
-        // result.json is exactly what `check --bounds --format json` prints.
-        let json = std::fs::read_to_string(dir.join("result.json")).unwrap();
-        assert_eq!(
-            json,
-            run(&["check", &file, "--bounds", "--format", "json"]),
-            "{file}"
-        );
     }
+}
+
+#[test]
+fn report_of_case3_shows_the_unstable_interval_and_the_verdict() {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("report-case3-motion");
+    run(&[
+        "report",
+        "scenarios/thesis/case3-2c1l.toml",
+        "-o",
+        dir.to_str().unwrap(),
+    ]);
+    let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
+    assert!(html.contains("<td>unstable</td>"));
+    assert!(html.contains("<td>guaranteed</td>"));
+    assert!(html.contains("not executable"));
+    assert!(html.contains("<td>5.90784"), "the refined boundary");
+}
+
+#[test]
+fn report_of_a_file_matching_neither_schema_names_the_field() {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"));
+    let (m, st) = (dir.join("bad-motion.toml"), dir.join("bad-static.toml"));
+    std::fs::write(&m, "mu = 0.3\n[robot]\nwheels = 4\n").unwrap();
+    std::fs::write(&st, "mu = \"high\"\n").unwrap();
+    let out = dir.join("report-bad-schema");
+    let e = bad(&["report", m.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    assert!(e.contains(":3:") && e.contains("robot.wheels"), "{e}");
+    assert!(e.contains("motion scenario"), "{e}");
+    let e = bad(&["report", st.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+    assert!(e.contains(":1:") && e.contains("mu"), "{e}");
+    assert!(e.contains("static scenario"), "{e}");
 }
 
 #[test]
@@ -276,6 +439,20 @@ fn readme_pictures_are_current() {
         (
             "docs/img/mu-min.svg",
             vec!["plot", "mu-min", "scenarios/thesis/fig4-7.toml"],
+        ),
+        (
+            "docs/img/region-case1.svg",
+            vec!["plot", "region", "scenarios/thesis/case1-torque.toml"],
+        ),
+        (
+            "docs/img/motion-case3.svg",
+            vec![
+                "plot",
+                "motion",
+                "scenarios/thesis/case3-2c1l.toml",
+                "--step",
+                "0.1",
+            ],
         ),
     ] {
         let committed = std::fs::read_to_string(root().join(file)).unwrap();
