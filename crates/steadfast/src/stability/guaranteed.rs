@@ -69,11 +69,16 @@ struct Normal {
     aw: f64,
 }
 
+/// Most entries of the lazily filled own-normal support table; above it the
+/// supports are computed per vertex instead.
+const OWN_TABLE_MAX: usize = 1 << 21;
+
 /// Per-contact zonotope generators and the facet normals of every pair of
 /// contacts (cross products of one generator of each) and of every single
 /// contact (pairs of its own generators). A vertex on contacts {i, j, k}
 /// needs the normals of (i, j), (i, k), (j, k), i, j and k; only the third
-/// contact's support has to be computed per vertex.
+/// contact's support has to be computed per vertex, and often not even that
+/// (see [`Table::violation`]).
 struct Table {
     nc: usize,
     k: usize,
@@ -81,7 +86,13 @@ struct Table {
     mu: Vec<f64>,
     pair: Vec<Normal>,
     pair_start: Vec<usize>,
-    own: Vec<Vec<Normal>>,
+    /// The own normals of every contact, contact after contact.
+    own: Vec<Normal>,
+    /// own[own_start[c]..own_start[c + 1]] are contact c's.
+    own_start: Vec<usize>,
+    /// h_r(a) of contact r along own normal t at `t * nc + r`, filled on
+    /// first use (NaN until then); empty when it would be too large.
+    own_support: Vec<f64>,
 }
 
 impl Table {
@@ -97,7 +108,9 @@ impl Table {
             mu: g.mu.clone(),
             pair: Vec::with_capacity(nc * nc / 2 * k * k),
             pair_start: vec![0; nc * nc + 1],
-            own: Vec::with_capacity(nc),
+            own: Vec::new(),
+            own_start: Vec::with_capacity(nc + 1),
+            own_support: Vec::new(),
         };
         let w = g.wt;
         let mk = |t: &Self, a: [f64; 3], p: usize, q: usize| -> Option<Normal> {
@@ -113,14 +126,19 @@ impl Table {
             })
         };
         for i in 0..nc {
-            let mut own = Vec::new();
+            t.own_start.push(t.own.len());
             for p in 0..k {
                 for q in p + 1..k {
                     let a = cross(t.dirs[i * k + p], t.dirs[i * k + q]);
-                    own.extend(mk(&t, a, i, i));
+                    if let Some(n) = mk(&t, a, i, i) {
+                        t.own.push(n);
+                    }
                 }
             }
-            t.own.push(own);
+        }
+        t.own_start.push(t.own.len());
+        if t.own.len().saturating_mul(nc) <= OWN_TABLE_MAX {
+            t.own_support = vec![f64::NAN; t.own.len() * nc];
         }
         for i in 0..nc {
             for j in 0..nc {
@@ -149,32 +167,54 @@ impl Table {
         self.mu[c] * d.iter().map(|d| dot(a, *d).abs()).sum::<f64>()
     }
 
-    fn pair(&self, i: usize, j: usize) -> &[Normal] {
-        let s = i * self.nc + j;
-        &self.pair[self.pair_start[s]..self.pair_start[s + 1]]
+    /// h_r along own normal `t` (an index into `own`), from the table when
+    /// there is one. The same value as `support(r, own[t].a)`, bit for bit.
+    #[inline]
+    fn own_support(&mut self, t: usize, r: usize) -> f64 {
+        let Some(slot) = self.own_support.get(t * self.nc + r).copied() else {
+            return self.support(r, self.own[t].a);
+        };
+        if !slot.is_nan() {
+            return slot;
+        }
+        let h = self.support(r, self.own[t].a);
+        self.own_support[t * self.nc + r] = h;
+        h
     }
 
-    /// min over the vertex's facet normals a (unit) of Σ F h(a) − |a·w_t|,
-    /// and the minimising a; stops at the first violation.
-    fn margin(&self, v: &Vertex) -> (f64, [f64; 3]) {
+    fn pair_range(&self, i: usize, j: usize) -> std::ops::Range<usize> {
+        let s = i * self.nc + j;
+        self.pair_start[s]..self.pair_start[s + 1]
+    }
+
+    /// The first of the vertex's facet normals a (unit) with
+    /// Σ F h(a) − |a·w_t| < −`MEMBER_TOL`, in the fixed order: the pair
+    /// normals of (i, j), (i, k), (j, k), then the own normals of i, j, k
+    /// (i < j < k the basis); with that margin. `None`: the vertex is in S.
+    ///
+    /// A pair normal's margin is at least F_p h_p + F_q h_q − |a·w_t| (the
+    /// third term F_r h_r is ≥ 0, and adding it cannot round the sum
+    /// down), so the third contact's support is computed only where that
+    /// bound alone does not clear the tolerance: the answer is the same,
+    /// bit for bit, as evaluating every normal in full.
+    fn violation(&mut self, v: &Vertex) -> Option<(f64, [f64; 3])> {
         let [i, j, k] = v.support;
         let [fi, fj, fk] = v.forces;
-        let mut worst = (f64::INFINITY, [0.0; 3]);
         // (owners p, q with loads, third contact and its load)
         let groups = [
-            (self.pair(i, j), fi, fj, k, fk),
-            (self.pair(i, k), fi, fk, j, fj),
-            (self.pair(j, k), fj, fk, i, fi),
+            (self.pair_range(i, j), fi, fj, k, fk),
+            (self.pair_range(i, k), fi, fk, j, fj),
+            (self.pair_range(j, k), fj, fk, i, fi),
         ];
-        for (normals, fp, fq, r, fr) in groups {
-            for n in normals {
-                let h = fp * n.hp + fq * n.hq + fr * self.support(r, n.a);
-                let m = h - n.aw;
-                if m < worst.0 {
-                    worst = (m, n.a);
-                    if m < -MEMBER_TOL {
-                        return worst;
-                    }
+        for (range, fp, fq, r, fr) in groups {
+            for n in &self.pair[range] {
+                let two = fp * n.hp + fq * n.hq;
+                if two - n.aw >= -MEMBER_TOL {
+                    continue;
+                }
+                let m = (two + fr * self.support(r, n.a)) - n.aw;
+                if m < -MEMBER_TOL {
+                    return Some((m, n.a));
                 }
             }
         }
@@ -183,18 +223,17 @@ impl Table {
             (j, fj, i, fi, k, fk),
             (k, fk, i, fi, j, fj),
         ] {
-            for n in &self.own[c] {
-                let h = fc * n.hp + f1 * self.support(o1, n.a) + f2 * self.support(o2, n.a);
-                let m = h - n.aw;
-                if m < worst.0 {
-                    worst = (m, n.a);
-                    if m < -MEMBER_TOL {
-                        return worst;
-                    }
+            for t in self.own_start[c]..self.own_start[c + 1] {
+                let h1 = self.own_support(t, o1);
+                let h2 = self.own_support(t, o2);
+                let n = self.own[t];
+                let m = (fc * n.hp + f1 * h1 + f2 * h2) - n.aw;
+                if m < -MEMBER_TOL {
+                    return Some((m, n.a));
                 }
             }
         }
-        worst
+        None
     }
 }
 
@@ -207,7 +246,7 @@ pub fn guaranteed_stability(
 ) -> Result<Guaranteed> {
     let g = GroundProblem::new(problem, reaction)?;
     let model = problem.model();
-    let (gens, outer) = match model {
+    let (mut gens, mut outer) = match model {
         FrictionModel::Cone => (
             Table::new(&g, FrictionModel::Pyramid { faces: CONE_FACES }),
             Some(Table::new(&g, FrictionModel::Outer { faces: CONE_FACES })),
@@ -218,10 +257,9 @@ pub fn guaranteed_stability(
     let mut failure: Option<Counterexample> = None;
     for_each_vertex_by_angle(&g, |v| {
         checked += 1;
-        let (m, a) = gens.margin(&v);
-        if m >= -MEMBER_TOL {
+        let Some((m, a)) = gens.violation(&v) else {
             return true;
-        }
+        };
         let full = || {
             let mut f = vec![0.0; g.len()];
             for (t, &i) in v.support.iter().enumerate() {
@@ -229,11 +267,10 @@ pub fn guaranteed_stability(
             }
             f
         };
-        let fail = match &outer {
+        let fail = match &mut outer {
             None => Some((Some(a), Some(-m * g.scale))),
             Some(o) => {
-                let (mo, ao) = o.margin(&v);
-                if mo < -MEMBER_TOL {
+                if let Some((_, ao)) = o.violation(&v) {
                     Some((Some(ao), None))
                 } else if tangential_witness(&g, model, &full()).is_none() {
                     Some((None, None))
