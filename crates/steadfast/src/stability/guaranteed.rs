@@ -32,7 +32,11 @@ pub struct Guaranteed {
     pub verdict: bool,
     /// A vertex of V_N that friction cannot hold, when there is one: the
     /// first one met (the search stops there, so `vertices_checked` then
-    /// counts the vertices examined up to it).
+    /// counts the vertices examined up to it). Deterministic: the vertices
+    /// are met in angular order about the centre of pressure (lexicographic
+    /// triples i < j < k where it lies on a contact or on a line through
+    /// two), and `direction` is the first violated facet normal in the
+    /// order pairs (i, j), (i, k), (j, k), then single contacts i, j, k.
     pub counterexample: Option<Counterexample>,
     /// Vertices of V_N examined.
     pub vertices_checked: usize,
