@@ -1,27 +1,12 @@
 //! Percentage stability of thesis Case 1 (§6.3, Table 6.1, Fig. 6.3).
 
-use steadfast::contact::{ContactProblem, ContactSet, FrictionModel};
-use steadfast::loads::{GroundReaction, Loads};
+mod common;
+
+use common::{case1, D};
+
+use steadfast::contact::FrictionModel;
 use steadfast::stability::percentage::Measure;
 use steadfast::stability::{guaranteed_stability, percentage_stability, Method, PercentageOptions};
-
-const D: f64 = 0.06;
-
-fn case1(model: FrictionModel) -> (ContactProblem, GroundReaction) {
-    let pts = [
-        [0.0, 0.0, 0.0],
-        [0.0, D, 0.0],
-        [D, D, 0.0],
-        [D, 0.0, 0.0],
-        [D / 2.0, D / 2.0, 0.0],
-    ];
-    let set = ContactSet::on_ground(&pts, 0.3).unwrap();
-    let mut loads = Loads::weight(1.0 / 9.81, [D / 2.0, D / 2.0, D / 2.0]);
-    loads.gravity = [0.0, 0.0, -9.81];
-    loads.moments.push([0.0, 0.0, 0.01]);
-    let r = loads.ground_reaction([0.0; 3]).unwrap();
-    (ContactProblem::new(set, model), r)
-}
 
 fn grid(hs: f64) -> PercentageOptions {
     PercentageOptions::with_method(Method::Grid {
@@ -52,7 +37,7 @@ const STABLE: [(f64, f64); 16] = [
 
 #[test]
 fn grid_reproduces_table_6_1() {
-    let (p, r) = case1(FrictionModel::pyramid(4).unwrap());
+    let (p, r) = case1(FrictionModel::pyramid(4).unwrap(), 0.01);
     let ps = percentage_stability(&p, &r, &grid(0.1)).unwrap();
     let g = ps.grid.as_ref().unwrap();
     assert_eq!((g.points, g.stable), (36, 16));
@@ -207,7 +192,7 @@ fn models() -> Vec<FrictionModel> {
 
 #[test]
 fn exact_ps_of_case1_per_model() {
-    let (p, r) = case1(FrictionModel::Cone);
+    let (p, r) = case1(FrictionModel::Cone, 0.01);
     let cone = percentage_stability(&p, &r, &PercentageOptions::default()).unwrap();
     let [lo, hi] = cone.interval.unwrap();
     let v = cone.value.unwrap();
@@ -218,7 +203,7 @@ fn exact_ps_of_case1_per_model() {
     assert_eq!(cone.method, "exact_bracket");
     assert!(lo <= v && v <= hi);
     for m in models() {
-        let (p, r) = case1(m);
+        let (p, r) = case1(m, 0.01);
         let ps = percentage_stability(&p, &r, &PercentageOptions::default()).unwrap();
         let v = ps.value.unwrap();
         eprintln!("Case 1 exact PS under {m}: {v:.10} %");
@@ -252,7 +237,7 @@ fn exact_ps_of_case1_per_model() {
 
 #[test]
 fn case1_is_not_guaranteed_and_the_counterexample_is_a_vertex() {
-    let (p, r) = case1(FrictionModel::pyramid(4).unwrap());
+    let (p, r) = case1(FrictionModel::pyramid(4).unwrap(), 0.01);
     let g = guaranteed_stability(&p, &r).unwrap();
     assert!(!g.verdict);
     let c = g.counterexample.unwrap();

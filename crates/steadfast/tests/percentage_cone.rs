@@ -1,30 +1,16 @@
 //! The exact cone's certified PS interval (n_z ≤ 2), and the honest
 //! reporting of zero-volume S and degenerate V_N.
 
+mod common;
+
+use common::{case1, D};
+
 use std::time::Instant;
 
 use steadfast::contact::{ContactProblem, ContactSet, FrictionModel};
-use steadfast::loads::{GroundReaction, Loads};
+use steadfast::loads::GroundReaction;
 use steadfast::stability::percentage::Measure;
 use steadfast::stability::{percentage_stability, Method, PercentageOptions};
-
-const D: f64 = 0.06;
-
-fn case1(model: FrictionModel, torque: f64) -> (ContactProblem, GroundReaction) {
-    let pts = [
-        [0.0, 0.0, 0.0],
-        [0.0, D, 0.0],
-        [D, D, 0.0],
-        [D, 0.0, 0.0],
-        [D / 2.0, D / 2.0, 0.0],
-    ];
-    let set = ContactSet::on_ground(&pts, 0.3).unwrap();
-    let mut loads = Loads::weight(1.0 / 9.81, [D / 2.0, D / 2.0, D / 2.0]);
-    loads.gravity = [0.0, 0.0, -9.81];
-    loads.moments.push([0.0, 0.0, torque]);
-    let r = loads.ground_reaction([0.0; 3]).unwrap();
-    (ContactProblem::new(set, model), r)
-}
 
 #[test]
 fn case1_cone_interval_is_certified_narrow_and_fast() {

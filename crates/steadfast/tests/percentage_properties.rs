@@ -2,33 +2,17 @@
 //! (eq. 4.24), convergence of grid and Monte Carlo to the exact value, the
 //! zonotope test against an independent LP, guaranteed ⟺ PS = 100 %.
 
+mod common;
+
+use common::case1;
+
 use microlp::{ComparisonOp, OptimizationDirection, Problem};
 use proptest::prelude::*;
 use steadfast::contact::{Contact, ContactProblem, ContactSet, FrictionModel};
-use steadfast::loads::{GroundReaction, Loads};
+use steadfast::loads::GroundReaction;
 use steadfast::polytope::{GroundProblem, StableSet};
 use steadfast::stability::percentage::Measure;
 use steadfast::stability::{guaranteed_stability, percentage_stability, Method, PercentageOptions};
-
-const D: f64 = 0.06;
-
-fn case1(model: FrictionModel) -> (ContactProblem, GroundReaction) {
-    let pts = [
-        [0.0, 0.0, 0.0],
-        [0.0, D, 0.0],
-        [D, D, 0.0],
-        [D, 0.0, 0.0],
-        [D / 2.0, D / 2.0, 0.0],
-    ];
-    let set = ContactSet::on_ground(&pts, 0.3).unwrap();
-    let mut loads = Loads::weight(1.0 / 9.81, [D / 2.0, D / 2.0, D / 2.0]);
-    loads.gravity = [0.0, 0.0, -9.81];
-    loads.moments.push([0.0, 0.0, 0.01]);
-    (
-        ContactProblem::new(set, model),
-        loads.ground_reaction([0.0; 3]).unwrap(),
-    )
-}
 
 fn exact(p: &ContactProblem, r: &GroundReaction, independent: Option<Vec<usize>>) -> f64 {
     let o = PercentageOptions {
@@ -61,7 +45,7 @@ fn case1_ps_does_not_depend_on_the_independent_forces() {
         FrictionModel::pyramid(4).unwrap(),
         FrictionModel::pyramid(8).unwrap(),
     ] {
-        let (p, r) = case1(m);
+        let (p, r) = case1(m, 0.01);
         let want = exact(&p, &r, None);
         let mut used = 0;
         for c in charts(5) {
@@ -87,7 +71,7 @@ fn case1_ps_does_not_depend_on_the_independent_forces() {
 
 #[test]
 fn grid_converges_to_exact_in_every_chart() {
-    let (p, r) = case1(FrictionModel::pyramid(4).unwrap());
+    let (p, r) = case1(FrictionModel::pyramid(4).unwrap(), 0.01);
     let want = exact(&p, &r, None);
     for c in [None, Some(vec![0, 4]), Some(vec![1, 2])] {
         let coarse = (grid(&p, &r, 0.05, c.clone()) - want).abs();
@@ -103,7 +87,7 @@ fn monte_carlo_converges_to_exact_and_is_reproducible() {
         FrictionModel::pyramid(4).unwrap(),
         FrictionModel::pyramid(6).unwrap(),
     ] {
-        let (p, r) = case1(m);
+        let (p, r) = case1(m, 0.01);
         let want = exact(&p, &r, None);
         let o = PercentageOptions::with_method(Method::MonteCarlo {
             samples: 200_000,
@@ -180,7 +164,7 @@ fn non_ground_contacts_are_a_typed_error() {
         guaranteed_stability(&p, &r).unwrap_err().field(),
         "contacts"
     );
-    let (p, r) = case1(FrictionModel::pyramid(4).unwrap());
+    let (p, r) = case1(FrictionModel::pyramid(4).unwrap(), 0.01);
     let bad = PercentageOptions::with_method(Method::Grid {
         hs: -1.0,
         independent: None,

@@ -1,10 +1,12 @@
 //! Thesis chapter 4 and Cases 1 and 6 (§6.3, §6.6) as acceptance tests.
 
+mod common;
+
+use common::{case1, D};
+
 use steadfast::contact::{Contact, ContactProblem, ContactSet, FrictionModel};
 use steadfast::loads::{GroundReaction, Loads, PointForce};
 use steadfast::stability::{mu_min, potential_stability, robustness_margin, Margin, MuMin};
-
-const D: f64 = 0.06;
 
 fn models() -> Vec<FrictionModel> {
     let mut v: Vec<_> = [4, 6, 8, 10, 12]
@@ -16,28 +18,9 @@ fn models() -> Vec<FrictionModel> {
     v
 }
 
-fn case1() -> (ContactProblem, GroundReaction) {
-    let pts = [
-        [0.0, 0.0, 0.0],
-        [0.0, D, 0.0],
-        [D, D, 0.0],
-        [D, 0.0, 0.0],
-        [D / 2.0, D / 2.0, 0.0],
-    ];
-    let set = ContactSet::on_ground(&pts, 0.3).unwrap();
-    let mut loads = Loads::weight(1.0 / 9.81, [D / 2.0, D / 2.0, D / 2.0]);
-    loads.gravity = [0.0, 0.0, -9.81];
-    loads.moments.push([0.0, 0.0, 0.01]);
-    let r = loads.ground_reaction([0.0; 3]).unwrap();
-    (
-        ContactProblem::new(set, FrictionModel::pyramid(4).unwrap()),
-        r,
-    )
-}
-
 #[test]
 fn case1_loads_match_the_thesis() {
-    let (_, r) = case1();
+    let (_, r) = case1(FrictionModel::pyramid(4).unwrap(), 0.01);
     let want = [0.0, 0.0, 1.0, 0.03, -0.03, -0.01];
     for (a, b) in r.as_array().iter().zip(want) {
         assert!((a - b).abs() < 1e-12, "{a} vs {b}");
@@ -46,7 +29,7 @@ fn case1_loads_match_the_thesis() {
 
 #[test]
 fn case1_is_potentially_stable_under_every_model() {
-    let (p, r) = case1();
+    let (p, r) = case1(FrictionModel::pyramid(4).unwrap(), 0.01);
     for m in models() {
         let v = potential_stability(&p.with_model(m), &r);
         assert!(v.is_stable(), "{m}: {v:?}");
@@ -140,7 +123,7 @@ fn fig47_centred_mu_min_is_bracketed_by_certified_verdicts() {
 
 #[test]
 fn margin_signs() {
-    let (p, r) = case1();
+    let (p, r) = case1(FrictionModel::pyramid(4).unwrap(), 0.01);
     let v = potential_stability(&p, &r);
     let Margin::Value(m) = robustness_margin(&p, &r, &v) else {
         panic!()
@@ -207,7 +190,7 @@ fn case6_printed_solution_is_a_witness_to_printed_precision() {
 #[test]
 fn coefficient_matrix_4_7_matches_the_wrench_of_the_forces() {
     use steadfast::stability::statical_equivalence::{coefficient_matrix, right_hand_side};
-    let (p, _) = case1();
+    let (p, _) = case1(FrictionModel::pyramid(4).unwrap(), 0.01);
     let a = coefficient_matrix(&p).unwrap();
     let n = 5;
     // Row 2 of (4.7) is (r_y1 … r_yn, 0 …): 0, d, d, 0, d/2 for Case 1.

@@ -5,7 +5,30 @@ use microlp::{ComparisonOp, OptimizationDirection, Problem};
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use steadfast::contact::{Contact, ContactProblem, ContactSet, FrictionModel};
+use steadfast::loads::Loads;
 use steadfast::GroundReaction;
+
+/// d, the I-Cube edge, m.
+pub const D: f64 = 0.06;
+
+/// Thesis Case 1 (§6.3): one cube, W = 1 N (g = 9.81), a torque τ about z,
+/// five ground contacts (the bottom corners and the face centre), μ = 0.3,
+/// O = P1.
+pub fn case1(model: FrictionModel, torque: f64) -> (ContactProblem, GroundReaction) {
+    let pts = [
+        [0.0, 0.0, 0.0],
+        [0.0, D, 0.0],
+        [D, D, 0.0],
+        [D, 0.0, 0.0],
+        [D / 2.0, D / 2.0, 0.0],
+    ];
+    let set = ContactSet::on_ground(&pts, 0.3).unwrap();
+    let mut loads = Loads::weight(1.0 / 9.81, [D / 2.0, D / 2.0, D / 2.0]);
+    loads.gravity = [0.0, 0.0, -9.81];
+    loads.moments.push([0.0, 0.0, torque]);
+    let r = loads.ground_reaction([0.0; 3]).unwrap();
+    (ContactProblem::new(set, model), r)
+}
 
 /// A random problem: 3–8 contacts in a 0.1 m square (sometimes with
 /// repeated points, sometimes with random normals), a load whose centre of
