@@ -422,12 +422,7 @@ fn exact(
     }
     let potentially_stable = vs > 0.0;
     let plot = (nz == 2).then(|| {
-        let pts = |c: &Clipped| -> Vec<[f64; 2]> {
-            c.vertices()
-                .iter()
-                .map(|v| [v[0] * g.scale, v[1] * g.scale])
-                .collect()
-        };
+        let pts = |c: &Clipped| plot_vertices(c, g.scale);
         Plot {
             independent: chart.independent.clone(),
             valid_normal_forces: pts(&vn),
@@ -446,6 +441,15 @@ fn exact(
         plot,
         ..base
     })
+}
+
+/// A clipped polygon's vertices in newtons (the chart works in units of the
+/// load).
+fn plot_vertices(c: &Clipped, scale: f64) -> Vec<[f64; 2]> {
+    c.vertices()
+        .iter()
+        .map(|v| [v[0] * scale, v[1] * scale])
+        .collect()
 }
 
 /// The cone for n_z ≤ 2: S's boundary located by gauge SOCPs until the
@@ -487,12 +491,7 @@ fn cone_exact(
         (100.0 * b.outer / vv).min(100.0),
     );
     let plot = (nz == 2).then(|| {
-        let pts = |c: &Clipped| -> Vec<[f64; 2]> {
-            c.vertices()
-                .iter()
-                .map(|v| [v[0] * g.scale, v[1] * g.scale])
-                .collect()
-        };
+        let pts = |c: &Clipped| plot_vertices(c, g.scale);
         Plot {
             independent: chart.independent.clone(),
             valid_normal_forces: pts(&vn),
