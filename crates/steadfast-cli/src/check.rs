@@ -7,7 +7,7 @@ use steadfast::contact::ContactProblem;
 use steadfast::scenario::Scenario;
 use steadfast::stability::{
     guaranteed_stability, mu_min as compute_mu_min, percentage_stability, potential_stability,
-    robustness_margin, Guaranteed, Margin, MuMin, Percentage, Verdict, TOLERANCE,
+    robustness_margin, Guaranteed, Margin, Method, MuMin, Percentage, Verdict, TOLERANCE,
 };
 use steadfast::{FrictionModel, GroundReaction};
 
@@ -116,14 +116,24 @@ pub(crate) fn check_out(
     } else {
         None
     };
+    let mut percentage_unavailable = unavailable.map(String::from);
     let (percentage, guaranteed) = match unavailable {
-        None => (
-            Some(percentage_stability(&problem, &reaction, &options)?),
-            Some(guaranteed_stability(&problem, &reaction)?),
-        ),
+        None => {
+            // With the default method, PS that cannot be had (Monte Carlo
+            // at large n_z) is reported as unavailable; a method the user
+            // asked for that cannot run is an error.
+            let pct = match percentage_stability(&problem, &reaction, &options) {
+                Ok(p) => Some(p),
+                Err(e) if options.method == Method::Auto => {
+                    percentage_unavailable = Some(format!("percentage stability: {e}"));
+                    None
+                }
+                Err(e) => return Err(e.into()),
+            };
+            (pct, Some(guaranteed_stability(&problem, &reaction)?))
+        }
         Some(_) => (None, None),
     };
-    let percentage_unavailable = unavailable.map(String::from);
     let pot = potential(&problem, &reaction);
     let margin = match robustness_margin(&problem, &reaction, &pot.verdict) {
         Margin::Value(v) => Some(v),

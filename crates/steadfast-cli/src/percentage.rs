@@ -2,7 +2,7 @@
 //! mapping onto the library's [`PercentageOptions`].
 
 use clap::{Args, ValueEnum};
-use steadfast::stability::{Method, PercentageOptions};
+use steadfast::stability::{Method, PercentageOptions, Sampling};
 
 use crate::Failure;
 
@@ -19,6 +19,17 @@ pub enum MethodArg {
     MonteCarlo,
 }
 
+/// How Monte Carlo samples V_N.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum SamplerArg {
+    /// Rejection where a pilot keeps 1 draw in 1000, hit-and-run elsewhere.
+    Auto,
+    /// Exactly uniform rejection from a bounding box.
+    Rejection,
+    /// Coordinate hit-and-run with burn-in, thinning and batch means.
+    HitAndRun,
+}
+
 /// Options shared by every command that reports percentage stability.
 #[derive(Args, Clone, Debug)]
 pub struct PercentageArgs {
@@ -31,6 +42,10 @@ pub struct PercentageArgs {
     /// Monte Carlo samples.
     #[arg(long, default_value_t = 100_000)]
     pub samples: u64,
+    /// Monte Carlo sampler: rejection (exact, small n_z), hit-and-run
+    /// (Markov chain, any n_z) or auto (rejection where it works).
+    #[arg(long, value_enum, default_value_t = SamplerArg::Auto)]
+    pub sampler: SamplerArg,
     /// Monte Carlo seed (equal seeds give equal results).
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
@@ -50,6 +65,7 @@ impl Default for PercentageArgs {
             method: MethodArg::Auto,
             hs: None,
             samples: 100_000,
+            sampler: SamplerArg::Auto,
             seed: 0,
             independent: None,
             cone_width: 1e-6,
@@ -96,6 +112,11 @@ impl PercentageArgs {
         Ok(PercentageOptions {
             method,
             cone_width: self.cone_width,
+            sampling: match self.sampler {
+                SamplerArg::Auto => Sampling::Auto,
+                SamplerArg::Rejection => Sampling::Rejection,
+                SamplerArg::HitAndRun => Sampling::HitAndRun,
+            },
             independent,
             ..PercentageOptions::default()
         })

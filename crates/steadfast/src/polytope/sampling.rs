@@ -9,6 +9,13 @@
 //! volume is Π_{j∈J} range_j, V_N's volume in the chart ∝ 1/|det A_D|). The
 //! generator is xoshiro256++ seeded through SplitMix64, written out here so
 //! that a seed gives the same samples on every platform and crate version.
+//!
+//! Rejection's acceptance falls like a simplex's share of its box as n_z
+//! grows (below 10⁻³ from n_z ≈ 7). There [`HitAndRun`] takes over:
+//! coordinate hit-and-run in the same chart, a Markov chain whose stationary
+//! law is uniform on V_N, with burn-in and thinning; its samples are only
+//! asymptotically uniform and correlated, which the caller's interval must
+//! account for (batch means).
 
 use crate::polytope::ground::GroundProblem;
 use crate::polytope::valid_normal_forces::{vertices, Chart};
@@ -64,6 +71,9 @@ pub struct Sampler {
     /// Row i of F_D = F₀_D + M f (the dependent rows of N), per dependent.
     dep_rows: [Vec<f64>; 3],
     dep_f0: [f64; 3],
+    /// The mean of V_N's vertices in the chart: a point of V_N's relative
+    /// interior, where the chain of [`HitAndRun`] starts.
+    centre: Vec<f64>,
 }
 
 impl Sampler {
@@ -107,6 +117,14 @@ impl Sampler {
         }
         let (_, dep) = best?;
         let indep: Vec<usize> = (0..nc).filter(|i| !dep.contains(i)).collect();
+        let mut centre = vec![0.0; indep.len()];
+        for v in &vs {
+            for (k, &i) in v.support.iter().enumerate() {
+                if let Some(pos) = indep.iter().position(|&j| j == i) {
+                    centre[pos] += v.forces[k] / vs.len() as f64;
+                }
+            }
+        }
         let chart = Chart::new(g, Some(&indep)).ok()?;
         let dep_rows = dep.map(|d| chart.cols.iter().map(|c| c[d]).collect());
         let dep_f0 = dep.map(|d| chart.f0[d]);
@@ -116,6 +134,7 @@ impl Sampler {
             chart,
             dep_rows,
             dep_f0,
+            centre,
         })
     }
 
@@ -168,5 +187,82 @@ impl Sampler {
             }
         }
         None
+    }
+}
+
+/// Coordinate hit-and-run over V_N in a [`Sampler`]'s chart: each move picks
+/// one independent force and redraws it uniformly on the chord of V_N
+/// through the current point along that axis (f_j ≥ 0 and the three solved
+/// forces ≥ 0). Uniform on V_N is its stationary law. Moves cost O(1): the
+/// solved forces are updated incrementally and recomputed every n_z moves.
+#[derive(Clone, Debug)]
+pub struct HitAndRun<'a> {
+    sampler: &'a Sampler,
+    f: Vec<f64>,
+    d: [f64; 3],
+    moves: u64,
+}
+
+impl<'a> HitAndRun<'a> {
+    /// A chain started at the mean of V_N's vertices.
+    pub fn new(sampler: &'a Sampler) -> Self {
+        let mut h = Self {
+            sampler,
+            f: sampler.centre.clone(),
+            d: [0.0; 3],
+            moves: 0,
+        };
+        h.resolve();
+        h
+    }
+
+    fn resolve(&mut self) {
+        for r in 0..3 {
+            self.d[r] = self.sampler.dep_f0[r]
+                + self.sampler.dep_rows[r]
+                    .iter()
+                    .zip(&self.f)
+                    .map(|(a, b)| a * b)
+                    .sum::<f64>();
+        }
+    }
+
+    /// One coordinate move.
+    pub fn step(&mut self, rng: &mut Rng) {
+        let nz = self.f.len();
+        let j = ((rng.uniform() * nz as f64) as usize).min(nz - 1);
+        let fj = self.f[j];
+        let (mut lo, mut hi) = (0.0f64, self.sampler.lo[j] + self.sampler.width[j]);
+        for r in 0..3 {
+            let m = self.sampler.dep_rows[r][j];
+            // d_r + m·(x − f_j) ≥ 0
+            if m > 0.0 {
+                lo = lo.max(fj - self.d[r] / m);
+            } else if m < 0.0 {
+                hi = hi.min(fj - self.d[r] / m);
+            }
+        }
+        if hi > lo {
+            let x = lo + (hi - lo) * rng.uniform();
+            for r in 0..3 {
+                self.d[r] += self.sampler.dep_rows[r][j] * (x - fj);
+            }
+            self.f[j] = x;
+        }
+        self.moves += 1;
+        if self.moves.is_multiple_of(nz as u64) {
+            self.resolve();
+        }
+    }
+
+    /// The current point as normal forces (scaled, n_c entries).
+    pub fn point(&self, fz: &mut [f64]) {
+        fz.fill(0.0);
+        for (k, &j) in self.sampler.chart.independent.iter().enumerate() {
+            fz[j] = self.f[k];
+        }
+        for (r, &i) in self.sampler.chart.dependent.iter().enumerate() {
+            fz[i] = self.d[r].max(0.0);
+        }
     }
 }

@@ -16,7 +16,7 @@ pub use margin::{robustness_margin, Margin};
 pub use mu_min::{mu_min, MuMin};
 pub use percentage::{
     percentage_stability, segment as percentage_segment, Method, Percentage, PercentageOptions,
-    Segment,
+    Sampling, Segment,
 };
 pub use potential::{
     potential_stability, potential_stability_with, Certificate, Clarabel, PotentialSolver,

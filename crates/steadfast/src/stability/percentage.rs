@@ -8,7 +8,7 @@ use crate::contact::{ContactProblem, FrictionModel};
 use crate::error::{Error, Result};
 use crate::loads::GroundReaction;
 use crate::polytope::cone_stable_set::cone_bracket;
-use crate::polytope::sampling::{Rng, Sampler};
+use crate::polytope::sampling::{HitAndRun, Rng, Sampler};
 use crate::polytope::valid_normal_forces::{vertices, Vertex};
 use crate::polytope::volume::{clip_all, Clipped, Halfspace};
 use crate::polytope::{Chart, GroundProblem, StableSet};
@@ -47,6 +47,21 @@ pub enum Method {
     },
 }
 
+/// The sampler of [`Method::MonteCarlo`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Sampling {
+    /// Rejection where a pilot keeps at least one box draw in 1000 (exactly
+    /// uniform, independent samples), hit-and-run elsewhere.
+    Auto,
+    /// Always rejection (fails with a typed error when V_N fills too little
+    /// of its bounding box).
+    Rejection,
+    /// Always coordinate hit-and-run (asymptotically uniform; the interval
+    /// from batch means).
+    HitAndRun,
+}
+
 /// Options of [`percentage_stability`].
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct PercentageOptions {
@@ -60,6 +75,8 @@ pub struct PercentageOptions {
     /// Most SOCPs spent locating the cone's S (n_z ≤ 2) before the interval
     /// is returned wider than `cone_width`.
     pub cone_max_solves: usize,
+    /// How Monte Carlo draws its samples of V_N.
+    pub sampling: Sampling,
     /// Independent contacts of the chart used by `Exact` for its plot
     /// coordinates (`None`: the thesis' choice); PS does not depend on it.
     pub independent: Option<Vec<usize>>,
@@ -72,6 +89,7 @@ impl Default for PercentageOptions {
             cone_width: 1e-6,
             max_faces: 256,
             cone_max_solves: 20_000,
+            sampling: Sampling::Auto,
             independent: None,
         }
     }
@@ -139,8 +157,13 @@ pub struct Samples {
     pub samples: u64,
     /// Of which stable.
     pub stable: u64,
-    /// Box draws needed (rejections included).
+    /// Box draws needed (rejections included); for hit-and-run, the moves
+    /// of the chain (burn-in included).
     pub draws: u64,
+    /// "rejection" (exactly uniform, independent samples) or "hit-and-run"
+    /// (a Markov chain, for n_z where rejection accepts under 1 draw in
+    /// 1000; the interval then comes from batch means).
+    pub sampler: &'static str,
     /// The seed.
     pub seed: u64,
     /// The independent contacts of the sampling chart.
@@ -287,7 +310,9 @@ pub fn percentage_stability(
             independent.as_deref().or(options.independent.as_deref()),
             base,
         ),
-        Method::MonteCarlo { samples, seed } => monte_carlo(&g, samples, seed, base),
+        Method::MonteCarlo { samples, seed } => {
+            monte_carlo(&g, samples, seed, options.sampling, base)
+        }
         Method::Auto => unreachable!("resolved above"),
     }?;
     // S may be non-empty with zero volume (or missed by every sample): the
@@ -666,23 +691,62 @@ pub fn wilson(k: u64, n: u64) -> [f64; 2] {
     [100.0 * (c - half).max(0.0), 100.0 * (c + half).min(1.0)]
 }
 
-fn monte_carlo(g: &GroundProblem, samples: u64, seed: u64, base: Percentage) -> Result<Percentage> {
+fn monte_carlo(
+    g: &GroundProblem,
+    samples: u64,
+    seed: u64,
+    sampling: Sampling,
+    base: Percentage,
+) -> Result<Percentage> {
     if samples == 0 {
         return Err(Error::invalid("method.samples", "must be at least 1"));
     }
     let sampler = Sampler::new(g)
         .ok_or_else(|| Error::invalid("contacts", "V_N has no vertices to bound it"))?;
     let member = Membership::new(g, base.model);
-    let mut rng = Rng::new(seed);
     let mut fz = vec![0.0; g.len()];
-    let budget = samples.saturating_mul(10_000).max(10_000_000);
+    // With `Auto`, a pilot on its own stream decides the sampler: rejection
+    // when it keeps at least one draw in a thousand.
+    let pilot_rejects = |fz: &mut [f64]| {
+        const PILOT: u64 = 20_000;
+        let mut pilot = Rng::new(seed ^ 0x0005_EED0_F5A3_B1E5);
+        let (mut tried, mut kept) = (0u64, 0u64);
+        while let Some(d) = sampler.sample(&mut pilot, fz, PILOT - tried) {
+            tried += d;
+            kept += 1;
+            if tried >= PILOT {
+                break;
+            }
+        }
+        kept * 1000 < PILOT
+    };
+    let chain = match sampling {
+        Sampling::Auto => pilot_rejects(&mut fz),
+        Sampling::Rejection => false,
+        Sampling::HitAndRun => true,
+    };
+    let mut rng = Rng::new(seed);
+    let independent = sampler.chart().independent.clone();
+    if chain {
+        return Ok(hit_and_run(
+            g,
+            &sampler,
+            &member,
+            samples,
+            seed,
+            rng,
+            independent,
+            base,
+        ));
+    }
+    let budget = samples.saturating_mul(1_000).max(10_000_000);
     let (mut draws, mut stable) = (0u64, 0u64);
     for _ in 0..samples {
         let Some(d) = sampler.sample(&mut rng, &mut fz, budget.saturating_sub(draws)) else {
             return Err(Error::invalid(
                 "method.samples",
                 format!(
-                    "rejection sampling of V_N ran out of {budget} draws: V_N fills too little of its bounding box (or has zero volume); use the exact method"
+                    "rejection sampling of V_N ran out of {budget} draws: V_N fills too little of its bounding box (or has zero volume)"
                 ),
             ));
         };
@@ -700,11 +764,83 @@ fn monte_carlo(g: &GroundProblem, samples: u64, seed: u64, base: Percentage) -> 
             samples,
             stable,
             draws,
+            sampler: "rejection",
             seed,
-            independent: sampler.chart().independent.clone(),
+            independent,
         }),
         ..base
     })
+}
+
+/// Batches of the hit-and-run estimate: their means give the interval,
+/// since successive samples of a chain are correlated.
+const BATCHES: u64 = 32;
+/// Student's t at 97.5 % for BATCHES − 1 = 31 degrees of freedom.
+const T31: f64 = 2.0395;
+
+/// PS by coordinate hit-and-run: burn-in 500·n_z moves, then one sample
+/// every 5·n_z moves; 95 % interval by batch means over 32 batches.
+#[allow(clippy::too_many_arguments)]
+fn hit_and_run(
+    g: &GroundProblem,
+    sampler: &Sampler,
+    member: &Membership,
+    samples: u64,
+    seed: u64,
+    mut rng: Rng,
+    independent: Vec<usize>,
+    base: Percentage,
+) -> Percentage {
+    let nz = g.len() as u64 - 3;
+    let (burn, thin) = (500 * nz, 5 * nz);
+    let mut chain = HitAndRun::new(sampler);
+    for _ in 0..burn {
+        chain.step(&mut rng);
+    }
+    let mut fz = vec![0.0; g.len()];
+    let batches = BATCHES.min(samples);
+    let per = samples / batches;
+    let used = per * batches;
+    let (mut stable, mut means) = (0u64, Vec::with_capacity(batches as usize));
+    for _ in 0..batches {
+        let mut k = 0u64;
+        for _ in 0..per {
+            for _ in 0..thin {
+                chain.step(&mut rng);
+            }
+            chain.point(&mut fz);
+            if member.contains(g, &fz) {
+                k += 1;
+            }
+        }
+        stable += k;
+        means.push(k as f64 / per as f64);
+    }
+    let p = stable as f64 / used as f64;
+    let b = means.len() as f64;
+    let var = means.iter().map(|m| (m - p).powi(2)).sum::<f64>() / (b - 1.0).max(1.0);
+    let interval = if var > 0.0 {
+        let half = T31 * (var / b).sqrt();
+        [100.0 * (p - half).max(0.0), 100.0 * (p + half).min(1.0)]
+    } else {
+        // Every batch agrees: no spread to measure, so the interval of one
+        // observation per batch (conservative).
+        wilson(stable * batches / used.max(1), batches)
+    };
+    Percentage {
+        value: Some(100.0 * p),
+        interval: Some(interval),
+        potentially_stable: stable > 0,
+        samples: Some(Samples {
+            samples: used,
+            stable,
+            draws: burn + used * thin,
+            sampler: "hit-and-run",
+            seed,
+            independent,
+        }),
+        ..base
+    }
 }
 
 /// For plotting Fig. 6.3 when n_z = 1: V_N and S as intervals of the one

@@ -1,0 +1,61 @@
+//! Monte Carlo by hit-and-run, the sampler for large n_z: it converges to
+//! the exact PS, its batch-means interval covers it, it is reproducible,
+//! and it answers where rejection sampling gives up.
+
+mod common;
+
+use common::case1;
+use steadfast::bench_instance::standard;
+use steadfast::contact::FrictionModel;
+use steadfast::stability::{percentage_stability, Method, PercentageOptions, Sampling};
+use steadfast::GroundReaction;
+
+fn monte_carlo(samples: u64, seed: u64, sampling: Sampling) -> PercentageOptions {
+    PercentageOptions {
+        sampling,
+        ..PercentageOptions::with_method(Method::MonteCarlo { samples, seed })
+    }
+}
+
+#[test]
+fn hit_and_run_converges_to_the_exact_value_of_case1() {
+    let (p, r) = case1(FrictionModel::pyramid(4).unwrap(), 0.01);
+    let exact = 3100.0 / 81.0;
+    let a = percentage_stability(&p, &r, &monte_carlo(100_000, 3, Sampling::HitAndRun)).unwrap();
+    let [lo, hi] = a.interval.unwrap();
+    let v = a.value.unwrap();
+    assert_eq!(a.samples.as_ref().unwrap().sampler, "hit-and-run");
+    assert!(lo <= exact && exact <= hi, "{exact} not in [{lo}, {hi}]");
+    assert!((v - exact).abs() < 1.0, "{v}");
+    let b = percentage_stability(&p, &r, &monte_carlo(100_000, 3, Sampling::HitAndRun)).unwrap();
+    assert_eq!(a, b, "the same seed gives the same result");
+}
+
+#[test]
+fn hit_and_run_agrees_with_rejection_at_n_z_5() {
+    // A twist on the standard 8-contact instance: PS well inside (0, 100).
+    let p = standard(8, FrictionModel::pyramid(4).unwrap()).unwrap();
+    let r = GroundReaction::new([0.0, 0.0, 5.0], [0.0, 0.0, 0.05]).unwrap();
+    let rej = percentage_stability(&p, &r, &monte_carlo(100_000, 1, Sampling::Rejection)).unwrap();
+    let har = percentage_stability(&p, &r, &monte_carlo(100_000, 1, Sampling::HitAndRun)).unwrap();
+    let (a, b) = (rej.interval.unwrap(), har.interval.unwrap());
+    assert!(
+        a[0] <= b[1] && b[0] <= a[1],
+        "rejection {a:?} vs hit-and-run {b:?}"
+    );
+    let (x, y) = (rej.value.unwrap(), har.value.unwrap());
+    assert!(x > 5.0 && x < 95.0, "{x}");
+    assert!((x - y).abs() < 3.0, "{x} vs {y}");
+}
+
+#[test]
+fn auto_sampling_answers_at_n_z_61_where_rejection_gives_up() {
+    let p = standard(64, FrictionModel::pyramid(4).unwrap()).unwrap();
+    let r = GroundReaction::new([0.0, 0.0, 5.0], [0.0, 0.0, 0.02]).unwrap();
+    let auto = percentage_stability(&p, &r, &monte_carlo(2_000, 5, Sampling::Auto)).unwrap();
+    assert_eq!(auto.samples.as_ref().unwrap().sampler, "hit-and-run");
+    let [lo, hi] = auto.interval.unwrap();
+    assert!(lo <= auto.value.unwrap() && auto.value.unwrap() <= hi);
+    let rej = percentage_stability(&p, &r, &monte_carlo(2_000, 5, Sampling::Rejection));
+    assert_eq!(rej.unwrap_err().field(), "method.samples");
+}
