@@ -6,6 +6,50 @@ use plotters::prelude::*;
 use super::colour::{CONE, INSCRIBED, OUTER, PALETTE};
 use super::{extent, finite, headroom, padded, render, titled, PlotError, FONT};
 
+/// How the points of a series are marked.
+#[derive(Clone, Copy)]
+enum Mark {
+    Circle,
+    Triangle,
+}
+
+type Chart<'a, 'b> = ChartContext<
+    'a,
+    SVGBackend<'b>,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+/// A line through `pts` with a marker at each point, and its legend entry
+/// (the line with one marker).
+fn marked_line<'a, 'b: 'a>(
+    chart: &mut Chart<'a, 'b>,
+    pts: &[(f64, f64)],
+    colour: RGBColor,
+    mark: Mark,
+    label: &str,
+) -> Result<(), PlotError> {
+    let line = move |(x, y): (i32, i32)| {
+        EmptyElement::at((x, y)) + PathElement::new([(0, 0), (20, 0)], colour.stroke_width(2))
+    };
+    let series = chart
+        .draw_series(LineSeries::new(pts.iter().copied(), colour.stroke_width(2)))?
+        .label(label);
+    match mark {
+        Mark::Circle => {
+            series.legend(move |p| line(p) + Circle::new((10, 0), 4, colour.filled()));
+            chart.draw_series(pts.iter().map(|&p| Circle::new(p, 4, colour.filled())))?;
+        }
+        Mark::Triangle => {
+            series.legend(move |p| line(p) + TriangleMarker::new((10, 0), 5, colour.filled()));
+            chart.draw_series(
+                pts.iter()
+                    .map(|&p| TriangleMarker::new(p, 5, colour.filled())),
+            )?;
+        }
+    }
+    Ok(())
+}
+
 /// η of the inscribed and the outer pyramid with `faces` faces.
 #[derive(Clone, Debug, PartialEq)]
 pub struct EfficiencyRow {
@@ -56,35 +100,21 @@ pub fn efficiency_svg(rows: &[EfficiencyRow]) -> Result<String, PlotError> {
             ))?
             .label("cone (exact), η = 1")
             .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], CONE.stroke_width(2)));
-        chart
-            .draw_series(LineSeries::new(
-                rows.iter().map(|r| (x(r), r.inscribed)),
-                INSCRIBED.stroke_width(2),
-            ))?
-            .label("inscribed pyramid (inner bound)")
-            .legend(|(x, y)| {
-                EmptyElement::at((x, y))
-                    + PathElement::new([(0, 0), (20, 0)], INSCRIBED.stroke_width(2))
-                    + Circle::new((10, 0), 4, INSCRIBED.filled())
-            });
-        chart.draw_series(
-            rows.iter()
-                .map(|r| Circle::new((x(r), r.inscribed), 4, INSCRIBED.filled())),
+        let inscribed: Vec<_> = rows.iter().map(|r| (x(r), r.inscribed)).collect();
+        marked_line(
+            &mut chart,
+            &inscribed,
+            INSCRIBED,
+            Mark::Circle,
+            "inscribed pyramid (inner bound)",
         )?;
-        chart
-            .draw_series(LineSeries::new(
-                rows.iter().map(|r| (x(r), r.outer)),
-                OUTER.stroke_width(2),
-            ))?
-            .label("outer pyramid (outer bound)")
-            .legend(|(x, y)| {
-                EmptyElement::at((x, y))
-                    + PathElement::new([(0, 0), (20, 0)], OUTER.stroke_width(2))
-                    + TriangleMarker::new((10, 0), 5, OUTER.filled())
-            });
-        chart.draw_series(
-            rows.iter()
-                .map(|r| TriangleMarker::new((x(r), r.outer), 5, OUTER.filled())),
+        let outer: Vec<_> = rows.iter().map(|r| (x(r), r.outer)).collect();
+        marked_line(
+            &mut chart,
+            &outer,
+            OUTER,
+            Mark::Triangle,
+            "outer pyramid (outer bound)",
         )?;
         chart
             .configure_series_labels()
@@ -163,40 +193,14 @@ pub fn mu_min_svg(p: &MuMinPlot) -> Result<String, PlotError> {
         }
         let x = |n: usize| n as f64;
         if !p.inscribed.is_empty() {
-            chart
-                .draw_series(LineSeries::new(
-                    p.inscribed.iter().map(|&(n, m)| (x(n), m)),
-                    INSCRIBED.stroke_width(2),
-                ))?
-                .label("inscribed pyramid (upper bound on μ_min)")
-                .legend(|(x, y)| {
-                    EmptyElement::at((x, y))
-                        + PathElement::new([(0, 0), (20, 0)], INSCRIBED.stroke_width(2))
-                        + Circle::new((10, 0), 4, INSCRIBED.filled())
-                });
-            chart.draw_series(
-                p.inscribed
-                    .iter()
-                    .map(|&(n, m)| Circle::new((x(n), m), 4, INSCRIBED.filled())),
-            )?;
+            let pts: Vec<_> = p.inscribed.iter().map(|&(n, m)| (x(n), m)).collect();
+            let label = "inscribed pyramid (upper bound on μ_min)";
+            marked_line(&mut chart, &pts, INSCRIBED, Mark::Circle, label)?;
         }
         if !p.outer.is_empty() {
-            chart
-                .draw_series(LineSeries::new(
-                    p.outer.iter().map(|&(n, m)| (x(n), m)),
-                    OUTER.stroke_width(2),
-                ))?
-                .label("outer pyramid (lower bound on μ_min)")
-                .legend(|(x, y)| {
-                    EmptyElement::at((x, y))
-                        + PathElement::new([(0, 0), (20, 0)], OUTER.stroke_width(2))
-                        + TriangleMarker::new((10, 0), 5, OUTER.filled())
-                });
-            chart.draw_series(
-                p.outer
-                    .iter()
-                    .map(|&(n, m)| TriangleMarker::new((x(n), m), 5, OUTER.filled())),
-            )?;
+            let pts: Vec<_> = p.outer.iter().map(|&(n, m)| (x(n), m)).collect();
+            let label = "outer pyramid (lower bound on μ_min)";
+            marked_line(&mut chart, &pts, OUTER, Mark::Triangle, label)?;
         }
         chart
             .configure_series_labels()
