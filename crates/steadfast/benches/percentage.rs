@@ -6,26 +6,11 @@ use steadfast::contact::{ContactProblem, ContactSet, FrictionModel};
 use steadfast::loads::{GroundReaction, Loads};
 use steadfast::stability::{guaranteed_stability, percentage_stability, Method, PercentageOptions};
 
-const D: f64 = 0.06;
+// The tests' thesis fixtures (Case 1), shared rather than copied.
+#[path = "../tests/common/mod.rs"]
+mod common;
 
-fn case1() -> (ContactProblem, GroundReaction) {
-    let pts = [
-        [0.0, 0.0, 0.0],
-        [0.0, D, 0.0],
-        [D, D, 0.0],
-        [D, 0.0, 0.0],
-        [D / 2.0, D / 2.0, 0.0],
-    ];
-    let set = ContactSet::on_ground(&pts, 0.3).unwrap();
-    let mut loads = Loads::weight(1.0 / 9.81, [D / 2.0, D / 2.0, D / 2.0]);
-    loads.gravity = [0.0, 0.0, -9.81];
-    loads.moments.push([0.0, 0.0, 0.01]);
-    let r = loads.ground_reaction([0.0; 3]).unwrap();
-    (
-        ContactProblem::new(set, FrictionModel::pyramid(4).unwrap()),
-        r,
-    )
-}
+use common::{case1, D};
 
 /// An n×n grid of contacts under a cube of side D with a small torque.
 fn grid_body(n: usize, torque: f64) -> (ContactProblem, GroundReaction) {
@@ -51,7 +36,7 @@ fn grid_body(n: usize, torque: f64) -> (ContactProblem, GroundReaction) {
 }
 
 fn bench(c: &mut Criterion) {
-    let (p, r) = case1();
+    let (p, r) = case1(FrictionModel::pyramid(4).unwrap(), 0.01);
     let exact = PercentageOptions::with_method(Method::Exact);
     c.bench_function("exact PS, Case 1, pyramid:4", |b| {
         b.iter(|| percentage_stability(black_box(&p), black_box(&r), &exact).unwrap())
