@@ -5,33 +5,28 @@ mod common;
 
 use common::{case1, D};
 
-use std::time::Instant;
-
 use steadfast::contact::{ContactProblem, ContactSet, FrictionModel};
 use steadfast::loads::GroundReaction;
 use steadfast::stability::percentage::Measure;
 use steadfast::stability::{percentage_stability, Method, PercentageOptions};
 
 #[test]
-fn case1_cone_interval_is_certified_narrow_and_fast() {
+fn case1_cone_interval_is_certified_and_narrow() {
     let (p, r) = case1(FrictionModel::Cone, 0.01);
     let opts = PercentageOptions::default();
-    let t = Instant::now();
     let ps = percentage_stability(&p, &r, &opts).unwrap();
-    let dt = t.elapsed();
     let [lo, hi] = ps.interval.unwrap();
     let c = ps.cone.as_ref().unwrap();
     eprintln!(
-        "Case 1 cone: PS ∈ [{lo:.10}, {hi:.10}] %, width {:.2e}, {} solves, {} cuts, {:?}",
+        "Case 1 cone: PS ∈ [{lo:.10}, {hi:.10}] %, width {:.2e}, {} solves, {} cuts",
         hi - lo,
         c.solves,
         c.cuts,
-        dt
     );
     assert_eq!(ps.method, "exact_bracket");
     assert!(c.converged && hi - lo <= opts.cone_width);
     assert!(lo <= ps.value.unwrap() && ps.value.unwrap() <= hi);
-    // pyramid:4 ⊂ cone: PS(cone) ≥ 31/81, the colleague's value.
+    // pyramid:4 ⊂ cone, so PS(cone) ≥ PS(pyramid:4) = 31/81.
     let pyr4 = 100.0 * 31.0 / 81.0;
     assert!(hi >= pyr4 - 1e-9);
 }
