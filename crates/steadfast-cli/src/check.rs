@@ -357,8 +357,10 @@ fn percentage_line(p: &Percentage) -> String {
         line += &format!(", interval [{}, {}] %", num(lo), num(hi));
     }
     line += &format!("; n_z = {}, V_N {:?})", p.dimension, p.measure);
-    if p.potentially_stable && p.value == Some(0.0) {
+    if p.zero_volume_stable_set {
         line += " — potentially stable on a set of zero volume";
+    } else if p.potentially_stable && p.value == Some(0.0) {
+        line += " — no sample fell in S, which is small but not empty (potentially stable)";
     }
     line.replace("Full", "full")
         .replace("Empty", "empty")
