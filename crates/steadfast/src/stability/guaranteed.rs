@@ -162,14 +162,8 @@ impl Table {
         t.own_start = Vec::with_capacity(nc + 1);
         for i in 0..nc {
             t.own_start.push(t.own.len());
-            for p in 0..k {
-                for q in p + 1..k {
-                    let a = cross(t.dirs[i * k + p], t.dirs[i * k + q]);
-                    if let Some(n) = t.normal(a, i, i) {
-                        t.own.push(n);
-                    }
-                }
-            }
+            let own: Vec<Normal> = t.computed_own(i).collect();
+            t.own.extend(own);
         }
         t.own_start.push(t.own.len());
         if t.own.len().saturating_mul(nc) <= OWN_TABLE_MAX {
@@ -181,14 +175,8 @@ impl Table {
                 if j <= i {
                     continue;
                 }
-                for p in 0..k {
-                    for q in 0..k {
-                        let a = cross(t.dirs[i * k + p], t.dirs[j * k + q]);
-                        if let Some(n) = t.normal(a, i, j) {
-                            t.pair.push(n);
-                        }
-                    }
-                }
+                let pair: Vec<Normal> = t.computed_pairs(i, j).collect();
+                t.pair.extend(pair);
             }
         }
         t.pair_start[nc * nc] = t.pair.len();
@@ -247,75 +235,24 @@ impl Table {
     /// bound alone does not clear the tolerance: the answer is the same,
     /// bit for bit, as evaluating every normal in full.
     fn violation(&mut self, v: &Vertex) -> Option<(f64, [f64; 3])> {
-        if !self.tabulated {
-            return self.violation_untabulated(v);
-        }
         let [i, j, k] = v.support;
         let [fi, fj, fk] = v.forces;
+        let below = |m: f64, n: &Normal| (m < -MEMBER_TOL).then_some((m, n.a));
         // (owners p, q with loads, third contact and its load)
-        let groups = [
-            (self.pair_range(i, j), fi, fj, k, fk),
-            (self.pair_range(i, k), fi, fk, j, fj),
-            (self.pair_range(j, k), fj, fk, i, fi),
-        ];
-        for (range, fp, fq, r, fr) in groups {
-            for n in &self.pair[range] {
-                let two = fp * n.hp + fq * n.hq;
-                if two - n.aw >= -MEMBER_TOL {
-                    continue;
-                }
-                let m = (two + fr * self.support(r, n.a)) - n.aw;
-                if m < -MEMBER_TOL {
-                    return Some((m, n.a));
-                }
-            }
-        }
-        for (c, fc, o1, f1, o2, f2) in [
-            (i, fi, j, fj, k, fk),
-            (j, fj, i, fi, k, fk),
-            (k, fk, i, fi, j, fj),
-        ] {
-            for t in self.own_start[c]..self.own_start[c + 1] {
-                let h1 = self.own_support(t, o1);
-                let h2 = self.own_support(t, o2);
-                let n = self.own[t];
-                let m = (fc * n.hp + f1 * h1 + f2 * h2) - n.aw;
-                if m < -MEMBER_TOL {
-                    return Some((m, n.a));
-                }
-            }
-        }
-        None
-    }
-}
-
-impl Table {
-    /// [`Table::violation`] without tables: the same normals in the same
-    /// order, computed on the spot (the same values, bit for bit).
-    fn violation_untabulated(&self, v: &Vertex) -> Option<(f64, [f64; 3])> {
-        let [i, j, k] = v.support;
-        let [fi, fj, fk] = v.forces;
-        let kk = self.k;
         for (p, q, fp, fq, r, fr) in [
             (i, j, fi, fj, k, fk),
             (i, k, fi, fk, j, fj),
             (j, k, fj, fk, i, fi),
         ] {
-            for s in 0..kk {
-                for t in 0..kk {
-                    let a = cross(self.dirs[p * kk + s], self.dirs[q * kk + t]);
-                    let Some(n) = self.normal(a, p, q) else {
-                        continue;
-                    };
-                    let two = fp * n.hp + fq * n.hq;
-                    if two - n.aw >= -MEMBER_TOL {
-                        continue;
-                    }
-                    let m = (two + fr * self.support(r, n.a)) - n.aw;
-                    if m < -MEMBER_TOL {
-                        return Some((m, n.a));
-                    }
+            let hit = self.first_pair_normal(p, q, |n| {
+                let two = fp * n.hp + fq * n.hq;
+                if two - n.aw >= -MEMBER_TOL {
+                    return None;
                 }
+                below((two + fr * self.support(r, n.a)) - n.aw, n)
+            });
+            if hit.is_some() {
+                return hit;
             }
         }
         for (c, fc, o1, f1, o2, f2) in [
@@ -323,22 +260,74 @@ impl Table {
             (j, fj, i, fi, k, fk),
             (k, fk, i, fi, j, fj),
         ] {
-            for s in 0..kk {
-                for t in s + 1..kk {
-                    let a = cross(self.dirs[c * kk + s], self.dirs[c * kk + t]);
-                    let Some(n) = self.normal(a, c, c) else {
-                        continue;
-                    };
-                    let h1 = self.support(o1, n.a);
-                    let h2 = self.support(o2, n.a);
-                    let m = (fc * n.hp + f1 * h1 + f2 * h2) - n.aw;
-                    if m < -MEMBER_TOL {
-                        return Some((m, n.a));
-                    }
-                }
+            let hit = self.first_own_normal(c, o1, o2, |n, h1, h2| {
+                below((fc * n.hp + f1 * h1 + f2 * h2) - n.aw, n)
+            });
+            if hit.is_some() {
+                return hit;
             }
         }
         None
+    }
+
+    /// The first `Some` of `test` over the pair normals of (p, q), p < q:
+    /// from the table, or computed on the spot in the same order (the same
+    /// values, bit for bit).
+    fn first_pair_normal<R>(
+        &self,
+        p: usize,
+        q: usize,
+        test: impl FnMut(&Normal) -> Option<R>,
+    ) -> Option<R> {
+        if self.tabulated {
+            self.pair[self.pair_range(p, q)].iter().find_map(test)
+        } else {
+            let mut test = test;
+            self.computed_pairs(p, q).find_map(|n| test(&n))
+        }
+    }
+
+    /// The first `Some` of `test(n, h_o1(a), h_o2(a))` over contact c's own
+    /// normals, tabulated or computed as [`Table::first_pair_normal`].
+    fn first_own_normal<R>(
+        &mut self,
+        c: usize,
+        o1: usize,
+        o2: usize,
+        mut test: impl FnMut(&Normal, f64, f64) -> Option<R>,
+    ) -> Option<R> {
+        if self.tabulated {
+            for t in self.own_start[c]..self.own_start[c + 1] {
+                let (h1, h2) = (self.own_support(t, o1), self.own_support(t, o2));
+                if let Some(r) = test(&self.own[t], h1, h2) {
+                    return Some(r);
+                }
+            }
+            return None;
+        }
+        self.computed_own(c)
+            .find_map(|n| test(&n, self.support(o1, n.a), self.support(o2, n.a)))
+    }
+
+    /// The facet normals of contact pair (p, q): a_st = d_ps × d_qt, s
+    /// outer, t inner (the table's order).
+    fn computed_pairs(&self, p: usize, q: usize) -> impl Iterator<Item = Normal> + '_ {
+        let k = self.k;
+        (0..k).flat_map(move |s| {
+            (0..k).filter_map(move |t| {
+                self.normal(cross(self.dirs[p * k + s], self.dirs[q * k + t]), p, q)
+            })
+        })
+    }
+
+    /// Contact c's own facet normals: a_st = d_cs × d_ct, s < t.
+    fn computed_own(&self, c: usize) -> impl Iterator<Item = Normal> + '_ {
+        let k = self.k;
+        (0..k).flat_map(move |s| {
+            (s + 1..k).filter_map(move |t| {
+                self.normal(cross(self.dirs[c * k + s], self.dirs[c * k + t]), c, c)
+            })
+        })
     }
 }
 
@@ -407,5 +396,87 @@ fn by_vertices(g: &GroundProblem, model: FrictionModel) -> Guaranteed {
         vertices_checked: checked,
         valid_normal_forces_empty: checked == 0,
         method: GuaranteedMethod::Vertices,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::contact::{Contact, ContactSet};
+    use rand::rngs::StdRng;
+    use rand::{Rng, SeedableRng};
+
+    /// The table and the on-the-spot normals give the same first violation,
+    /// bit for bit, at every vertex of random instances (the untabulated
+    /// path is otherwise only taken on instances too large for a unit test).
+    #[test]
+    fn tabulated_and_computed_normals_give_the_same_violation() {
+        let mut rng = StdRng::seed_from_u64(0x7ab1e);
+        let (mut vertices, mut violated) = (0usize, 0usize);
+        for _ in 0..800 {
+            let n = rng.random_range(3..=9);
+            let contacts: Vec<Contact> = (0..n)
+                .map(|_| {
+                    let mut c = Contact::ground([
+                        rng.random_range(0.0..0.05),
+                        rng.random_range(0.0..0.05),
+                        0.0,
+                    ]);
+                    if rng.random_bool(0.3) {
+                        c.mu = Some(rng.random_range(0.05..1.0));
+                    }
+                    c
+                })
+                .collect();
+            let Ok(set) = ContactSet::new(&contacts, rng.random_range(0.05..1.0)) else {
+                continue;
+            };
+            let model = [
+                FrictionModel::Pyramid { faces: 4 },
+                FrictionModel::Pyramid { faces: 8 },
+                FrictionModel::Outer { faces: 6 },
+            ][rng.random_range(0..3)];
+            let Ok(pr) = ContactProblem::new(set, model).with_origin([0.0; 3]) else {
+                continue;
+            };
+            let s = rng.random_range(0.0..0.6);
+            let (x, y) = (rng.random_range(0.0..0.05), rng.random_range(0.0..0.05));
+            let r = GroundReaction::new(
+                [
+                    s * rng.random_range(-1.0..1.0),
+                    s * rng.random_range(-1.0..1.0),
+                    1.0,
+                ],
+                [y, -x, 0.01 * s * rng.random_range(-1.0..1.0)],
+            )
+            .unwrap();
+            let Ok(g) = GroundProblem::new(&pr, &r) else {
+                continue;
+            };
+            let mut table = Table::new(&g, model);
+            if !table.tabulated {
+                continue;
+            }
+            let mut computed = Table::new(&g, model);
+            computed.tabulated = false;
+            computed.pair.clear();
+            computed.own.clear();
+            computed.own_support.clear();
+            for_each_vertex_by_angle(&g, |v| {
+                let a = table.violation(&v);
+                let b = computed.violation(&v);
+                assert_eq!(
+                    a.map(|(m, a)| (m.to_bits(), a.map(f64::to_bits))),
+                    b.map(|(m, a)| (m.to_bits(), a.map(f64::to_bits)))
+                );
+                vertices += 1;
+                violated += usize::from(a.is_some());
+                true
+            });
+        }
+        assert!(
+            vertices > 1000 && violated > 100 && violated < vertices,
+            "{violated} of {vertices}"
+        );
     }
 }
