@@ -213,8 +213,9 @@ pub enum Suite {
     /// and guaranteed stability at each, boundaries refined.
     Motion,
     /// Batch throughput on every core: `check_many` (re-checked verdicts),
-    /// `query_many` (face-matrix answers) and, at n_c = 4, the bare
-    /// mat-vec loop that bounds `query_many`.
+    /// `query_many` (face-matrix answers), `BatchQuery::stable_into` and
+    /// `stable_many` (plain wrenches, f32 screen) and, at n_c = 4, the bare
+    /// f64 mat-vec loop that bounds `query_many`.
     Batch,
     /// steadfast's side of the native hpp-centroidal-dynamics comparison
     /// (`bench/peers/hpp-cd/run.sh`): one-shot from raw arrays and
@@ -362,6 +363,36 @@ pub fn run_suite(suite: Suite, samples: usize) -> Result<Vec<TaskRow>, String> {
                     "batch",
                     &format!(
                         "query_many (face matrix), 10^5 loads, standard instance n_c = {n}, {threads} threads"
+                    ),
+                    t,
+                    per_second(t),
+                );
+                let wrenches: Vec<[f64; 6]> = loads.iter().map(|l| l.as_array()).collect();
+                let mut out = vec![false; wrenches.len()];
+                let batch = steadfast::fast::BatchQuery::new(&p);
+                let screen = if batch.screened() {
+                    "f32 screen"
+                } else {
+                    "f64"
+                };
+                let t = median_us(samples, 0.0, || {
+                    black_box(batch.stable_into(&wrenches, &mut out).is_ok());
+                });
+                push(
+                    "batch",
+                    &format!(
+                        "BatchQuery::stable_into ({screen}, set-up kept, &[[f64; 6]] in, &mut [bool] out), 10^5 loads, standard instance n_c = {n}, {threads} threads"
+                    ),
+                    t,
+                    per_second(t),
+                );
+                let t = median_us(samples, 0.0, || {
+                    black_box(steadfast::fast::stable_many(&p, &wrenches, &mut out).is_ok());
+                });
+                push(
+                    "batch",
+                    &format!(
+                        "stable_many (BatchQuery set-up included), 10^5 loads, standard instance n_c = {n}, {threads} threads"
                     ),
                     t,
                     per_second(t),

@@ -108,6 +108,16 @@ impl FaceMatrix {
         self.lever
     }
 
+    /// O, the point the loads' moments are given about.
+    pub(crate) fn origin(&self) -> [f64; 3] {
+        self.origin
+    }
+
+    /// C, the point the rows take moments about.
+    pub(crate) fn pivot(&self) -> [f64; 3] {
+        self.pivot
+    }
+
     /// Number of faces (rows).
     pub fn faces(&self) -> usize {
         self.faces

@@ -11,6 +11,9 @@
 //!   then each load is one mat-vec.
 //! - [`check_many`] / [`query_many`]: rayon-parallel batches of loads on one
 //!   problem, with re-checked verdicts or with fast face-matrix answers.
+//! - [`BatchQuery`] / [`stable_many`]: plain wrenches in, `&mut [bool]` out,
+//!   screened in f32 with a proven error bound, the f64 face test deciding
+//!   the loads within it.
 //!
 //! Every answer carries evidence that is re-checked in plain arithmetic by
 //! the one re-checker behind
@@ -23,11 +26,13 @@
 mod batch;
 mod faces;
 mod repeated;
+mod screen;
 mod simplex;
 
 pub use batch::{check_many, query_many};
 pub use faces::{FaceMatrix, FaceMatrixError};
 pub use repeated::{CheckPath, Query, RepeatedChecker};
+pub use screen::{stable_many, BatchQuery, MAX_FOLD};
 pub use simplex::{EdgeSimplex, FastAnswer, FastLp};
 
 use crate::contact::ContactProblem;
