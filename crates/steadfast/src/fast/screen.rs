@@ -21,21 +21,25 @@
 //!   three roundings of the fold; |ã_k − â_k| is computed exactly in f64.
 //!
 //! Hence |ṽ_f − v_f| ≤ Σ_k C_k |w_k| + η, with the column constants
-//! C_k = max_f [(γ₆(1 + u) + u)|ã_fk| + |ã_fk − â_fk| + γ₃ m_fk] and
-//! η = 2⁻¹⁴⁰(1 + Σ_k max_f|ã_fk|) for underflow. The load's bound
-//! B = (1 + 10⁻⁶)Σ_k C_k|w_k| + η is evaluated in f64 (the factor covers
-//! that evaluation's rounding). No f32 operation overflows when
-//! S = Σ_k max(A_k, 1)|w_k| ≤ 2¹²⁰ (A_k = max_f |ã_fk|); a load beyond it,
-//! or with a NaN or infinite part, is not screened.
+//! C_k = max_f [(γ₆(1 + u) + u)|ã_fk| + |ã_fk − â_fk| + γ₃ m_fk] (rounded up
+//! to f32) and η ≤ 2⁻¹³⁰(1 + Σ_k max_f|ã_fk|) for underflow. The screen
+//! evaluates the bound in f32 too, from |w̃_k| (|w_k| ≤ (1 + u)|w̃_k| +
+//! 2⁻¹⁵⁰): B = (1 + 10⁻⁵)·fl32(Σ_k C_k|w̃_k|) + 2⁻³⁰·S, with the range
+//! measure S = fl32(Σ_k b_k|w̃_k|), b_k = max(A_k, 1, |d̂|₁/L or 1/L)
+//! (A_k = max_f |ã_fk|). The factor 1 + 10⁻⁵ covers the f32 evaluation of
+//! B (relative γ₇), and 2⁻³⁰·S every absolute underflow term, as long as
+//! 2⁻¹⁰⁰(1 + Σ A_k + 1/L + |d̂|₁/L) ≤ S ≤ 2¹²⁰ — the guard, under which no
+//! f32 operation overflows either. A load outside it, or with a NaN or
+//! infinite part, is not screened.
 //!
 //! With top = max_f ṽ_f:
 //!
 //! - top ≤ −B ⇒ every v_f ≤ 0: **stable**. The f64 test agrees: its value
 //!   differs from v_f by a few f64 ulps of (1 + 2ρ)·s (ρ = |O − C|/L, s the
 //!   load's scale about C), far below `TOLERANCE`·s while ρ ≤ [`MAX_FOLD`].
-//! - top > B + 2·`TOLERANCE`·s⁺, with s⁺ = (1 + 10⁻⁹)·max(|F|₁,
-//!   |M_O|₁/L + |d̂|₁|F|₁/L) ≥ s, ⇒ some v_f > 2·`TOLERANCE`·s: **not stable**,
-//!   and the f64 test agrees for the same reason.
+//! - top > fl32(B + 2·`TOLERANCE`·s⁺), with s⁺ = (1 + 10⁻⁵)·fl32(max(|F̃|₁,
+//!   |M̃_O|₁/L + |d̂|₁|F̃|₁/L)) + 2⁻³⁰·S ≥ s, ⇒ some v_f > 1.99·`TOLERANCE`·s:
+//!   **not stable**, and the f64 test agrees for the same reason.
 //! - otherwise the load is within the bound of the tolerance band and the
 //!   f64 test ([`FaceMatrix::violated_face`], moments transported per load)
 //!   answers it.
@@ -192,22 +196,30 @@ struct Screen {
     /// ã_f, padded to a multiple of [`BLOCK`] rows with copies of row 0 (a
     /// zero row would make every top ≥ 0).
     rows: Vec<[f32; 6]>,
-    /// C_k ·(1 + 10⁻⁶).
-    c: [f64; 6],
-    /// max(A_k, 1), for the overflow guard.
-    big: [f64; 6],
-    eta: f64,
-    /// 1/L and |d̂|₁/L, for s⁺.
-    inv_l: f64,
-    d_l: f64,
+    /// C_k, rounded up to f32.
+    c: [f32; 6],
+    /// max(A_k, 1), and at least |d̂|₁/L for the force parts and 1/L for
+    /// the moment parts, for the range guard.
+    big: [f32; 6],
+    /// The guard's lower end: S ≥ 2⁻¹⁰⁰(1 + Σ A_k + 1/L + |d̂|₁/L), so that
+    /// the underflows, at most 2⁻¹³⁰(1 + Σ A_k + 1/L + |d̂|₁/L) in all, are
+    /// below 2⁻³⁰·S.
+    low: f32,
+    /// 1/L and |d̂|₁/L rounded up, for s⁺.
+    inv_l: f32,
+    d_l: f32,
 }
 
 /// u, the unit roundoff of f32.
 const U32: f64 = 1.0 / (1u64 << 24) as f64;
 /// u of f64.
 const U64: f64 = f64::EPSILON / 2.0;
-/// The overflow guard's limit on S.
-const GUARD: f64 = (1u128 << 120) as f64;
+/// The guard's upper end on S: no f32 operation of the screen overflows.
+const HIGH: f32 = (1u128 << 120) as f32;
+/// 2⁻³⁰, the share of S that covers every underflow.
+const UNDER: f32 = 1.0 / (1u64 << 30) as f32;
+/// The relative slack on B and s⁺ that covers their own f32 evaluation.
+const SLACK: f32 = 1.0 + 1e-5;
 
 fn gamma(n: f64, u: f64) -> f64 {
     n * u / (1.0 - n * u)
@@ -269,13 +281,24 @@ impl Screen {
         }
         let first = *rows.first()?;
         rows.resize(rows.len().next_multiple_of(BLOCK), first);
+        let (inv_l, d_l) = (1.0 / l, d1 / l);
+        if !(2f64.powi(-100) <= l && l <= 2f64.powi(100)) {
+            return None;
+        }
+        // Rounded up to f32 (two ulps above: `as` rounds to nearest).
+        let up = |x: f64| (x * (1.0 + 4.0 * U32)) as f32;
+        let mut big = amax.map(|x| x.max(1.0));
+        for (k, b) in big.iter_mut().enumerate() {
+            *b = b.max(if k < 3 { d_l } else { inv_l });
+        }
+        let low = 2f64.powi(-100) * (1.0 + amax.iter().sum::<f64>() + inv_l + d_l);
         Some(Self {
             rows,
-            c: cmax.map(|x| x * (1.0 + 1e-6)),
-            big: amax.map(|x| x.max(1.0)),
-            eta: 2f64.powi(-140) * (1.0 + amax.iter().sum::<f64>()),
-            inv_l: 1.0 / l,
-            d_l: d1 / l * (1.0 + 1e-12),
+            c: cmax.map(up),
+            big: big.map(up),
+            low: up(low),
+            inv_l: up(inv_l),
+            d_l: up(d_l),
         })
     }
 
@@ -294,7 +317,19 @@ impl Screen {
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
     unsafe fn stable_into_avx2(&self, faces: &FaceMatrix, w: &[[f64; 6]], out: &mut [bool]) {
-        self.stable_into_lanes::<true>(faces, w, out);
+        let mut blocks = w.chunks_exact(BLOCK);
+        let mut outs = out.chunks_exact_mut(BLOCK);
+        for (wb, ob) in (&mut blocks).zip(&mut outs) {
+            let wb: &[[f64; 6]; BLOCK] = wb.try_into().expect("a whole block");
+            // SAFETY: this function runs only where AVX2 and FMA are.
+            let (stable, unstable) = unsafe { screen_avx2(self, wb) };
+            self.settle(faces, wb, ob, stable, unstable);
+        }
+        // The partial last block by the portable code (compiled for AVX2).
+        let (wr, or) = (blocks.remainder(), outs.into_remainder());
+        if !wr.is_empty() {
+            self.stable_into_lanes::<true>(faces, wr, or);
+        }
     }
 
     #[inline(always)]
@@ -320,16 +355,22 @@ impl Screen {
         }
     }
 
-    /// ṽ's maximum over the faces for each load of a block: converted to
-    /// f32 by component, then the rows' mat-vec, no branch per face.
+    /// A block of loads in f32, by component.
     #[inline(always)]
-    fn tops<const FMA: bool>(&self, w: &[[f64; 6]; BLOCK]) -> [f32; BLOCK] {
+    fn convert(w: &[[f64; 6]; BLOCK]) -> [[f32; BLOCK]; 6] {
         let mut x = [[0.0f32; BLOCK]; 6];
         for j in 0..BLOCK {
             for k in 0..6 {
                 x[k][j] = w[j][k] as f32;
             }
         }
+        x
+    }
+
+    /// ṽ's maximum over the faces for each load of a block: the rows'
+    /// mat-vec, no branch per face (the portable form of [`screen_avx2`]).
+    #[inline(always)]
+    fn tops<const FMA: bool>(&self, x: &[[f32; BLOCK]; 6]) -> [f32; BLOCK] {
         let mut top = [f32::NEG_INFINITY; BLOCK];
         for r in &self.rows {
             for j in 0..BLOCK {
@@ -348,42 +389,148 @@ impl Screen {
         top
     }
 
-    /// For one load: B, whether it passes the overflow guard, and s⁺.
+    /// For each load of a block, in f32 from the converted load x̃: B, whether
+    /// it is in the guard's range, and the threshold B + 2·`TOLERANCE`·s⁺
+    /// above which it is not stable (module docs). |w_k| ≤ (1 + u)|x̃_k| +
+    /// 2⁻¹⁵⁰, and the f32 sums lose at most γ₆ and 2⁻¹⁵⁰ per operation, so
+    /// B·`SLACK` + 2⁻³⁰·S bounds Σ C_k|w_k| + η whenever S ≥ `low`;
+    /// likewise s⁺ bounds s.
     #[inline(always)]
-    fn bound(&self, w: &[f64; 6]) -> (f64, bool, f64) {
-        let a = w.map(f64::abs);
-        let mut b = 0.0;
-        let mut s = 0.0;
-        for k in 0..6 {
-            b += self.c[k] * a[k];
-            s += self.big[k] * a[k];
+    fn bounds(&self, x: &[[f32; BLOCK]; 6]) -> ([f32; BLOCK], [bool; BLOCK], [f32; BLOCK]) {
+        let mut b = [0.0f32; BLOCK];
+        let mut ok = [false; BLOCK];
+        let mut thr = [0.0f32; BLOCK];
+        for j in 0..BLOCK {
+            let a: [f32; 6] = std::array::from_fn(|k| x[k][j].abs());
+            let (mut bj, mut sj) = (0.0f32, 0.0f32);
+            for k in 0..6 {
+                bj += self.c[k] * a[k];
+                sj += self.big[k] * a[k];
+            }
+            let f1 = a[0] + a[1] + a[2];
+            let m1 = a[3] + a[4] + a[5];
+            let s_up = f1.max(m1 * self.inv_l + self.d_l * f1) * SLACK + UNDER * sj;
+            b[j] = bj * SLACK + UNDER * sj;
+            // NaN fails both comparisons; an infinite part fails the second.
+            ok[j] = (sj >= self.low) & (sj <= HIGH);
+            thr[j] = b[j] + (2.0 * TOLERANCE as f32) * s_up;
         }
-        let f1 = a[0] + a[1] + a[2];
-        let m1 = a[3] + a[4] + a[5];
-        let s_up = (1.0 + 1e-9) * f1.max(m1 * self.inv_l + self.d_l * f1);
-        (b + self.eta, s <= GUARD, s_up)
+        (b, ok, thr)
     }
 
     /// One block of loads: the screen for all, then the f64 test for the
     /// undecided ones.
     #[inline(always)]
     fn block<const FMA: bool>(&self, faces: &FaceMatrix, w: &[[f64; 6]; BLOCK], out: &mut [bool]) {
-        let top = self.tops::<FMA>(w);
-        let mut undecided = 0u32;
+        let (stable, unstable) = self.decide::<FMA>(w);
+        self.settle(faces, w, out, stable, unstable);
+    }
+
+    /// The screen's decisions for a block, as bit masks (stable, not stable).
+    #[inline(always)]
+    fn decide<const FMA: bool>(&self, w: &[[f64; 6]; BLOCK]) -> (u32, u32) {
+        let x = Self::convert(w);
+        let top = self.tops::<FMA>(&x);
+        let (b, ok, thr) = self.bounds(&x);
+        let (mut stable, mut unstable) = (0u32, 0u32);
         for j in 0..BLOCK {
-            let (b, ok, s_up) = self.bound(&w[j]);
-            let t = top[j] as f64;
-            let stable = ok & (t <= -b);
-            let unstable = ok & (t > b + 2.0 * TOLERANCE * s_up);
-            out[j] = stable;
-            undecided |= u32::from(!(stable | unstable)) << j;
+            stable |= u32::from(ok[j] & (top[j] <= -b[j])) << j;
+            unstable |= u32::from(ok[j] & (top[j] > thr[j])) << j;
         }
+        (stable, unstable)
+    }
+
+    /// Writes a block's answers: the screen's where it decided, the f64
+    /// test's elsewhere.
+    #[inline(always)]
+    fn settle(
+        &self,
+        faces: &FaceMatrix,
+        w: &[[f64; 6]; BLOCK],
+        out: &mut [bool],
+        stable: u32,
+        unstable: u32,
+    ) {
+        for (j, o) in out.iter_mut().enumerate() {
+            *o = stable >> j & 1 != 0;
+        }
+        let mut undecided = !(stable | unstable) & ((1 << BLOCK) - 1);
         while undecided != 0 {
             let j = undecided.trailing_zeros() as usize;
             undecided &= undecided - 1;
             out[j] = faces.violated_face(&reaction(&w[j])).is_none();
         }
     }
+}
+
+/// [`Screen::decide`] in AVX2 registers: the block is rounded to f32 into
+/// a buffer and gathered by component (eight loads a register), the rows
+/// are broadcast from memory, two running maxima hide the `max` latency,
+/// and the bound and the two tests run on whole registers. Same operations
+/// and error bound as the portable code (fused multiply-adds, which round
+/// less).
+///
+/// # Safety
+/// The CPU must have AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn screen_avx2(s: &Screen, w: &[[f64; 6]; BLOCK]) -> (u32, u32) {
+    use std::arch::x86_64::*;
+    let mut buf = [0.0f32; 6 * BLOCK];
+    let src = w.as_flattened();
+    for (d, c) in buf.chunks_exact_mut(4).zip(src.chunks_exact(4)) {
+        // SAFETY: `c` holds 4 f64 and `d` 4 f32 (unaligned loads/stores).
+        unsafe {
+            let v = _mm256_cvtpd_ps(_mm256_loadu_pd(c.as_ptr()));
+            _mm_storeu_ps(d.as_mut_ptr(), v);
+        }
+    }
+    let index = _mm256_setr_epi32(0, 6, 12, 18, 24, 30, 36, 42);
+    // SAFETY: every gathered index, k + 6j with k < 6, j < 8, is in `buf`.
+    let x: [__m256; 6] =
+        std::array::from_fn(|k| unsafe { _mm256_i32gather_ps::<4>(buf.as_ptr().add(k), index) });
+    let mut top = [_mm256_set1_ps(f32::NEG_INFINITY); 2];
+    for pair in s.rows.chunks_exact(2) {
+        for (t, r) in top.iter_mut().zip(pair) {
+            let mut v = _mm256_mul_ps(_mm256_set1_ps(r[0]), x[0]);
+            for k in 1..6 {
+                v = _mm256_fmadd_ps(_mm256_set1_ps(r[k]), x[k], v);
+            }
+            // max(v, t) = v > t ? v : t, as the portable comparison.
+            *t = _mm256_max_ps(v, *t);
+        }
+    }
+    let top = _mm256_max_ps(top[0], top[1]);
+    let sign = _mm256_set1_ps(-0.0);
+    let a: [__m256; 6] = std::array::from_fn(|k| _mm256_andnot_ps(sign, x[k]));
+    let (mut b, mut g) = (_mm256_setzero_ps(), _mm256_setzero_ps());
+    for k in 0..6 {
+        b = _mm256_fmadd_ps(_mm256_set1_ps(s.c[k]), a[k], b);
+        g = _mm256_fmadd_ps(_mm256_set1_ps(s.big[k]), a[k], g);
+    }
+    let f1 = _mm256_add_ps(_mm256_add_ps(a[0], a[1]), a[2]);
+    let m1 = _mm256_add_ps(_mm256_add_ps(a[3], a[4]), a[5]);
+    let under = _mm256_mul_ps(_mm256_set1_ps(UNDER), g);
+    let slack = _mm256_set1_ps(SLACK);
+    let moment = _mm256_fmadd_ps(
+        m1,
+        _mm256_set1_ps(s.inv_l),
+        _mm256_mul_ps(_mm256_set1_ps(s.d_l), f1),
+    );
+    let s_up = _mm256_fmadd_ps(_mm256_max_ps(f1, moment), slack, under);
+    let b = _mm256_fmadd_ps(b, slack, under);
+    let thr = _mm256_fmadd_ps(_mm256_set1_ps(2.0 * TOLERANCE as f32), s_up, b);
+    // Ordered comparisons: NaN fails them all.
+    let ok = _mm256_and_ps(
+        _mm256_cmp_ps::<_CMP_GE_OQ>(g, _mm256_set1_ps(s.low)),
+        _mm256_cmp_ps::<_CMP_LE_OQ>(g, _mm256_set1_ps(HIGH)),
+    );
+    let stable = _mm256_and_ps(ok, _mm256_cmp_ps::<_CMP_LE_OQ>(top, _mm256_xor_ps(b, sign)));
+    let unstable = _mm256_and_ps(ok, _mm256_cmp_ps::<_CMP_GT_OQ>(top, thr));
+    (
+        _mm256_movemask_ps(stable) as u32,
+        _mm256_movemask_ps(unstable) as u32,
+    )
 }
 
 #[cfg(test)]
@@ -494,15 +641,17 @@ mod tests {
                     }
                 }
             }
+            let x = Screen::convert(&loads);
+            let (b, ok, thr) = screen.bounds(&x);
+            let avx2 = avx2_decisions(&screen, &loads);
             for fma in [false, true] {
                 let top = if fma {
-                    screen.tops::<true>(&loads)
+                    screen.tops::<true>(&x)
                 } else {
-                    screen.tops::<false>(&loads)
+                    screen.tops::<false>(&x)
                 };
                 for (j, w) in loads.iter().enumerate() {
-                    let (b, ok, s_up) = screen.bound(w);
-                    assert!(ok, "case {case}: a load in range fails the guard");
+                    assert!(ok[j], "case {case}: a load in range fails the guard");
                     let v: Vec<f64> = folded.iter().map(|a| dot_compensated(a, w)).collect();
                     let exact = v.iter().fold(f64::NEG_INFINITY, |m, &x| m.max(x));
                     let slack: f64 = folded
@@ -510,16 +659,36 @@ mod tests {
                         .map(|a| (0..6).map(|k| (a[k] * w[k]).abs()).sum::<f64>())
                         .fold(0.0, f64::max)
                         * 1e-15;
-                    let t = top[j] as f64;
+                    let (t, bj) = (top[j] as f64, b[j] as f64);
+                    // s about C, in f64.
+                    let f = [w[0], w[1], w[2]];
+                    let x = crate::numerics::vec3::cross(d, f);
+                    let m = [w[3] + x[0], w[4] + x[1], w[5] + x[2]];
+                    let n = |v: [f64; 3]| v.iter().map(|c| c * c).sum::<f64>().sqrt();
+                    let s = n(f).max(n(m) / l);
+                    if let Some((st, un)) = avx2 {
+                        if st >> j & 1 != 0 {
+                            assert!(exact <= slack, "case {case}, load {j}: AVX2 stable");
+                        }
+                        if un >> j & 1 != 0 {
+                            assert!(
+                                exact > 1.99 * TOLERANCE * s - slack,
+                                "case {case}, load {j}: AVX2 not stable"
+                            );
+                        }
+                    }
                     assert!(
-                        (t - exact).abs() <= b + slack,
-                        "case {case}, load {j}: |{t} − {exact}| > {b}"
+                        (t - exact).abs() <= bj + slack,
+                        "case {case}, load {j}: |{t} − {exact}| > {bj}"
                     );
-                    if t <= -b {
+                    if t <= -bj {
                         assert!(exact <= slack);
                         stable += 1;
-                    } else if t > b + 2.0 * TOLERANCE * s_up {
-                        assert!(exact > 2.0 * TOLERANCE * s_up / (1.0 + 1e-9) - slack);
+                    } else if top[j] > thr[j] {
+                        assert!(
+                            exact > 1.99 * TOLERANCE * s - slack,
+                            "case {case}, load {j}: {exact} ≤ 1.99·TOLERANCE·{s}"
+                        );
                         unstable += 1;
                     } else {
                         undecided += 1;
@@ -532,21 +701,74 @@ mod tests {
         assert!(undecided > 20 && undecided < 500, "{undecided} undecided");
     }
 
-    /// Loads the f32 mat-vec cannot take (NaN, infinite, beyond 2¹²⁰ of the
-    /// rows) fail the guard and go to the f64 test.
+    /// The AVX2 screen's masks (stable, not stable), where the CPU has it.
+    fn avx2_decisions(screen: &Screen, w: &[[f64; 6]; BLOCK]) -> Option<(u32, u32)> {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+        {
+            // SAFETY: the CPU has AVX2 and FMA, just checked.
+            return Some(unsafe { screen_avx2(screen, w) });
+        }
+        let _ = (screen, w);
+        None
+    }
+
+    /// The AVX2 screen decides as many loads as the portable one, on a
+    /// realistic face matrix (the standard instance, O off C).
+    #[test]
+    fn avx2_screen_decides_as_the_portable_one() {
+        let p = crate::bench_instance::standard(4, crate::FrictionModel::pyramid(4).unwrap())
+            .unwrap()
+            .with_origin([0.02, 0.01, 0.05])
+            .unwrap();
+        let faces = FaceMatrix::new(&p).unwrap();
+        let screen = Screen::new(&faces).unwrap();
+        let mut rng = Rng(7);
+        let (mut same, mut all) = (0, 0);
+        for _ in 0..2000 {
+            let w: [[f64; 6]; BLOCK] = std::array::from_fn(|_| {
+                let s = rng.scale(12.0);
+                [
+                    rng.next() * s,
+                    rng.next() * s,
+                    (rng.next() + 1.2) * 2.0 * s,
+                    rng.next() * 0.05 * s,
+                    rng.next() * 0.05 * s,
+                    rng.next() * 0.05 * s,
+                ]
+            });
+            let portable = screen.decide::<false>(&w);
+            if let Some(fast) = avx2_decisions(&screen, &w) {
+                assert_eq!(fast.0 & fast.1, 0);
+                same += (portable == fast) as usize;
+                all += 1;
+            }
+        }
+        assert!(
+            same * 100 >= all * 99,
+            "{same} of {all} blocks decided alike"
+        );
+    }
+
+    /// Loads the f32 mat-vec cannot take (NaN, infinite, S beyond 2¹²⁰ or
+    /// below the underflow guard) are not screened: the f64 test takes them.
     #[test]
     fn loads_beyond_f32_range_are_not_screened() {
         let rows = [[1.0, 0.0, 0.0, 0.0, 0.0, 1.0]];
         let screen = Screen::from_rows(&rows, [0.0; 3], 1.0).unwrap();
+        let in_range = |w: [f64; 6]| screen.bounds(&Screen::convert(&[w; BLOCK])).1[0];
         for w in [
             [f64::NAN, 0.0, 0.0, 0.0, 0.0, 0.0],
             [0.0, f64::INFINITY, 0.0, 0.0, 0.0, 0.0],
             [0.0, 0.0, 0.0, 0.0, 1e37, 0.0],
-            [-1e37, 0.0, 0.0, 0.0, 0.0, 0.0],
+            [-1e39, 0.0, 0.0, 0.0, 0.0, 0.0],
+            [0.0, 0.0, 1e-31, 0.0, 0.0, 0.0],
+            [0.0; 6],
         ] {
-            assert!(!screen.bound(&w).1, "{w:?}");
+            assert!(!in_range(w), "{w:?}");
         }
-        assert!(screen.bound(&[1e30, 0.0, 0.0, 0.0, 0.0, 1e30]).1);
+        assert!(in_range([1e30, 0.0, 0.0, 0.0, 0.0, 1e30]));
+        assert!(in_range([0.0, 0.0, -1e-28, 1e-40, 0.0, 0.0]));
     }
 
     /// O farther than [`MAX_FOLD`]·L from C (1-norm) gets no screen.
