@@ -398,6 +398,15 @@ pub fn run_suite(suite: Suite, samples: usize) -> Result<Vec<TaskRow>, String> {
                     per_second(t),
                 );
                 if n == 4 {
+                    let (t, rows) = matvec_limit_f32(&p, &wrenches, threads, samples);
+                    push(
+                        "batch",
+                        &format!(
+                            "f32 mat-vec limit of stable_into: max_f q_f·w > 0 over the same {rows} faces in f32, loads about O given in f32 by component, AVX2+FMA, 10^5 loads, n_c = {n}, {threads} threads"
+                        ),
+                        t,
+                        per_second(t),
+                    );
                     let (t, rows) = matvec_limit(&p, &loads, threads, samples);
                     push(
                         "batch",
@@ -465,6 +474,83 @@ fn matvec_limit(
         black_box(stable);
     });
     (t, faces.faces())
+}
+
+/// The mat-vec limit of `BatchQuery::stable_into`, µs for all `wrenches`,
+/// and the number of faces: the face rows rounded to f32, the loads
+/// already in f32 and by component (8 loads a block), and per load only
+/// "max_f q_f·w > 0" — no conversion, no error bound, no answer written —
+/// split over `threads` scoped threads; compiled for AVX2 and FMA where
+/// the CPU has them. The rows are taken about C and the loads about O = C
+/// (the standard instance), so no fold is needed.
+fn matvec_limit_f32(
+    p: &steadfast::ContactProblem,
+    wrenches: &[[f64; 6]],
+    threads: usize,
+    samples: usize,
+) -> (f64, usize) {
+    let Ok(faces) = steadfast::fast::FaceMatrix::new(p) else {
+        return (f64::NAN, 0);
+    };
+    let rows: Vec<[f32; 6]> = (0..faces.faces())
+        .map(|f| faces.row(f).map(|x| x as f32))
+        .collect();
+    let blocks: Vec<[[f32; 8]; 6]> = wrenches
+        .chunks(8)
+        .map(|c| {
+            std::array::from_fn(|k| std::array::from_fn(|j| c.get(j).map_or(0.0, |w| w[k] as f32)))
+        })
+        .collect();
+    let chunk = blocks.len().div_ceil(threads.max(1));
+    let t = median_us(samples, 0.0, || {
+        let unstable: usize = std::thread::scope(|s| {
+            let jobs: Vec<_> = blocks
+                .chunks(chunk)
+                .map(|part| {
+                    let rows = &rows;
+                    s.spawn(move || count_positive(rows, part))
+                })
+                .collect();
+            jobs.into_iter().map(|j| j.join().unwrap_or(0)).sum()
+        });
+        black_box(unstable);
+    });
+    (t, faces.faces())
+}
+
+/// Loads of `blocks` with max_f q_f·w > 0, by the fastest code the CPU runs.
+fn count_positive(rows: &[[f32; 6]], blocks: &[[[f32; 8]; 6]]) -> usize {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+        // SAFETY: the running CPU has AVX2 and FMA, just checked.
+        return unsafe { count_positive_avx2(rows, blocks) };
+    }
+    count_positive_lanes(rows, blocks)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn count_positive_avx2(rows: &[[f32; 6]], blocks: &[[[f32; 8]; 6]]) -> usize {
+    count_positive_lanes(rows, blocks)
+}
+
+#[inline(always)]
+fn count_positive_lanes(rows: &[[f32; 6]], blocks: &[[[f32; 8]; 6]]) -> usize {
+    let mut n = 0;
+    for x in blocks {
+        let mut top = [f32::NEG_INFINITY; 8];
+        for r in rows {
+            for j in 0..8 {
+                let mut v = r[0] * x[0][j];
+                for k in 1..6 {
+                    v = r[k].mul_add(x[k][j], v);
+                }
+                top[j] = if v > top[j] { v } else { top[j] };
+            }
+        }
+        n += top.iter().filter(|&&t| t > 0.0).count();
+    }
+    n
 }
 
 /// Task rows as an aligned text table.

@@ -238,7 +238,8 @@ impl Screen {
     /// a folded coefficient beyond 2¹⁰⁰.
     fn from_rows(q_rows: &[[f64; 6]], d: [f64; 3], l: f64) -> Option<Self> {
         let d1 = d[0].abs() + d[1].abs() + d[2].abs();
-        if !(d1 / l <= MAX_FOLD) {
+        // NaN fails too.
+        if d1 / l > MAX_FOLD || (d1 / l).is_nan() {
             return None;
         }
         let g6 = gamma(6.0, U32) * (1.0 + U32) + U32;
@@ -268,7 +269,7 @@ impl Screen {
             ];
             let mut row = [0.0f32; 6];
             for k in 0..6 {
-                if !(a[k].abs() <= 2f64.powi(100)) {
+                if a[k].abs() > 2f64.powi(100) || a[k].is_nan() {
                     return None;
                 }
                 row[k] = a[k] as f32;
@@ -282,7 +283,7 @@ impl Screen {
         let first = *rows.first()?;
         rows.resize(rows.len().next_multiple_of(BLOCK), first);
         let (inv_l, d_l) = (1.0 / l, d1 / l);
-        if !(2f64.powi(-100) <= l && l <= 2f64.powi(100)) {
+        if !(2f64.powi(-100)..=2f64.powi(100)).contains(&l) {
             return None;
         }
         // Rounded up to f32 (two ulps above: `as` rounds to nearest).
@@ -403,9 +404,9 @@ impl Screen {
         for j in 0..BLOCK {
             let a: [f32; 6] = std::array::from_fn(|k| x[k][j].abs());
             let (mut bj, mut sj) = (0.0f32, 0.0f32);
-            for k in 0..6 {
-                bj += self.c[k] * a[k];
-                sj += self.big[k] * a[k];
+            for ((ak, c), big) in a.iter().zip(&self.c).zip(&self.big) {
+                bj += c * ak;
+                sj += big * ak;
             }
             let f1 = a[0] + a[1] + a[2];
             let m1 = a[3] + a[4] + a[5];
@@ -504,9 +505,9 @@ unsafe fn screen_avx2(s: &Screen, w: &[[f64; 6]; BLOCK]) -> (u32, u32) {
     let sign = _mm256_set1_ps(-0.0);
     let a: [__m256; 6] = std::array::from_fn(|k| _mm256_andnot_ps(sign, x[k]));
     let (mut b, mut g) = (_mm256_setzero_ps(), _mm256_setzero_ps());
-    for k in 0..6 {
-        b = _mm256_fmadd_ps(_mm256_set1_ps(s.c[k]), a[k], b);
-        g = _mm256_fmadd_ps(_mm256_set1_ps(s.big[k]), a[k], g);
+    for ((ak, c), big) in a.iter().zip(&s.c).zip(&s.big) {
+        b = _mm256_fmadd_ps(_mm256_set1_ps(*c), *ak, b);
+        g = _mm256_fmadd_ps(_mm256_set1_ps(*big), *ak, g);
     }
     let f1 = _mm256_add_ps(_mm256_add_ps(a[0], a[1]), a[2]);
     let m1 = _mm256_add_ps(_mm256_add_ps(a[3], a[4]), a[5]);
