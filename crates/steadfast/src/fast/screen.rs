@@ -13,22 +13,25 @@
 //! without fused multiply-adds). With u = 2⁻²⁴ and γ_n = nu/(1 − nu)
 //! (Higham, *Accuracy and Stability of Numerical Algorithms*, §3.1):
 //!
-//! - |fl32(Σ ã w̃) − Σ ã w̃| ≤ γ₆ Σ|ã_k||w̃_k| (plus 2⁻¹⁵⁰ per operation that
-//!   underflows),
-//! - |w̃_k − w_k| ≤ u|w_k| + 2⁻¹⁵⁰, and |w̃_k| ≤ (1 + u)|w_k| + 2⁻¹⁵⁰,
+//! - |fl32(Σ ã w̃) − Σ ã w̃| ≤ γ₆ Σ|ã_k||w̃_k|, plus less than 2⁻¹²⁶ for each
+//!   operation that underflows (even with flush-to-zero or
+//!   denormals-are-zero set),
+//! - |w̃_k − w_k| ≤ u|w_k| + 2⁻¹²⁶, and |w̃_k| ≤ (1 + u)|w_k| + 2⁻¹²⁶,
 //! - |ã_k − a_k| ≤ |ã_k − â_k| + γ₃ m_k, with m = (|q_F| + |q_M| ⊗ |d̂|, |q_M|)
 //!   (⊗: the cross product's pattern with absolute values) bounding the
 //!   three roundings of the fold; |ã_k − â_k| is computed exactly in f64.
 //!
 //! Hence |ṽ_f − v_f| ≤ Σ_k C_k |w_k| + η, with the column constants
 //! C_k = max_f [(γ₆(1 + u) + u)|ã_fk| + |ã_fk − â_fk| + γ₃ m_fk] (rounded up
-//! to f32) and η ≤ 2⁻¹³⁰(1 + Σ_k max_f|ã_fk|) for underflow. The screen
-//! evaluates the bound in f32 too, from |w̃_k| (|w_k| ≤ (1 + u)|w̃_k| +
-//! 2⁻¹⁵⁰): B = (1 + 10⁻⁵)·fl32(Σ_k C_k|w̃_k|) + 2⁻³⁰·S, with the range
+//! to f32) and η for underflow. The screen evaluates the bound in f32 too,
+//! from |w̃_k| (|w_k| ≤ (1 + u)|w̃_k| + 2⁻¹²⁶): B = (1 + 10⁻⁵)·
+//! fl32(Σ_k C_k|w̃_k|) + 2⁻³⁰·S, with the range
 //! measure S = fl32(Σ_k b_k|w̃_k|), b_k = max(A_k, 1, |d̂|₁/L or 1/L)
 //! (A_k = max_f |ã_fk|). The factor 1 + 10⁻⁵ covers the f32 evaluation of
-//! B (relative γ₇), and 2⁻³⁰·S every absolute underflow term, as long as
-//! 2⁻¹⁰⁰(1 + Σ A_k + 1/L + |d̂|₁/L) ≤ S ≤ 2¹²⁰ — the guard, under which no
+//! B (relative γ₇). The at most 20 underflows of the mat-vec, the
+//! conversions and the bound's own sums cost less than
+//! 2⁻¹²¹(1 + Σ A_k + 1/L + |d̂|₁/L) in all, below 2⁻³⁰·S as long as
+//! 2⁻⁸⁰(1 + Σ A_k + 1/L + |d̂|₁/L) ≤ S ≤ 2¹²⁰ — the guard, under which no
 //! f32 operation overflows either. A load outside it, or with a NaN or
 //! infinite part, is not screened.
 //!
@@ -201,9 +204,9 @@ struct Screen {
     /// max(A_k, 1), and at least |d̂|₁/L for the force parts and 1/L for
     /// the moment parts, for the range guard.
     big: [f32; 6],
-    /// The guard's lower end: S ≥ 2⁻¹⁰⁰(1 + Σ A_k + 1/L + |d̂|₁/L), so that
-    /// the underflows, at most 2⁻¹³⁰(1 + Σ A_k + 1/L + |d̂|₁/L) in all, are
-    /// below 2⁻³⁰·S.
+    /// The guard's lower end: S ≥ 2⁻⁸⁰(1 + Σ A_k + 1/L + |d̂|₁/L), so that
+    /// the underflows, less than 2⁻¹²¹(1 + Σ A_k + 1/L + |d̂|₁/L) in all,
+    /// are below 2⁻³⁰·S.
     low: f32,
     /// 1/L and |d̂|₁/L rounded up, for s⁺.
     inv_l: f32,
@@ -292,7 +295,7 @@ impl Screen {
         for (k, b) in big.iter_mut().enumerate() {
             *b = b.max(if k < 3 { d_l } else { inv_l });
         }
-        let low = 2f64.powi(-100) * (1.0 + amax.iter().sum::<f64>() + inv_l + d_l);
+        let low = 2f64.powi(-80) * (1.0 + amax.iter().sum::<f64>() + inv_l + d_l);
         Some(Self {
             rows,
             c: cmax.map(up),
@@ -393,7 +396,7 @@ impl Screen {
     /// For each load of a block, in f32 from the converted load x̃: B, whether
     /// it is in the guard's range, and the threshold B + 2·`TOLERANCE`·s⁺
     /// above which it is not stable (module docs). |w_k| ≤ (1 + u)|x̃_k| +
-    /// 2⁻¹⁵⁰, and the f32 sums lose at most γ₆ and 2⁻¹⁵⁰ per operation, so
+    /// 2⁻¹²⁶, and the f32 sums lose at most γ₆ and 2⁻¹²⁶ per operation, so
     /// B·`SLACK` + 2⁻³⁰·S bounds Σ C_k|w_k| + η whenever S ≥ `low`;
     /// likewise s⁺ bounds s.
     #[inline(always)]
@@ -769,7 +772,7 @@ mod tests {
             assert!(!in_range(w), "{w:?}");
         }
         assert!(in_range([1e30, 0.0, 0.0, 0.0, 0.0, 1e30]));
-        assert!(in_range([0.0, 0.0, -1e-28, 1e-40, 0.0, 0.0]));
+        assert!(in_range([0.0, 0.0, -1e-20, 1e-40, 0.0, 0.0]));
     }
 
     /// O farther than [`MAX_FOLD`]·L from C (1-norm) gets no screen.
