@@ -9,7 +9,7 @@ use std::cell::Cell;
 
 use steadfast::bench_instance::{standard, standard_load};
 use steadfast::contact::FrictionModel;
-use steadfast::fast::{EdgeSimplex, FastAnswer, RepeatedChecker};
+use steadfast::fast::{BatchQuery, EdgeSimplex, FastAnswer, RepeatedChecker};
 use steadfast::loads::GroundReaction;
 
 struct Counting;
@@ -77,4 +77,43 @@ fn a_ground_problem_from_raw_points_allocates_only_its_frames() {
     let after = allocations();
     assert_eq!(after - before, 1, "one Vec of frames, nothing per contact");
     assert_eq!(q.contacts().len(), 1024);
+}
+
+/// `BatchQuery::stable_into` on a batch short enough to stay on the calling
+/// thread writes into the caller's slice and allocates nothing, screened
+/// or not (O far from the contacts: the f64 path).
+#[test]
+fn batch_query_into_a_slice_does_not_allocate() {
+    let model = FrictionModel::pyramid(4).unwrap();
+    let near = standard(64, model).unwrap();
+    let far = standard(64, model)
+        .unwrap()
+        .with_origin([5.0, 0.0, 0.0])
+        .unwrap();
+    // Loads about C, then each problem's wrenches about its own O.
+    let about_c: Vec<GroundReaction> = (0..1000)
+        .map(|k| {
+            let r = near.about_pivot(&standard_load());
+            let t = k as f64 / 1000.0;
+            GroundReaction {
+                force: [r.force[0] + t, r.force[1] - t, r.force[2]],
+                moment: [r.moment[0], r.moment[1], r.moment[2] * (1.0 - 2.0 * t)],
+            }
+        })
+        .collect();
+    for p in [&near, &far] {
+        let w: Vec<[f64; 6]> = about_c
+            .iter()
+            .map(|r| r.about(p.pivot(), p.origin()).as_array())
+            .collect();
+        let batch = BatchQuery::new(p);
+        assert_eq!(batch.screened(), std::ptr::eq(p, &near));
+        let mut out = vec![false; w.len()];
+        // Warm-up: rayon's pool is built on first use.
+        batch.stable_into(&w, &mut out).unwrap();
+        let before = allocations();
+        batch.stable_into(&w, &mut out).unwrap();
+        assert_eq!(allocations(), before);
+        assert!(out.iter().any(|&s| s) && out.iter().any(|&s| !s));
+    }
 }
