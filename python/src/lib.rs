@@ -16,7 +16,7 @@ use pyo3::types::{PyDict, PyList};
 
 use steadfast::analysis::{analyze_static, StaticOptions};
 use steadfast::contact::{Contact, ContactProblem, ContactSet, FrictionModel};
-use steadfast::fast::{check_many as batch_check, potential_stability_fast};
+use steadfast::fast::{check_many as batch_check, potential_stability_fast, BatchQuery};
 use steadfast::loads::{GroundReaction, Loads, PointForce};
 use steadfast::motion::{
     AnalysisOptions, AssessorKind, Complete, InstantAssessor, MotionScenario, PotentialOnly,
@@ -375,17 +375,11 @@ fn potential<'py>(
 /// What `check_many` returns: the flags and, on demand, the verdict dicts.
 type Batch<'py> = (Bound<'py, PyArray1<bool>>, Option<Bound<'py, PyList>>);
 
-/// Potential stability of every row (F_R, M_O) of `loads` (m×6, borrowed),
-/// in parallel on rayon's pool with the GIL released. Returns the bool array
-/// (unknown counts as not stable) and, with `detail`, the verdict dicts.
-#[pyfunction]
-#[pyo3(signature = (problem, loads, detail=false))]
-fn check_many<'py>(
-    py: Python<'py>,
-    problem: &Problem,
-    loads: PyReadonlyArray2<'py, f64>,
-    detail: bool,
-) -> PyResult<Batch<'py>> {
+/// `loads` as an m×6 view, its shape and size checked (field `loads`).
+fn load_rows<'a>(
+    py: Python<'_>,
+    loads: &'a PyReadonlyArray2<'_, f64>,
+) -> PyResult<ArrayView2<'a, f64>> {
     let a = loads.as_array();
     if a.ncols() != 6 {
         return Err(invalid(
@@ -408,17 +402,36 @@ fn check_many<'py>(
             ),
         ));
     }
+    Ok(a)
+}
+
+/// Row `i` of `loads` as a ground reaction, validated as a single load is
+/// (finite, within range); errors name `loads[i]`.
+fn load_row(py: Python<'_>, i: usize, r: [f64; 6]) -> PyResult<GroundReaction> {
+    GroundReaction::new([r[0], r[1], r[2]], [r[3], r[4], r[5]]).map_err(|e| match e {
+        steadfast::Error::Invalid { field, reason } => invalid(
+            py,
+            &field.replace("reaction", &format!("loads[{i}]")),
+            &reason,
+        ),
+    })
+}
+
+/// Potential stability of every row (F_R, M_O) of `loads` (m×6, borrowed),
+/// in parallel on rayon's pool with the GIL released. Returns the bool array
+/// (unknown counts as not stable) and, with `detail`, the verdict dicts.
+#[pyfunction]
+#[pyo3(signature = (problem, loads, detail=false))]
+fn check_many<'py>(
+    py: Python<'py>,
+    problem: &Problem,
+    loads: PyReadonlyArray2<'py, f64>,
+    detail: bool,
+) -> PyResult<Batch<'py>> {
+    let a = load_rows(py, &loads)?;
     let mut reactions = Vec::with_capacity(a.nrows());
     for (i, r) in a.rows().into_iter().enumerate() {
-        let g =
-            GroundReaction::new([r[0], r[1], r[2]], [r[3], r[4], r[5]]).map_err(|e| match e {
-                steadfast::Error::Invalid { field, reason } => invalid(
-                    py,
-                    &field.replace("reaction", &format!("loads[{i}]")),
-                    &reason,
-                ),
-            })?;
-        reactions.push(g);
+        reactions.push(load_row(py, i, [r[0], r[1], r[2], r[3], r[4], r[5]])?);
     }
     let inner = &problem.inner;
     let verdicts = py.detach(|| batch_check(inner, &reactions));
@@ -433,6 +446,35 @@ fn check_many<'py>(
         None
     };
     Ok((stable.into_pyarray(py), details))
+}
+
+/// The fast yes/no of every row (F_R, M_O) of `loads` (m×6) by
+/// [`BatchQuery::stable_into`]: the face-matrix answer without evidence,
+/// GIL released.
+#[pyfunction]
+fn query_many<'py>(
+    py: Python<'py>,
+    problem: &Problem,
+    loads: PyReadonlyArray2<'py, f64>,
+) -> PyResult<Bound<'py, PyArray1<bool>>> {
+    let a = load_rows(py, &loads)?;
+    // One copy into the library's row type (48 bytes a load, next to the
+    // validation pass it shares).
+    let rows: Vec<[f64; 6]> = a
+        .rows()
+        .into_iter()
+        .map(|r| [r[0], r[1], r[2], r[3], r[4], r[5]])
+        .collect();
+    for (i, r) in rows.iter().enumerate() {
+        load_row(py, i, *r)?;
+    }
+    let inner = &problem.inner;
+    let mut stable = vec![false; rows.len()];
+    py.detach(|| BatchQuery::new(inner).stable_into(&rows, &mut stable))
+        .map_err(|e| match e {
+            steadfast::Error::Invalid { field, reason } => invalid(py, &field, &reason),
+        })?;
+    Ok(stable.into_pyarray(py))
 }
 
 /// Percentage options from the Python keywords (mirrors the CLI's).
@@ -542,6 +584,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(ground_reaction, m)?)?;
     m.add_function(wrap_pyfunction!(potential, m)?)?;
     m.add_function(wrap_pyfunction!(check_many, m)?)?;
+    m.add_function(wrap_pyfunction!(query_many, m)?)?;
     m.add_function(wrap_pyfunction!(check_json, m)?)?;
     m.add_function(wrap_pyfunction!(load_scenario, m)?)?;
     Ok(())

@@ -22,6 +22,7 @@ ground_reaction   eq. (4.1): (F_R, M_O) from mass, centre of mass, forces, momen
 check             the full static analysis -> Report (the fields of `steadfast check --format json`)
 potential         potential stability of one load by the fast path -> Verdict
 check_many        many loads (m x 6) -> bool array (GIL released, rayon inside)
+query_many        many loads (m x 6) -> bool array, fast answers without evidence
 load_scenario     a scenario file (TOML / JSON) -> Scenario
 analyze           stability of a motion -> Motion (arrays per step + the intervals)
 InvalidInput      the exception for bad input (a ValueError) with .field and .reason
@@ -57,6 +58,7 @@ __all__ = [
     "check",
     "potential",
     "check_many",
+    "query_many",
     "load_scenario",
     "analyze",
     "standard_instance",
@@ -413,6 +415,17 @@ def check_many(problem: _native.Problem, loads: ArrayLike, *, detail: bool = Fal
     if detail:
         return stable, [Verdict._from(d) for d in details]
     return stable
+
+
+def query_many(problem: _native.Problem, loads: ArrayLike):
+    """The fast yes/no of every row (F_R, M_O) of `loads`, (m, 6): the
+    library's BatchQuery (face matrix, an f32 screen with a proven error
+    bound, the f64 face test near a face), with no evidence built, so many
+    times faster per load than check_many. Unknown counts as not stable;
+    use check_many (or potential) for the verdict with its evidence.
+    At most MAX_LOADS rows per call.
+    """
+    return _native.query_many(problem, _f64(loads, "loads", 2))
 
 
 def load_scenario(path: str) -> _native.Scenario:

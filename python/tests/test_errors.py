@@ -109,3 +109,11 @@ def test_work_limits_are_checked_before_allocating():
     # A broadcast view costs no memory but has MAX_LOADS + 1 rows.
     huge = np.broadcast_to(np.zeros(6), (sf.MAX_LOADS + 1, 6))
     assert field_of(sf.check_many, sf.standard_instance(4), huge) == "loads"
+
+
+def test_query_many_errors_name_the_field():
+    p = sf.Problem(SQUARE, mu=0.3)
+    assert field_of(sf.query_many, p, np.zeros((3, 5))) == "loads"
+    loads = np.zeros((4, 6))
+    loads[1, 0] = math.inf
+    assert field_of(sf.query_many, p, loads) == "loads[1].F_R[0]"

@@ -116,3 +116,18 @@ def test_loads_from_mass_and_com_match_eq_4_1():
                    force_points=[[0.03, 0.03, 0.1]], moments=[[0, 0, 0.01]])
     np.testing.assert_array_equal(rep.reaction, r)
     assert rep.data == sf.check(p, F_R=r[:3], M_O=r[3:]).data
+
+
+def test_query_many_agrees_with_check_many_on_every_load():
+    """The fast batch answer (no evidence) is the verdict of the evidence-
+    carrying batch on every load, C- or Fortran-ordered."""
+    for mu in (0.3, 0.05, 1.0):
+        p = sf.Problem(SQUARE, mu=mu)
+        w = loads(5000, seed=7)
+        fast = sf.query_many(p, w)
+        assert fast.dtype == np.bool_ and fast.shape == (5000,)
+        np.testing.assert_array_equal(fast, sf.check_many(p, w))
+        strided = np.asfortranarray(w)
+        np.testing.assert_array_equal(sf.query_many(p, strided), fast)
+        assert fast.any() and not fast.all()
+    assert sf.query_many(sf.Problem(SQUARE, mu=0.3), np.zeros((0, 6))).shape == (0,)
