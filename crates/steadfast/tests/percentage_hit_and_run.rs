@@ -68,3 +68,29 @@ fn auto_sampling_answers_at_n_z_61_where_rejection_gives_up() {
     let why = rej.unknown.as_deref().unwrap();
     assert!(why.contains("ran out of"), "{why}");
 }
+
+#[test]
+fn parallel_chains_give_the_same_result_on_one_and_two_threads() {
+    // Twists with PS strictly between 0 and 100, so that every chain's
+    // counts matter: 8 chains at n_z = 5, 2 at n_z = 61 (fewer samples).
+    // The many-contact set-up is checked likewise in the library's unit
+    // tests.
+    let cases = [(8, 0.05, 50_000, 8), (64, 0.03, 2_000, 2)];
+    for (n, twist, samples, chains) in cases {
+        let p = standard(n, FrictionModel::pyramid(4).unwrap()).unwrap();
+        let r = GroundReaction::new([0.0, 0.0, 5.0], [0.0, 0.0, twist]).unwrap();
+        let options = monte_carlo(samples, 9, Sampling::HitAndRun);
+        let on = |threads: usize| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap()
+                .install(|| percentage_stability(&p, &r, &options).unwrap())
+        };
+        let one = on(1);
+        assert_eq!(one.samples.as_ref().unwrap().chains, chains);
+        let v = one.value.unwrap();
+        assert!(v > 1.0 && v < 99.0, "n_c = {n}: PS {v}");
+        assert_eq!(one, on(2), "n_c = {n}");
+    }
+}

@@ -70,15 +70,16 @@ const NECESSARY_ENTRIES: usize = 1 << 19;
 /// left undecided.
 #[derive(Clone, Debug)]
 pub(crate) enum Decider {
+    /// No tangential load (w_t = 0): λ = 0 balances (4.9) for every
+    /// F_z ≥ 0, so every point of V_N is in S, and no sample needs its F_z.
+    Free,
     /// The exact table of [`Membership`].
     Table(Membership),
-    /// Per sample: λ = 0 when the tangential load is zero (it balances
-    /// (4.9) for every F_z ≥ 0); else some facet rows of S, each a necessary
-    /// condition (a failed row proves F_z ∉ S); else the tangential LP's
-    /// witness, re-checked; else undecided.
+    /// Per sample: some facet rows of S, each a necessary condition (a
+    /// failed row proves F_z ∉ S); else the tangential LP's witness,
+    /// re-checked; else undecided.
     Lp {
         model: FrictionModel,
-        free: bool,
         necessary: StableSet,
     },
 }
@@ -102,6 +103,9 @@ impl Decider {
     /// The table when its entries stay within `max_entries`, else the LP
     /// path.
     pub(crate) fn new(g: &GroundProblem, model: FrictionModel, max_entries: usize) -> Self {
+        if g.wt.iter().all(|w| *w == 0.0) {
+            return Decider::Free;
+        }
         if table_entries(g, model) <= max_entries {
             return Decider::Table(Membership::new(g, model));
         }
@@ -128,26 +132,23 @@ impl Decider {
             .chain([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
             .collect();
         let necessary = StableSet::with_normals(g, rows_model, facet_normals(&dirs));
-        Decider::Lp {
-            model,
-            free: g.wt.iter().all(|w| *w == 0.0),
-            necessary,
-        }
+        Decider::Lp { model, necessary }
+    }
+
+    /// The answer for every F_z when it does not depend on F_z (no
+    /// tangential load): then the sampler need not write F_z out.
+    pub(crate) fn settled(&self) -> Option<bool> {
+        matches!(self, Decider::Free).then_some(true)
     }
 
     /// Whether F_z (scaled) ∈ S: `None` when undecided (the LP found no
     /// witness that survives its re-check, and no row rules F_z out).
     pub(crate) fn decide(&self, g: &GroundProblem, fz: &[f64]) -> Option<bool> {
         match self {
+            Decider::Free => Some(true),
             Decider::Table(m) => Some(m.contains(g, fz)),
-            Decider::Lp {
-                model,
-                free,
-                necessary,
-            } => {
-                if *free {
-                    Some(true)
-                } else if !necessary.contains(fz, MEMBER_TOL) {
+            Decider::Lp { model, necessary } => {
+                if !necessary.contains(fz, MEMBER_TOL) {
                     Some(false)
                 } else {
                     tangential_witness(g, *model, fz).map(|_| true)

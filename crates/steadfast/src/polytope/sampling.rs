@@ -44,6 +44,7 @@ impl Rng {
     }
 
     /// The next 64 random bits.
+    #[inline]
     pub fn next_u64(&mut self) -> u64 {
         let s = &mut self.s;
         let r = s[0].wrapping_add(s[3]).rotate_left(23).wrapping_add(s[0]);
@@ -58,8 +59,25 @@ impl Rng {
     }
 
     /// Uniform in [0, 1) with 53 random bits.
+    #[inline]
     pub fn uniform(&mut self) -> f64 {
         (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+    }
+
+    /// Uniform in 0 … n − 1 (n ≤ 2³²) from the top 32 bits, by a multiply
+    /// and a shift: no division or float conversion on the chain's hot
+    /// path; the bias is under n/2³².
+    #[inline]
+    pub fn below(&mut self, n: usize) -> usize {
+        (((self.next_u64() >> 32) * n as u64) >> 32) as usize
+    }
+
+    /// The seed of stream `k` of `seed`: SplitMix64's hash of both, so that
+    /// the streams of one seed start far apart in xoshiro's state space
+    /// (parallel Monte Carlo chains, one stream each).
+    pub fn stream_seed(seed: u64, k: u64) -> u64 {
+        let mut h = Rng::new(seed ^ k.wrapping_mul(0xD1B5_4A32_D192_ED03));
+        h.next_u64()
     }
 }
 
@@ -79,6 +97,37 @@ pub struct Sampler {
     /// many contacts a point with every f_j equal): where the chain of
     /// [`HitAndRun`] starts.
     centre: Vec<f64>,
+    /// Per independent force, what a move along it reads (one cache line).
+    columns: Vec<Column>,
+}
+
+/// What a hit-and-run move along f_j needs, packed in one cache line so
+/// that a move reads one line instead of seven scattered arrays: column j
+/// of the solved rows (F_D = F₀_D + M f), its reciprocals (0 where m = 0)
+/// so the chord's ends cost multiplies, not divisions, and the box's upper
+/// end.
+#[derive(Clone, Copy, Debug, Default)]
+#[repr(C, align(64))]
+struct Column {
+    m: [f64; 3],
+    inv: [f64; 3],
+    hi: f64,
+}
+
+impl Sampler {
+    fn with_columns(mut self) -> Self {
+        self.columns = (0..self.lo.len())
+            .map(|k| {
+                let m = [0, 1, 2].map(|r| self.dep_rows[r][k]);
+                Column {
+                    m,
+                    inv: m.map(|x| if x != 0.0 { 1.0 / x } else { 0.0 }),
+                    hi: self.lo[k] + self.width[k],
+                }
+            })
+            .collect();
+        self
+    }
 }
 
 impl Sampler {
@@ -130,15 +179,19 @@ impl Sampler {
         let chart = Chart::new(g, Some(&indep)).ok()?;
         let dep_rows = dep.map(|d| chart.cols.iter().map(|c| c[d]).collect());
         let dep_f0 = dep.map(|d| chart.f0[d]);
-        Some(Self {
-            lo: indep.iter().map(|&j| lo[j]).collect(),
-            width: indep.iter().map(|&j| range[j]).collect(),
-            independent: chart.independent,
-            dependent: chart.dependent,
-            dep_rows,
-            dep_f0,
-            centre,
-        })
+        Some(
+            Self {
+                lo: indep.iter().map(|&j| lo[j]).collect(),
+                width: indep.iter().map(|&j| range[j]).collect(),
+                independent: chart.independent,
+                dependent: chart.dependent,
+                dep_rows,
+                dep_f0,
+                centre,
+                columns: Vec::new(),
+            }
+            .with_columns(),
+        )
     }
 
     /// The sampler for many contacts, set up in O(n_c) time and memory
@@ -206,15 +259,19 @@ impl Sampler {
                 t = t.min(0.5 * f0[r] / -s);
             }
         }
-        Some(Self {
-            independent,
-            dependent: dep,
-            lo: vec![0.0; nz],
-            width: vec![total; nz],
-            dep_rows,
-            dep_f0: f0,
-            centre: vec![t; nz],
-        })
+        Some(
+            Self {
+                independent,
+                dependent: dep,
+                lo: vec![0.0; nz],
+                width: vec![total; nz],
+                dep_rows,
+                dep_f0: f0,
+                centre: vec![t; nz],
+                columns: Vec::new(),
+            }
+            .with_columns(),
+        )
     }
 
     /// The independent contacts J of the chart sampled in (0-based).
@@ -263,75 +320,273 @@ impl Sampler {
 /// one independent force and redraws it uniformly on the chord of V_N
 /// through the current point along that axis (f_j ≥ 0 and the three solved
 /// forces ≥ 0). Uniform on V_N is its stationary law. Moves cost O(1): the
-/// solved forces are updated incrementally and recomputed every n_z moves.
+/// solved forces are updated incrementally and recomputed every n_z moves
+/// (so that rounding does not drift).
 #[derive(Clone, Debug)]
 pub struct HitAndRun<'a> {
     sampler: &'a Sampler,
     f: Vec<f64>,
     d: [f64; 3],
-    moves: u64,
+    /// Moves left before the solved forces are recomputed.
+    until_resolve: usize,
 }
 
 impl<'a> HitAndRun<'a> {
-    /// A chain started at the mean of V_N's vertices.
+    /// A chain started at the sampler's interior point.
     pub fn new(sampler: &'a Sampler) -> Self {
         let mut h = Self {
             sampler,
             f: sampler.centre.clone(),
             d: [0.0; 3],
-            moves: 0,
+            until_resolve: sampler.centre.len(),
         };
-        h.resolve();
+        h.d = solved(sampler, &h.f);
         h
     }
 
-    fn resolve(&mut self) {
-        for r in 0..3 {
-            self.d[r] = self.sampler.dep_f0[r]
-                + self.sampler.dep_rows[r]
-                    .iter()
-                    .zip(&self.f)
-                    .map(|(a, b)| a * b)
-                    .sum::<f64>();
-        }
+    /// `moves` coordinate moves.
+    pub fn run(&mut self, rng: &mut Rng, moves: u64) {
+        run_lanes([(self, rng)], moves);
     }
 
-    /// One coordinate move.
-    pub fn step(&mut self, rng: &mut Rng) {
-        let nz = self.f.len();
-        let j = ((rng.uniform() * nz as f64) as usize).min(nz - 1);
-        let fj = self.f[j];
-        let (mut lo, mut hi) = (0.0f64, self.sampler.lo[j] + self.sampler.width[j]);
-        for r in 0..3 {
-            let m = self.sampler.dep_rows[r][j];
-            // d_r + m·(x − f_j) ≥ 0
-            if m > 0.0 {
-                lo = lo.max(fj - self.d[r] / m);
-            } else if m < 0.0 {
-                hi = hi.min(fj - self.d[r] / m);
-            }
-        }
-        if hi > lo {
-            let x = lo + (hi - lo) * rng.uniform();
-            for r in 0..3 {
-                self.d[r] += self.sampler.dep_rows[r][j] * (x - fj);
-            }
-            self.f[j] = x;
-        }
-        self.moves += 1;
-        if self.moves.is_multiple_of(nz as u64) {
-            self.resolve();
-        }
-    }
-
-    /// The current point as normal forces (scaled, n_c entries).
+    /// The current point as normal forces (scaled, n_c entries; J and D
+    /// cover every contact, so every entry is written).
     pub fn point(&self, fz: &mut [f64]) {
-        fz.fill(0.0);
         for (k, &j) in self.sampler.independent.iter().enumerate() {
             fz[j] = self.f[k];
         }
         for (r, &i) in self.sampler.dependent.iter().enumerate() {
             fz[i] = self.d[r].max(0.0);
+        }
+    }
+}
+
+/// `moves` coordinate moves of each of N chains on one sampler, move by
+/// move in lockstep. A move's work is one chain of dependent arithmetic
+/// (the solved forces d feed the chord, the chord the new point, the point
+/// d); independent chains interleaved let the processor overlap those
+/// chains. Each chain makes exactly the moves, with exactly the random
+/// numbers, that it makes alone: how chains are grouped changes nothing.
+pub fn run_lanes<const N: usize>(lanes: [(&mut HitAndRun<'_>, &mut Rng); N], moves: u64) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the running CPU has AVX2, just checked.
+        return unsafe { run_lanes_avx2(lanes, moves) };
+    }
+    run_lanes_kernel(lanes, moves);
+}
+
+/// [`run_lanes`] compiled for AVX2 (one-instruction selects and max/min).
+/// No FMA: a fused multiply-add rounds differently, and a seed must give
+/// the same chain on every x86-64 machine.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn run_lanes_avx2<const N: usize>(lanes: [(&mut HitAndRun<'_>, &mut Rng); N], moves: u64) {
+    run_lanes_kernel(lanes, moves);
+}
+
+/// max and min as one compare and select each (the operands are never
+/// NaN here), without `f64::max`'s NaN handling.
+#[inline(always)]
+fn larger(a: f64, b: f64) -> f64 {
+    if a > b {
+        a
+    } else {
+        b
+    }
+}
+
+#[inline(always)]
+fn smaller(a: f64, b: f64) -> f64 {
+    if a < b {
+        a
+    } else {
+        b
+    }
+}
+
+#[inline(always)]
+fn run_lanes_kernel<const N: usize>(lanes: [(&mut HitAndRun<'_>, &mut Rng); N], moves: u64) {
+    let (mut walks, rngs): ([&mut HitAndRun<'_>; N], [&mut Rng; N]) = {
+        let mut rngs: [Option<&mut Rng>; N] = std::array::from_fn(|_| None);
+        let walks = {
+            let mut k = 0;
+            lanes.map(|(w, r)| {
+                rngs[k] = Some(r);
+                k += 1;
+                w
+            })
+        };
+        (walks, rngs.map(|r| r.expect("one rng per lane")))
+    };
+    let Some(first) = walks.first() else { return };
+    let sampler = first.sampler;
+    let nz = sampler.columns.len();
+    assert!(walks
+        .iter()
+        .all(|w| std::ptr::eq(w.sampler, sampler) && w.f.len() == nz));
+    let mut rngs = rngs;
+    let mut lanes: [Lane<'_, '_>; N] = {
+        let mut it = walks.iter_mut().zip(rngs.iter_mut());
+        std::array::from_fn(|_| {
+            let (w, r) = it.next().expect("N lanes");
+            Lane {
+                d: w.d,
+                left: w.until_resolve,
+                rng: (**r).clone(),
+                f: &mut w.f[..],
+                sampler,
+            }
+        })
+    };
+    // Lanes by name, not by a variable index, so that their state stays in
+    // registers; plain loops, as a closure would be compiled apart from
+    // this function (without its target features).
+    match &mut lanes[..] {
+        [a] => {
+            for _ in 0..moves {
+                a.step();
+            }
+        }
+        [a, b] => {
+            for _ in 0..moves {
+                a.step();
+                b.step();
+            }
+        }
+        all => {
+            for _ in 0..moves {
+                for l in all.iter_mut() {
+                    l.step();
+                }
+            }
+        }
+    }
+    let state: [([f64; 3], usize, Rng); N] = lanes.map(|l| (l.d, l.left, l.rng));
+    for (k, (d, left, rng)) in state.into_iter().enumerate() {
+        walks[k].d = d;
+        walks[k].until_resolve = left;
+        *rngs[k] = rng;
+    }
+}
+
+/// One chain's state inside [`run_lanes`].
+struct Lane<'s, 'f> {
+    d: [f64; 3],
+    left: usize,
+    rng: Rng,
+    f: &'f mut [f64],
+    sampler: &'s Sampler,
+}
+
+impl Lane<'_, '_> {
+    #[inline(always)]
+    fn step(&mut self) {
+        let cols = &self.sampler.columns[..];
+        let j = self.rng.below(cols.len());
+        let c = &cols[j];
+        let fj = self.f[j];
+        let d = self.d;
+        // The chord's ends relative to f_j: d_r + m_r·δ ≥ 0 is a lower end
+        // −d_r/m_r where m_r > 0, an upper end where m_r < 0 (selects, not
+        // branches), and f_j + δ ∈ [0, hi].
+        let t = [-d[0] * c.inv[0], -d[1] * c.inv[1], -d[2] * c.inv[2]];
+        let low = |r: usize| {
+            if c.m[r] > 0.0 {
+                t[r]
+            } else {
+                f64::NEG_INFINITY
+            }
+        };
+        let high = |r: usize| if c.m[r] < 0.0 { t[r] } else { f64::INFINITY };
+        let lo = larger(larger(-fj, low(0)), larger(low(1), low(2)));
+        let hi = smaller(smaller(c.hi - fj, high(0)), smaller(high(1), high(2)));
+        let u = self.rng.uniform();
+        if hi > lo {
+            // ≥ lo by monotone rounding, so f_j + δ ≥ 0 exactly.
+            let delta = lo + (hi - lo) * u;
+            self.d = [
+                d[0] + c.m[0] * delta,
+                d[1] + c.m[1] * delta,
+                d[2] + c.m[2] * delta,
+            ];
+            self.f[j] = fj + delta;
+        }
+        self.left -= 1;
+        if self.left == 0 {
+            self.d = solved(self.sampler, self.f);
+            self.left = cols.len();
+        }
+    }
+}
+
+/// The solved forces F_D = F₀_D + M f of the chart point f.
+#[inline(never)]
+fn solved(sampler: &Sampler, f: &[f64]) -> [f64; 3] {
+    let mut d = sampler.dep_f0;
+    for (c, x) in sampler.columns.iter().zip(f) {
+        for (dr, m) in d.iter_mut().zip(c.m) {
+            *dr += m * x;
+        }
+    }
+    d
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{run_lanes, run_lanes_kernel, HitAndRun, Rng, Sampler};
+    use crate::bench_instance::standard;
+    use crate::contact::FrictionModel;
+    use crate::polytope::GroundProblem;
+    use crate::GroundReaction;
+
+    /// A chain's points after `moves` moves from `seed`, taken every 97
+    /// moves (odd, so that resolves and samples fall out of step).
+    fn trace(
+        sampler: &Sampler,
+        seeds: [u64; 2],
+        moves: u64,
+        mut run: impl FnMut([(&mut HitAndRun<'_>, &mut Rng); 2], u64),
+    ) -> Vec<Vec<f64>> {
+        let (mut a, mut b) = (HitAndRun::new(sampler), HitAndRun::new(sampler));
+        let (mut ra, mut rb) = (Rng::new(seeds[0]), Rng::new(seeds[1]));
+        let n = sampler.independent().len() + 3;
+        let mut out = Vec::new();
+        for _ in 0..moves / 97 {
+            run([(&mut a, &mut ra), (&mut b, &mut rb)], 97);
+            for w in [&a, &b] {
+                let mut fz = vec![0.0; n];
+                w.point(&mut fz);
+                out.push(fz);
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn lockstep_lanes_and_the_portable_kernel_repeat_each_chain_exactly() {
+        let p = standard(40, FrictionModel::pyramid(4).unwrap()).unwrap();
+        // Off the centre, so that the many-contact set-up finds a triangle
+        // of corners with all three loads positive.
+        let r = GroundReaction::new([0.0, 0.0, 5.0], [0.02, 0.01, 0.02]).unwrap();
+        let g = GroundProblem::new(&p, &r).unwrap();
+        for sampler in [Sampler::new(&g), Sampler::new_large(&g)] {
+            let sampler = sampler.unwrap();
+            let solo = trace(&sampler, [1, 2], 20_000, |[a, b], m| {
+                a.0.run(a.1, m);
+                b.0.run(b.1, m);
+            });
+            let paired = trace(&sampler, [1, 2], 20_000, run_lanes);
+            // The kernel without target features (what a CPU without AVX2
+            // runs), one lane at a time.
+            let portable = trace(&sampler, [1, 2], 20_000, |[a, b], m| {
+                run_lanes_kernel([a], m);
+                run_lanes_kernel([b], m);
+            });
+            assert_eq!(solo, paired);
+            assert_eq!(solo, portable);
+            assert_ne!(solo[0], solo[1], "two seeds, two chains");
+            assert!(solo.iter().flatten().all(|x| *x >= 0.0));
         }
     }
 }

@@ -8,7 +8,7 @@ use super::wilson::{batch_means, wilson};
 use super::{one_based, Percentage, Progress, SamplerKind, Sampling};
 use crate::error::{Error, Result};
 use crate::polytope::membership::{Decider, MAX_TABLE_ENTRIES};
-use crate::polytope::sampling::{HitAndRun, Rng, Sampler};
+use crate::polytope::sampling::{run_lanes, HitAndRun, Rng, Sampler};
 use crate::polytope::GroundProblem;
 
 /// Monte Carlo counts.
@@ -27,6 +27,10 @@ pub struct Samples {
     pub sampler: SamplerKind,
     /// The seed.
     pub seed: u64,
+    /// Independent chains of hit-and-run (each on its own stream of the
+    /// seed, fixed by the request, not by the thread count); 1 for
+    /// rejection.
+    pub chains: u64,
     /// The independent contacts of the sampling chart (0-based; serialised
     /// 1-based, as contacts are numbered for people: P1 … Pn).
     #[serde(serialize_with = "one_based")]
@@ -159,7 +163,6 @@ pub(super) fn monte_carlo(
         Sampling::Rejection => false,
         Sampling::HitAndRun => true,
     };
-    let mut rng = Rng::new(seed);
     let run = Run {
         g,
         sampler: &sampler,
@@ -169,8 +172,9 @@ pub(super) fn monte_carlo(
         thin_per_dim: if large { 1 } else { 5 },
     };
     if chain {
-        return Ok(hit_and_run(&run, rng, base, progress));
+        return Ok(hit_and_run(&run, base, progress));
     }
+    let mut rng = Rng::new(seed);
     let budget = samples.saturating_mul(1_000).max(10_000_000);
     let (mut draws, mut stable, mut undecided) = (0u64, 0u64, 0u64);
     for n in 0..samples {
@@ -212,6 +216,7 @@ pub(super) fn monte_carlo(
             draws,
             sampler: SamplerKind::Rejection,
             seed,
+            chains: 1,
             independent: sampler.independent().to_vec(),
             undecided,
         },
@@ -242,62 +247,200 @@ fn finish(base: Percentage, interval: [f64; 2], s: Samples) -> Percentage {
 /// since successive samples of a chain are correlated.
 const BATCHES: u64 = 32;
 
-/// PS by coordinate hit-and-run: burn-in 500·n_z moves, then one sample
-/// every 5·n_z moves (n_z on the many-contact path); 95 % interval by batch means over 32 batches (of the
+/// Most independent chains of hit-and-run (a divisor of [`BATCHES`]).
+const MAX_CHAINS: u64 = 8;
+
+/// The number of independent chains for a request: fixed by the request
+/// alone (never by the thread count), so that a seed gives the same result
+/// on any machine. The largest power of two up to [`MAX_CHAINS`] whose
+/// burn-ins (500·n_z moves each) stay within a tenth of the sampling moves
+/// (`thin_per_dim`·n_z per sample); one chain for fewer samples than
+/// batches.
+fn chains_for(samples: u64, thin_per_dim: u64) -> u64 {
+    if samples < BATCHES {
+        return 1;
+    }
+    let mut c = 1;
+    while c < MAX_CHAINS && 2 * c * 500 * 10 <= samples * thin_per_dim {
+        c *= 2;
+    }
+    c
+}
+
+/// One chain of hit-and-run with its own stream and its share of the
+/// batches.
+struct Chain<'a> {
+    walk: HitAndRun<'a>,
+    rng: Rng,
+    /// Burn-in moves still to make.
+    burn: u64,
+    /// Samples of each of this chain's batches, and the stable and
+    /// undecided counts so far.
+    batches: Vec<Batch>,
+    /// The batch being filled.
+    current: usize,
+    fz: Vec<f64>,
+}
+
+#[derive(Clone, Copy, Debug, Default)]
+struct Batch {
+    size: u64,
+    done: u64,
+    stable: u64,
+    undecided: u64,
+}
+
+impl Chain<'_> {
+    /// Samples still to take.
+    fn remaining(&self) -> u64 {
+        self.batches.iter().map(|b| b.size - b.done).sum()
+    }
+
+    /// Tests the chain's current point and counts it in its batch.
+    fn record(&mut self, run: &Run<'_>) {
+        while self.batches[self.current].done == self.batches[self.current].size {
+            self.current += 1;
+        }
+        let verdict = run.member.settled().map(Some).unwrap_or_else(|| {
+            self.walk.point(&mut self.fz);
+            run.member.decide(run.g, &self.fz)
+        });
+        let b = &mut self.batches[self.current];
+        match verdict {
+            Some(true) => b.stable += 1,
+            Some(false) => {}
+            None => b.undecided += 1,
+        }
+        b.done += 1;
+    }
+}
+
+/// Chains stepped in lockstep on one thread ([`run_lanes`]): they overlap
+/// their moves' dependent arithmetic.
+const LANES: usize = 2;
+
+/// `moves` moves of each chain of `group` (N of them) in lockstep.
+fn lockstep<const N: usize>(group: &mut [Chain<'_>], moves: u64) {
+    let mut it = group.iter_mut();
+    run_lanes::<N>(
+        std::array::from_fn(|_| {
+            let c = it.next().expect("N chains");
+            (&mut c.walk, &mut c.rng)
+        }),
+        moves,
+    );
+}
+
+/// `moves` moves of each chain of `group`, in lockstep where its size has
+/// a lane count.
+fn step_all(group: &mut [Chain<'_>], moves: u64) {
+    match group.len() {
+        0 => {}
+        1 => lockstep::<1>(group, moves),
+        2 => lockstep::<2>(group, moves),
+        4 => lockstep::<4>(group, moves),
+        _ => group.iter_mut().for_each(|c| c.walk.run(&mut c.rng, moves)),
+    }
+}
+
+/// Burns in the chains of `group`, then takes up to `quota` samples of each
+/// (fewer where its batches are full); returns how many it took. A chain's
+/// moves and samples are the same whichever group it is in.
+fn advance(group: &mut [Chain<'_>], run: &Run<'_>, thin: u64, quota: u64) -> u64 {
+    let burn = group.iter().map(|c| c.burn).max().unwrap_or(0);
+    if burn > 0 && group.iter().all(|c| c.burn == burn) {
+        step_all(group, burn);
+    } else {
+        for c in group.iter_mut() {
+            c.walk.run(&mut c.rng, c.burn);
+        }
+    }
+    group.iter_mut().for_each(|c| c.burn = 0);
+    let want: Vec<u64> = group.iter().map(|c| quota.min(c.remaining())).collect();
+    let together = want.iter().copied().min().unwrap_or(0);
+    for _ in 0..together {
+        step_all(group, thin);
+        for c in group.iter_mut() {
+            c.record(run);
+        }
+    }
+    for (c, &w) in group.iter_mut().zip(&want) {
+        for _ in together..w {
+            c.walk.run(&mut c.rng, thin);
+            c.record(run);
+        }
+    }
+    want.iter().sum()
+}
+
+/// PS by coordinate hit-and-run: `chains_for` independent chains (in
+/// parallel on rayon's pool), chain c on the stream [`Rng::stream_seed`]
+/// (seed, c), each burnt in for 500·n_z moves from V_N's interior point,
+/// then one sample every 5·n_z moves (n_z on the many-contact path). The
+/// 32 batches are split evenly over the chains (consecutive samples of one
+/// chain each); the 95 % interval is by batch means over them (of the
 /// stable count for its lower end, of stable and undecided for its upper).
-fn hit_and_run(
-    run: &Run<'_>,
-    mut rng: Rng,
-    base: Percentage,
-    progress: &mut dyn FnMut(Progress),
-) -> Percentage {
+/// Each chain is sequential and the counts are combined in chain order,
+/// so the result does not depend on the number of threads.
+fn hit_and_run(run: &Run<'_>, base: Percentage, progress: &mut dyn FnMut(Progress)) -> Percentage {
+    use rayon::prelude::*;
     let (g, samples) = (run.g, run.samples);
     let nz = g.len() as u64 - 3;
     let (burn, thin) = (500 * nz, run.thin_per_dim * nz);
-    let mut chain = HitAndRun::new(run.sampler);
-    for _ in 0..burn {
-        chain.step(&mut rng);
-    }
-    let mut fz = vec![0.0; g.len()];
+    let n_chains = chains_for(samples, run.thin_per_dim);
     // Exactly `samples` samples: the first `samples % batches` batches take
     // one more than the others.
     let batches = BATCHES.min(samples);
+    let per_chain = batches / n_chains;
     let (per_min, extra) = (samples / batches, samples % batches);
-    let (mut stable, mut undecided, mut done) = (0u64, 0u64, 0u64);
-    let (mut means, mut upper) = (
-        Vec::with_capacity(batches as usize),
-        Vec::with_capacity(batches as usize),
-    );
-    for j in 0..batches {
-        let per = per_min + u64::from(j < extra);
-        let (mut k, mut u) = (0u64, 0u64);
-        for _ in 0..per {
-            if done % PROGRESS_EVERY == 0 {
-                progress(Progress {
-                    done,
-                    total: samples,
-                });
-            }
-            for _ in 0..thin {
-                chain.step(&mut rng);
-            }
-            chain.point(&mut fz);
-            match run.member.decide(g, &fz) {
-                Some(true) => k += 1,
-                Some(false) => {}
-                None => u += 1,
-            }
-            done += 1;
+    let mut chains: Vec<Chain<'_>> = (0..n_chains)
+        .map(|c| Chain {
+            walk: HitAndRun::new(run.sampler),
+            rng: Rng::new(Rng::stream_seed(run.seed, c)),
+            burn,
+            batches: (c * per_chain..(c + 1) * per_chain)
+                .map(|j| Batch {
+                    size: per_min + u64::from(j < extra),
+                    ..Batch::default()
+                })
+                .collect(),
+            current: 0,
+            fz: vec![0.0; g.len()],
+        })
+        .collect();
+    // Rounds of PROGRESS_EVERY samples over all chains, the progress told
+    // between rounds (the callback stays on this thread).
+    let quota = PROGRESS_EVERY.div_ceil(n_chains);
+    let mut done = 0u64;
+    while done < samples {
+        progress(Progress {
+            done,
+            total: samples,
+        });
+        let took: u64 = chains
+            .par_chunks_mut(LANES)
+            .map(|group| advance(group, run, thin, quota))
+            .sum();
+        if took == 0 {
+            break;
         }
-        stable += k;
-        undecided += u;
-        means.push(k as f64 / per as f64);
-        upper.push((k + u) as f64 / per as f64);
+        done += took;
     }
     progress(Progress {
         done: samples,
         total: samples,
     });
+    let all: Vec<Batch> = chains.iter().flat_map(|c| c.batches.clone()).collect();
+    let stable: u64 = all.iter().map(|b| b.stable).sum();
+    let undecided: u64 = all.iter().map(|b| b.undecided).sum();
+    let means: Vec<f64> = all
+        .iter()
+        .map(|b| b.stable as f64 / b.size as f64)
+        .collect();
+    let upper: Vec<f64> = all
+        .iter()
+        .map(|b| (b.stable + b.undecided) as f64 / b.size as f64)
+        .collect();
     let interval = [
         batch_means(&means, stable, samples)[0],
         batch_means(&upper, stable + undecided, samples)[1],
@@ -308,9 +451,10 @@ fn hit_and_run(
         Samples {
             samples,
             stable,
-            draws: burn + samples * thin,
+            draws: n_chains * burn + samples * thin,
             sampler: SamplerKind::HitAndRun,
             seed: run.seed,
+            chains: n_chains,
             independent: run.sampler.independent().to_vec(),
             undecided,
         },
@@ -423,9 +567,7 @@ mod tests {
             let mut chain = HitAndRun::new(&sampler);
             let mut fz = vec![0.0; n];
             for _ in 0..200 {
-                for _ in 0..n {
-                    chain.step(&mut rng);
-                }
+                chain.run(&mut rng, n as u64);
                 chain.point(&mut fz);
                 let t = table.decide(&g, &fz).unwrap();
                 total += 1;
@@ -439,5 +581,100 @@ mod tests {
             total >= 2000 && decided * 100 >= total * 95,
             "{decided} of {total}"
         );
+    }
+
+    /// Random instances small enough for the exact volume (n_z = 5 … 7)
+    /// with PS strictly between 1 and 99 %: the parallel chains' 95 %
+    /// batch-means interval must cover the exact PS about 95 % of the time,
+    /// on both set-ups (the vertex chart, and the many-contact one forced).
+    #[test]
+    fn parallel_chains_cover_the_exact_volume_on_random_instances() {
+        let mut rng = Rng::new(13);
+        let exact = PercentageOptions::with_method(Method::Exact);
+        let (mut runs, mut covered, mut instances) = (0usize, 0usize, 0usize);
+        let mut worst = 0.0f64;
+        for k in 0..400u64 {
+            if instances == 30 {
+                break;
+            }
+            let n = 8 + (k % 3) as usize;
+            let (p, r) = instance(&mut rng, n);
+            let e =
+                percentage_stability_tuned(&p, &r, &exact, &mut |_| {}, Tuning::default()).unwrap();
+            let Some(v) = e.value.filter(|v| *v > 1.0 && *v < 99.0) else {
+                continue;
+            };
+            instances += 1;
+            for large_contacts in [usize::MAX, 4] {
+                let options = PercentageOptions {
+                    sampling: Sampling::HitAndRun,
+                    ..PercentageOptions::with_method(Method::MonteCarlo {
+                        samples: 20_000,
+                        seed: k,
+                    })
+                };
+                let tuning = Tuning {
+                    large_contacts,
+                    max_table_entries: MAX_TABLE_ENTRIES,
+                };
+                let m = percentage_stability_tuned(&p, &r, &options, &mut |_| {}, tuning).unwrap();
+                // Unknown: no positive triangle around p (many-contact set-up).
+                let Some(samples) = m.samples.as_ref().filter(|_| m.unknown.is_none()) else {
+                    continue;
+                };
+                assert!(samples.chains >= 2);
+                let [lo, hi] = m.interval.unwrap();
+                runs += 1;
+                covered += usize::from(lo <= v && v <= hi);
+                worst = worst.max((m.value.unwrap() - v).abs());
+            }
+        }
+        assert!(
+            instances == 30 && runs >= 50,
+            "{instances} instances, {runs} runs"
+        );
+        // At 95 % coverage, under 87 % covered has odds under 1 in 100.
+        assert!(
+            covered * 100 >= runs * 87,
+            "{covered} of {runs} intervals cover the exact PS"
+        );
+        assert!(worst < 3.0, "an estimate {worst} points off");
+    }
+
+    #[test]
+    fn many_contact_chains_give_the_same_result_on_one_and_two_threads() {
+        let mut rng = Rng::new(14);
+        let options = PercentageOptions {
+            sampling: Sampling::HitAndRun,
+            ..PercentageOptions::with_method(Method::MonteCarlo {
+                samples: 40_000,
+                seed: 3,
+            })
+        };
+        let tuning = Tuning {
+            large_contacts: 4,
+            max_table_entries: MAX_TABLE_ENTRIES,
+        };
+        let mut compared = 0;
+        for _ in 0..6 {
+            let (p, r) = instance(&mut rng, 12);
+            let on = |threads: usize| {
+                rayon::ThreadPoolBuilder::new()
+                    .num_threads(threads)
+                    .build()
+                    .unwrap()
+                    .install(|| {
+                        percentage_stability_tuned(&p, &r, &options, &mut |_| {}, tuning).unwrap()
+                    })
+            };
+            let one = on(1);
+            if one.unknown.is_some() {
+                continue;
+            }
+            assert_eq!(one.samples.as_ref().unwrap().chains, 8);
+            assert_eq!(one, on(2));
+            compared += 1;
+        }
+        assert!(compared >= 3, "only {compared} instances compared");
     }
 }
