@@ -208,3 +208,31 @@ fn a_twisted_grid_is_not_guaranteed_and_the_counterexample_is_a_vertex() {
         assert!(g.verdict, "{g:?}");
     }
 }
+
+/// A load centred on a 144-contact square grid (the many-contact sampler):
+/// PS is known, 100 % under gravity, and falls with a twist. (The sampler's
+/// chart at a grid centre is unit-tested in `polytope::sampling`.)
+#[test]
+fn many_contact_percentage_of_a_load_centred_on_a_square_grid_is_known() {
+    use steadfast::stability::{percentage_stability, Method, PercentageOptions};
+    let p = grid(12, FrictionModel::Pyramid { faces: 4 });
+    let options = PercentageOptions {
+        method: Method::MonteCarlo {
+            samples: 2_000,
+            seed: 3,
+        },
+        ..PercentageOptions::default()
+    };
+    let centre = [0.055, 0.055];
+    // Gravity alone: every distribution is held (λ = 0), PS = 100 %.
+    let ps = percentage_stability(&p, &weight(10.0, centre, 0.0), &options).unwrap();
+    assert!(ps.unknown.is_none(), "{ps:?}");
+    assert_eq!(ps.value, Some(100.0));
+    // With a twist friction holds only the spread-out distributions.
+    // (Spread loads resist about μ·W·0.04 m = 0.2 N·m: PS falls from 100 %
+    // to 0 between twists of 0.18 and 0.25 N·m.)
+    let ps = percentage_stability(&p, &weight(10.0, centre, 0.21), &options).unwrap();
+    assert!(ps.unknown.is_none(), "{ps:?}");
+    let v = ps.value.unwrap();
+    assert!(v > 0.0 && v < 100.0, "{v}");
+}

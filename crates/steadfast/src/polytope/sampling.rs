@@ -213,30 +213,44 @@ impl Sampler {
         }
         let p = [-g.b[2] / total, g.b[1] / total];
         let pts: Vec<[f64; 2]> = (0..nc).map(|i| g.point(i)).collect();
+        // The dependent triangle: contacts far out along three directions
+        // 120° apart (16 turns of the three), the best conditioned one
+        // whose solved loads are all positive. The farthest contact alone
+        // can fail where the centre of pressure lies on a line through
+        // contacts (a square grid loaded at its centre: every triangle of
+        // corners has it on a diagonal), so the six farthest are tried next.
         let mut best: Option<(f64, [usize; 3], [f64; 3])> = None;
-        for rot in 0..16 {
-            let t0 = rot as f64 * (2.0 * std::f64::consts::PI / 3.0) / 16.0;
-            let tri: [usize; 3] = [0, 1, 2].map(|r| {
-                let t = t0 + r as f64 * 2.0 * std::f64::consts::PI / 3.0;
-                let (c, s) = (t.cos(), t.sin());
-                let reach = |q: &[f64; 2]| (q[0] - p[0]) * c + (q[1] - p[1]) * s;
-                (0..nc)
-                    .max_by(|&a, &b| reach(&pts[a]).total_cmp(&reach(&pts[b])))
-                    .unwrap_or(0)
-            });
-            if tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2] {
-                continue;
+        for k in [1, 6] {
+            for rot in 0..16 {
+                let t0 = rot as f64 * (2.0 * std::f64::consts::PI / 3.0) / 16.0;
+                let cands: [Vec<usize>; 3] = [0, 1, 2].map(|r| {
+                    let t = t0 + r as f64 * 2.0 * std::f64::consts::PI / 3.0;
+                    let (c, s) = (t.cos(), t.sin());
+                    farthest(&pts, k, |q| (q[0] - p[0]) * c + (q[1] - p[1]) * s)
+                });
+                for &i in &cands[0] {
+                    for &j in &cands[1] {
+                        for &l in &cands[2] {
+                            if i == j || j == l || i == l {
+                                continue;
+                            }
+                            let mut tri = [i, j, l];
+                            tri.sort_unstable();
+                            let a = tri.map(|i| g.a_z(i));
+                            let det = det3(a).abs();
+                            let Some(f) = solve3(a, g.b) else { continue };
+                            if !f.iter().all(|&x| x >= 1e-6 * total) {
+                                continue;
+                            }
+                            if best.is_none_or(|(d, _, _)| det > d) {
+                                best = Some((det, tri, f));
+                            }
+                        }
+                    }
+                }
             }
-            let mut tri = tri;
-            tri.sort_unstable();
-            let a = tri.map(|i| g.a_z(i));
-            let det = det3(a).abs();
-            let Some(f) = solve3(a, g.b) else { continue };
-            if !f.iter().all(|&x| x >= 1e-6 * total) {
-                continue;
-            }
-            if best.is_none_or(|(d, _, _)| det > d) {
-                best = Some((det, tri, f));
+            if best.is_some() {
+                break;
             }
         }
         let (_, dep, f0) = best?;
@@ -532,6 +546,22 @@ fn solved(sampler: &Sampler, f: &[f64]) -> [f64; 3] {
     d
 }
 
+/// The indices of the `k` points with the largest `reach` (ties to the
+/// later index, as `max_by`), in O(n·k).
+fn farthest(pts: &[[f64; 2]], k: usize, reach: impl Fn(&[f64; 2]) -> f64) -> Vec<usize> {
+    let mut top: Vec<(f64, usize)> = Vec::with_capacity(k + 1);
+    for (i, q) in pts.iter().enumerate() {
+        let r = reach(q);
+        if top.len() == k && top.last().is_some_and(|&(m, _)| r < m) {
+            continue;
+        }
+        let at = top.iter().position(|&(m, _)| r >= m).unwrap_or(top.len());
+        top.insert(at, (r, i));
+        top.truncate(k);
+    }
+    top.into_iter().map(|(_, i)| i).collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::{run_lanes, run_lanes_kernel, HitAndRun, Rng, Sampler};
@@ -539,6 +569,41 @@ mod tests {
     use crate::contact::FrictionModel;
     use crate::polytope::GroundProblem;
     use crate::GroundReaction;
+
+    /// Square and rectangular grids (3 × 3 … 12 × 13, centred on the origin
+    /// or not) loaded at their centre, where every triangle of corners has
+    /// the centre of pressure on a diagonal: the many-contact sampler still
+    /// finds a chart with all three solved loads positive.
+    #[test]
+    fn many_contact_chart_exists_for_a_load_at_a_grid_centre() {
+        use crate::contact::{ContactProblem, ContactSet};
+        for (nx, ny) in (3..=12).flat_map(|n| [(n, n), (n, n + 1)]) {
+            for shift in [0.0, 0.37] {
+                let hx = (nx - 1) as f64 * 0.5;
+                let hy = (ny - 1) as f64 * 0.5;
+                let pts: Vec<[f64; 3]> = (0..nx * ny)
+                    .map(|k| {
+                        [
+                            ((k % nx) as f64 - hx) * 0.01 + shift,
+                            ((k / nx) as f64 - hy) * 0.01 + shift,
+                            0.0,
+                        ]
+                    })
+                    .collect();
+                let set = ContactSet::on_ground(&pts, 0.5).unwrap();
+                let p = ContactProblem::new(set, FrictionModel::Pyramid { faces: 4 })
+                    .with_origin([0.0; 3])
+                    .unwrap();
+                let r = GroundReaction::new([0.0, 0.0, 10.0], [10.0 * shift, -10.0 * shift, 0.0])
+                    .unwrap();
+                let g = GroundProblem::new(&p, &r).unwrap();
+                assert!(
+                    Sampler::new_large(&g).is_some(),
+                    "{nx} x {ny}, shift {shift}"
+                );
+            }
+        }
+    }
 
     /// A chain's points after `moves` moves from `seed`, taken every 97
     /// moves (odd, so that resolves and samples fall out of step).
