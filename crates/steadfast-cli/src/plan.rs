@@ -122,7 +122,21 @@ fn render(problem: &PlanProblem, r: &PlanResult) -> String {
     }
     out.push_str(&table(&rows));
     let s = &r.search;
-    let _ = writeln!(out, "outcome: {:?}", r.outcome);
+    if let Some(why) = &r.certificate {
+        let _ = writeln!(out, "no plan exists: {why}");
+    }
+    match r.stopped_by {
+        Some(limit) => {
+            let _ = writeln!(
+                out,
+                "outcome: {:?} (optimality proof stopped by {limit:?})",
+                r.outcome
+            );
+        }
+        None => {
+            let _ = writeln!(out, "outcome: {:?}", r.outcome);
+        }
+    }
     let _ = writeln!(
         out,
         "total rotations: {}, total duration: {} s, executable: {}, optimal: {}, lower bound: {}",
@@ -144,6 +158,14 @@ fn render(problem: &PlanProblem, r: &PlanResult) -> String {
         num(s.total_seconds),
         num(100.0 * s.check_share)
     );
+    if let Some(t) = s.first_plan_seconds {
+        let _ = writeln!(
+            out,
+            "guided pass: plan held after {} s ({} expanded); the rest of the time went to the A* bound",
+            num(t),
+            s.guided_nodes
+        );
+    }
     if let Some(g) = &r.margins {
         let _ = writeln!(
             out,

@@ -62,7 +62,8 @@ fn brute_force(
 }
 
 /// One cube and one link with a free end (1C1L, the thesis' Case 2 pair):
-/// the link can roam over the cube's faces, the cube can never move.
+/// the link can roam over the cube's faces, the cube can never move (a
+/// step far away keeps the goal open to the parity invariant).
 const ONE_CUBE_ONE_LINK: &str = r#"
 mu = 0.5
 duration = 2.0
@@ -76,9 +77,11 @@ b = [2, 0, 1]
 na = [0, 0, -1]
 nb = [0, 0, -1]
 attached = [true, false]
+[terrain]
+step = { x = 50, height = 2 }
 [goal]
 kind = "height"
-height = 1
+height = 2
 "#;
 
 #[test]
@@ -92,6 +95,14 @@ fn exhaustive_search_of_a_finite_space_expands_its_brute_force_reach() {
     assert_eq!(r.outcome, Outcome::NoPlan);
     assert_eq!(r.search.nodes_expanded, reach.len());
     assert_eq!(r.lower_bound, None);
+    assert_eq!(r.certificate, None);
+    // Without the step, no support is high enough: proved before search.
+    let mut flat = p.clone();
+    flat.terrain.step = None;
+    let r = plan(&flat).unwrap();
+    assert_eq!(r.outcome, Outcome::NoPlan);
+    assert_eq!(r.search.nodes_expanded, 0);
+    assert!(r.certificate.is_some());
 }
 
 #[test]
@@ -313,4 +324,169 @@ fn least_time_picks_per_move_the_fastest_executable_duration() {
     // No plan can be faster than four 90° turns (the stable optimum) at
     // the fastest T.
     assert!(r.total_duration >= 4.0 * 0.5 - 1e-12);
+}
+
+/// A small deterministic generator (no dependency): xorshift64*.
+fn next(state: &mut u64) -> u64 {
+    *state ^= *state >> 12;
+    *state ^= *state << 25;
+    *state ^= *state >> 27;
+    state.wrapping_mul(0x2545_f491_4f6c_dd1d)
+}
+
+#[test]
+fn every_move_keeps_each_cubes_cell_parity() {
+    use steadfast::plan::parity::{parity, signature};
+    let mut checked = 0usize;
+    for (file, seed) in [
+        ("3l3c-translate.toml", 1u64),
+        ("4l4c-step-2d.toml", 2),
+        ("3l3c-detour.toml", 3),
+    ] {
+        let p = load(file);
+        let start = signature(&p.start);
+        let mut rng = seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1;
+        // Random walks over the geometric move set: every successor of
+        // every state visited is checked, cube by cube (labels survive a
+        // move: `apply` keeps the order).
+        for _ in 0..8 {
+            let mut c = p.start.clone();
+            for _ in 0..60 {
+                let next_states = successors(&c, &p.terrain, 2);
+                assert!(!next_states.is_empty());
+                for (m, n, _) in &next_states {
+                    for (a, b) in c.cubes.iter().zip(&n.cubes) {
+                        assert_eq!(parity(*a), parity(*b), "{file}: {m:?} from {c:?}");
+                    }
+                    assert_eq!(signature(n), start);
+                    checked += 1;
+                }
+                let k = (next(&mut rng) % next_states.len() as u64) as usize;
+                c = next_states[k].1.clone();
+            }
+        }
+    }
+    assert!(checked > 10_000, "{checked} moves checked");
+}
+
+#[test]
+fn a_step_of_odd_height_is_proved_unclimbable_without_search() {
+    let p = load("4l4c-step.toml");
+    let r = plan(&p).unwrap();
+    assert_eq!(r.outcome, Outcome::NoPlan);
+    assert_eq!(r.lower_bound, None);
+    assert_eq!(r.search.nodes_expanded, 0);
+    assert!(r.certificate.unwrap().contains("parity"));
+    // A translation by an odd number of cells, likewise.
+    let mut t = load("3l3c-translate.toml");
+    t.goal = Goal::Translate { cells: 3, rise: 0 };
+    let r = plan(&t).unwrap();
+    assert_eq!(r.outcome, Outcome::NoPlan);
+    assert!(r.certificate.is_some());
+    // The same start, unchanged, is reachable by an even translation: the
+    // invariant rules out nothing it should not.
+    t.goal = Goal::Translate { cells: 4, rise: 0 };
+    assert!(steadfast::plan::parity::unreachable(&t).is_none());
+    let step2 = load("4l4c-step-2d.toml");
+    assert!(steadfast::plan::parity::unreachable(&step2).is_none());
+}
+
+/// Two cubes and one link beside a step of height 2d: the smallest climb.
+const TINY_CLIMB: &str = r#"
+mu = 0.5
+duration = 2.0
+margins = false
+[terrain]
+step = { x = 3, height = 2 }
+[start]
+cubes = [[0, 0, 0], [2, 0, 0]]
+[[start.links]]
+a = [0, 0, 1]
+j2 = [1, 0, 1]
+b = [2, 0, 1]
+na = [0, 0, -1]
+nb = [0, 0, -1]
+[goal]
+kind = "height"
+height = 2
+"#;
+
+/// The last leg of the 4L4C climb of a step of height 2d (the
+/// configuration 13 rotations into the plan the guided pass finds): small
+/// enough for brute force.
+const LAST_LEG_OF_THE_CLIMB: &str = r#"
+mu = 0.5
+duration = 2.0
+margins = false
+[terrain]
+step = { x = 7, height = 2 }
+[start]
+cubes = [[8, 0, 4], [8, 0, 2], [6, 2, 2], [6, 0, 0]]
+[[start.links]]
+a = [8, 0, 3]
+j2 = [7, 0, 3]
+b = [8, 0, 3]
+na = [0, 0, 1]
+nb = [0, 0, -1]
+attached = [true, true]
+[[start.links]]
+a = [8, 1, 2]
+j2 = [7, 1, 2]
+b = [7, 2, 2]
+na = [0, -1, 0]
+nb = [-1, 0, 0]
+attached = [true, true]
+[[start.links]]
+a = [6, 1, 2]
+j2 = [6, 1, 1]
+b = [6, 0, 1]
+na = [0, 1, 0]
+nb = [0, 0, -1]
+attached = [true, true]
+[[start.links]]
+a = [10, -1, 4]
+j2 = [9, -1, 4]
+b = [8, -1, 4]
+na = [0, 1, 0]
+nb = [0, 1, 0]
+attached = [false, true]
+[goal]
+kind = "height"
+height = 2
+"#;
+
+#[test]
+fn guided_plans_and_their_proof_match_brute_force_on_height_goals() {
+    for (text, horizon) in [(LAST_LEG_OF_THE_CLIMB, 3u32), (TINY_CLIMB, 6)] {
+        let p: PlanProblem = toml::from_str(text).unwrap();
+        let Goal::Height { height } = p.goal else {
+            unreachable!()
+        };
+        let reach = brute_force(&p, true, horizon);
+        let optimum = reach
+            .values()
+            .filter(|(_, c)| c.cubes.iter().all(|q| q[2] >= height))
+            .map(|(d, _)| *d)
+            .min();
+        let r = plan(&p).unwrap();
+        match optimum {
+            Some(d) => {
+                // The guided pass holds a plan, the A* pass proves the
+                // optimum (or finds it).
+                assert_eq!(r.outcome, Outcome::Solved);
+                assert!(r.optimal && r.executable);
+                assert_eq!(r.total_rotations, d);
+                assert_eq!(r.lower_bound, Some(d as f64));
+                let end = r.moves.last().map_or(&p.start, |m| &m.after);
+                assert!(end.cubes.iter().all(|q| q[2] >= height));
+            }
+            None => {
+                // Nothing within the horizon: no plan cheaper than it.
+                assert!(r.total_rotations > horizon || r.outcome == Outcome::NoPlan);
+                if let Some(b) = r.lower_bound {
+                    assert!(b <= r.total_rotations.max(horizon + 1) as f64);
+                }
+            }
+        }
+    }
 }

@@ -9,9 +9,11 @@
 pub mod bidirectional;
 pub mod certify;
 pub mod constraints;
+pub mod forward;
 pub mod lattice;
 pub mod margins;
 pub mod moves;
+pub mod parity;
 pub mod problem;
 pub mod search;
 

@@ -8,7 +8,7 @@
 //! bound on the optimum.
 
 use std::cmp::Ordering;
-use std::collections::{BinaryHeap, HashMap, HashSet};
+use std::collections::HashMap;
 use std::time::Instant;
 
 use serde::Serialize;
@@ -19,7 +19,7 @@ use crate::plan::certify::{certify, motion_scenario, MoveSettings, StabilitySumm
 use crate::plan::constraints::{has_cube, has_section};
 use crate::plan::lattice::{CanonicalKey, Cell, Configuration, Terrain};
 use crate::plan::margins::Margins;
-use crate::plan::moves::{apply, successors, Move, Rotation};
+use crate::plan::moves::{Move, Rotation};
 use crate::plan::problem::{Goal, Objective, PlanProblem};
 
 /// One move of the plan found, with its evidence.
@@ -61,6 +61,10 @@ pub enum Outcome {
     OpenLimit,
     /// `limits.max_seconds` was reached.
     TimeLimit,
+    /// A plan was found (by the guided pass of a height goal) but a limit
+    /// stopped the proof of its optimality: `lower_bound` is what was
+    /// proved, `stopped_by` names the limit.
+    Found,
 }
 
 /// Search statistics.
@@ -80,6 +84,12 @@ pub struct SearchStats {
     pub check_seconds: f64,
     /// Seconds in all.
     pub total_seconds: f64,
+    /// Seconds until the guided pass of a height goal held its plan.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub first_plan_seconds: Option<f64>,
+    /// Configurations the guided pass expanded (included in
+    /// `nodes_expanded`).
+    pub guided_nodes: usize,
     /// check_seconds / total_seconds.
     pub check_share: f64,
 }
@@ -106,6 +116,14 @@ pub struct PlanResult {
     pub lower_bound: Option<f64>,
     /// The objective.
     pub objective: Objective,
+    /// Why no plan exists, when proved before any search by the lattice
+    /// parity invariant ([`crate::plan::parity`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub certificate: Option<String>,
+    /// The limit that stopped the optimality proof of a plan found
+    /// (outcome `found`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stopped_by: Option<Outcome>,
     /// Search statistics.
     pub search: SearchStats,
     /// The smallest μ and T per 90° at which every move stays executable
@@ -139,14 +157,6 @@ impl PartialOrd for Entry {
     fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
         Some(self.cmp(o))
     }
-}
-
-/// How a configuration was reached: parent, move, T, the move's analysis.
-type Arrival = (usize, Move, f64, Option<StabilitySummary>);
-
-struct Closed {
-    config: Configuration,
-    parent: Option<Arrival>,
 }
 
 /// The cache key of a rotation: what is passive and what moves, relative
@@ -205,7 +215,7 @@ pub(crate) fn reach_per_turn(c: &Configuration) -> i32 {
 }
 
 /// The cells of the goal, for the heuristic (`None` for a height goal).
-fn goal_cubes(p: &PlanProblem) -> Option<Vec<Cell>> {
+pub(crate) fn goal_cubes(p: &PlanProblem) -> Option<Vec<Cell>> {
     match &p.goal {
         Goal::Translate { cells, rise } => Some(p.start.translated(*cells, *rise).cubes),
         Goal::Target { configuration } => Some(configuration.cubes.clone()),
@@ -214,7 +224,7 @@ fn goal_cubes(p: &PlanProblem) -> Option<Vec<Cell>> {
 }
 
 /// The L1 distance, in cells, the farthest cube still has to travel.
-fn deficit(c: &Configuration, p: &PlanProblem, goal: &Option<Vec<Cell>>) -> i32 {
+pub(crate) fn deficit(c: &Configuration, p: &PlanProblem, goal: &Option<Vec<Cell>>) -> i32 {
     match (&p.goal, goal) {
         (Goal::Height { height }, _) => c
             .cubes
@@ -227,7 +237,7 @@ fn deficit(c: &Configuration, p: &PlanProblem, goal: &Option<Vec<Cell>>) -> i32 
     }
 }
 
-fn is_goal(
+pub(crate) fn is_goal(
     c: &Configuration,
     p: &PlanProblem,
     key: &CanonicalKey,
@@ -312,172 +322,27 @@ pub(crate) fn cell_deficit(c: &Configuration, cells: &[Cell]) -> i32 {
 /// (the problem is validated first).
 pub fn plan(problem: &PlanProblem) -> Result<PlanResult> {
     problem.validate()?;
+    if let Some(why) = crate::plan::parity::unreachable(problem) {
+        let mut r = result(
+            Outcome::NoPlan,
+            Vec::new(),
+            None,
+            None,
+            problem.objective,
+            SearchStats::default(),
+        );
+        r.certificate = Some(why);
+        return Ok(r);
+    }
     let mut r = match crate::plan::bidirectional::goal_configuration(problem) {
         Some(goal) => crate::plan::bidirectional::plan_bidirectional(problem, &goal)?,
-        None => plan_forward(problem)?,
+        None => crate::plan::forward::plan_forward(problem)?,
     };
     if r.executable && problem.margins && problem.objective != Objective::Time {
         let t0 = problem.duration_set()?[0];
         r.margins = crate::plan::margins::margins(&r.moves, problem.mu, t0)?;
     }
     Ok(r)
-}
-
-/// A* from the start (the goal tested on each configuration taken).
-fn plan_forward(problem: &PlanProblem) -> Result<PlanResult> {
-    let settings = problem.settings()?;
-    let durations = problem.duration_set()?;
-    let t_min = durations[0];
-    let terrain = problem.terrain;
-    let started = Instant::now();
-    let mut stats = SearchStats::default();
-    let target = match &problem.goal {
-        Goal::Translate { cells, rise } => {
-            Some(problem.start.translated(*cells, *rise).canonical())
-        }
-        Goal::Target { configuration } => Some(configuration.canonical()),
-        Goal::Height { .. } => None,
-    };
-    let goal_cells = goal_cubes(problem);
-    let per_turn = reach_per_turn(&problem.start);
-    // Consistent: a move of cost c moves any cube by at most per_turn · (the
-    // 90° turns it makes), which the objective charges at least c for.
-    let h = |c: &Configuration| -> f64 {
-        turns_bound(problem, deficit(c, problem, &goal_cells), per_turn, t_min)
-    };
-    let cost = |m: &Move, t: f64| -> f64 {
-        match problem.objective {
-            Objective::Rotations => m.rotations() as f64,
-            Objective::Moves => 1.0,
-            Objective::Time => m.rotations() as f64 * t,
-        }
-    };
-
-    let mut closed: Vec<Closed> = Vec::new();
-    let mut closed_keys: HashSet<CanonicalKey> = HashSet::new();
-    let mut checker = Checker::new(terrain, settings);
-    let mut open: BinaryHeap<Entry> = BinaryHeap::new();
-    let mut seq = 0usize;
-    // The start enters expanded by a sentinel.
-    let mut pending: Option<(Configuration, Option<Arrival>, f64)> =
-        Some((problem.start.clone(), None, 0.0));
-    let mut outcome = Outcome::NoPlan;
-    let mut goal_node: Option<(usize, f64)> = None;
-    let mut last_f = h(&problem.start);
-    loop {
-        let (config, parent, g) = match pending.take() {
-            Some(p) => p,
-            None => {
-                let Some(e) = open.pop() else { break };
-                let from = &closed[e.parent].config;
-                let Some(next) = apply(from, &e.step) else {
-                    continue;
-                };
-                let key = next.canonical();
-                if closed_keys.contains(&key) {
-                    continue;
-                }
-                let mut summary = None;
-                if let Some(r) = crate::plan::moves::rotation(from, &e.step) {
-                    let s = checker.check(from, &r, e.duration, &mut stats)?;
-                    if !s.executable {
-                        stats.rejected_unstable += 1;
-                        continue;
-                    }
-                    summary = Some(s);
-                }
-                (next, Some((e.parent, e.step, e.duration, summary)), e.g)
-            }
-        };
-        let key = config.canonical();
-        if closed_keys.contains(&key) {
-            continue;
-        }
-        let idx = closed.len();
-        last_f = g + h(&config);
-        let goal = is_goal(&config, problem, &key, &target);
-        closed_keys.insert(key);
-        closed.push(Closed { config, parent });
-        stats.nodes_expanded += 1;
-        if goal {
-            goal_node = Some((idx, g));
-            outcome = Outcome::Solved;
-            break;
-        }
-        if stats.nodes_expanded >= problem.limits.max_nodes {
-            outcome = Outcome::NodeLimit;
-            break;
-        }
-        if started.elapsed().as_secs_f64() >= problem.limits.max_seconds {
-            outcome = Outcome::TimeLimit;
-            break;
-        }
-        let here = &closed[idx].config;
-        let mut full = false;
-        for (m, next, _) in successors(here, &terrain, problem.max_turns) {
-            if closed_keys.contains(&next.canonical()) {
-                continue;
-            }
-            let hn = h(&next);
-            let ds: &[f64] = if m.rotations() > 0 {
-                &durations
-            } else {
-                &[0.0]
-            };
-            for &t in ds {
-                if open.len() >= problem.limits.max_open {
-                    full = true;
-                    break;
-                }
-                let gn = g + cost(&m, t);
-                seq += 1;
-                open.push(Entry {
-                    f: gn + hn,
-                    g: gn,
-                    seq,
-                    parent: idx,
-                    step: m,
-                    duration: t,
-                });
-                stats.nodes_generated += 1;
-            }
-            if full {
-                break;
-            }
-        }
-        if full {
-            outcome = Outcome::OpenLimit;
-            break;
-        }
-    }
-    stats.total_seconds = started.elapsed().as_secs_f64();
-    let bound = match outcome {
-        Outcome::Solved => goal_node.map(|(_, g)| g),
-        Outcome::NoPlan => None,
-        // The last configuration taken has the smallest f of every entry
-        // left on the list and of its children not pushed (f never
-        // decreases along a path when h is consistent), so every path to
-        // a goal costs at least its f.
-        _ => Some(last_f),
-    };
-    let mut moves = Vec::new();
-    if let Some((mut idx, _)) = goal_node {
-        while let Some((p, m, t, s)) = closed[idx].parent.clone() {
-            let from = &closed[p].config;
-            let after = closed[idx].config.clone();
-            moves.push(planned_move(from, m, t, s, after, &terrain, &settings));
-            idx = p;
-        }
-        moves.reverse();
-    }
-    Ok(result(
-        outcome,
-        moves,
-        goal_node.map(|(_, g)| g),
-        bound,
-        problem.objective,
-        stats,
-    ))
 }
 
 /// One move of a plan with its evidence and its motion scenario.
@@ -521,9 +386,11 @@ pub(crate) fn result(
     } else {
         0.0
     };
-    let solved = outcome == Outcome::Solved;
+    let solved = matches!(outcome, Outcome::Solved | Outcome::Found);
     PlanResult {
         outcome,
+        stopped_by: None,
+        certificate: None,
         total_rotations: moves.iter().map(|m| m.rotations).sum(),
         total_duration: moves.iter().map(|m| m.duration).sum(),
         cost,
@@ -531,7 +398,7 @@ pub(crate) fn result(
             && moves
                 .iter()
                 .all(|m| m.stability.as_ref().is_none_or(|s| s.executable)),
-        optimal: solved,
+        optimal: outcome == Outcome::Solved,
         lower_bound,
         objective,
         search,
