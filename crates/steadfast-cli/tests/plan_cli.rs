@@ -163,3 +163,86 @@ fn the_viewer_page_animates_every_rotation_of_the_plan() {
     assert_eq!(v["report"]["executable"], true);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn the_climb_of_a_2d_step_exports_moves_that_reanalyse_as_executable() {
+    let dir = std::env::temp_dir().join(format!("steadfast-plan-climb-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    // The shipped benchmark with a node limit in place of its 60 s: the
+    // guided pass holds its plan after about 1 150 expansions, the A* bound
+    // gets the rest (a count, so the test does not depend on the load).
+    let src = std::fs::read_to_string(root().join("scenarios/planning/4l4c-step-2d.toml")).unwrap();
+    assert!(src.contains("max_nodes = 2000000"));
+    let file = dir.join("climb.toml");
+    std::fs::write(
+        &file,
+        src.replace("max_nodes = 2000000", "max_nodes = 4000"),
+    )
+    .unwrap();
+    let moves_dir = dir.join("moves");
+    let out = steadfast()
+        .args(["plan", file.to_str().unwrap(), "--format", "json"])
+        .args(["--export", moves_dir.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["executable"], true, "{v}");
+    let rotations = v["total_rotations"].as_u64().unwrap();
+    let bound = v["lower_bound"].as_f64().unwrap();
+    assert!(bound >= 1.0 && bound <= rotations as f64);
+    if v["optimal"] == false {
+        assert_eq!(v["outcome"], "found");
+        assert_eq!(v["stopped_by"], "node_limit");
+    }
+    assert!(v["search"]["first_plan_seconds"].as_f64().is_some());
+    let last = &v["moves"].as_array().unwrap().last().unwrap()["after"]["cubes"];
+    for c in last.as_array().unwrap() {
+        assert!(c[2].as_i64().unwrap() >= 2, "{c}");
+    }
+    let mut files: Vec<_> = std::fs::read_dir(&moves_dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    files.sort();
+    let exported = v["moves"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|m| m["kind"] == "rotate")
+        .count();
+    assert_eq!(files.len(), exported);
+    for f in &files {
+        let out = steadfast()
+            .args(["analyze", f.to_str().unwrap(), "--format", "json"])
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", f.display());
+        let a: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(a["executable"], true, "{}", f.display());
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_step_of_height_d_is_reported_unclimbable_with_its_proof() {
+    let out = steadfast()
+        .args([
+            "plan",
+            "scenarios/planning/4l4c-step.toml",
+            "--format",
+            "json",
+        ])
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["outcome"], "no_plan");
+    assert!(v["certificate"].as_str().unwrap().contains("parity"));
+    assert!(v["lower_bound"].is_null());
+}

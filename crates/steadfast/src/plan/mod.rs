@@ -3,8 +3,11 @@
 //! A lattice model of configurations ([`lattice`], §§3.1–3.4, §5.1), the
 //! moves the hardware can make ([`moves`], Figs. 3.2a–c), collision and
 //! connectivity ([`constraints`]), each rotation checked as a motion by the
-//! analysis of Fig. 6.1 ([`mod@certify`]), and an A* search ([`mod@search`]).
-//! Design notes: docs/planning.md.
+//! analysis of Fig. 6.1 ([`mod@certify`]), a lattice parity invariant that
+//! rules goals out before any search ([`parity`]), and the searches:
+//! bidirectional A* for one goal configuration ([`bidirectional`]), a guided
+//! pass then A* for height goals ([`forward`]), shared parts in
+//! [`mod@search`]. Design notes: docs/planning.md.
 
 pub mod bidirectional;
 pub mod certify;
