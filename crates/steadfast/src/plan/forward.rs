@@ -11,8 +11,8 @@
 //!    an optimum. Given at most half of `limits.max_seconds`; if it empties
 //!    its list, every reachable configuration was closed and no plan
 //!    exists.
-//! 2. **A\*** with the admissible, consistent heuristic of
-//!    [`crate::plan::search::turns_bound`] for the rest of the limits,
+//! 2. **A\*** with the admissible, consistent heuristic of the search
+//!    module (the one-cube displacement bound, docs/planning.md) for the rest of the limits,
 //!    sharing the guided pass's stability cache, pruning every entry whose
 //!    f cannot beat the plan in hand. A goal it takes is optimal; an empty
 //!    list proves the plan in hand optimal; when a limit stops it the
