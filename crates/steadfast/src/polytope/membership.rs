@@ -4,7 +4,9 @@
 //! Pyramids: the exact zonotope test of [`StableSet`]. The cone: its S lies
 //! between the inner pyramid's and the outer pyramid's (pyramid:N ⊂ cone ⊂
 //! outer:N); where those two disagree, the SOCP of the tangential problem
-//! decides.
+//! decides. The N = 8 pair is tried first: its table has a sixteenth of the
+//! N = 32 pair's rows, and it settles most samples (both pairs bracket the
+//! cone itself, so the answer does not depend on which one settles it).
 
 use crate::contact::FrictionModel;
 use crate::polytope::stable_set::facet_normals;
@@ -16,18 +18,41 @@ pub(crate) const MEMBER_TOL: f64 = 1e-9;
 
 /// Faces of the polygons that bracket the cone in membership tests.
 pub(crate) const CONE_FACES: usize = crate::contact::friction::ConeBracket::MEMBERSHIP;
+/// Faces of the coarse bracket tried first.
+const COARSE_FACES: usize = crate::contact::friction::ConeBracket::MEMBERSHIP_COARSE;
 
 /// A membership test for S under one friction model.
 #[derive(Clone, Debug)]
 pub(crate) enum Membership {
     Pyramid(StableSet),
-    Cone { inner: StableSet, outer: StableSet },
+    Cone {
+        /// The N = 8 bracket (inner, outer).
+        coarse: Box<(StableSet, StableSet)>,
+        inner: StableSet,
+        outer: StableSet,
+    },
 }
 
 impl Membership {
     pub(crate) fn new(g: &GroundProblem, model: FrictionModel) -> Self {
         match model {
             FrictionModel::Cone => Membership::Cone {
+                coarse: Box::new((
+                    StableSet::new(
+                        g,
+                        FrictionModel::Pyramid {
+                            faces: COARSE_FACES,
+                        },
+                    )
+                    .expect("a pyramid has a stable set"),
+                    StableSet::new(
+                        g,
+                        FrictionModel::Outer {
+                            faces: COARSE_FACES,
+                        },
+                    )
+                    .expect("a pyramid has a stable set"),
+                )),
                 inner: StableSet::new(g, FrictionModel::Pyramid { faces: CONE_FACES })
                     .expect("a pyramid has a stable set"),
                 outer: StableSet::new(g, FrictionModel::Outer { faces: CONE_FACES })
@@ -41,8 +66,16 @@ impl Membership {
     pub(crate) fn contains(&self, g: &GroundProblem, fz: &[f64]) -> bool {
         match self {
             Membership::Pyramid(s) => s.contains(fz, MEMBER_TOL),
-            Membership::Cone { inner, outer } => {
-                if inner.contains(fz, MEMBER_TOL) {
+            Membership::Cone {
+                coarse,
+                inner,
+                outer,
+            } => {
+                if coarse.0.contains(fz, MEMBER_TOL) {
+                    true
+                } else if !coarse.1.contains(fz, MEMBER_TOL) {
+                    false
+                } else if inner.contains(fz, MEMBER_TOL) {
                     true
                 } else if !outer.contains(fz, MEMBER_TOL) {
                     false
@@ -88,15 +121,17 @@ pub(crate) enum Decider {
 /// building it: rows ≤ m(m−1)/2 for m generator directions.
 fn table_entries(g: &GroundProblem, model: FrictionModel) -> usize {
     let nc = g.len();
-    let (gens, tables) = match model {
-        FrictionModel::Cone => (CONE_FACES / 2, 2),
-        m => (m.faces().unwrap_or(0) / 2, 1),
+    let entries = |faces: usize, tables: usize| {
+        let m = nc.saturating_mul(faces / 2);
+        m.saturating_mul(m.saturating_sub(1))
+            .saturating_div(2)
+            .saturating_mul(nc)
+            .saturating_mul(tables)
     };
-    let m = nc.saturating_mul(gens);
-    m.saturating_mul(m.saturating_sub(1))
-        .saturating_div(2)
-        .saturating_mul(nc)
-        .saturating_mul(tables)
+    match model {
+        FrictionModel::Cone => entries(CONE_FACES, 2).saturating_add(entries(COARSE_FACES, 2)),
+        m => entries(m.faces().unwrap_or(0), 1),
+    }
 }
 
 impl Decider {
@@ -155,5 +190,82 @@ impl Decider {
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::contact::{Contact, ContactProblem, ContactSet};
+    use crate::loads::GroundReaction;
+    use rand::rngs::StdRng;
+    use rand::{Rng, SeedableRng};
+
+    /// The coarse bracket settles samples without changing any answer: the
+    /// cone's membership equals that of the N = 32 bracket and the SOCP
+    /// alone, on random contacts, loads and normal-force distributions.
+    #[test]
+    fn the_coarse_cone_bracket_changes_no_answer() {
+        let mut rng = StdRng::seed_from_u64(0xc0a5);
+        let (mut inside, mut outside, mut by_socp) = (0, 0, 0);
+        for _ in 0..200 {
+            let n = rng.random_range(4..=12);
+            let contacts: Vec<Contact> = (0..n)
+                .map(|_| {
+                    Contact::ground([
+                        rng.random_range(0.0..0.06),
+                        rng.random_range(0.0..0.06),
+                        0.0,
+                    ])
+                })
+                .collect();
+            let Ok(set) = ContactSet::new(&contacts, rng.random_range(0.1..1.0)) else {
+                continue;
+            };
+            let Ok(p) = ContactProblem::new(set, FrictionModel::Cone).with_origin([0.0; 3]) else {
+                continue;
+            };
+            let s = rng.random_range(0.0..0.5);
+            let r = GroundReaction::new(
+                [
+                    s * rng.random_range(-1.0..1.0),
+                    s * rng.random_range(-1.0..1.0),
+                    1.0,
+                ],
+                [0.03, -0.03, 0.02 * s * rng.random_range(-1.0..1.0)],
+            )
+            .unwrap();
+            let Ok(g) = GroundProblem::new(&p, &r) else {
+                continue;
+            };
+            let m = Membership::new(&g, FrictionModel::Cone);
+            let Membership::Cone { inner, outer, .. } = &m else {
+                unreachable!()
+            };
+            for _ in 0..20 {
+                let mut fz: Vec<f64> = (0..n).map(|_| rng.random_range(0.0..1.0)).collect();
+                // As much normal force as the load's F_z (scaled: b₁ = 1).
+                let sum: f64 = fz.iter().sum();
+                fz.iter_mut().for_each(|f| *f *= g.b[0] / sum);
+                let reference = if inner.contains(&fz, MEMBER_TOL) {
+                    true
+                } else if !outer.contains(&fz, MEMBER_TOL) {
+                    false
+                } else {
+                    by_socp += 1;
+                    tangential_witness(&g, FrictionModel::Cone, &fz).is_some()
+                };
+                assert_eq!(m.contains(&g, &fz), reference, "{fz:?}");
+                if reference {
+                    inside += 1;
+                } else {
+                    outside += 1;
+                }
+            }
+        }
+        assert!(
+            inside > 200 && outside > 200 && by_socp > 0,
+            "{inside} {outside} {by_socp}"
+        );
     }
 }
