@@ -147,8 +147,8 @@ impl ConeBracket {
     pub(crate) const LADDER: [usize; 6] = [8, 16, 32, 64, 128, 256];
     /// Faces of the bracketing pyramids in Monte Carlo membership tests.
     pub(crate) const MEMBERSHIP: usize = Self::LADDER[2];
-    /// Faces of the coarse bracket tried before [`Self::MEMBERSHIP`]'s.
-    pub(crate) const MEMBERSHIP_COARSE: usize = Self::LADDER[0];
+    /// Faces of the coarser brackets tried before [`Self::MEMBERSHIP`]'s.
+    pub(crate) const MEMBERSHIP_COARSE: [usize; 2] = [Self::LADDER[0], Self::LADDER[1]];
     /// Faces of the bracketing pyramids in guaranteed stability's vertex test.
     pub(crate) const VERTEX_TEST: usize = Self::LADDER[1];
     /// Most faces of the bracketing pyramids for exact volumes with n_z ≥ 4.

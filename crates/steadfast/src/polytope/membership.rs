@@ -4,9 +4,10 @@
 //! Pyramids: the exact zonotope test of [`StableSet`]. The cone: its S lies
 //! between the inner pyramid's and the outer pyramid's (pyramid:N ⊂ cone ⊂
 //! outer:N); where those two disagree, the SOCP of the tangential problem
-//! decides. The N = 8 pair is tried first: its table has a sixteenth of the
-//! N = 32 pair's rows, and it settles most samples (both pairs bracket the
-//! cone itself, so the answer does not depend on which one settles it).
+//! decides. The N = 8 and N = 16 pairs are tried first: their tables have a
+//! sixteenth and a quarter of the N = 32 pair's rows, and they settle most
+//! samples (every pair brackets the cone itself, so the answer does not
+//! depend on which one settles it).
 
 use crate::contact::FrictionModel;
 use crate::polytope::stable_set::facet_normals;
@@ -18,16 +19,16 @@ pub(crate) const MEMBER_TOL: f64 = 1e-9;
 
 /// Faces of the polygons that bracket the cone in membership tests.
 pub(crate) const CONE_FACES: usize = crate::contact::friction::ConeBracket::MEMBERSHIP;
-/// Faces of the coarse bracket tried first.
-const COARSE_FACES: usize = crate::contact::friction::ConeBracket::MEMBERSHIP_COARSE;
+/// Faces of the coarser brackets tried first, coarsest first.
+const COARSE_FACES: [usize; 2] = crate::contact::friction::ConeBracket::MEMBERSHIP_COARSE;
 
 /// A membership test for S under one friction model.
 #[derive(Clone, Debug)]
 pub(crate) enum Membership {
     Pyramid(StableSet),
     Cone {
-        /// The N = 8 bracket (inner, outer).
-        coarse: Box<(StableSet, StableSet)>,
+        /// The coarser brackets (inner, outer), coarsest first.
+        coarse: Vec<(StableSet, StableSet)>,
         inner: StableSet,
         outer: StableSet,
     },
@@ -37,22 +38,16 @@ impl Membership {
     pub(crate) fn new(g: &GroundProblem, model: FrictionModel) -> Self {
         match model {
             FrictionModel::Cone => Membership::Cone {
-                coarse: Box::new((
-                    StableSet::new(
-                        g,
-                        FrictionModel::Pyramid {
-                            faces: COARSE_FACES,
-                        },
-                    )
-                    .expect("a pyramid has a stable set"),
-                    StableSet::new(
-                        g,
-                        FrictionModel::Outer {
-                            faces: COARSE_FACES,
-                        },
-                    )
-                    .expect("a pyramid has a stable set"),
-                )),
+                coarse: COARSE_FACES
+                    .map(|faces| {
+                        (
+                            StableSet::new(g, FrictionModel::Pyramid { faces })
+                                .expect("a pyramid has a stable set"),
+                            StableSet::new(g, FrictionModel::Outer { faces })
+                                .expect("a pyramid has a stable set"),
+                        )
+                    })
+                    .into(),
                 inner: StableSet::new(g, FrictionModel::Pyramid { faces: CONE_FACES })
                     .expect("a pyramid has a stable set"),
                 outer: StableSet::new(g, FrictionModel::Outer { faces: CONE_FACES })
@@ -71,11 +66,15 @@ impl Membership {
                 inner,
                 outer,
             } => {
-                if coarse.0.contains(fz, MEMBER_TOL) {
-                    true
-                } else if !coarse.1.contains(fz, MEMBER_TOL) {
-                    false
-                } else if inner.contains(fz, MEMBER_TOL) {
+                for (inner, outer) in coarse {
+                    if inner.contains(fz, MEMBER_TOL) {
+                        return true;
+                    }
+                    if !outer.contains(fz, MEMBER_TOL) {
+                        return false;
+                    }
+                }
+                if inner.contains(fz, MEMBER_TOL) {
                     true
                 } else if !outer.contains(fz, MEMBER_TOL) {
                     false
@@ -108,11 +107,13 @@ pub(crate) enum Decider {
     Free,
     /// The exact table of [`Membership`].
     Table(Membership),
-    /// Per sample: some facet rows of S, each a necessary condition (a
-    /// failed row proves F_z ∉ S); else the tangential LP's witness,
-    /// re-checked; else undecided.
+    /// Per sample: for the cone, the coarsest bracket's tables where they
+    /// fit (either settles F_z); some facet rows of S, each a necessary
+    /// condition (a failed row proves F_z ∉ S); else the tangential LP's
+    /// witness, re-checked; else undecided.
     Lp {
         model: FrictionModel,
+        bracket: Option<Box<(StableSet, StableSet)>>,
         necessary: StableSet,
     },
 }
@@ -129,7 +130,9 @@ fn table_entries(g: &GroundProblem, model: FrictionModel) -> usize {
             .saturating_mul(tables)
     };
     match model {
-        FrictionModel::Cone => entries(CONE_FACES, 2).saturating_add(entries(COARSE_FACES, 2)),
+        FrictionModel::Cone => COARSE_FACES.iter().fold(entries(CONE_FACES, 2), |sum, &n| {
+            sum.saturating_add(entries(n, 2))
+        }),
         m => entries(m.faces().unwrap_or(0), 1),
     }
 }
@@ -167,7 +170,23 @@ impl Decider {
             .chain([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
             .collect();
         let necessary = StableSet::with_normals(g, rows_model, facet_normals(&dirs));
-        Decider::Lp { model, necessary }
+        let coarsest = COARSE_FACES[0];
+        let bracket = (model == FrictionModel::Cone
+            && table_entries(g, FrictionModel::Pyramid { faces: coarsest }).saturating_mul(2)
+                <= max_entries)
+            .then(|| {
+                Box::new((
+                    StableSet::new(g, FrictionModel::Pyramid { faces: coarsest })
+                        .expect("a pyramid has a stable set"),
+                    StableSet::new(g, FrictionModel::Outer { faces: coarsest })
+                        .expect("a pyramid has a stable set"),
+                ))
+            });
+        Decider::Lp {
+            model,
+            bracket,
+            necessary,
+        }
     }
 
     /// The answer for every F_z when it does not depend on F_z (no
@@ -182,7 +201,19 @@ impl Decider {
         match self {
             Decider::Free => Some(true),
             Decider::Table(m) => Some(m.contains(g, fz)),
-            Decider::Lp { model, necessary } => {
+            Decider::Lp {
+                model,
+                bracket,
+                necessary,
+            } => {
+                if let Some(b) = bracket {
+                    if b.0.contains(fz, MEMBER_TOL) {
+                        return Some(true);
+                    }
+                    if !b.1.contains(fz, MEMBER_TOL) {
+                        return Some(false);
+                    }
+                }
                 if !necessary.contains(fz, MEMBER_TOL) {
                     Some(false)
                 } else {
@@ -201,11 +232,11 @@ mod tests {
     use rand::rngs::StdRng;
     use rand::{Rng, SeedableRng};
 
-    /// The coarse bracket settles samples without changing any answer: the
+    /// The coarser brackets settle samples without changing any answer: the
     /// cone's membership equals that of the N = 32 bracket and the SOCP
     /// alone, on random contacts, loads and normal-force distributions.
     #[test]
-    fn the_coarse_cone_bracket_changes_no_answer() {
+    fn the_coarse_cone_brackets_change_no_answer() {
         let mut rng = StdRng::seed_from_u64(0xc0a5);
         let (mut inside, mut outside, mut by_socp) = (0, 0, 0);
         for _ in 0..200 {
@@ -267,5 +298,81 @@ mod tests {
             inside > 200 && outside > 200 && by_socp > 0,
             "{inside} {outside} {by_socp}"
         );
+    }
+
+    /// Past the table cap the cone keeps its coarsest bracket where it
+    /// fits: every answer it gives is the exact table's, and it leaves no
+    /// more samples undecided than the rows and the SOCP alone.
+    #[test]
+    fn the_lp_path_with_the_coarse_bracket_agrees_with_the_table() {
+        let mut rng = StdRng::seed_from_u64(0x1b5a);
+        let (mut decided, mut compared) = (0, 0);
+        for _ in 0..40 {
+            let n = rng.random_range(6..=12);
+            let contacts: Vec<Contact> = (0..n)
+                .map(|_| {
+                    Contact::ground([
+                        rng.random_range(0.0..0.06),
+                        rng.random_range(0.0..0.06),
+                        0.0,
+                    ])
+                })
+                .collect();
+            let Ok(set) = ContactSet::new(&contacts, rng.random_range(0.1..1.0)) else {
+                continue;
+            };
+            let Ok(p) = ContactProblem::new(set, FrictionModel::Cone).with_origin([0.0; 3]) else {
+                continue;
+            };
+            let s = rng.random_range(0.05..0.5);
+            let r = GroundReaction::new(
+                [
+                    s * rng.random_range(-1.0..1.0),
+                    s * rng.random_range(-1.0..1.0),
+                    1.0,
+                ],
+                [0.03, -0.03, 0.02 * s * rng.random_range(-1.0..1.0)],
+            )
+            .unwrap();
+            let Ok(g) = GroundProblem::new(&p, &r) else {
+                continue;
+            };
+            let cap = table_entries(
+                &g,
+                FrictionModel::Pyramid {
+                    faces: COARSE_FACES[0],
+                },
+            ) * 2;
+            let d = Decider::new(&g, FrictionModel::Cone, cap);
+            let Decider::Lp {
+                necessary, bracket, ..
+            } = &d
+            else {
+                panic!("the table fits under {cap} entries")
+            };
+            assert!(bracket.is_some());
+            let plain = Decider::Lp {
+                model: FrictionModel::Cone,
+                bracket: None,
+                necessary: necessary.clone(),
+            };
+            let exact = Membership::new(&g, FrictionModel::Cone);
+            for _ in 0..10 {
+                let mut fz: Vec<f64> = (0..n).map(|_| rng.random_range(0.0..1.0)).collect();
+                let sum: f64 = fz.iter().sum();
+                fz.iter_mut().for_each(|f| *f *= g.b[0] / sum);
+                let (a, b) = (d.decide(&g, &fz), plain.decide(&g, &fz));
+                if let Some(a) = a {
+                    assert_eq!(a, exact.contains(&g, &fz), "{fz:?}");
+                    decided += 1;
+                }
+                if let (Some(a), Some(b)) = (a, b) {
+                    assert_eq!(a, b);
+                    compared += 1;
+                }
+                assert!(a.is_some() || b.is_none(), "the bracket lost an answer");
+            }
+        }
+        assert!(decided > 300 && compared > 300, "{decided} {compared}");
     }
 }
