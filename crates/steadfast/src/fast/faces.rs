@@ -66,6 +66,7 @@ impl FaceMatrix {
         let o = problem.pivot();
         let frames = problem.contacts().frames();
         let used = generating_contacts(problem);
+
         let edges = &problem.friction_geometry().edges;
         let mut gens: Vec<[f64; 6]> = Vec::with_capacity(used.len() * edges.len());
         for &i in &used {
@@ -77,9 +78,11 @@ impl FaceMatrix {
             }
         }
         let rays = polar_rays(&gens)?;
+
         let mut cols: [Vec<f64>; 6] = Default::default();
+        let padded = rays.len().next_multiple_of(LANES);
         for c in &mut cols {
-            c.reserve(rays.len());
+            c.reserve_exact(padded);
         }
         for h in &rays {
             // h is in scaled coordinates (moments / L): q = (h_F, h_M / L).
@@ -91,7 +94,7 @@ impl FaceMatrix {
         }
         let faces = rays.len();
         for c in &mut cols {
-            c.resize(faces.next_multiple_of(LANES), 0.0);
+            c.resize(padded, 0.0);
         }
         Ok(Self {
             cols,
@@ -269,12 +272,16 @@ fn max_value_lanes(cols: &[Vec<f64>; 6], w: &[f64; 6]) -> f64 {
 const LANES: usize = 8;
 
 /// Extreme rays (unit ∞-norm) of {h : g·h ≤ 0 for every g in `gens`}.
+///
+/// The set-up sits on the path of every repeated query, so the rays, their
+/// zero sets and the scratch lists live in buffers allocated once and
+/// swapped per generator, not in fresh vectors per step.
 fn polar_rays(gens: &[[f64; 6]]) -> Result<Vec<[f64; 6]>, FaceMatrixError> {
     let m = gens.len();
     let words = m.div_ceil(64);
-    let basis = independent(gens);
-    if basis.len() < 6 {
-        return Err(FaceMatrixError::Degenerate(basis.len()));
+    let (basis, rank) = independent(gens);
+    if rank < 6 {
+        return Err(FaceMatrixError::Degenerate(rank));
     }
     // Initial cone {h : A h ≤ 0} for the 6 independent rows A: its rays are
     // the columns of −A⁻¹, ray k tight on every row but k.
@@ -283,9 +290,10 @@ fn polar_rays(gens: &[[f64; 6]]) -> Result<Vec<[f64; 6]>, FaceMatrixError> {
         a[r] = gens[j];
     }
     let inv = invert(a).ok_or(FaceMatrixError::Degenerate(5))?;
-    let mut rays: Vec<[f64; 6]> = Vec::new();
-    let mut zs: Vec<u64> = Vec::new();
-    for (k, _) in basis.iter().enumerate() {
+    let guess = 4 * m.max(16);
+    let mut rays: Vec<[f64; 6]> = Vec::with_capacity(guess);
+    let mut zs: Vec<u64> = Vec::with_capacity(guess * words);
+    for k in 0..6 {
         rays.push(unit(std::array::from_fn(|i| -inv[i][k])));
         let start = zs.len();
         zs.resize(start + words, 0);
@@ -295,70 +303,80 @@ fn polar_rays(gens: &[[f64; 6]]) -> Result<Vec<[f64; 6]>, FaceMatrixError> {
             }
         }
     }
-    let mut in_basis = vec![false; m];
-    for &j in &basis {
-        in_basis[j] = true;
-    }
-    let mut vals = Vec::new();
+    let mut next: Vec<[f64; 6]> = Vec::with_capacity(guess);
+    let mut next_z: Vec<u64> = Vec::with_capacity(guess * words);
+    let mut vals: Vec<f64> = Vec::with_capacity(guess);
+    let (mut pos, mut neg): (Vec<usize>, Vec<usize>) =
+        (Vec::with_capacity(guess), Vec::with_capacity(guess));
     let mut common = vec![0u64; words];
-    for j in (0..m).filter(|&j| !in_basis[j]) {
+    for j in (0..m).filter(|j| !basis.contains(j)) {
         let g = &gens[j];
+        let (jw, bit) = (j / 64, 1u64 << (j % 64));
         vals.clear();
         vals.extend(rays.iter().map(|h| dot6(g, h)));
-        let (mut new_rays, mut new_zs) = (Vec::new(), Vec::new());
-        let pos: Vec<usize> = (0..rays.len()).filter(|&r| vals[r] > ZERO).collect();
+        pos.clear();
+        neg.clear();
+        for (r, &v) in vals.iter().enumerate() {
+            if v > ZERO {
+                pos.push(r);
+            } else if v < -ZERO {
+                neg.push(r);
+            }
+        }
         if pos.is_empty() {
-            for r in 0..rays.len() {
-                if vals[r] >= -ZERO {
-                    zs[r * words + j / 64] |= 1 << (j % 64);
+            for (r, &v) in vals.iter().enumerate() {
+                if v >= -ZERO {
+                    zs[r * words + jw] |= bit;
                 }
             }
             continue;
         }
-        let neg: Vec<usize> = (0..rays.len()).filter(|&r| vals[r] < -ZERO).collect();
+        // Keep the rays on the feasible side (zero ones now tight on j),
+        // then add one ray per adjacent pair across j's plane.
+        next.clear();
+        next_z.clear();
+        for (r, &v) in vals.iter().enumerate() {
+            if v <= ZERO {
+                next.push(rays[r]);
+                let at = next_z.len();
+                next_z.extend_from_slice(&zs[r * words..(r + 1) * words]);
+                if v >= -ZERO {
+                    next_z[at + jw] |= bit;
+                }
+            }
+        }
+        let kept = next.len();
         for &p in &pos {
+            let zp = &zs[p * words..(p + 1) * words];
             for &q in &neg {
+                let zq = &zs[q * words..(q + 1) * words];
                 let mut count = 0;
                 for w in 0..words {
-                    common[w] = zs[p * words + w] & zs[q * words + w];
+                    common[w] = zp[w] & zq[w];
                     count += common[w].count_ones();
                 }
                 if count < 4 {
                     continue;
                 }
-                let adjacent = (0..rays.len()).all(|r| {
-                    r == p || r == q || (0..words).any(|w| common[w] & !zs[r * words + w] != 0)
+                let adjacent = zs.chunks_exact(words).enumerate().all(|(r, zr)| {
+                    r == p || r == q || common.iter().zip(zr).any(|(c, z)| c & !z != 0)
                 });
                 if !adjacent {
                     continue;
                 }
                 let (vp, vq) = (vals[p], vals[q]);
                 let h: [f64; 6] = std::array::from_fn(|i| vp * rays[q][i] - vq * rays[p][i]);
-                new_rays.push(unit(h));
-                new_zs.extend_from_slice(&common);
-                let at = new_zs.len() - words;
-                new_zs[at + j / 64] |= 1 << (j % 64);
-                if rays.len() + new_rays.len() > MAX_RAYS {
+                next.push(unit(h));
+                let at = next_z.len();
+                next_z.extend_from_slice(&common);
+                next_z[at + jw] |= bit;
+                if rays.len() + next.len() - kept > MAX_RAYS {
                     return Err(FaceMatrixError::TooManyFaces);
                 }
             }
         }
-        // Keep the rays on the feasible side (zero ones now tight on j).
-        let (mut kept, mut kept_z) = (Vec::new(), Vec::new());
-        for r in 0..rays.len() {
-            if vals[r] <= ZERO {
-                kept.push(rays[r]);
-                let at = kept_z.len();
-                kept_z.extend_from_slice(&zs[r * words..(r + 1) * words]);
-                if vals[r] >= -ZERO {
-                    kept_z[at + j / 64] |= 1 << (j % 64);
-                }
-            }
-        }
-        kept.extend(new_rays);
-        kept_z.extend(new_zs);
-        rays = kept;
-        zs = kept_z;
+        std::mem::swap(&mut rays, &mut next);
+        std::mem::swap(&mut zs, &mut next_z);
     }
     Ok(rays)
 }
@@ -373,35 +391,36 @@ fn unit(h: [f64; 6]) -> [f64; 6] {
 }
 
 /// Indices of up to 6 linearly independent generators (Gram–Schmidt, largest
-/// residual first for a well-conditioned start).
-fn independent(gens: &[[f64; 6]]) -> Vec<usize> {
-    let mut q: Vec<[f64; 6]> = Vec::new();
-    let mut picked = Vec::new();
-    let scale = gens
-        .iter()
-        .map(|g| dot6(g, g).sqrt())
-        .fold(0.0f64, f64::max);
-    while picked.len() < 6 {
-        let mut best = (1e-9 * scale, None);
-        for (j, g) in gens.iter().enumerate() {
-            let mut v = *g;
-            for b in &q {
-                let c = dot6(&v, b);
-                for i in 0..6 {
-                    v[i] -= c * b[i];
-                }
-            }
-            let n = dot6(&v, &v).sqrt();
-            if n > best.0 {
-                best = (n, Some((j, v)));
+/// residual first for a well-conditioned start) and how many were found.
+/// Each generator's residual is kept and only the newest direction is
+/// projected out of it per step (modified Gram–Schmidt), and residuals are
+/// compared by squared length: no square root per candidate.
+fn independent(gens: &[[f64; 6]]) -> ([usize; 6], usize) {
+    let mut res: Vec<[f64; 6]> = gens.to_vec();
+    let mut picked = [0; 6];
+    let scale = gens.iter().map(|g| dot6(g, g)).fold(0.0f64, f64::max);
+    let floor = 1e-18 * scale;
+    let mut n = 0;
+    while n < 6 {
+        let mut best = (floor, None);
+        for (j, v) in res.iter().enumerate() {
+            let size = dot6(v, v);
+            if size > best.0 {
+                best = (size, Some(j));
             }
         }
-        let Some((j, v)) = best.1 else { break };
-        let n = dot6(&v, &v).sqrt();
-        q.push(v.map(|x| x / n));
-        picked.push(j);
+        let (size, Some(j)) = best else { break };
+        let b = res[j].map(|x| x / size.sqrt());
+        picked[n] = j;
+        n += 1;
+        for v in &mut res {
+            let c = dot6(v, &b);
+            for i in 0..6 {
+                v[i] -= c * b[i];
+            }
+        }
     }
-    picked
+    (picked, n)
 }
 
 #[cfg(test)]

@@ -39,6 +39,7 @@ pub struct RepeatedChecker<'p> {
     /// Loaded on first use: with a face matrix, queries never need it and
     /// verdicts only for a witness.
     lp: Option<EdgeSimplex>,
+    /// The model's facets for the re-check, filled by the first verdict.
     cache: ModelCache,
 }
 
@@ -81,8 +82,6 @@ impl<'p> RepeatedChecker<'p> {
     }
 
     fn set_up(problem: Cow<'p, ContactProblem>) -> Self {
-        let mut cache = ModelCache::default();
-        cache.set(problem.model());
         let faces = FaceMatrix::new(&problem);
         // Without a face matrix every query runs the simplex: load it now,
         // so that queries allocate nothing.
@@ -94,7 +93,7 @@ impl<'p> RepeatedChecker<'p> {
             problem,
             faces,
             lp: slot,
-            cache,
+            cache: ModelCache::default(),
         }
     }
 
@@ -138,6 +137,8 @@ impl<'p> RepeatedChecker<'p> {
 
     /// The full verdict with re-checked evidence (allocates the witness).
     pub fn verdict(&mut self, reaction: &GroundReaction) -> Verdict {
+        // Filled here, not at set-up: queries never need it.
+        self.cache.set(self.problem.model());
         if let Ok(f) = &self.faces {
             if let Some(face) = f.violated_face(reaction) {
                 let dir = f.certificate_direction(face);
