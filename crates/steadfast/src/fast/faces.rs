@@ -293,7 +293,7 @@ fn polar_rays(gens: &[[f64; 6]]) -> Result<Vec<[f64; 6]>, FaceMatrixError> {
     let guess = 4 * m.max(16);
     let mut rays: Vec<[f64; 6]> = Vec::with_capacity(guess);
     let mut zs: Vec<u64> = Vec::with_capacity(guess * words);
-    for k in 0..6 {
+    for (k, _) in basis.iter().enumerate() {
         rays.push(unit(std::array::from_fn(|i| -inv[i][k])));
         let start = zs.len();
         zs.resize(start + words, 0);
