@@ -490,3 +490,130 @@ fn guided_plans_and_their_proof_match_brute_force_on_height_goals() {
         }
     }
 }
+
+#[test]
+fn one_turn_moves_no_cube_farther_than_the_reach_bound() {
+    use steadfast::plan::search::reach_per_turn;
+    let mut checked = 0usize;
+    for (file, seed) in [
+        ("3l3c-translate.toml", 11u64),
+        ("4l4c-step-2d.toml", 12),
+        ("3l3c-detour.toml", 13),
+    ] {
+        let p = load(file);
+        let reach = reach_per_turn(&p.start);
+        let mut rng = seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1;
+        for _ in 0..8 {
+            let mut c = p.start.clone();
+            for _ in 0..60 {
+                let next_states = successors(&c, &p.terrain, 2);
+                for (m, n, _) in &next_states {
+                    for (a, b) in c.cubes.iter().zip(&n.cubes) {
+                        let l1: i32 = (0..3).map(|i| (a[i] - b[i]).abs()).sum();
+                        assert!(
+                            l1 <= reach * m.rotations() as i32,
+                            "{file}: {m:?} moves a cube {l1} cells (reach {reach})"
+                        );
+                    }
+                    checked += 1;
+                }
+                let k = (next(&mut rng) % next_states.len() as u64) as usize;
+                c = next_states[k].1.clone();
+            }
+        }
+    }
+    assert!(checked > 10_000, "{checked} moves checked");
+}
+
+#[test]
+fn height_heuristic_is_consistent_on_every_successor_of_random_walks() {
+    use steadfast::plan::search::height_heuristic;
+    use steadfast::plan::Objective;
+    let step_2d = std::fs::read_to_string(format!("{ROOT}4l4c-step-2d.toml")).unwrap();
+    let mut checked = 0usize;
+    let mut support_bound_above_one = 0usize;
+    for (text, seed) in [
+        (step_2d.as_str(), 21u64),
+        (TINY_CLIMB, 22),
+        (LAST_LEG_OF_THE_CLIMB, 23),
+    ] {
+        for objective in [Objective::Rotations, Objective::Moves, Objective::Time] {
+            let mut p: PlanProblem = toml::from_str(text).unwrap();
+            p.objective = objective;
+            p.max_turns = 2;
+            let t = 0.75;
+            let cost = |turns: u32| match objective {
+                Objective::Rotations => turns as f64,
+                Objective::Moves => 1.0,
+                Objective::Time => turns as f64 * t,
+            };
+            let mut rng = seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1;
+            for _ in 0..6 {
+                let mut c = p.start.clone();
+                for _ in 0..40 {
+                    let hu = height_heuristic(&c, &p, t);
+                    if hu > cost(1) {
+                        support_bound_above_one += 1;
+                    }
+                    let next_states = successors(&c, &p.terrain, p.max_turns);
+                    for (m, n, _) in &next_states {
+                        let c_uv = if m.rotations() > 0 {
+                            cost(m.rotations())
+                        } else {
+                            0.0
+                        };
+                        let hv = height_heuristic(n, &p, t);
+                        assert!(
+                            hu <= c_uv + hv + 1e-12,
+                            "h(u) = {hu} > {c_uv} + h(v) = {hv}: {m:?} from {c:?}"
+                        );
+                        checked += 1;
+                    }
+                    let k = (next(&mut rng) % next_states.len() as u64) as usize;
+                    c = next_states[k].1.clone();
+                }
+            }
+        }
+    }
+    assert!(checked > 10_000, "{checked} moves checked");
+    // The support bound is at work (the displacement bound alone is one
+    // move on all of these walks).
+    assert!(support_bound_above_one > 0);
+}
+
+#[test]
+fn height_heuristic_never_exceeds_the_brute_force_optimum() {
+    use steadfast::plan::search::height_heuristic;
+    for (text, horizon) in [(LAST_LEG_OF_THE_CLIMB, 3u32), (TINY_CLIMB, 6)] {
+        let p: PlanProblem = toml::from_str(text).unwrap();
+        let Goal::Height { height } = p.goal else {
+            unreachable!()
+        };
+        let t = p.duration.unwrap();
+        // Geometric reach (no motion check): its optimum is the smallest,
+        // the strictest test of admissibility.
+        let reach = brute_force(&p, false, horizon);
+        let optimum = reach
+            .values()
+            .filter(|(_, c)| c.cubes.iter().all(|q| q[2] >= height))
+            .map(|(d, _)| *d)
+            .min();
+        let h = height_heuristic(&p.start, &p, t);
+        match optimum {
+            Some(d) => assert!(h <= d as f64, "h(start) = {h} > optimum {d}"),
+            None => assert!(h <= (horizon + 1) as f64),
+        }
+        // Every configuration within the horizon: the bound from the start
+        // through it, g + h, never exceeds a plan's cost through it when the
+        // configuration is itself a goal (h = 0 there).
+        for (_, c) in reach.values() {
+            if c.cubes.iter().all(|q| q[2] >= height) {
+                assert_eq!(height_heuristic(c, &p, t), 0.0);
+            }
+        }
+    }
+    // The 2d climb's start: no cube on the step top, so two rotations at
+    // least (the displacement bound alone gives one).
+    let p = load("4l4c-step-2d.toml");
+    assert_eq!(height_heuristic(&p.start, &p, 2.0), 2.0);
+}

@@ -28,8 +28,8 @@ use crate::plan::lattice::{CanonicalKey, Cell, Configuration, Terrain};
 use crate::plan::moves::{apply, rotation, successors, Move};
 use crate::plan::problem::{Goal, Objective, PlanProblem};
 use crate::plan::search::{
-    deficit, goal_cubes, is_goal, planned_move, reach_per_turn, result, turns_bound, Checker,
-    Entry, Outcome, PlanResult, PlannedMove, SearchStats,
+    deficit, goal_cubes, height_heuristic, is_goal, planned_move, reach_per_turn, result,
+    turns_bound, Checker, Entry, Outcome, PlanResult, PlannedMove, SearchStats,
 };
 
 /// The weight w of the guided pass's g + w·G (G in cells, g in the
@@ -202,9 +202,13 @@ fn pass(
     let goal_cells: Option<Vec<Cell>> = goal_cubes(problem);
     let per_turn = reach_per_turn(&problem.start);
     // Consistent: a move of cost c moves any cube by at most per_turn · (the
-    // 90° turns it makes), which the objective charges at least c for.
+    // 90° turns it makes), which the objective charges at least c for; a
+    // height goal adds the support bound of [`height_heuristic`].
     let h = |c: &Configuration| -> f64 {
-        turns_bound(problem, deficit(c, problem, &goal_cells), per_turn, t_min)
+        match problem.goal {
+            Goal::Height { .. } => height_heuristic(c, problem, t_min),
+            _ => turns_bound(problem, deficit(c, problem, &goal_cells), per_turn, t_min),
+        }
     };
     let prio = |g: f64, c: &Configuration| -> f64 {
         match (order, &problem.goal) {

@@ -209,9 +209,17 @@ fn check_key(c: &Configuration, terrain: &Terrain, r: &Rotation, duration: f64) 
 /// point at L∞ distance r from the axis moves by at most 2r in L1 (in the
 /// plane normal to the axis (a, b) → (−b, a)), and a cube is within L∞
 /// distance 3 of a joint of its own link (2 across the link, 1 through the
-/// connector) and 4 more per further link (1 + 2 + 1), so r ≤ 4 n_l.
-pub(crate) fn reach_per_turn(c: &Configuration) -> i32 {
-    (8 * c.links.len() as i32).max(1)
+/// connector) and 4 more per further link (1 + 2 + 1), so r ≤ 4 n_l. Also
+/// r ≤ 2 n_c − 1: the turning side reaches its cubes through the end of the
+/// joint's link on that side, the cube there is within 3, and every further
+/// cube is a chain of links away inside that side, each joining cells 2
+/// apart in L∞ (2 s1, 2 (s1 − na), −2 na, `plan::parity`); the side holds at
+/// most n_c − 1 cubes (the other side keeps a supported one), so at most
+/// n_c − 2 such hops. M = 2 min(4 n_l, 2 n_c − 1).
+pub fn reach_per_turn(c: &Configuration) -> i32 {
+    let links = 4 * c.links.len() as i32;
+    let cubes = 2 * c.cubes.len() as i32 - 1;
+    (2 * links.min(cubes)).max(1)
 }
 
 /// The cells of the goal, for the heuristic (`None` for a height goal).
@@ -298,6 +306,58 @@ pub(crate) fn turns_bound(problem: &PlanProblem, deficit: i32, per_turn: i32, t_
         Objective::Moves => ((turns + problem.max_turns - 1) / problem.max_turns) as f64,
         Objective::Time => turns as f64 * t_min,
     }
+}
+
+/// The admissible, consistent heuristic of a height goal "reach h ≥ 1"
+/// over a step (x ≥ X, z < H), in the objective's units: the larger of the
+/// one-cube displacement bound ⌈D/M⌉ (D the largest height deficit) and
+/// the **support bound** 1 + ⌈d/M⌉ (one unit of the objective for the
+/// last move, ⌈d/M⌉ 90° turns before it), while some cube is below h; 0
+/// at a goal. M = 2 min(4 n_l, 2 n_c − 1) (the most one 90° turn moves a
+/// cube, in L1); d is the least L1 distance from a
+/// cube with z ≡ H (mod 2) to a step-top cell {x ≥ X, z = H}:
+/// max(0, X − x) + |z − H|.
+///
+/// Admissible: while a cube is below h, a last rotation u → v remains.
+/// Its passive side does not move and must hold a cube that rests on the
+/// ground or the step (`moves::passive_supported`, §5.1, §5.6); in v that
+/// cube is at z ≥ h ≥ 1, so it rests on the step top, in u already. It is
+/// passive in the last rotation, so the rotations before it carried it from
+/// its cell now to the step top: in L1 at least d (a cube of the other
+/// parity never gets there, `plan::parity`), at most M per 90° turn. The
+/// last rotation costs at least one unit (1 rotation, 1 move, T_min).
+///
+/// Consistent: attach and detach move nothing and leave the bound as it
+/// is. A rotation of k quarter turns (cost ≥ k, 1 move, k·T_min) into a
+/// goal starts from a configuration with a cube on the step top (above),
+/// where the bound is one unit; into a non-goal it changes d by at most
+/// M·k, so ⌈d/M⌉ by at most k, and the bound by at most the cost
+/// (turns are rounded up to moves subadditively). A maximum of
+/// consistent heuristics is consistent.
+pub fn height_heuristic(c: &Configuration, problem: &PlanProblem, t_min: f64) -> f64 {
+    let Goal::Height { height } = problem.goal else {
+        return 0.0;
+    };
+    let per_turn = reach_per_turn(&problem.start);
+    let base = turns_bound(problem, deficit(c, problem, &None), per_turn, t_min);
+    if height < 1 || c.cubes.iter().all(|q| q[2] >= height) {
+        return base;
+    }
+    let Some(s) = problem.terrain.step else {
+        return base;
+    };
+    let to_top = c
+        .cubes
+        .iter()
+        .filter(|q| (q[2] - s.height).rem_euclid(2) == 0)
+        .map(|q| (s.x - q[0]).max(0) + (q[2] - s.height).abs())
+        .min();
+    let Some(d) = to_top else { return base };
+    let last = match problem.objective {
+        Objective::Rotations | Objective::Moves => 1.0,
+        Objective::Time => t_min,
+    };
+    base.max(last + turns_bound(problem, d, per_turn, t_min))
 }
 
 /// The L1 distance, in cells, the farthest cube of `c` has to travel to
