@@ -12,7 +12,8 @@
 //!    its list, every reachable configuration was closed and no plan
 //!    exists.
 //! 2. **A\*** with the admissible, consistent heuristic of the search
-//!    module (the one-cube displacement bound, docs/planning.md) for the rest of the limits,
+//!    module (the larger of the one-cube displacement bound and the
+//!    support bound, [`height_heuristic`], docs/planning.md) for the rest of the limits,
 //!    sharing the guided pass's stability cache, pruning every entry whose
 //!    f cannot beat the plan in hand. A goal it takes is optimal; an empty
 //!    list proves the plan in hand optimal; when a limit stops it the
