@@ -1,7 +1,11 @@
 """Joins the hpp-cd peer's rows with `steadfast bench --suite peers` and
-prints medians and ratios (peer time / steadfast time) per n_c."""
+prints medians and ratios (peer time / steadfast time) per n_c.
+
+Arguments: PEER.jsonl STEADFAST.json, repeated once per round; each time is
+the median over the rounds of that side's per-round medians."""
 import json
 import platform
+import statistics
 import sys
 
 
@@ -15,10 +19,39 @@ def cpu():
     return platform.processor() or "unknown CPU"
 
 
-peer = {r["n_c"]: r for r in map(json.loads, open(sys.argv[1]))}
-ours = {r["n_c"]: r for r in json.load(open(sys.argv[2]))}
+TIMES = {
+    "dlp_one_shot_us",
+    "pp_query_us",
+    "pp_setup_us",
+    "one_shot_raw_us",
+    "repeated_query_us",
+    "repeated_setup_us",
+}
+
+
+def merged(rounds):
+    """Per n_c: the first round's row with each time the median over rounds."""
+    out = {}
+    for n, row in rounds[0].items():
+        row = dict(row)
+        for k in TIMES & row.keys():
+            if row[k] is not None:
+                row[k] = statistics.median(r[n][k] for r in rounds)
+        out[n] = row
+    return out
+
+
+args = sys.argv[1:]
+if not args or len(args) % 2:
+    sys.exit("usage: compare.py PEER.jsonl STEADFAST.json [PEER.jsonl STEADFAST.json ...]")
+peers = [{r["n_c"]: r for r in map(json.loads, open(f))} for f in args[0::2]]
+oursr = [{r["n_c"]: r for r in json.load(open(f))} for f in args[1::2]]
 problems = []
-print(f"machine: {cpu()}, {platform.system()} {platform.machine()}")
+for rnd in peers[1:]:
+    if any(rnd[n]["dlp_equilibrium"] != peers[0][n]["dlp_equilibrium"] for n in rnd):
+        problems.append("the peer's verdicts differ between rounds")
+peer, ours = merged(peers), merged(oursr)
+print(f"machine: {cpu()}, {platform.system()} {platform.machine()}; {len(peers)} alternating rounds")
 print(
     "| n_c | hpp-cd DLP one-shot µs | steadfast one-shot from raw arrays µs | ratio "
     "| hpp-cd PP query µs (set-up) | steadfast repeated query µs (set-up) | query ratio | set-up ratio |"

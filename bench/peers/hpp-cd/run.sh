@@ -3,7 +3,7 @@
 # instances, in one run: builds the peer (build.sh) and steadfast (release),
 # runs both over the same n_c, checks that both see the same generators and
 # the same verdict, and prints the medians and ratios per row.
-#   bash bench/peers/hpp-cd/run.sh [N_C ...]     (default 4 64 256 1024)
+#   [ROUNDS=5] bash bench/peers/hpp-cd/run.sh [N_C ...]     (default 4 64 256 1024)
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$here/../.."/..
@@ -13,7 +13,15 @@ peer="$(bash "$here/build.sh")"
 (cd "$root" && cargo build --release --locked -q -p steadfast-cli)
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-"$peer" "${ns[@]}" > "$tmp/peer.jsonl"
 csv="$(IFS=,; echo "${ns[*]}")"
-"$root/target/release/steadfast" bench --suite peers --contacts "$csv" --format json > "$tmp/steadfast.json"
-python3 "$here/compare.py" "$tmp/peer.jsonl" "$tmp/steadfast.json"
+# Both sides in alternating rounds (ROUNDS, default 5): a noisy minute on
+# this shared VM then hits one round of each side, not one side; the table
+# gives, per side, the median of its rounds' medians.
+rounds="${ROUNDS:-5}"
+files=()
+for r in $(seq "$rounds"); do
+  "$peer" "${ns[@]}" > "$tmp/peer.$r.jsonl"
+  "$root/target/release/steadfast" bench --suite peers --contacts "$csv" --format json > "$tmp/steadfast.$r.json"
+  files+=("$tmp/peer.$r.jsonl" "$tmp/steadfast.$r.json")
+done
+python3 "$here/compare.py" "${files[@]}"
