@@ -33,7 +33,9 @@ fn sources(dir: &Path, out: &mut Vec<std::path::PathBuf>) {
 
 /// The top-level modules a source file names by `crate::…`.
 fn imports(text: &str) -> Vec<String> {
-    let code = text.split("#[cfg(test)]").next().unwrap_or("");
+    // Test code (after `#[cfg(test)]`, or a whole `#![cfg(test)]` file)
+    // may use any room.
+    let code = text.split("cfg(test)]").next().unwrap_or("");
     let mut out = Vec::new();
     for line in code.lines().filter(|l| !l.trim_start().starts_with("//")) {
         let mut rest = line;

@@ -1,4 +1,5 @@
 //! Tests of the f32 screen: its error bound, its AVX2 form, its guards.
+#![cfg(test)]
 
 use super::*;
 
@@ -181,7 +182,7 @@ fn avx2_decisions(screen: &Screen, w: &[[f64; 6]; BLOCK]) -> Option<(u32, u32)> 
 /// realistic face matrix (the standard instance, O off C).
 #[test]
 fn avx2_screen_decides_as_the_portable_one() {
-    let p = crate::bench_instance::standard(4, crate::FrictionModel::pyramid(4).unwrap())
+    let p = crate::bench_instance::standard(4, crate::contact::FrictionModel::pyramid(4).unwrap())
         .unwrap()
         .with_origin([0.02, 0.01, 0.05])
         .unwrap();
