@@ -232,6 +232,45 @@ mod tests {
     use rand::rngs::StdRng;
     use rand::{Rng, SeedableRng};
 
+    /// A cone problem on `lo..=12` random ground contacts under a load with
+    /// a tangential part of size `s_lo..0.5` per unit F_z (`None`: rejected
+    /// as input), with its contact count.
+    fn cone_instance(rng: &mut StdRng, lo: usize, s_lo: f64) -> Option<(usize, GroundProblem)> {
+        let n = rng.random_range(lo..=12);
+        let contacts: Vec<Contact> = (0..n)
+            .map(|_| {
+                Contact::ground([
+                    rng.random_range(0.0..0.06),
+                    rng.random_range(0.0..0.06),
+                    0.0,
+                ])
+            })
+            .collect();
+        let set = ContactSet::new(&contacts, rng.random_range(0.1..1.0)).ok()?;
+        let p = ContactProblem::new(set, FrictionModel::Cone)
+            .with_origin([0.0; 3])
+            .ok()?;
+        let s = rng.random_range(s_lo..0.5);
+        let r = GroundReaction::new(
+            [
+                s * rng.random_range(-1.0..1.0),
+                s * rng.random_range(-1.0..1.0),
+                1.0,
+            ],
+            [0.03, -0.03, 0.02 * s * rng.random_range(-1.0..1.0)],
+        )
+        .unwrap();
+        Some((n, GroundProblem::new(&p, &r).ok()?))
+    }
+
+    /// A random distribution of as much normal force as the load's F_z.
+    fn distribution(rng: &mut StdRng, g: &GroundProblem, n: usize) -> Vec<f64> {
+        let mut fz: Vec<f64> = (0..n).map(|_| rng.random_range(0.0..1.0)).collect();
+        let sum: f64 = fz.iter().sum();
+        fz.iter_mut().for_each(|f| *f *= g.b[0] / sum);
+        fz
+    }
+
     /// The coarser brackets settle samples without changing any answer: the
     /// cone's membership equals that of the N = 32 bracket and the SOCP
     /// alone, on random contacts, loads and normal-force distributions.
@@ -240,33 +279,7 @@ mod tests {
         let mut rng = StdRng::seed_from_u64(0xc0a5);
         let (mut inside, mut outside, mut by_socp) = (0, 0, 0);
         for _ in 0..200 {
-            let n = rng.random_range(4..=12);
-            let contacts: Vec<Contact> = (0..n)
-                .map(|_| {
-                    Contact::ground([
-                        rng.random_range(0.0..0.06),
-                        rng.random_range(0.0..0.06),
-                        0.0,
-                    ])
-                })
-                .collect();
-            let Ok(set) = ContactSet::new(&contacts, rng.random_range(0.1..1.0)) else {
-                continue;
-            };
-            let Ok(p) = ContactProblem::new(set, FrictionModel::Cone).with_origin([0.0; 3]) else {
-                continue;
-            };
-            let s = rng.random_range(0.0..0.5);
-            let r = GroundReaction::new(
-                [
-                    s * rng.random_range(-1.0..1.0),
-                    s * rng.random_range(-1.0..1.0),
-                    1.0,
-                ],
-                [0.03, -0.03, 0.02 * s * rng.random_range(-1.0..1.0)],
-            )
-            .unwrap();
-            let Ok(g) = GroundProblem::new(&p, &r) else {
+            let Some((n, g)) = cone_instance(&mut rng, 4, 0.0) else {
                 continue;
             };
             let m = Membership::new(&g, FrictionModel::Cone);
@@ -274,10 +287,7 @@ mod tests {
                 unreachable!()
             };
             for _ in 0..20 {
-                let mut fz: Vec<f64> = (0..n).map(|_| rng.random_range(0.0..1.0)).collect();
-                // As much normal force as the load's F_z (scaled: b₁ = 1).
-                let sum: f64 = fz.iter().sum();
-                fz.iter_mut().for_each(|f| *f *= g.b[0] / sum);
+                let fz = distribution(&mut rng, &g, n);
                 let reference = if inner.contains(&fz, MEMBER_TOL) {
                     true
                 } else if !outer.contains(&fz, MEMBER_TOL) {
@@ -308,33 +318,7 @@ mod tests {
         let mut rng = StdRng::seed_from_u64(0x1b5a);
         let (mut decided, mut compared) = (0, 0);
         for _ in 0..40 {
-            let n = rng.random_range(6..=12);
-            let contacts: Vec<Contact> = (0..n)
-                .map(|_| {
-                    Contact::ground([
-                        rng.random_range(0.0..0.06),
-                        rng.random_range(0.0..0.06),
-                        0.0,
-                    ])
-                })
-                .collect();
-            let Ok(set) = ContactSet::new(&contacts, rng.random_range(0.1..1.0)) else {
-                continue;
-            };
-            let Ok(p) = ContactProblem::new(set, FrictionModel::Cone).with_origin([0.0; 3]) else {
-                continue;
-            };
-            let s = rng.random_range(0.05..0.5);
-            let r = GroundReaction::new(
-                [
-                    s * rng.random_range(-1.0..1.0),
-                    s * rng.random_range(-1.0..1.0),
-                    1.0,
-                ],
-                [0.03, -0.03, 0.02 * s * rng.random_range(-1.0..1.0)],
-            )
-            .unwrap();
-            let Ok(g) = GroundProblem::new(&p, &r) else {
+            let Some((n, g)) = cone_instance(&mut rng, 6, 0.05) else {
                 continue;
             };
             let cap = table_entries(
@@ -358,9 +342,7 @@ mod tests {
             };
             let exact = Membership::new(&g, FrictionModel::Cone);
             for _ in 0..10 {
-                let mut fz: Vec<f64> = (0..n).map(|_| rng.random_range(0.0..1.0)).collect();
-                let sum: f64 = fz.iter().sum();
-                fz.iter_mut().for_each(|f| *f *= g.b[0] / sum);
+                let fz = distribution(&mut rng, &g, n);
                 let (a, b) = (d.decide(&g, &fz), plain.decide(&g, &fz));
                 if let Some(a) = a {
                     assert_eq!(a, exact.contains(&g, &fz), "{fz:?}");
