@@ -22,6 +22,16 @@ pub(crate) const CONE_FACES: usize = crate::contact::friction::ConeBracket::MEMB
 /// Faces of the coarser brackets tried first, coarsest first.
 const COARSE_FACES: [usize; 2] = crate::contact::friction::ConeBracket::MEMBERSHIP_COARSE;
 
+/// The stable sets of the inner and the outer pyramid of `faces` faces,
+/// which bracket the cone's.
+fn bracket(g: &GroundProblem, faces: usize) -> (StableSet, StableSet) {
+    let set = |model| StableSet::new(g, model).expect("a pyramid has a stable set");
+    (
+        set(FrictionModel::Pyramid { faces }),
+        set(FrictionModel::Outer { faces }),
+    )
+}
+
 /// A membership test for S under one friction model.
 #[derive(Clone, Debug)]
 pub(crate) enum Membership {
@@ -37,22 +47,14 @@ pub(crate) enum Membership {
 impl Membership {
     pub(crate) fn new(g: &GroundProblem, model: FrictionModel) -> Self {
         match model {
-            FrictionModel::Cone => Membership::Cone {
-                coarse: COARSE_FACES
-                    .map(|faces| {
-                        (
-                            StableSet::new(g, FrictionModel::Pyramid { faces })
-                                .expect("a pyramid has a stable set"),
-                            StableSet::new(g, FrictionModel::Outer { faces })
-                                .expect("a pyramid has a stable set"),
-                        )
-                    })
-                    .into(),
-                inner: StableSet::new(g, FrictionModel::Pyramid { faces: CONE_FACES })
-                    .expect("a pyramid has a stable set"),
-                outer: StableSet::new(g, FrictionModel::Outer { faces: CONE_FACES })
-                    .expect("a pyramid has a stable set"),
-            },
+            FrictionModel::Cone => {
+                let (inner, outer) = bracket(g, CONE_FACES);
+                Membership::Cone {
+                    coarse: COARSE_FACES.map(|faces| bracket(g, faces)).into(),
+                    inner,
+                    outer,
+                }
+            }
             m => Membership::Pyramid(StableSet::new(g, m).expect("a pyramid has a stable set")),
         }
     }
@@ -174,14 +176,7 @@ impl Decider {
         let bracket = (model == FrictionModel::Cone
             && table_entries(g, FrictionModel::Pyramid { faces: coarsest }).saturating_mul(2)
                 <= max_entries)
-            .then(|| {
-                Box::new((
-                    StableSet::new(g, FrictionModel::Pyramid { faces: coarsest })
-                        .expect("a pyramid has a stable set"),
-                    StableSet::new(g, FrictionModel::Outer { faces: coarsest })
-                        .expect("a pyramid has a stable set"),
-                ))
-            });
+            .then(|| Box::new(bracket(g, coarsest)));
         Decider::Lp {
             model,
             bracket,
