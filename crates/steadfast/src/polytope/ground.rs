@@ -180,3 +180,95 @@ impl GroundProblem {
         f.iter().map(|x| x * self.scale).collect()
     }
 }
+
+/// What a ground problem's load-independent tables are built from: the
+/// contacts in the plane (scaled by L), their frames and μ_i, and a friction
+/// model. The zonotope generators d_ij = B_i R_i g_j, the facet normals of S
+/// and every support h_i(a) follow from these alone; only |a·w_t| and the
+/// normal load change with the load. A motion's instants share them (§5.3:
+/// one ground problem throughout), as do a planner's checks of one stance.
+#[derive(Clone, Debug)]
+pub(crate) struct GeometryKey {
+    points: Vec<[f64; 2]>,
+    rot: Vec<[[f64; 2]; 2]>,
+    mu: Vec<f64>,
+    model: FrictionModel,
+}
+
+impl GeometryKey {
+    fn of(g: &GroundProblem, model: FrictionModel) -> Self {
+        Self {
+            points: g.points.clone(),
+            rot: g.rot.clone(),
+            mu: g.mu.clone(),
+            model,
+        }
+    }
+
+    /// Equal bit for bit (so a table found under this key is the one that
+    /// `g` would build: same inputs, same operations).
+    fn matches(&self, g: &GroundProblem, model: FrictionModel) -> bool {
+        fn bits<const N: usize>(a: &[[f64; N]], b: &[[f64; N]]) -> bool {
+            a.len() == b.len()
+                && a.iter()
+                    .zip(b)
+                    .all(|(x, y)| x.iter().zip(y).all(|(x, y)| x.to_bits() == y.to_bits()))
+        }
+        self.model == model
+            && bits(&self.points, &g.points)
+            && self.mu.len() == g.mu.len()
+            && self
+                .mu
+                .iter()
+                .zip(&g.mu)
+                .all(|(x, y)| x.to_bits() == y.to_bits())
+            && self.rot.len() == g.rot.len()
+            && self.rot.iter().zip(&g.rot).all(|(x, y)| bits(x, y))
+    }
+}
+
+/// The few geometries a thread met last, each with a table built from it
+/// alone: a cache that cannot change an answer, since a hit returns what a
+/// rebuild would (the key is compared bit for bit). Callers put only tables
+/// of bounded size, so a thread holds at most [`GeometryCache::ENTRIES`]
+/// of them.
+pub(crate) struct GeometryCache<V> {
+    entries: Vec<(GeometryKey, V)>,
+}
+
+impl<V> GeometryCache<V> {
+    /// Geometries kept per cache and thread: the cone's inner and outer
+    /// bracketing pyramids, and a second stance, still hit.
+    pub(crate) const ENTRIES: usize = 4;
+
+    /// An empty cache.
+    pub(crate) const fn new() -> Self {
+        Self {
+            entries: Vec::new(),
+        }
+    }
+
+    /// The table of `g`'s geometry under `model`, taken out of the cache.
+    pub(crate) fn take(&mut self, g: &GroundProblem, model: FrictionModel) -> Option<V> {
+        let i = self.entries.iter().position(|(k, _)| k.matches(g, model))?;
+        Some(self.entries.remove(i).1)
+    }
+
+    /// The table of `g`'s geometry under `model`, left in the cache.
+    pub(crate) fn get(&self, g: &GroundProblem, model: FrictionModel) -> Option<&V> {
+        self.entries
+            .iter()
+            .find(|(k, _)| k.matches(g, model))
+            .map(|(_, v)| v)
+    }
+
+    /// Keeps `value` as the table of `g`'s geometry under `model`, the
+    /// least recently put one leaving when the cache is full.
+    pub(crate) fn put(&mut self, g: &GroundProblem, model: FrictionModel, value: V) {
+        self.entries.retain(|(k, _)| !k.matches(g, model));
+        if self.entries.len() == Self::ENTRIES {
+            self.entries.pop();
+        }
+        self.entries.insert(0, (GeometryKey::of(g, model), value));
+    }
+}

@@ -11,11 +11,25 @@
 //! test exact when Z(F_z) is flat or a segment: the directions span R³, so
 //! the extra normals pin w_t to the lower-dimensional span.
 
+use std::cell::RefCell;
 use std::collections::HashSet;
 
 use crate::contact::FrictionModel;
 use crate::numerics::vec3::{cross, dot, norm};
-use crate::polytope::ground::GroundProblem;
+use crate::polytope::ground::{GeometryCache, GroundProblem};
+
+/// Most supports h_i(a) (rows × n_c) of a stable set kept for reuse.
+const CACHED_MAX: usize = 1 << 15;
+
+/// A stable set's facet normals and supports h_i(a), without the load.
+type Rows = (Vec<[f64; 3]>, Vec<f64>);
+
+thread_local! {
+    /// The rows of the last geometries (they do not depend on the load:
+    /// only the right-hand sides |a·w_t| do).
+    static ROWS: RefCell<GeometryCache<Rows>> =
+        const { RefCell::new(GeometryCache::new()) };
+}
 
 /// The H-representation of S: rows Σ_i F_zi h_i(a) ≥ |a·w_t| (scaled units).
 #[derive(Clone, Debug, PartialEq)]
@@ -77,12 +91,37 @@ pub(crate) fn facet_normals(dirs: &[[f64; 3]]) -> Vec<[f64; 3]> {
 impl StableSet {
     /// S for a pyramid model (`pyramid:N` or `outer:N`); `None` for the cone,
     /// whose S is bracketed by the inner and outer pyramids instead.
+    ///
+    /// The normals and supports depend on the contacts' geometry alone, so
+    /// the last few are reused (a motion's instants share one geometry); the
+    /// answer is the same, bit for bit, as built afresh.
     pub fn new(g: &GroundProblem, model: FrictionModel) -> Option<Self> {
         model.faces()?;
+        let cached = ROWS.with(|c| {
+            c.borrow()
+                .get(g, model)
+                .map(|(normals, h)| (normals.clone(), h.clone()))
+        });
+        if let Some((normals, h)) = cached {
+            let rhs = normals.iter().map(|a| dot(*a, g.wt).abs()).collect();
+            return Some(Self {
+                nc: g.len(),
+                h,
+                rhs,
+                normals,
+            });
+        }
         let nc = g.len();
         let gens: Vec<Vec<[f64; 3]>> = (0..nc).map(|i| g.generators(i, model)).collect();
         let all: Vec<[f64; 3]> = gens.iter().flatten().copied().collect();
-        Some(Self::with_normals(g, model, facet_normals(&all)))
+        let s = Self::with_normals(g, model, facet_normals(&all));
+        if s.h.len() <= CACHED_MAX {
+            ROWS.with(|c| {
+                c.borrow_mut()
+                    .put(g, model, (s.normals.clone(), s.h.clone()))
+            });
+        }
+        Some(s)
     }
 
     /// The rows of S for the facet normals `normals` only: each is a

@@ -22,6 +22,7 @@
 //!   Memory O(n_c·k); a gravity load needs no LP at all.
 
 use serde::Serialize;
+use std::cell::RefCell;
 
 mod facets;
 
@@ -30,6 +31,7 @@ use crate::error::Result;
 use crate::loads::GroundReaction;
 use crate::numerics::vec3::{cross, dot, norm};
 use crate::polytope::containing_triangles::for_each_vertex_by_angle;
+use crate::polytope::ground::GeometryCache;
 use crate::polytope::membership::MEMBER_TOL;
 use crate::polytope::tangential::tangential_witness;
 use crate::polytope::valid_normal_forces::Vertex;
@@ -89,15 +91,13 @@ pub struct Counterexample {
 /// Faces of the polygons bracketing the cone in the vertex test.
 const CONE_FACES: usize = crate::contact::friction::ConeBracket::VERTEX_TEST;
 
-/// One facet normal of a vertex zonotope, precomputed: its unit direction,
-/// the support h_p(a), h_q(a) of its two owner contacts (μ included) and
-/// |a·w_t|.
+/// One facet normal of a vertex zonotope, precomputed: its unit direction
+/// and the support h_p(a), h_q(a) of its two owner contacts (μ included).
 #[derive(Clone, Copy)]
 struct Normal {
     a: [f64; 3],
     hp: f64,
     hq: f64,
-    aw: f64,
 }
 
 /// Most entries of the lazily filled own-normal support table; above it the
@@ -114,13 +114,15 @@ pub const TABLE_MAX: usize = 1 << 18;
 /// needs the normals of (i, j), (i, k), (j, k), i, j and k; only the third
 /// contact's support has to be computed per vertex, and often not even that
 /// (see [`Table::violation`]).
+///
+/// Nothing in it depends on the load, so the tables of the last few
+/// geometries are kept per thread ([`TABLES`]): the instants of a motion
+/// share one.
 struct Table {
     nc: usize,
     k: usize,
     dirs: Vec<[f64; 3]>,
     mu: Vec<f64>,
-    /// The tangential load w_t (scaled).
-    w: [f64; 3],
     /// Whether `pair` and `own` hold the normals (else computed per vertex).
     tabulated: bool,
     pair: Vec<Normal>,
@@ -146,7 +148,6 @@ impl Table {
             k,
             dirs,
             mu: g.mu.clone(),
-            w: g.wt,
             tabulated,
             pair: Vec::new(),
             pair_start: Vec::new(),
@@ -192,7 +193,6 @@ impl Table {
                 a,
                 hp: self.support(p, a),
                 hq: self.support(q, a),
-                aw: dot(a, self.w).abs(),
             }
         })
     }
@@ -225,7 +225,7 @@ impl Table {
     }
 
     /// The first of the vertex's facet normals a (unit) with
-    /// Σ F h(a) − |a·w_t| < −`MEMBER_TOL`, in the fixed order: the pair
+    /// Σ F h(a) − |a·w_t| < −`MEMBER_TOL` (w_t the scaled tangential load), in the fixed order: the pair
     /// normals of (i, j), (i, k), (j, k), then the own normals of i, j, k
     /// (i < j < k the basis); with that margin. `None`: the vertex is in S.
     ///
@@ -234,7 +234,7 @@ impl Table {
     /// down), so the third contact's support is computed only where that
     /// bound alone does not clear the tolerance: the answer is the same,
     /// bit for bit, as evaluating every normal in full.
-    fn violation(&mut self, v: &Vertex) -> Option<(f64, [f64; 3])> {
+    fn violation(&mut self, v: &Vertex, w: [f64; 3]) -> Option<(f64, [f64; 3])> {
         let [i, j, k] = v.support;
         let [fi, fj, fk] = v.forces;
         let below = |m: f64, n: &Normal| (m < -MEMBER_TOL).then_some((m, n.a));
@@ -246,10 +246,11 @@ impl Table {
         ] {
             let hit = self.first_pair_normal(p, q, |n| {
                 let two = fp * n.hp + fq * n.hq;
-                if two - n.aw >= -MEMBER_TOL {
+                let aw = dot(n.a, w).abs();
+                if two - aw >= -MEMBER_TOL {
                     return None;
                 }
-                below((two + fr * self.support(r, n.a)) - n.aw, n)
+                below((two + fr * self.support(r, n.a)) - aw, n)
             });
             if hit.is_some() {
                 return hit;
@@ -261,7 +262,7 @@ impl Table {
             (k, fk, i, fi, j, fj),
         ] {
             let hit = self.first_own_normal(c, o1, o2, |n, h1, h2| {
-                below((fc * n.hp + f1 * h1 + f2 * h2) - n.aw, n)
+                below((fc * n.hp + f1 * h1 + f2 * h2) - dot(n.a, w).abs(), n)
             });
             if hit.is_some() {
                 return hit;
@@ -348,27 +349,52 @@ pub fn guaranteed_stability(
     Ok(by_vertices(&g, model))
 }
 
+/// Most tabulated normals in a table kept for reuse (about 40 bytes each).
+const CACHED_NORMALS: usize = 1 << 14;
+
+thread_local! {
+    /// The tables of the geometries this thread decided last.
+    static TABLES: RefCell<GeometryCache<Table>> = const { RefCell::new(GeometryCache::new()) };
+}
+
+/// The table of `g`'s geometry under `model`: the cached one, or built.
+fn table(g: &GroundProblem, model: FrictionModel) -> Table {
+    TABLES
+        .with(|c| c.borrow_mut().take(g, model))
+        .unwrap_or_else(|| Table::new(g, model))
+}
+
+/// Returns a table to the cache, if it is small enough to keep.
+fn keep(g: &GroundProblem, model: FrictionModel, t: Table) {
+    if t.tabulated && t.pair.len() + t.own.len() <= CACHED_NORMALS {
+        TABLES.with(|c| c.borrow_mut().put(g, model, t));
+    }
+}
+
 /// [`GuaranteedMethod::Vertices`].
 fn by_vertices(g: &GroundProblem, model: FrictionModel) -> Guaranteed {
-    let (mut gens, mut outer) = match model {
+    let models = match model {
         FrictionModel::Cone => (
-            Table::new(g, FrictionModel::Pyramid { faces: CONE_FACES }),
-            Some(Table::new(g, FrictionModel::Outer { faces: CONE_FACES })),
+            FrictionModel::Pyramid { faces: CONE_FACES },
+            Some(FrictionModel::Outer { faces: CONE_FACES }),
         ),
-        m => (Table::new(g, m), None),
+        m => (m, None),
     };
+    let mut gens = table(g, models.0);
+    let mut outer = models.1.map(|m| table(g, m));
+    let w = g.wt;
     let mut checked = 0usize;
     let mut failure: Option<Counterexample> = None;
     for_each_vertex_by_angle(g, |v| {
         checked += 1;
-        let Some((m, a)) = gens.violation(&v) else {
+        let Some((m, a)) = gens.violation(&v, w) else {
             return true;
         };
         let full = || v.dense(g.len());
         let fail = match &mut outer {
             None => Some((Some(a), Some(-m * g.scale))),
             Some(o) => {
-                if let Some((_, ao)) = o.violation(&v) {
+                if let Some((_, ao)) = o.violation(&v, w) {
                     Some((Some(ao), None))
                 } else if tangential_witness(g, model, &full()).is_none() {
                     Some((None, None))
@@ -390,6 +416,10 @@ fn by_vertices(g: &GroundProblem, model: FrictionModel) -> Guaranteed {
             }
         }
     });
+    keep(g, models.0, gens);
+    if let (Some(m), Some(o)) = (models.1, outer) {
+        keep(g, m, o);
+    }
     Guaranteed {
         verdict: checked > 0 && failure.is_none(),
         counterexample: failure,
@@ -463,8 +493,8 @@ mod tests {
             computed.own.clear();
             computed.own_support.clear();
             for_each_vertex_by_angle(&g, |v| {
-                let a = table.violation(&v);
-                let b = computed.violation(&v);
+                let a = table.violation(&v, g.wt);
+                let b = computed.violation(&v, g.wt);
                 assert_eq!(
                     a.map(|(m, a)| (m.to_bits(), a.map(f64::to_bits))),
                     b.map(|(m, a)| (m.to_bits(), a.map(f64::to_bits)))
