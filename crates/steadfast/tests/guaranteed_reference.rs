@@ -204,3 +204,66 @@ fn fast_guaranteed_equals_the_all_triples_reference() {
     assert!(stable >= 150 && unstable >= 150);
     assert!(ambiguous <= 5);
 }
+
+/// The cone's counterexamples carry a direction that re-checks with the
+/// disc's own support: |a·w_t| − Σ_i F_zi μ_i ‖(B_i R_i)ᵀa‖ equals the
+/// shortfall (per load scale) and is positive, on random cone instances
+/// whose vertices fail between the bracketing pyramids or outside both.
+#[test]
+fn cone_counterexamples_separate_with_the_disc_support() {
+    let mut rng = StdRng::seed_from_u64(0xd15c);
+    let mut checked = 0;
+    for _ in 0..400 {
+        let n = rng.random_range(4..=8);
+        let contacts: Vec<Contact> = (0..n)
+            .map(|_| {
+                Contact::ground([
+                    rng.random_range(0.0..0.06),
+                    rng.random_range(0.0..0.06),
+                    0.0,
+                ])
+            })
+            .collect();
+        let Ok(set) = ContactSet::new(&contacts, rng.random_range(0.1..1.0)) else {
+            continue;
+        };
+        let p = ContactProblem::new(set, FrictionModel::Cone)
+            .with_origin([0.0; 3])
+            .unwrap();
+        let c = p.pivot();
+        let s = rng.random_range(0.0..0.4);
+        let r = GroundReaction::new(
+            [
+                s * rng.random_range(-1.0..1.0),
+                s * rng.random_range(-1.0..1.0),
+                1.0,
+            ],
+            [c[1], -c[0], 0.02 * s * rng.random_range(-1.0..1.0)],
+        )
+        .unwrap();
+        let res = guaranteed_stability(&p, &r).unwrap();
+        let Some(ce) = res.counterexample else {
+            continue;
+        };
+        let g = GroundProblem::new(&p, &r).unwrap();
+        let a = ce.direction.expect("a re-checked direction");
+        let w = g.tangential_load();
+        let dot = |u: [f64; 3]| u[0] * a[0] + u[1] * a[1] + u[2] * a[2];
+        let supply: f64 = (0..g.len())
+            .map(|i| {
+                let u = [
+                    dot(g.tangential_wrench(i, [1.0, 0.0])),
+                    dot(g.tangential_wrench(i, [0.0, 1.0])),
+                ];
+                ce.normal_forces[i] / g.scale() * g.mu(i) * u[0].hypot(u[1])
+            })
+            .sum();
+        let gap = dot(w).abs() - supply;
+        assert!(gap > 0.0, "{ce:?}: {gap}");
+        let shortfall = ce.shortfall.expect("a shortfall") / g.scale();
+        // The outer polygon's shortfall is at most the disc's.
+        assert!(shortfall <= gap + 1e-12, "{shortfall} > {gap}");
+        checked += 1;
+    }
+    assert!(checked > 100, "{checked}");
+}

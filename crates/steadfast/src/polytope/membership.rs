@@ -11,7 +11,7 @@
 
 use crate::contact::FrictionModel;
 use crate::polytope::stable_set::facet_normals;
-use crate::polytope::tangential::tangential_witness;
+use crate::polytope::tangential::tangential_membership;
 use crate::polytope::{GroundProblem, StableSet};
 
 /// Tolerance of the zonotope test (scaled units).
@@ -59,10 +59,12 @@ impl Membership {
         }
     }
 
-    /// Whether F_z (scaled) ∈ S.
-    pub(crate) fn contains(&self, g: &GroundProblem, fz: &[f64]) -> bool {
+    /// Whether F_z (scaled) ∈ S: `None` only for the cone, where F_z lies
+    /// between the bracketing pyramids and the tangential SOCP gives
+    /// neither a re-checked witness nor a re-checked separating direction.
+    pub(crate) fn contains(&self, g: &GroundProblem, fz: &[f64]) -> Option<bool> {
         match self {
-            Membership::Pyramid(s) => s.contains(fz, MEMBER_TOL),
+            Membership::Pyramid(s) => Some(s.contains(fz, MEMBER_TOL)),
             Membership::Cone {
                 coarse,
                 inner,
@@ -70,18 +72,18 @@ impl Membership {
             } => {
                 for (inner, outer) in coarse {
                     if inner.contains(fz, MEMBER_TOL) {
-                        return true;
+                        return Some(true);
                     }
                     if !outer.contains(fz, MEMBER_TOL) {
-                        return false;
+                        return Some(false);
                     }
                 }
                 if inner.contains(fz, MEMBER_TOL) {
-                    true
+                    Some(true)
                 } else if !outer.contains(fz, MEMBER_TOL) {
-                    false
+                    Some(false)
                 } else {
-                    tangential_witness(g, FrictionModel::Cone, fz).is_some()
+                    tangential_membership(g, FrictionModel::Cone, fz)
                 }
             }
         }
@@ -195,7 +197,7 @@ impl Decider {
     pub(crate) fn decide(&self, g: &GroundProblem, fz: &[f64]) -> Option<bool> {
         match self {
             Decider::Free => Some(true),
-            Decider::Table(m) => Some(m.contains(g, fz)),
+            Decider::Table(m) => m.contains(g, fz),
             Decider::Lp {
                 model,
                 bracket,
@@ -212,7 +214,7 @@ impl Decider {
                 if !necessary.contains(fz, MEMBER_TOL) {
                     Some(false)
                 } else {
-                    tangential_witness(g, *model, fz).map(|_| true)
+                    tangential_membership(g, *model, fz)
                 }
             }
         }
@@ -224,6 +226,7 @@ mod tests {
     use super::*;
     use crate::contact::{Contact, ContactProblem, ContactSet};
     use crate::loads::GroundReaction;
+    use crate::polytope::tangential::separation;
     use rand::rngs::StdRng;
     use rand::{Rng, SeedableRng};
 
@@ -284,18 +287,18 @@ mod tests {
             for _ in 0..20 {
                 let fz = distribution(&mut rng, &g, n);
                 let reference = if inner.contains(&fz, MEMBER_TOL) {
-                    true
+                    Some(true)
                 } else if !outer.contains(&fz, MEMBER_TOL) {
-                    false
+                    Some(false)
                 } else {
                     by_socp += 1;
-                    tangential_witness(&g, FrictionModel::Cone, &fz).is_some()
+                    tangential_membership(&g, FrictionModel::Cone, &fz)
                 };
                 assert_eq!(m.contains(&g, &fz), reference, "{fz:?}");
-                if reference {
-                    inside += 1;
-                } else {
-                    outside += 1;
+                match reference {
+                    Some(true) => inside += 1,
+                    Some(false) => outside += 1,
+                    None => {}
                 }
             }
         }
@@ -339,8 +342,8 @@ mod tests {
             for _ in 0..10 {
                 let fz = distribution(&mut rng, &g, n);
                 let (a, b) = (d.decide(&g, &fz), plain.decide(&g, &fz));
-                if let Some(a) = a {
-                    assert_eq!(a, exact.contains(&g, &fz), "{fz:?}");
+                if let (Some(a), Some(e)) = (a, exact.contains(&g, &fz)) {
+                    assert_eq!(a, e, "{fz:?}");
                     decided += 1;
                 }
                 if let (Some(a), Some(b)) = (a, b) {
@@ -351,5 +354,122 @@ mod tests {
             }
         }
         assert!(decided > 300 && compared > 300, "{decided} {compared}");
+    }
+
+    /// The separating direction's inequality holds for every direction when
+    /// w_t is inside: with w_t scaled to just inside the inscribed 32-gon's
+    /// S for F_z (so inside the cone's), a·w_t ≤ Σ F_zi μ_i h((B_i R_i)ᵀa)
+    /// along the binding facet normal and random unit a. A support that is
+    /// too small (μ left out, the disc's norm replaced by the max norm)
+    /// breaks it.
+    #[test]
+    fn no_direction_separates_a_load_friction_can_hold() {
+        let mut rng = StdRng::seed_from_u64(0x5e9a);
+        let mut tried = 0;
+        for _ in 0..200 {
+            let Some((n, mut g)) = cone_instance(&mut rng, 4, 0.05) else {
+                continue;
+            };
+            // μ_i on both sides of 1, so that a support off by a factor μ
+            // is too small somewhere.
+            g.mu.iter_mut()
+                .for_each(|m| *m = rng.random_range(0.2..4.0));
+            let w0 = g.wt;
+            let (inner, _) = bracket(&g, CONE_FACES);
+            for _ in 0..10 {
+                let fz = distribution(&mut rng, &g, n);
+                // The binding row of the inner set: the largest scale of
+                // w_t it allows, and its normal.
+                let (t, binding) = inner.halfspaces().zip(&inner.normals).fold(
+                    (f64::INFINITY, [0.0; 3]),
+                    |(t, b), ((h, r), a)| {
+                        let supply: f64 = h.iter().zip(&fz).map(|(h, f)| h * f).sum();
+                        if r > 0.0 && supply / r < t {
+                            (supply / r, *a)
+                        } else {
+                            (t, b)
+                        }
+                    },
+                );
+                if !t.is_finite() {
+                    continue;
+                }
+                g.wt = w0.map(|w| w * t * 0.999_999);
+                for k in 0..20 {
+                    let a = if k == 0 {
+                        binding
+                    } else {
+                        [0; 3].map(|_| rng.random_range(-1.0..1.0))
+                    };
+                    for model in [FrictionModel::Cone, FrictionModel::Outer { faces: 8 }] {
+                        let s = separation(&g, model, &fz, a);
+                        assert!(s <= 1e-12, "{s} along {a:?} for {fz:?}");
+                    }
+                    tried += 1;
+                }
+                g.wt = w0;
+            }
+        }
+        assert!(tried > 2000, "{tried}");
+    }
+
+    /// Between the bracketing 32-gons the SOCP's Farkas direction decides
+    /// the samples outside S. Tangential loads are scaled so that each
+    /// sample lies in that gap; every answer agrees with the 64-gon pair
+    /// (inner ⊂ cone ⊂ outer) wherever that pair decides, and almost no
+    /// sample is left undecided.
+    #[test]
+    fn the_separating_direction_decides_gap_samples_outside_s() {
+        let mut rng = StdRng::seed_from_u64(0x6a95);
+        let (mut gap, mut separated, mut checked, mut undecided) = (0, 0, 0, 0);
+        for _ in 0..200 {
+            let Some((n, mut g)) = cone_instance(&mut rng, 4, 0.1) else {
+                continue;
+            };
+            if n > 6 {
+                continue;
+            }
+            let w0 = g.wt;
+            let (inner, outer) = bracket(&g, CONE_FACES);
+            // Largest scale of w_t that a set's rows allow for fz.
+            let reach = |s: &StableSet, fz: &[f64]| {
+                s.halfspaces().fold(f64::INFINITY, |t, (h, r)| {
+                    let supply: f64 = h.iter().zip(fz).map(|(h, f)| h * f).sum();
+                    if r > 0.0 {
+                        t.min(supply / r)
+                    } else {
+                        t
+                    }
+                })
+            };
+            for _ in 0..5 {
+                let fz = distribution(&mut rng, &g, n);
+                let (lo, hi) = (reach(&inner, &fz), reach(&outer, &fz));
+                if !(lo.is_finite() && hi > lo * 1.000_01) {
+                    continue;
+                }
+                let t = rng.random_range(lo * 1.000_001..hi * 0.999_999);
+                g.wt = w0.map(|w| w * t);
+                let (in64, out64) = bracket(&g, 64);
+                gap += 1;
+                match tangential_membership(&g, FrictionModel::Cone, &fz) {
+                    Some(false) => {
+                        separated += 1;
+                        assert!(!in64.contains(&fz, 0.0), "{fz:?}");
+                        checked += usize::from(!out64.contains(&fz, 0.0));
+                    }
+                    Some(true) => {
+                        assert!(out64.contains(&fz, 0.0), "{fz:?}");
+                        checked += usize::from(in64.contains(&fz, 0.0));
+                    }
+                    None => undecided += 1,
+                }
+                g.wt = w0;
+            }
+        }
+        assert!(
+            gap > 100 && separated > 20 && checked > 50 && undecided * 20 <= gap,
+            "{gap} gap samples, {separated} separated, {checked} also settled by the 64-gons, {undecided} undecided"
+        );
     }
 }

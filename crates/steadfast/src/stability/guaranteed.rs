@@ -33,7 +33,7 @@ use crate::numerics::vec3::{cross, dot, norm};
 use crate::polytope::containing_triangles::for_each_vertex_by_angle;
 use crate::polytope::ground::GeometryCache;
 use crate::polytope::membership::MEMBER_TOL;
-use crate::polytope::tangential::tangential_witness;
+use crate::polytope::tangential::{tangential_decision, Tangential};
 use crate::polytope::valid_normal_forces::Vertex;
 use crate::polytope::GroundProblem;
 
@@ -80,8 +80,12 @@ pub struct Counterexample {
     pub normal_forces: Vec<f64>,
     /// The basis contacts (0-based).
     pub support: [usize; 3],
-    /// A unit direction a in (F_x, F_y, M_z/L) with |a·w_t| > Σ_i F_zi h_i(a)
-    /// (pyramids; `None` for the cone, where the SOCP found no forces).
+    /// A unit direction a in (F_x, F_y, M_z/L) with |a·w_t| > Σ_i F_zi h_i(a),
+    /// h_i the support of contact i's friction polygon (the disc for the
+    /// cone: a violated facet of the outer pyramid, or the SOCP's Farkas
+    /// direction, re-checked). `None` only for the cone when the SOCP gave
+    /// neither forces nor such a direction: the vertex is then counted as
+    /// a failure, since a guarantee needs proof.
     pub direction: Option<[f64; 3]>,
     /// |a·w_t| − Σ_i F_zi h_i(a), N: how far the tangential load is beyond
     /// what friction can supply along a.
@@ -394,12 +398,19 @@ fn by_vertices(g: &GroundProblem, model: FrictionModel) -> Guaranteed {
         let fail = match &mut outer {
             None => Some((Some(a), Some(-m * g.scale))),
             Some(o) => {
-                if let Some((_, ao)) = o.violation(&v, w) {
-                    Some((Some(ao), None))
-                } else if tangential_witness(g, model, &full()).is_none() {
-                    Some((None, None))
+                // The outer polygon contains the cone's disc, so its
+                // violated normal separates the cone's load too.
+                if let Some((mo, ao)) = o.violation(&v, w) {
+                    Some((Some(ao), Some(-mo * g.scale)))
                 } else {
-                    None
+                    match tangential_decision(g, model, &full()) {
+                        Some(Tangential::Held) => None,
+                        Some(Tangential::Separated { a, by }) => {
+                            Some((Some(a), Some(by * g.scale)))
+                        }
+                        // Never a guarantee without proof.
+                        None => Some((None, None)),
+                    }
                 }
             }
         };

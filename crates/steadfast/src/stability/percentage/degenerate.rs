@@ -55,20 +55,26 @@ pub(super) fn degenerate(
     base: Percentage,
 ) -> Percentage {
     let m = Membership::new(g, model);
-    let ins: Vec<bool> = verts
+    let ins: Vec<Option<bool>> = verts
         .iter()
         .map(|v| m.contains(g, &v.dense(g.len())))
         .collect();
-    let all = ins.iter().all(|x| *x);
-    let any = ins.iter().any(|x| *x);
+    let all = ins.iter().all(|x| *x == Some(true));
+    let any = ins.contains(&Some(true));
     // Not all stable: PS is undefined unless no point of V_N is stable,
-    // which the caller settles with the potential-stability check.
+    // which the caller settles with the potential-stability check. An
+    // undecided vertex leaves both open.
+    let unknown = ins
+        .iter()
+        .any(Option::is_none)
+        .then(|| super::UNDECIDED_CONE.to_string());
     let value = all.then_some(100.0);
     Percentage {
         value,
         interval: value.map(|v| [v, v]),
         potentially_stable: any,
         measure: Measure::Degenerate,
+        unknown,
         ..base
     }
 }

@@ -16,7 +16,8 @@ pub struct GridPoint {
     pub coordinates: Vec<f64>,
     /// All F_z1 … F_zn, N.
     pub normal_forces: Vec<f64>,
-    /// Whether the point lies in S.
+    /// Whether the point is proven to lie in S (false also for an
+    /// undecided point, counted in [`Grid::undecided`]).
     pub stable: bool,
     /// Witness friction forces (F_xi, F_yi) in the plane frame, N, for
     /// stable points (when the grid has at most 10⁴ points).
@@ -32,8 +33,17 @@ pub struct Grid {
     pub points: usize,
     /// Of which stable.
     pub stable: usize,
+    /// Of which undecided (the cone only: between the bracketing pyramids,
+    /// with neither a re-checked witness nor a separating direction); PS is
+    /// then unknown, bracketed by `stable` and `stable + undecided`.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub undecided: usize,
     /// Every grid point in V_N, in lexicographic order of the coordinates.
     pub nodes: Vec<GridPoint>,
+}
+
+fn is_zero(n: &usize) -> bool {
+    *n == 0
 }
 
 /// Largest number of grid points searched.
@@ -93,10 +103,11 @@ pub(super) fn grid(
         }
     }
     let witnesses = nodes.len() <= 10_000;
+    let undecided = nodes.iter().filter(|n| n.2.is_none()).count();
     let nodes: Vec<GridPoint> = nodes
         .into_iter()
         .map(|(f, fz, stable)| {
-            let tangential = (stable && witnesses)
+            let tangential = (stable == Some(true) && witnesses)
                 .then(|| tangential_witness(g, base.model, &fz))
                 .flatten()
                 .map(|lam| {
@@ -111,21 +122,36 @@ pub(super) fn grid(
             GridPoint {
                 coordinates: g.newtons(&f),
                 normal_forces: g.newtons(&fz),
-                stable,
+                stable: stable == Some(true),
                 tangential,
             }
         })
         .collect();
     let points = nodes.len();
     let stable = nodes.iter().filter(|n| n.stable).count();
-    let value = (points > 0).then(|| 100.0 * stable as f64 / points as f64);
+    let pct = |n: usize| 100.0 * n as f64 / points as f64;
+    let (value, interval, unknown) = match undecided {
+        0 => ((points > 0).then(|| pct(stable)), None, None),
+        u => (
+            None,
+            Some([pct(stable), pct(stable + u)]),
+            Some(format!(
+                "{u} of {points} grid points stayed undecided (between the cone's bracketing pyramids, the tangential SOCP gave no re-checked witness or separating direction): PS lies in [{:.2}, {:.2}] %",
+                pct(stable),
+                pct(stable + u)
+            )),
+        ),
+    };
     Ok(Percentage {
         value,
+        interval,
+        unknown,
         potentially_stable: stable > 0,
         grid: Some(Grid {
             hs,
             points,
             stable,
+            undecided,
             nodes,
         }),
         ..base

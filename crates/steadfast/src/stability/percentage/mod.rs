@@ -210,6 +210,9 @@ pub enum Measure {
     Degenerate,
 }
 
+/// Why a cone's PS on a zero-volume V_N is unknown.
+pub(super) const UNDECIDED_CONE: &str = "a point of V_N lies between the cone's bracketing pyramids, and the tangential SOCP gave neither a re-checked witness nor a re-checked separating direction";
+
 /// A contact index as people number it, 1 … n_c.
 pub(super) fn one_based_index<S: serde::Serializer>(
     i: &usize,
@@ -389,7 +392,13 @@ pub(crate) fn percentage_stability_tuned(
             })
         }
         Extent::Point(p) => {
-            let stable = Membership::new(&g, model).contains(&g, &p);
+            let Some(stable) = Membership::new(&g, model).contains(&g, &p) else {
+                return Ok(Percentage {
+                    unknown: Some(UNDECIDED_CONE.into()),
+                    measure: Measure::Point,
+                    ..base
+                });
+            };
             let v = if stable { 100.0 } else { 0.0 };
             return Ok(Percentage {
                 value: Some(v),

@@ -229,7 +229,7 @@ fn finish(base: Percentage, interval: [f64; 2], s: Samples) -> Percentage {
     let value = 100.0 * s.stable as f64 / s.samples as f64;
     let unknown = (s.undecided > 0).then(|| {
         format!(
-            "{} of {} samples stayed undecided (the tangential LP gave no re-checked witness): PS lies in [{:.2}, {:.2}] % at 95 %",
+            "{} of {} samples stayed undecided (the tangential LP gave neither a re-checked witness nor a re-checked separating direction): PS lies in [{:.2}, {:.2}] % at 95 %",
             s.undecided, s.samples, interval[0], interval[1]
         )
     });
