@@ -281,7 +281,8 @@ class Report:
     @property
     def guaranteed(self) -> Optional[bool]:
         g = self.data["guaranteed"]
-        return None if g is None else bool(g["verdict"])
+        # None also when it is unknown (no proof either way).
+        return None if g is None or "unknown" in g else bool(g["verdict"])
 
     @property
     def reaction(self) -> np.ndarray:

@@ -338,6 +338,8 @@ fn guaranteed_line(g: &Guaranteed) -> String {
                 g.vertices_checked
             ),
         }
+    } else if let Some(why) = &g.unknown {
+        format!("unknown: {why}")
     } else if g.valid_normal_forces_empty {
         "no: V_N is empty, the body tips".into()
     } else if let Some(c) = &g.counterexample {

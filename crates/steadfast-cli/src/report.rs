@@ -523,7 +523,11 @@ fn percentage_section(out: &StaticReport, region: Option<&str>) -> String {
         ],
         vec![
             "guaranteed stable (PS = 100 %)".into(),
-            if g.verdict { "yes" } else { "no" }.into(),
+            match (g.verdict, &g.unknown) {
+                (true, _) => "yes".into(),
+                (false, Some(why)) => format!("unknown: {why}"),
+                (false, None) => "no".into(),
+            },
         ],
     ];
     if let Some(c) = &g.counterexample {

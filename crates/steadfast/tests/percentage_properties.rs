@@ -348,7 +348,8 @@ proptest! {
         if g.verdict {
             prop_assert!(v > 100.0 - 1e-6, "guaranteed but PS = {v}");
         } else {
-            let tiny = g.counterexample.as_ref().and_then(|c| c.shortfall).is_some_and(|s| s < 1e-6);
+            let tiny = g.unknown.is_some()
+                || g.counterexample.as_ref().and_then(|c| c.shortfall).is_some_and(|s| s < 1e-6);
             prop_assert!(v < 100.0 - 1e-12 || tiny, "not guaranteed but PS = {v}: {g:?}");
         }
     }

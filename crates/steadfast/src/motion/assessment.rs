@@ -200,9 +200,10 @@ impl InstantAssessor for Complete {
             };
         }
         let pct = percentage_stability(problem, reaction, &self.options);
+        // Unknown (no proof either way) counts as not computed.
         let guaranteed = guaranteed_stability(problem, reaction)
             .ok()
-            .map(|g| g.verdict);
+            .and_then(|g| g.unknown.is_none().then_some(g.verdict));
         let (percentage, stable_set_empty) = match &pct {
             Ok(p) => (p.value, Some(!p.potentially_stable)),
             Err(_) => (None, None),

@@ -58,6 +58,13 @@ pub struct Guaranteed {
     /// How it was decided; with [`GuaranteedMethod::FacetLps`],
     /// `vertices_checked` counts the LPs solved (each minimum is a vertex).
     pub method: GuaranteedMethod,
+    /// Why the answer is unknown, when no vertex failed with evidence but
+    /// some (the cone only: between the bracketing pyramids) got neither
+    /// re-checked forces nor a re-checked separating direction. `verdict`
+    /// is then false, since a guarantee needs proof, and there is no
+    /// counterexample.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub unknown: Option<String>,
 }
 
 /// The method of [`guaranteed_stability`] (see the module docs).
@@ -83,9 +90,8 @@ pub struct Counterexample {
     /// A unit direction a in (F_x, F_y, M_z/L) with |a·w_t| > Σ_i F_zi h_i(a),
     /// h_i the support of contact i's friction polygon (the disc for the
     /// cone: a violated facet of the outer pyramid, or the SOCP's Farkas
-    /// direction, re-checked). `None` only for the cone when the SOCP gave
-    /// neither forces nor such a direction: the vertex is then counted as
-    /// a failure, since a guarantee needs proof.
+    /// direction, re-checked). Always given by this version; an `Option`
+    /// for the serialised form's sake.
     pub direction: Option<[f64; 3]>,
     /// |a·w_t| − Σ_i F_zi h_i(a), N: how far the tangential load is beyond
     /// what friction can supply along a.
@@ -377,6 +383,16 @@ fn keep(g: &GroundProblem, model: FrictionModel, t: Table) {
 
 /// [`GuaranteedMethod::Vertices`].
 fn by_vertices(g: &GroundProblem, model: FrictionModel) -> Guaranteed {
+    by_vertices_with(g, model, |fz| tangential_decision(g, model, fz))
+}
+
+/// [`by_vertices`] with the cone's tangential decision given (a test
+/// replaces the solver's).
+fn by_vertices_with(
+    g: &GroundProblem,
+    model: FrictionModel,
+    mut decide: impl FnMut(&[f64]) -> Option<Tangential>,
+) -> Guaranteed {
     let models = match model {
         FrictionModel::Cone => (
             FrictionModel::Pyramid { faces: CONE_FACES },
@@ -389,6 +405,7 @@ fn by_vertices(g: &GroundProblem, model: FrictionModel) -> Guaranteed {
     let w = g.wt;
     let mut checked = 0usize;
     let mut failure: Option<Counterexample> = None;
+    let mut undecided = 0usize;
     for_each_vertex_by_angle(g, |v| {
         checked += 1;
         let Some((m, a)) = gens.violation(&v, w) else {
@@ -396,32 +413,35 @@ fn by_vertices(g: &GroundProblem, model: FrictionModel) -> Guaranteed {
         };
         let full = || v.dense(g.len());
         let fail = match &mut outer {
-            None => Some((Some(a), Some(-m * g.scale))),
+            None => Some((a, m)),
             Some(o) => {
                 // The outer polygon contains the cone's disc, so its
                 // violated normal separates the cone's load too.
                 if let Some((mo, ao)) = o.violation(&v, w) {
-                    Some((Some(ao), Some(-mo * g.scale)))
+                    Some((ao, mo))
                 } else {
-                    match tangential_decision(g, model, &full()) {
+                    match decide(&full()) {
                         Some(Tangential::Held) => None,
-                        Some(Tangential::Separated { a, by }) => {
-                            Some((Some(a), Some(by * g.scale)))
+                        Some(Tangential::Separated { a, by }) => Some((a, -by)),
+                        // Neither: the search goes on, for a vertex that
+                        // fails with evidence.
+                        None => {
+                            undecided += 1;
+                            return true;
                         }
-                        // Never a guarantee without proof.
-                        None => Some((None, None)),
                     }
                 }
             }
         };
         match fail {
             None => true,
-            Some((direction, shortfall)) => {
+            // `m`: the (negative) margin along `a`, scaled units.
+            Some((a, m)) => {
                 failure = Some(Counterexample {
                     normal_forces: g.newtons(&full()),
                     support: v.support,
-                    direction,
-                    shortfall,
+                    direction: Some(a),
+                    shortfall: Some(-m * g.scale),
                 });
                 false
             }
@@ -431,12 +451,18 @@ fn by_vertices(g: &GroundProblem, model: FrictionModel) -> Guaranteed {
     if let (Some(m), Some(o)) = (models.1, outer) {
         keep(g, m, o);
     }
+    let unknown = (failure.is_none() && undecided > 0).then(|| {
+        format!(
+            "{undecided} of the {checked} vertices of V_N lie between the cone's bracketing pyramids, and the tangential SOCP gave neither re-checked forces nor a re-checked separating direction there"
+        )
+    });
     Guaranteed {
-        verdict: checked > 0 && failure.is_none(),
+        verdict: checked > 0 && failure.is_none() && unknown.is_none(),
         counterexample: failure,
         vertices_checked: checked,
         valid_normal_forces_empty: checked == 0,
         method: GuaranteedMethod::Vertices,
+        unknown,
     }
 }
 
@@ -444,8 +470,77 @@ fn by_vertices(g: &GroundProblem, model: FrictionModel) -> Guaranteed {
 mod tests {
     use super::*;
     use crate::contact::{Contact, ContactSet};
+    use crate::loads::GroundReaction;
     use rand::rngs::StdRng;
     use rand::{Rng, SeedableRng};
+
+    /// A cone vertex that the tangential problem leaves undecided is no
+    /// counterexample: the search goes on, a vertex that fails with
+    /// evidence still makes the answer "no", and without one the answer is
+    /// unknown (verdict false, no counterexample), never "yes".
+    #[test]
+    fn an_undecided_cone_vertex_makes_the_answer_unknown_not_no() {
+        let mut rng = StdRng::seed_from_u64(0x0dd);
+        let (mut unknown, mut still_no, mut reached) = (0, 0, 0);
+        for _ in 0..4000 {
+            let n = rng.random_range(4..=7);
+            let contacts: Vec<Contact> = (0..n)
+                .map(|_| {
+                    Contact::ground([
+                        rng.random_range(0.0..0.05),
+                        rng.random_range(0.0..0.05),
+                        0.0,
+                    ])
+                })
+                .collect();
+            let Ok(set) = ContactSet::new(&contacts, rng.random_range(0.1..1.0)) else {
+                continue;
+            };
+            let pr = ContactProblem::new(set, FrictionModel::Cone)
+                .with_origin([0.0; 3])
+                .unwrap();
+            let c = pr.pivot();
+            let s = rng.random_range(0.0..0.5);
+            let r = GroundReaction::new(
+                [
+                    s * rng.random_range(-1.0..1.0),
+                    s * rng.random_range(-1.0..1.0),
+                    1.0,
+                ],
+                [c[1], -c[0], 0.02 * s * rng.random_range(-1.0..1.0)],
+            )
+            .unwrap();
+            let g = GroundProblem::new(&pr, &r).unwrap();
+            let real = by_vertices(&g, FrictionModel::Cone);
+            // Every vertex that reaches the SOCP stays undecided.
+            let mut calls = 0;
+            let none = by_vertices_with(&g, FrictionModel::Cone, |_| {
+                calls += 1;
+                None
+            });
+            if calls == 0 {
+                assert_eq!(none, real);
+                continue;
+            }
+            reached += 1;
+            assert!(!none.verdict);
+            match &none.counterexample {
+                Some(ce) => {
+                    // Found by the outer pyramid's table, with evidence.
+                    assert!(none.unknown.is_none() && ce.direction.is_some());
+                    still_no += 1;
+                }
+                None => {
+                    assert!(none.unknown.is_some(), "{none:?}");
+                    unknown += 1;
+                }
+            }
+        }
+        assert!(
+            reached > 20 && unknown > 5 && still_no > 5,
+            "{reached} {unknown} {still_no}"
+        );
+    }
 
     /// The table and the on-the-spot normals give the same first violation,
     /// bit for bit, at every vertex of random instances (the untabulated

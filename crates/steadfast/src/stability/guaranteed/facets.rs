@@ -69,6 +69,7 @@ pub(super) fn guaranteed(g: &GroundProblem, model: FrictionModel) -> Option<Guar
         vertices_checked: checked,
         valid_normal_forces_empty: empty,
         method: GuaranteedMethod::FacetLps,
+        unknown: None,
     };
     let counterexample = |v: &Vertex, a: [f64; 3], shortfall: Option<f64>| {
         let mut f = vec![0.0; g.len()];
