@@ -9,6 +9,9 @@
 //! samples (every pair brackets the cone itself, so the answer does not
 //! depend on which one settles it).
 
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::OnceLock;
+
 use crate::contact::FrictionModel;
 use crate::polytope::stable_set::facet_normals;
 use crate::polytope::tangential::tangential_membership;
@@ -104,22 +107,52 @@ const NECESSARY_ENTRIES: usize = 1 << 19;
 /// [`MAX_TABLE_ENTRIES`]: the facet table where it fits, else per sample the
 /// tangential problem (4.9) on the sample's F_z, whose answer is certain or
 /// left undecided.
-#[derive(Clone, Debug)]
+#[derive(Debug)]
 pub(crate) enum Decider {
     /// No tangential load (w_t = 0): λ = 0 balances (4.9) for every
     /// F_z ≥ 0, so every point of V_N is in S, and no sample needs its F_z.
     Free,
     /// The exact table of [`Membership`].
     Table(Membership),
-    /// Per sample: for the cone, the coarsest bracket's tables where they
-    /// fit (either settles F_z); some facet rows of S, each a necessary
-    /// condition (a failed row proves F_z ∉ S); else the tangential LP's
-    /// witness, re-checked; else undecided.
+    /// Per sample: for the cone, the coarse brackets' tables that fit,
+    /// coarsest first (either table of a pair settles F_z; the finer ones
+    /// are built once [`LAZY_AFTER`] samples got past the coarsest, since
+    /// their tables cost more than that many SOCPs); some facet rows of S,
+    /// each a necessary condition (a failed row proves F_z ∉ S); else the
+    /// tangential LP's witness or separating direction, re-checked; else
+    /// undecided.
     Lp {
         model: FrictionModel,
         bracket: Option<Box<(StableSet, StableSet)>>,
+        finer: Finer,
         necessary: StableSet,
     },
+}
+
+/// Samples that get past the coarsest bracket before the finer ones that
+/// fit are built.
+const LAZY_AFTER: usize = 256;
+
+/// The finer coarse brackets of the LP path, built on demand.
+#[derive(Debug, Default)]
+pub(crate) struct Finer {
+    /// Their faces (those whose tables fit).
+    faces: Vec<usize>,
+    /// Samples that got past the eager brackets so far.
+    reached: AtomicUsize,
+    pairs: OnceLock<Vec<(StableSet, StableSet)>>,
+}
+
+impl Finer {
+    /// The pairs to try for one more sample: none until [`LAZY_AFTER`]
+    /// samples asked.
+    fn pairs(&self, g: &GroundProblem) -> &[(StableSet, StableSet)] {
+        if self.faces.is_empty() || self.reached.fetch_add(1, Ordering::Relaxed) < LAZY_AFTER {
+            return &[];
+        }
+        self.pairs
+            .get_or_init(|| self.faces.iter().map(|&n| bracket(g, n)).collect())
+    }
 }
 
 /// An upper bound of the facet table's entries for `model`, without
@@ -174,14 +207,28 @@ impl Decider {
             .chain([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
             .collect();
         let necessary = StableSet::with_normals(g, rows_model, facet_normals(&dirs));
-        let coarsest = COARSE_FACES[0];
-        let bracket = (model == FrictionModel::Cone
-            && table_entries(g, FrictionModel::Pyramid { faces: coarsest }).saturating_mul(2)
-                <= max_entries)
-            .then(|| Box::new(bracket(g, coarsest)));
+        // The coarse pairs while their tables together fit: each finer one
+        // settles about a quarter of the samples the one before left.
+        let mut coarsest = None;
+        let mut finer = Finer::default();
+        let mut entries = 0usize;
+        for faces in COARSE_FACES {
+            entries = entries.saturating_add(
+                table_entries(g, FrictionModel::Pyramid { faces }).saturating_mul(2),
+            );
+            if model != FrictionModel::Cone || entries > max_entries {
+                break;
+            }
+            if coarsest.is_none() {
+                coarsest = Some(Box::new(bracket(g, faces)));
+            } else {
+                finer.faces.push(faces);
+            }
+        }
         Decider::Lp {
             model,
-            bracket,
+            bracket: coarsest,
+            finer,
             necessary,
         }
     }
@@ -192,8 +239,9 @@ impl Decider {
         matches!(self, Decider::Free).then_some(true)
     }
 
-    /// Whether F_z (scaled) ∈ S: `None` when undecided (the LP found no
-    /// witness that survives its re-check, and no row rules F_z out).
+    /// Whether F_z (scaled) ∈ S: `None` when undecided (the LP found
+    /// neither a witness nor a separating direction that survives its
+    /// re-check, and no row rules F_z out).
     pub(crate) fn decide(&self, g: &GroundProblem, fz: &[f64]) -> Option<bool> {
         match self {
             Decider::Free => Some(true),
@@ -201,13 +249,26 @@ impl Decider {
             Decider::Lp {
                 model,
                 bracket,
+                finer,
                 necessary,
             } => {
-                if let Some(b) = bracket {
-                    if b.0.contains(fz, MEMBER_TOL) {
+                let finer = match bracket.as_deref() {
+                    None => &[],
+                    Some((inner, outer)) => {
+                        if inner.contains(fz, MEMBER_TOL) {
+                            return Some(true);
+                        }
+                        if !outer.contains(fz, MEMBER_TOL) {
+                            return Some(false);
+                        }
+                        finer.pairs(g)
+                    }
+                };
+                for (inner, outer) in finer {
+                    if inner.contains(fz, MEMBER_TOL) {
                         return Some(true);
                     }
-                    if !b.1.contains(fz, MEMBER_TOL) {
+                    if !outer.contains(fz, MEMBER_TOL) {
                         return Some(false);
                     }
                 }
@@ -308,9 +369,10 @@ mod tests {
         );
     }
 
-    /// Past the table cap the cone keeps its coarsest bracket where it
-    /// fits: every answer it gives is the exact table's, and it leaves no
-    /// more samples undecided than the rows and the SOCP alone.
+    /// Past the table cap the cone keeps the coarse brackets that fit (the
+    /// N = 8 pair alone, or with the N = 16 one): every answer it gives is
+    /// the exact table's, and it leaves no more samples undecided than the
+    /// rows and the SOCP alone.
     #[test]
     fn the_lp_path_with_the_coarse_bracket_agrees_with_the_table() {
         let mut rng = StdRng::seed_from_u64(0x1b5a);
@@ -319,23 +381,27 @@ mod tests {
             let Some((n, g)) = cone_instance(&mut rng, 6, 0.05) else {
                 continue;
             };
-            let cap = table_entries(
-                &g,
-                FrictionModel::Pyramid {
-                    faces: COARSE_FACES[0],
-                },
-            ) * 2;
+            let pair = |faces| table_entries(&g, FrictionModel::Pyramid { faces }) * 2;
+            let both = rng.random_bool(0.5);
+            let cap = pair(COARSE_FACES[0]) + if both { pair(COARSE_FACES[1]) } else { 0 };
             let d = Decider::new(&g, FrictionModel::Cone, cap);
             let Decider::Lp {
-                necessary, bracket, ..
+                necessary,
+                bracket,
+                finer,
+                ..
             } = &d
             else {
                 panic!("the table fits under {cap} entries")
             };
             assert!(bracket.is_some());
+            assert_eq!(finer.faces.len(), usize::from(both));
+            // The finer pairs join in, as they do after LAZY_AFTER samples.
+            finer.reached.store(LAZY_AFTER, Ordering::Relaxed);
             let plain = Decider::Lp {
                 model: FrictionModel::Cone,
                 bracket: None,
+                finer: Finer::default(),
                 necessary: necessary.clone(),
             };
             let exact = Membership::new(&g, FrictionModel::Cone);
