@@ -14,6 +14,28 @@ impl Conic {
         self.push_friction_slack(model, mu, v, None);
     }
 
+    /// Friction constraints of one contact whose normal force is fixed:
+    /// its tangential force (λ₁, λ₂) sits at variables v, v+1 and `cap` is
+    /// μ·λₙ (> 0; a contact with none carries no friction and gets no
+    /// variables, since a cone's apex stalls interior-point methods).
+    pub(crate) fn push_tangential_friction(&mut self, model: FrictionModel, cap: f64, v: usize) {
+        match model {
+            // (μλₙ, λ₁, λ₂) in the second-order cone.
+            FrictionModel::Cone => self.soc.push([
+                (Vec::new(), cap),
+                (vec![(v, -1.0)], 0.0),
+                (vec![(v + 1, -1.0)], 0.0),
+            ]),
+            _ => {
+                let c = cap * model.apothem();
+                for a in model.facet_normals() {
+                    // a·λₜ ≤ μ·c·λₙ
+                    self.nonneg.push((vec![(v, a[0]), (v + 1, a[1])], c));
+                }
+            }
+        }
+    }
+
     /// As [`Conic::push_friction`], each constraint tightened by the slack
     /// variable `t` (when given): λₙ ≥ t, a·λₜ ≤ μcλₙ − t, ‖λₜ‖ ≤ μλₙ − t.
     pub(crate) fn push_friction_slack(

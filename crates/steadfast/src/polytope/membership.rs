@@ -35,6 +35,18 @@ fn bracket(g: &GroundProblem, faces: usize) -> (StableSet, StableSet) {
     )
 }
 
+/// What a bracketing pair (inner, outer) settles: inside the inner
+/// pyramid's S is inside the cone's, outside the outer one's is outside.
+fn settled(inner: &StableSet, outer: &StableSet, fz: &[f64]) -> Option<bool> {
+    if inner.contains(fz, MEMBER_TOL) {
+        Some(true)
+    } else if !outer.contains(fz, MEMBER_TOL) {
+        Some(false)
+    } else {
+        None
+    }
+}
+
 /// A membership test for S under one friction model.
 #[derive(Clone, Debug)]
 pub(crate) enum Membership {
@@ -72,23 +84,11 @@ impl Membership {
                 coarse,
                 inner,
                 outer,
-            } => {
-                for (inner, outer) in coarse {
-                    if inner.contains(fz, MEMBER_TOL) {
-                        return Some(true);
-                    }
-                    if !outer.contains(fz, MEMBER_TOL) {
-                        return Some(false);
-                    }
-                }
-                if inner.contains(fz, MEMBER_TOL) {
-                    Some(true)
-                } else if !outer.contains(fz, MEMBER_TOL) {
-                    Some(false)
-                } else {
-                    tangential_membership(g, FrictionModel::Cone, fz)
-                }
-            }
+            } => coarse
+                .iter()
+                .find_map(|(i, o)| settled(i, o, fz))
+                .or_else(|| settled(inner, outer, fz))
+                .or_else(|| tangential_membership(g, FrictionModel::Cone, fz)),
         }
     }
 }
@@ -252,24 +252,12 @@ impl Decider {
                 finer,
                 necessary,
             } => {
-                let finer = match bracket.as_deref() {
-                    None => &[],
-                    Some((inner, outer)) => {
-                        if inner.contains(fz, MEMBER_TOL) {
-                            return Some(true);
-                        }
-                        if !outer.contains(fz, MEMBER_TOL) {
-                            return Some(false);
-                        }
-                        finer.pairs(g)
-                    }
-                };
-                for (inner, outer) in finer {
-                    if inner.contains(fz, MEMBER_TOL) {
-                        return Some(true);
-                    }
-                    if !outer.contains(fz, MEMBER_TOL) {
-                        return Some(false);
+                if let Some((inner, outer)) = bracket.as_deref() {
+                    // The finer pairs only once this one left F_z open.
+                    let by_brackets = settled(inner, outer, fz)
+                        .or_else(|| finer.pairs(g).iter().find_map(|(i, o)| settled(i, o, fz)));
+                    if by_brackets.is_some() {
+                        return by_brackets;
                     }
                 }
                 if !necessary.contains(fz, MEMBER_TOL) {
@@ -283,7 +271,7 @@ impl Decider {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::contact::{Contact, ContactProblem, ContactSet};
     use crate::loads::GroundReaction;
@@ -294,7 +282,11 @@ mod tests {
     /// A cone problem on `lo..=12` random ground contacts under a load with
     /// a tangential part of size `s_lo..0.5` per unit F_z (`None`: rejected
     /// as input), with its contact count.
-    fn cone_instance(rng: &mut StdRng, lo: usize, s_lo: f64) -> Option<(usize, GroundProblem)> {
+    pub(crate) fn cone_instance(
+        rng: &mut StdRng,
+        lo: usize,
+        s_lo: f64,
+    ) -> Option<(usize, GroundProblem)> {
         let n = rng.random_range(lo..=12);
         let contacts: Vec<Contact> = (0..n)
             .map(|_| {
@@ -320,6 +312,21 @@ mod tests {
         )
         .unwrap();
         Some((n, GroundProblem::new(&p, &r).ok()?))
+    }
+
+    /// The largest scale of w_t that the rows of `s` allow with normal
+    /// forces `fz`, and the normal of the row that binds there.
+    fn reach(s: &StableSet, fz: &[f64]) -> (f64, [f64; 3]) {
+        s.halfspaces()
+            .zip(&s.normals)
+            .fold((f64::INFINITY, [0.0; 3]), |(t, b), ((h, r), a)| {
+                let supply: f64 = h.iter().zip(fz).map(|(h, f)| h * f).sum();
+                if r > 0.0 && supply / r < t {
+                    (supply / r, *a)
+                } else {
+                    (t, b)
+                }
+            })
     }
 
     /// A random distribution of as much normal force as the load's F_z.
@@ -444,19 +451,7 @@ mod tests {
             let (inner, _) = bracket(&g, CONE_FACES);
             for _ in 0..10 {
                 let fz = distribution(&mut rng, &g, n);
-                // The binding row of the inner set: the largest scale of
-                // w_t it allows, and its normal.
-                let (t, binding) = inner.halfspaces().zip(&inner.normals).fold(
-                    (f64::INFINITY, [0.0; 3]),
-                    |(t, b), ((h, r), a)| {
-                        let supply: f64 = h.iter().zip(&fz).map(|(h, f)| h * f).sum();
-                        if r > 0.0 && supply / r < t {
-                            (supply / r, *a)
-                        } else {
-                            (t, b)
-                        }
-                    },
-                );
+                let (t, binding) = reach(&inner, &fz);
                 if !t.is_finite() {
                     continue;
                 }
@@ -497,20 +492,9 @@ mod tests {
             }
             let w0 = g.wt;
             let (inner, outer) = bracket(&g, CONE_FACES);
-            // Largest scale of w_t that a set's rows allow for fz.
-            let reach = |s: &StableSet, fz: &[f64]| {
-                s.halfspaces().fold(f64::INFINITY, |t, (h, r)| {
-                    let supply: f64 = h.iter().zip(fz).map(|(h, f)| h * f).sum();
-                    if r > 0.0 {
-                        t.min(supply / r)
-                    } else {
-                        t
-                    }
-                })
-            };
             for _ in 0..5 {
                 let fz = distribution(&mut rng, &g, n);
-                let (lo, hi) = (reach(&inner, &fz), reach(&outer, &fz));
+                let (lo, hi) = (reach(&inner, &fz).0, reach(&outer, &fz).0);
                 if !(lo.is_finite() && hi > lo * 1.000_01) {
                     continue;
                 }

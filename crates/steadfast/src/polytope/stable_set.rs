@@ -62,6 +62,22 @@ fn unit(a: [f64; 3], scale: f64) -> Option<[f64; 3]> {
     (n > 1e-10 * scale).then(|| a.map(|x| x / n))
 }
 
+/// Every contact's zonotope generators under `model`.
+fn generators(g: &GroundProblem, model: FrictionModel) -> Vec<Vec<[f64; 3]>> {
+    (0..g.len()).map(|i| g.generators(i, model)).collect()
+}
+
+/// h_i(a) = μ_i Σ_j |a·d_ij| for every normal a (rows) and contact i.
+fn supports(g: &GroundProblem, gens: &[Vec<[f64; 3]>], normals: &[[f64; 3]]) -> Vec<f64> {
+    let mut h = Vec::with_capacity(normals.len() * gens.len());
+    for a in normals {
+        for (i, gi) in gens.iter().enumerate() {
+            h.push(g.mu[i] * gi.iter().map(|d| dot(*a, *d).abs()).sum::<f64>());
+        }
+    }
+    h
+}
+
 /// Facet normals of every zonotope spanned by (subsets of) `dirs`:
 /// deduplicated unit cross products of all pairs.
 pub(crate) fn facet_normals(dirs: &[[f64; 3]]) -> Vec<[f64; 3]> {
@@ -103,25 +119,16 @@ impl StableSet {
                 .map(|(normals, h)| (normals.clone(), h.clone()))
         });
         if let Some((normals, h)) = cached {
-            let rhs = normals.iter().map(|a| dot(*a, g.wt).abs()).collect();
-            return Some(Self {
-                nc: g.len(),
-                h,
-                rhs,
-                normals,
-            });
+            return Some(Self::from_rows(g, normals, h));
         }
-        let nc = g.len();
-        let gens: Vec<Vec<[f64; 3]>> = (0..nc).map(|i| g.generators(i, model)).collect();
+        let gens = generators(g, model);
         let all: Vec<[f64; 3]> = gens.iter().flatten().copied().collect();
-        let s = Self::with_normals(g, model, facet_normals(&all));
-        if s.h.len() <= CACHED_MAX {
-            ROWS.with(|c| {
-                c.borrow_mut()
-                    .put(g, model, (s.normals.clone(), s.h.clone()))
-            });
+        let normals = facet_normals(&all);
+        let h = supports(g, &gens, &normals);
+        if h.len() <= CACHED_MAX {
+            ROWS.with(|c| c.borrow_mut().put(g, model, (normals.clone(), h.clone())));
         }
-        Some(s)
+        Some(Self::from_rows(g, normals, h))
     }
 
     /// The rows of S for the facet normals `normals` only: each is a
@@ -132,20 +139,17 @@ impl StableSet {
         model: FrictionModel,
         normals: Vec<[f64; 3]>,
     ) -> Self {
-        let nc = g.len();
-        let gens: Vec<Vec<[f64; 3]>> = (0..nc).map(|i| g.generators(i, model)).collect();
-        let mut h = Vec::with_capacity(normals.len() * nc);
-        let mut rhs = Vec::with_capacity(normals.len());
-        for a in &normals {
-            for (i, gi) in gens.iter().enumerate() {
-                h.push(g.mu[i] * gi.iter().map(|d| dot(*a, *d).abs()).sum::<f64>());
-            }
-            rhs.push(dot(*a, g.wt).abs());
-        }
+        let h = supports(g, &generators(g, model), &normals);
+        Self::from_rows(g, normals, h)
+    }
+
+    /// S from its normals and supports; the right-hand sides |a·w_t| are
+    /// the load's.
+    fn from_rows(g: &GroundProblem, normals: Vec<[f64; 3]>, h: Vec<f64>) -> Self {
         Self {
-            nc,
+            nc: g.len(),
             h,
-            rhs,
+            rhs: normals.iter().map(|a| dot(*a, g.wt).abs()).collect(),
             normals,
         }
     }

@@ -154,25 +154,8 @@ fn solve(g: &GroundProblem, model: FrictionModel, fz: &[f64], w: [f64; 3]) -> Op
         }
         lp.zero.push((coeffs, *w));
     }
-    let facets = model.facet_normals(); // empty for the cone
     for (v, &i) in active.iter().enumerate() {
-        let cap = g.mu[i] * fz[i];
-        if facets.is_empty() {
-            // (μF_z, λ₁, λ₂) in the second-order cone.
-            lp.soc.push([
-                (Vec::new(), cap),
-                (vec![(2 * v, -1.0)], 0.0),
-                (vec![(2 * v + 1, -1.0)], 0.0),
-            ]);
-        } else {
-            // a·λ ≤ μ·apothem·F_z per facet.
-            for a in &facets {
-                lp.nonneg.push((
-                    vec![(2 * v, a[0]), (2 * v + 1, a[1])],
-                    cap * model.apothem(),
-                ));
-            }
-        }
+        lp.push_tangential_friction(model, g.mu[i] * fz[i], 2 * v);
     }
     let sol = lp.solve(true).ok()?;
     use clarabel::solver::SolverStatus as S;

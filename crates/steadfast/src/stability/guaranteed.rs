@@ -235,9 +235,10 @@ impl Table {
     }
 
     /// The first of the vertex's facet normals a (unit) with
-    /// Σ F h(a) − |a·w_t| < −`MEMBER_TOL` (w_t the scaled tangential load), in the fixed order: the pair
-    /// normals of (i, j), (i, k), (j, k), then the own normals of i, j, k
-    /// (i < j < k the basis); with that margin. `None`: the vertex is in S.
+    /// Σ F h(a) − |a·w_t| < −`MEMBER_TOL` (w_t the scaled tangential load),
+    /// in the fixed order: the pair normals of (i, j), (i, k), (j, k), then
+    /// the own normals of i, j, k (i < j < k the basis); with that margin.
+    /// `None`: the vertex is in S.
     ///
     /// A pair normal's margin is at least F_p h_p + F_q h_q − |a·w_t| (the
     /// third term F_r h_r is ≥ 0, and adding it cannot round the sum
@@ -471,6 +472,7 @@ mod tests {
     use super::*;
     use crate::contact::{Contact, ContactSet};
     use crate::loads::GroundReaction;
+    use crate::polytope::membership::tests::cone_instance;
     use rand::rngs::StdRng;
     use rand::{Rng, SeedableRng};
 
@@ -483,34 +485,9 @@ mod tests {
         let mut rng = StdRng::seed_from_u64(0x0dd);
         let (mut unknown, mut still_no, mut reached) = (0, 0, 0);
         for _ in 0..4000 {
-            let n = rng.random_range(4..=7);
-            let contacts: Vec<Contact> = (0..n)
-                .map(|_| {
-                    Contact::ground([
-                        rng.random_range(0.0..0.05),
-                        rng.random_range(0.0..0.05),
-                        0.0,
-                    ])
-                })
-                .collect();
-            let Ok(set) = ContactSet::new(&contacts, rng.random_range(0.1..1.0)) else {
+            let Some((_, g)) = cone_instance(&mut rng, 4, 0.0) else {
                 continue;
             };
-            let pr = ContactProblem::new(set, FrictionModel::Cone)
-                .with_origin([0.0; 3])
-                .unwrap();
-            let c = pr.pivot();
-            let s = rng.random_range(0.0..0.5);
-            let r = GroundReaction::new(
-                [
-                    s * rng.random_range(-1.0..1.0),
-                    s * rng.random_range(-1.0..1.0),
-                    1.0,
-                ],
-                [c[1], -c[0], 0.02 * s * rng.random_range(-1.0..1.0)],
-            )
-            .unwrap();
-            let g = GroundProblem::new(&pr, &r).unwrap();
             let real = by_vertices(&g, FrictionModel::Cone);
             // Every vertex that reaches the SOCP stays undecided.
             let mut calls = 0;
@@ -540,6 +517,44 @@ mod tests {
             reached > 20 && unknown > 5 && still_no > 5,
             "{reached} {unknown} {still_no}"
         );
+    }
+
+    /// The cone's counterexamples carry a direction that re-checks with the
+    /// disc's own support, computed here apart from the library's:
+    /// |a·w_t| − Σ_i F_zi μ_i ‖(B_i R_i)ᵀa‖ is positive and at least the
+    /// shortfall (per load scale), on random cone instances whose vertices
+    /// fail between the bracketing pyramids or outside both.
+    #[test]
+    fn cone_counterexamples_separate_with_the_disc_support() {
+        let mut rng = StdRng::seed_from_u64(0xd15c);
+        let mut checked = 0;
+        for _ in 0..400 {
+            let Some((_, g)) = cone_instance(&mut rng, 4, 0.0) else {
+                continue;
+            };
+            let Some(ce) = by_vertices(&g, FrictionModel::Cone).counterexample else {
+                continue;
+            };
+            let a = ce.direction.expect("a re-checked direction");
+            let w = g.tangential_load();
+            let dot = |u: [f64; 3]| u[0] * a[0] + u[1] * a[1] + u[2] * a[2];
+            let supply: f64 = (0..g.len())
+                .map(|i| {
+                    let u = [
+                        dot(g.tangential_wrench(i, [1.0, 0.0])),
+                        dot(g.tangential_wrench(i, [0.0, 1.0])),
+                    ];
+                    ce.normal_forces[i] / g.scale() * g.mu(i) * u[0].hypot(u[1])
+                })
+                .sum();
+            let gap = dot(w).abs() - supply;
+            assert!(gap > 0.0, "{ce:?}: {gap}");
+            let shortfall = ce.shortfall.expect("a shortfall") / g.scale();
+            // The outer polygon's shortfall is at most the disc's.
+            assert!(shortfall <= gap + 1e-12, "{shortfall} > {gap}");
+            checked += 1;
+        }
+        assert!(checked > 100, "{checked}");
     }
 
     /// The table and the on-the-spot normals give the same first violation,
