@@ -332,7 +332,7 @@ fn ground_reaction(
     let r = loads
         .ground_reaction(problem.inner.origin())
         .map_err(|e| lib_err(py, e))?;
-    Ok(r.as_array())
+    Ok(problem.inner.denoised(r).as_array())
 }
 
 /// A verdict as a dict: {"verdict": "stable", "forces": (n,3)} |

@@ -296,9 +296,19 @@ pub fn efficiency(faces: &[usize], format: Format) -> Result<String, Failure> {
 }
 
 fn percentage_line(p: &Percentage) -> String {
-    let value = p
-        .value
-        .map_or("undefined".into(), |v| format!("{} %", num(v)));
+    // An unconverged bracket is shown as the interval it is: its midpoint
+    // says nothing more than its ends.
+    let unconverged = p.cone.as_ref().is_some_and(|c| !c.converged);
+    let value = match (p.interval, unconverged) {
+        (Some([lo, hi]), true) => format!(
+            "between {} % and {} % (the cone's bracket did not converge)",
+            num(lo),
+            num(hi)
+        ),
+        _ => p
+            .value
+            .map_or("undefined".into(), |v| format!("{} %", num(v))),
+    };
     let mut line = format!("{value} ({}", p.method);
     if let Some(g) = &p.grid {
         line += &format!(

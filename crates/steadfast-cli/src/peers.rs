@@ -45,6 +45,7 @@ fn load(problem: &ContactProblem) -> steadfast::Result<GroundReaction> {
     let mut l = Loads::weight(MASS, COM);
     l.gravity = [0.0, 0.0, -GRAVITY];
     l.ground_reaction(problem.origin())
+        .map(|r| problem.denoised(r))
 }
 
 /// Times every n_c.

@@ -13,7 +13,7 @@ use std::fmt;
 
 use serde::{Serialize, Serializer};
 
-use crate::contact::{ContactProblem, ContactSet, FrictionModel};
+use crate::contact::{ContactProblem, ContactSet, FrictionModel, Support};
 use crate::error::Result;
 use crate::loads::GroundReaction;
 use crate::scenario::Scenario;
@@ -152,6 +152,10 @@ pub enum NotApplicable {
     NotPlanar,
     /// Fewer than 4 contacts: n_z = n_c − 3 < 1, V_N is at most a point.
     TooFewContacts,
+    /// Every contact on one line or at one point ([`Support`]): (4.22)
+    /// has rank 2 or 1, so V_N has n_c − 2 or n_c − 1 dimensions and the
+    /// charts of (4.24), which solve for three contacts, do not describe it.
+    LowerDimensional,
 }
 
 impl NotApplicable {
@@ -163,6 +167,9 @@ impl NotApplicable {
             }
             NotApplicable::TooFewContacts => {
                 "percentage stability needs n_c ≥ 4 contacts (n_z = n_c − 3 ≥ 1, thesis §4.3)"
+            }
+            NotApplicable::LowerDimensional => {
+                "percentage and guaranteed stability need contacts that span a plane (these lie on one line or at one point)"
             }
         }
     }
@@ -177,7 +184,9 @@ impl fmt::Display for NotApplicable {
 /// Whether percentage and guaranteed stability apply (thesis §4.3): every
 /// contact on one plane and n_c ≥ 4. The one place this rule is written.
 pub fn percentage_applies(contacts: &ContactSet) -> std::result::Result<(), NotApplicable> {
-    if !contacts.is_planar_ground() {
+    if contacts.support() != Support::Area {
+        Err(NotApplicable::LowerDimensional)
+    } else if !contacts.is_planar_ground() {
         Err(NotApplicable::NotPlanar)
     } else if contacts.len() < 4 {
         Err(NotApplicable::TooFewContacts)

@@ -80,7 +80,7 @@ pub mod stability;
 pub mod urdf;
 
 pub use analysis::{analyze_static, StaticOptions, StaticReport};
-pub use contact::{Contact, ContactProblem, ContactSet, FrictionModel};
+pub use contact::{Contact, ContactProblem, ContactSet, FrictionModel, Support};
 pub use error::{Error, Result};
 pub use loads::{GroundReaction, Loads, PointForce};
 pub use stability::{potential_stability, Verdict};

@@ -44,17 +44,21 @@ impl GroundReaction {
         }
     }
 
-    /// Rounding noise removed: a component below 10⁻¹⁴ of the largest one
-    /// of its vector is 0 (a planar motion has F_Ry ≈ 1e-19 N, not a
-    /// force), and −0 is +0.
-    pub fn denoised(self) -> Self {
-        fn clean(v: [f64; 3]) -> [f64; 3] {
-            let big = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-            v.map(|x| if x.abs() <= 1e-14 * big { 0.0 } else { x })
-        }
+    /// Rounding noise removed, judged in the contacts' normal frame: with
+    /// C the `pivot`, L the `lever` and s = max(‖F_R‖, ‖M_C‖/L) the load's
+    /// scale there, a force component below 10⁻¹⁴·s and a moment component
+    /// below 10⁻¹⁴·s·L is 0 (a planar motion has F_Ry ≈ 1e-19 N, not a
+    /// force), and −0 is +0. Each change moves the load by at most 10⁻¹⁴ of
+    /// its own scale about C, far inside every tolerance, wherever O is: a
+    /// far O makes M_O's largest component a huge lever |O − C|·‖F_R‖,
+    /// which says nothing of how small a real torque may be.
+    pub fn denoised_about(self, origin: [f64; 3], pivot: [f64; 3], lever: f64) -> Self {
+        let m_c = self.about(origin, pivot).moment;
+        let s = norm(self.force).max(norm(m_c) / lever);
+        let clean = |v: [f64; 3], floor: f64| v.map(|x| if x.abs() <= floor { 0.0 } else { x });
         Self {
-            force: clean(self.force),
-            moment: clean(self.moment),
+            force: clean(self.force, 1e-14 * s),
+            moment: clean(self.moment, 1e-14 * s * lever),
         }
     }
 
@@ -152,7 +156,6 @@ impl Loads {
         Ok(GroundReaction {
             force: scale(f, -1.0),
             moment: scale(mom, -1.0),
-        }
-        .denoised())
+        })
     }
 }

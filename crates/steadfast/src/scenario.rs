@@ -176,5 +176,6 @@ impl Scenario {
             (Some(l), None) => l.to_loads()?.ground_reaction(problem.origin()),
             (None, Some(r)) => GroundReaction::new(r.force, r.moment),
         }
+        .map(|r| problem.denoised(r))
     }
 }

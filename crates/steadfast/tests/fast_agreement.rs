@@ -79,7 +79,10 @@ fn contacts(rng: &mut StdRng, model: FrictionModel) -> ContactProblem {
                 c
             })
             .collect();
-        if let Ok(set) = ContactSet::new(&cs, common_mu) {
+        if let Some(set) = ContactSet::new(&cs, common_mu)
+            .ok()
+            .filter(|s| s.support() == steadfast::Support::Area)
+        {
             let o = [
                 rng.random_range(-0.03..0.03),
                 rng.random_range(-0.03..0.03),

@@ -36,7 +36,10 @@ fn ground_set(rng: &mut StdRng, model: FrictionModel, most: usize) -> ContactPro
             };
             cs.push(c);
         }
-        if let Ok(set) = ContactSet::new(&cs, rng.random_range(0.05..1.0)) {
+        if let Some(set) = ContactSet::new(&cs, rng.random_range(0.05..1.0))
+            .ok()
+            .filter(|s| s.support() == steadfast::Support::Area)
+        {
             let o = [
                 rng.random_range(-0.03..0.03),
                 rng.random_range(-0.03..0.03),

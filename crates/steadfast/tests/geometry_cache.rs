@@ -58,6 +58,10 @@ fn a_cached_table_gives_the_answer_of_a_rebuilt_one() {
             let Ok(set) = ContactSet::new(&contacts, mu) else {
                 continue;
             };
+            // A line or point support has no V_N chart; these draws want an area.
+            if set.support() != steadfast::Support::Area {
+                continue;
+            }
             let problem = ContactProblem::new(set, model)
                 .with_origin([0.0; 3])
                 .unwrap();

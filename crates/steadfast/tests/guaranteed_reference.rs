@@ -130,6 +130,10 @@ fn fast_guaranteed_equals_the_all_triples_reference() {
         let Ok(set) = ContactSet::new(&contacts, mu) else {
             continue;
         };
+        // A line or point support has no V_N chart; these draws want an area.
+        if set.support() != steadfast::Support::Area {
+            continue;
+        }
         let p = ContactProblem::new(set, random_model(&mut rng))
             .with_origin([0.0; 3])
             .unwrap();

@@ -269,6 +269,10 @@ fn zonotope_test_agrees_with_an_lp() {
         let Ok(set) = ContactSet::new(&contacts, 0.5) else {
             continue;
         };
+        // A line or point support has no V_N chart; these draws want an area.
+        if set.support() != steadfast::Support::Area {
+            continue;
+        }
         let model = models[rng.random_range(0..models.len())];
         let w = [
             rng.random_range(-0.3..0.3),

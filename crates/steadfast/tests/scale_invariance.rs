@@ -61,6 +61,10 @@ fn instance(
         let Ok(set) = ContactSet::new(&contacts, mu) else {
             continue;
         };
+        // A line or point support has no V_N chart; these draws want an area.
+        if set.support() != steadfast::Support::Area {
+            continue;
+        }
         let fz = log_uniform(g, 1e-6, 1e9);
         let ft = g.random_range(0.0..1.5) * mu * fz;
         let phi = g.random_range(0.0..std::f64::consts::TAU);

@@ -87,12 +87,31 @@ impl ContactFrame {
     }
 }
 
-/// The contact region: n_c ≥ 3 validated contacts, not all on one line.
+/// What the contact points span: it decides which moments the contacts can
+/// resist at all. Forces at points of a line L produce no moment about L;
+/// forces at one point produce no moment about it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Support {
+    /// Every contact at one point (n_c = 1, or coincident contacts): the
+    /// moment about that point must vanish.
+    Point,
+    /// Every contact on one straight line (n_c = 2, an edge, collinear
+    /// feet): the moment about that line must vanish.
+    Line,
+    /// The contacts span a plane (or space): the general case of §4.
+    Area,
+}
+
+/// The contact region: 1 ≤ n_c ≤ `MAX_CONTACTS` validated contacts, on a
+/// point, a line or spanning a plane ([`Support`]).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ContactSet {
     frames: Vec<ContactFrame>,
     length: f64,
     centroid: [f64; 3],
+    #[serde(skip)]
+    support: Support,
 }
 
 /// Relative size below which two directions count as parallel, or a set of
@@ -154,17 +173,31 @@ impl ContactSet {
                 (far, far_norm) = (d, nd);
             }
         }
-        if length == 0.0 || !spans_a_plane(&frames, far, length) {
-            return Err(Error::invalid(
-                "contacts",
-                "all contact points lie on one straight line (or coincide): at least 3 must be non-collinear",
-            ));
+        let noise = coordinate_noise(&frames);
+        let support = if length <= noise {
+            Support::Point
+        } else if spans_a_plane(&frames, far, length) {
+            Support::Area
+        } else {
+            Support::Line
+        };
+        // A point support has no radius: L is then the coordinates' own
+        // noise (at least 1e-100 m, so that M/L stays representable), and
+        // the moment about the point must vanish to rounding.
+        if support == Support::Point {
+            length = noise.max(POINT_RADIUS);
         }
         Ok(Self {
             frames,
             length,
             centroid,
+            support,
         })
+    }
+
+    /// What the contact points span.
+    pub fn support(&self) -> Support {
+        self.support
     }
 
     /// The validated contacts.
@@ -177,14 +210,15 @@ impl ContactSet {
         self.frames.len()
     }
 
-    /// Never true: a set holds at least 3 contacts.
+    /// Never true: a set holds at least one contact.
     pub fn is_empty(&self) -> bool {
         self.frames.is_empty()
     }
 
     /// Characteristic length L: the largest distance of a contact from the
-    /// centroid of the contacts (> 0). Moments are divided by it to compare
-    /// them with forces.
+    /// centroid of the contacts (> 0; for a [`Support::Point`] the
+    /// coordinates' noise, see [`ContactSet::coordinate_noise`]). Moments
+    /// are divided by it to compare them with forces.
     pub fn length(&self) -> f64 {
         self.length
     }
@@ -205,13 +239,26 @@ impl ContactSet {
 
     /// True when all normals are equal and all points lie in one plane
     /// normal to them: the decoupled case of §4.1 (eqs. 4.8, 4.9).
+    /// The heights are compared with DEGENERATE·L plus what the
+    /// coordinates carry ([`ContactSet::coordinate_noise`]): a tilted plane
+    /// at map coordinates is stored to ulp(5e6 m) ≈ 1e-9 m, more than
+    /// 1e-9·L for a 4 cm footprint, yet it is one plane.
     pub fn is_planar_ground(&self) -> bool {
         let n0 = self.frames[0].normal;
         let p0 = self.frames[0].position;
+        let tol = DEGENERATE * self.length + self.coordinate_noise();
         self.frames.iter().all(|f| {
-            norm(sub(f.normal, n0)) <= DEGENERATE
-                && dot(sub(f.position, p0), n0).abs() <= DEGENERATE * self.length
+            norm(sub(f.normal, n0)) <= DEGENERATE && dot(sub(f.position, p0), n0).abs() <= tol
         })
+    }
+
+    /// How far a point may be from where it was meant to be only because
+    /// its coordinates are floating point numbers: 16ε·|coordinate|max (a
+    /// few ulps of the farthest coordinate). Geometric tests add it to their
+    /// footprint-relative tolerance so that they answer the same at the
+    /// origin and at 1e8 m.
+    pub fn coordinate_noise(&self) -> f64 {
+        coordinate_noise(&self.frames)
     }
 }
 
@@ -226,12 +273,17 @@ fn common_mu(mu: f64) -> Result<f64> {
     Ok(mu)
 }
 
-/// n_c within [3, `MAX_CONTACTS`], checked before anything is allocated.
+/// The contact radius L of a point support at the origin: small enough to
+/// hold a moment to rounding, large enough that the largest supported moment
+/// (1e20 N·m) divided by it stays finite when squared.
+const POINT_RADIUS: f64 = 1e-100;
+
+/// n_c within [1, `MAX_CONTACTS`], checked before anything is allocated.
 fn check_count(n: usize) -> Result<()> {
-    if n < 3 {
+    if n == 0 {
         return Err(Error::invalid(
             "contacts",
-            format!("at least 3 non-collinear contacts are needed, got {n}"),
+            "at least one contact is needed, got none",
         ));
     }
     if n > MAX_CONTACTS {
@@ -322,16 +374,27 @@ fn project(v: [f64; 3], n: [f64; 3]) -> Option<[f64; 3]> {
 }
 
 /// `far` is the farthest point from P_0, relative to it: it fixes a
-/// direction, and any point off that line by more than DEGENERATE·L makes
-/// the set non-collinear.
+/// direction, and any point off that line by more than DEGENERATE·L (plus
+/// the coordinates' own noise) makes the set non-collinear.
 fn spans_a_plane(frames: &[ContactFrame], far: [f64; 3], length: f64) -> bool {
     let p0 = frames[0].position;
     let nf = norm(far);
-    if nf <= DEGENERATE * length {
+    let tol = DEGENERATE * length + coordinate_noise(frames);
+    if nf <= tol {
         return false;
     }
     let u = scale(far, 1.0 / nf);
     frames
         .iter()
-        .any(|f| norm(cross(u, sub(f.position, p0))) > DEGENERATE * length)
+        .any(|f| norm(cross(u, sub(f.position, p0))) > tol)
+}
+
+/// 16ε·|coordinate|max of the frames' points (see
+/// [`ContactSet::coordinate_noise`]).
+fn coordinate_noise(frames: &[ContactFrame]) -> f64 {
+    let far = frames
+        .iter()
+        .flat_map(|f| f.position)
+        .fold(0.0_f64, |m, x| m.max(x.abs()));
+    16.0 * f64::EPSILON * far
 }

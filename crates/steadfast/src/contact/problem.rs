@@ -6,7 +6,12 @@ use std::sync::OnceLock;
 use serde::Serialize;
 
 use crate::contact::friction::FrictionGeometry;
-use crate::contact::{ContactSet, FrictionModel};
+use crate::contact::{ContactSet, FrictionModel, Support};
+use crate::numerics::vec3::{norm, sub};
+
+/// L of a point support per unit of the scene's extent (see
+/// [`ContactProblem::lever`]).
+const POINT_EXTENT: f64 = 1e-6;
 use crate::error::{bounded3, Result, MAX_LENGTH};
 use crate::loads::GroundReaction;
 
@@ -79,7 +84,7 @@ impl ContactProblem {
     /// the pivot C in units of the contact radius L: what every wrench
     /// column of the fast paths is built from.
     pub fn lever_arm(&self, position: [f64; 3]) -> [f64; 3] {
-        let (c, l) = (self.contacts.centroid(), self.contacts.length());
+        let (c, l) = (self.contacts.centroid(), self.lever());
         [
             (position[0] - c[0]) / l,
             (position[1] - c[1]) / l,
@@ -96,14 +101,35 @@ impl ContactProblem {
     /// contacts' centroid C). Every check takes its moments about C and
     /// divides them by L, so that they compare with forces whatever the
     /// frame: moving O, or the whole scene, far away changes nothing.
+    ///
+    /// A support on one point has no radius of its own: there L is 1e-6 of
+    /// the scene's extent (the larger of ‖C‖ and ‖O − C‖, at least the
+    /// set's own noise-sized L). A moment within the band TOLERANCE·L·‖F‖,
+    /// a centre of pressure 1e-13 of that extent off the point, is then
+    /// held, as rounding demands: M_C is computed from M_O with an error of
+    /// ε·‖O − C‖·‖F‖, and no physical load is closer to the point than that.
     pub fn lever(&self) -> f64 {
-        self.contacts.length()
+        let l = self.contacts.length();
+        if self.contacts.support() != Support::Point {
+            return l;
+        }
+        let c = self.contacts.centroid();
+        let extent = norm(c).max(norm(sub(self.origin, c)));
+        l.max(POINT_EXTENT * extent)
     }
 
     /// C, the contacts' centroid: the point about which every check takes
     /// its moments (see [`ContactProblem::lever`]).
     pub fn pivot(&self) -> [f64; 3] {
         self.contacts.centroid()
+    }
+
+    /// `reaction` (about O) with its rounding noise removed, judged about C
+    /// per contact radius ([`GroundReaction::denoised_about`]): what every
+    /// front end hands the checkers, so that the same load given as loads
+    /// or as (F_R, M_O), about any O, is the same load.
+    pub fn denoised(&self, reaction: GroundReaction) -> GroundReaction {
+        reaction.denoised_about(self.origin, self.contacts.centroid(), self.lever())
     }
 
     /// The ground reaction about C instead of O: M_C = M_O + (O − C) × F_R.

@@ -504,6 +504,14 @@ impl EdgeSimplex {
             if recheck::witness(&self.cache, problem, self.lever, reaction, &self.forces).is_ok() {
                 return FastAnswer::Stable;
             }
+            // The basis' residual (up to FEASIBLE of the load) may exceed a
+            // small row's own tolerance: move the forces onto equilibrium.
+            if recheck::polish(problem, self.lever, reaction, &mut self.forces)
+                && recheck::witness(&self.cache, problem, self.lever, reaction, &self.forces)
+                    .is_ok()
+            {
+                return FastAnswer::Stable;
+            }
         }
         let y = self.multipliers();
         let l = self.lever;

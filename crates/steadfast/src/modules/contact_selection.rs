@@ -38,7 +38,8 @@ pub fn contact_points(cube_centers: &[[f64; 3]], edge: f64) -> Result<Vec<[f64; 
 }
 
 /// Vertices of the 2-D convex hull of `points` (Andrew's monotone chain):
-/// counter-clockwise, no collinear (to 1e-12 of the extent squared) or
+/// counter-clockwise, no collinear (to 1e-12 of the footprint's squared
+/// half-extent, in coordinates centred on it: the same wherever it lies) or
 /// repeated points, starting from the lexicographically smallest (x, then
 /// y). Degenerate inputs give one point or the two ends of a segment.
 /// Errors name the first non-finite coordinate.

@@ -187,11 +187,11 @@ impl MotionModel {
         match (&self.robot, ws) {
             (RobotDynamics::BodySystems(c), MotionWorkspace::BodySystems(w)) => c
                 .ground_loads_at(w, &self.motion, t)
-                .map(GroundReaction::denoised),
+                .map(|r| self.problem.denoised(r)),
             #[cfg(feature = "urdf")]
             (RobotDynamics::Tree(tree), MotionWorkspace::Tree(w)) => tree
                 .ground_loads_at(w, &self.motion, t)
-                .map(GroundReaction::denoised),
+                .map(|r| self.problem.denoised(r)),
             #[cfg(feature = "urdf")]
             _ => Err(Error::invalid("workspace", "not a workspace of this model")),
         }

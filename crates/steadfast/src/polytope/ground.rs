@@ -6,7 +6,7 @@
 //! s = max(‖F_R‖, ‖M_O‖/L) and lengths by L, the contacts' lever, so that
 //! tolerances are relative.
 
-use crate::contact::{ContactProblem, FrictionModel};
+use crate::contact::{ContactProblem, FrictionModel, Support};
 use crate::error::{Error, Result};
 use crate::loads::GroundReaction;
 use crate::numerics::vec3::{dot, norm, sub};
@@ -43,6 +43,12 @@ impl GroundProblem {
     /// the load. Errors name `contacts`.
     pub fn new(problem: &ContactProblem, reaction: &GroundReaction) -> Result<Self> {
         let set = problem.contacts();
+        if set.support() != Support::Area {
+            return Err(Error::invalid(
+                "contacts",
+                "percentage and guaranteed stability need contacts that span a plane (these lie on one line or at one point, so V_N is not described by the charts of eq. 4.24)",
+            ));
+        }
         if !set.is_planar_ground() {
             return Err(Error::invalid(
                 "contacts",

@@ -96,11 +96,22 @@ pub(crate) fn verify(
     raw: RawOutcome,
 ) -> Verdict {
     match raw {
-        RawOutcome::Feasible(forces) => match check_witness(problem, reaction, &forces) {
+        RawOutcome::Feasible(mut forces) => match check_witness(problem, reaction, &forces) {
             Ok(()) => Verdict::Stable { forces },
-            Err(e) => Verdict::Unknown {
-                reason: format!("the solver's witness failed the re-check: {e}"),
-            },
+            Err(e) => {
+                let polished = polish(
+                    problem,
+                    problem.lever(),
+                    &problem.about_pivot(reaction),
+                    &mut forces,
+                );
+                match check_witness(problem, reaction, &forces) {
+                    Ok(()) if polished => Verdict::Stable { forces },
+                    _ => Verdict::Unknown {
+                        reason: format!("the solver's witness failed the re-check: {e}"),
+                    },
+                }
+            }
         },
         RawOutcome::Infeasible(dir) => match check_certificate(problem, reaction, dir) {
             Ok(certificate) => Verdict::Unstable { certificate },
@@ -232,9 +243,10 @@ pub(crate) fn witness_about_pivot(
         }
     }
     let (df, dm) = (sub(f_sum, rc.force), sub(m_sum, rc.moment));
-    // What the sums' own rounding may leave.
+    // What the sums' own rounding may leave, and what M_C carries from
+    // M_O = M_C − (O − C) × F_R (see `conversion_noise`).
     let f_round = ROUNDING * (f_round + norm(rc.force));
-    let m_round = ROUNDING * (m_round + norm(rc.moment)) / l;
+    let m_round = (ROUNDING * (m_round + norm(rc.moment)) + conversion_noise(problem, rc)) / l;
     for k in 0..3 {
         let ef = dot(axes[k], df).abs();
         let em = dot(axes[k], dm).abs() / l;
@@ -250,6 +262,127 @@ pub(crate) fn witness_about_pivot(
         }
     }
     Ok(())
+}
+
+/// Witness forces moved onto exact statical equivalence (4.4): a solver's
+/// forces leave a residual of its own tolerance in each row (clarabel's is
+/// absolute, about 1e-9 of the load), which the per-row re-check rightly
+/// refuses where a row is small (a 1e-8 N push on a 5 N box). The residual
+/// is spread over the loaded contacts in proportion to their normal force,
+/// as the least-squares correction δ_i = ω_i W_iᵀ y with
+/// (Σ ω_i W_i W_iᵀ) y = residual (moments about C per unit L; contacts
+/// with μ = 0 are corrected along their normal only). Twice, for the
+/// rounding of the first pass. The result is an ordinary witness: it is
+/// re-checked like any other, so polishing can turn no load stable that
+/// the forces do not hold; and it is kept only when every contact is within
+/// its own friction limit (to [`TOLERANCE`] of μ·its own f_n, not of the
+/// load's scale), so a polished witness is never a borderline one. Returns
+/// whether the forces were polished (else they are unchanged). `rc` is
+/// about C = `problem.pivot()`.
+pub(crate) fn polish(
+    problem: &ContactProblem,
+    l: f64,
+    rc: &GroundReaction,
+    forces: &mut [[f64; 3]],
+) -> bool {
+    let Some(before) = (forces.len() <= MAX_POLISHED).then(|| forces.to_vec()) else {
+        return false;
+    };
+    polish_in_place(problem, l, rc, forces);
+    let geometry = problem.friction_geometry();
+    let frames = problem.contacts().frames();
+    let strict = frames.iter().zip(forces.iter()).all(|(fr, f)| {
+        let local = fr.local(*f);
+        let excess = friction_excess(&geometry.facets, geometry.apothem, fr.mu, local);
+        let own = TOLERANCE * fr.mu * geometry.apothem * local[2].max(0.0);
+        local[2] >= 0.0 && excess <= own + ROUNDING * norm(*f)
+    });
+    if !strict {
+        forces.copy_from_slice(&before);
+    }
+    strict
+}
+
+/// Most contacts whose witness is polished (a copy is kept to undo it).
+const MAX_POLISHED: usize = crate::limits::MAX_CONTACTS;
+
+fn polish_in_place(problem: &ContactProblem, l: f64, rc: &GroundReaction, forces: &mut [[f64; 3]]) {
+    let frames = problem.contacts().frames();
+    let c = problem.pivot();
+    let total: f64 = frames
+        .iter()
+        .zip(forces.iter())
+        .map(|(fr, f)| dot(fr.normal, *f).max(0.0))
+        .sum();
+    if !(total > 0.0 && total.is_finite()) || forces.len() != frames.len() {
+        return;
+    }
+    // The columns a contact may be corrected along: the world axes, or its
+    // normal alone when it has no friction.
+    let directions = |fr: &ContactFrame| -> ([[f64; 3]; 3], usize) {
+        if fr.mu > 0.0 {
+            ([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], 3)
+        } else {
+            ([fr.normal, [0.0; 3], [0.0; 3]], 1)
+        }
+    };
+    for _ in 0..2 {
+        let (mut f_sum, mut m_sum) = ([0.0; 3], [0.0; 3]);
+        for (fr, f) in frames.iter().zip(forces.iter()) {
+            f_sum = add(f_sum, *f);
+            m_sum = add(m_sum, cross(sub(fr.position, c), *f));
+        }
+        let (df, dm) = (sub(rc.force, f_sum), sub(rc.moment, m_sum));
+        let b = [df[0], df[1], df[2], dm[0] / l, dm[1] / l, dm[2] / l];
+        if b.iter().all(|&v| v == 0.0) {
+            return;
+        }
+        let mut a = [[0.0; 6]; 6];
+        for (fr, f) in frames.iter().zip(forces.iter()) {
+            let w = dot(fr.normal, *f).max(0.0) / total;
+            if w == 0.0 {
+                continue;
+            }
+            let r = sub(fr.position, c).map(|x| x / l);
+            let (dirs, n) = directions(fr);
+            for e in &dirs[..n] {
+                let m = cross(r, *e);
+                let col = [e[0], e[1], e[2], m[0], m[1], m[2]];
+                for (i, row) in a.iter_mut().enumerate() {
+                    for (j, v) in row.iter_mut().enumerate() {
+                        *v += w * col[i] * col[j];
+                    }
+                }
+            }
+        }
+        let Some(y) = crate::numerics::solve::solve6_semidefinite(a, b) else {
+            return;
+        };
+        for (fr, f) in frames.iter().zip(forces.iter_mut()) {
+            let w = dot(fr.normal, *f).max(0.0) / total;
+            if w == 0.0 {
+                continue;
+            }
+            let r = sub(fr.position, c).map(|x| x / l);
+            let (dirs, n) = directions(fr);
+            for e in &dirs[..n] {
+                let m = cross(r, *e);
+                let col = [e[0], e[1], e[2], m[0], m[1], m[2]];
+                let step = w * col.iter().zip(&y).map(|(p, q)| p * q).sum::<f64>();
+                *f = add(*f, e.map(|x| x * step));
+            }
+        }
+    }
+}
+
+/// The rounding M_C inherits from the user's frame, N·m: M_C is computed
+/// from M_O (and M_O from lever arms about O) with an error of a few ulps of
+/// ‖O − C‖·‖F_R‖. Negligible against a contact radius of centimetres, it is
+/// what decides a support with no radius (one point) or a moment about a
+/// line of contacts: there a moment within this noise of zero is neither
+/// proven held nor proven unbalanced (on the boundary).
+fn conversion_noise(problem: &ContactProblem, rc: &GroundReaction) -> f64 {
+    16.0 * f64::EPSILON * norm(sub(problem.origin(), problem.pivot())) * norm(rc.force)
 }
 
 /// Re-checks witness forces: (4.7) holds to [`TOLERANCE`] of the load
@@ -351,11 +484,12 @@ pub(crate) fn certificate_about_pivot(
     // beyond the boundary is still certified. Otherwise Σf_n is not bounded
     // and c·w must clear TOLERANCE·s.
     let rounding = 16.0 * f64::EPSILON * s;
-    let needed = if common_normal {
-        short * (1.0 + mu_max) * dot(n0, rc.force).max(0.0) + rounding
-    } else {
-        TOLERANCE * s
-    };
+    let needed = conversion_noise(problem, rc) / l
+        + if common_normal {
+            short * (1.0 + mu_max) * dot(n0, rc.force).max(0.0) + rounding
+        } else {
+            TOLERANCE * s
+        };
     if value >= -needed {
         return Err(
             "c·w is not clearly negative: the load lies within tolerance of the stability boundary",

@@ -103,7 +103,7 @@ enum Side {
 
 fn side_margin(problem: &ContactProblem, reaction: &GroundReaction, side: Side) -> Margin {
     let set = problem.contacts();
-    let (c, l) = (set.centroid(), set.length());
+    let (c, l) = (set.centroid(), problem.lever());
     let w = reaction.about(problem.origin(), c);
     let wref = match (norm(w.force), norm(w.moment) / l) {
         (f, _) if f > 0.0 => f,

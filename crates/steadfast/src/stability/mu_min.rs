@@ -162,7 +162,7 @@ fn decoupled(problem: &ContactProblem, reaction: &GroundReaction) -> MuMin {
         .map(|i| all[i])
         .collect();
     let c = set.centroid();
-    let l = set.length();
+    let l = problem.lever();
     let w = reaction.about(problem.origin(), c);
     let s = crate::numerics::vec3::norm(w.force).max(crate::numerics::vec3::norm(w.moment) / l);
     let n0 = frames[0].normal;

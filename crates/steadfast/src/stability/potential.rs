@@ -123,6 +123,27 @@ impl PotentialSolver for Clarabel {
                     RawOutcome::Infeasible([y[0], y[1], y[2], y[3] / l, y[4] / l, y[5] / l])
                 }
             }
+            // Inconsistent equality rows (a moment about a line of
+            // contacts, or about their one point): the equality rows' part
+            // of clarabel's infeasibility ray is the Farkas direction, of a
+            // sign its convention fixes; the re-check decides which, if any.
+            S::PrimalInfeasible | S::AlmostPrimalInfeasible => {
+                let y = &sol.z[..6];
+                let dir = [y[0], y[1], y[2], y[3] / l, y[4] / l, y[5] / l];
+                let neg = dir.map(|v| -v);
+                [neg, dir]
+                    .into_iter()
+                    .find(|d| check_certificate(problem, reaction, *d).is_ok())
+                    .map_or_else(
+                        || {
+                            RawOutcome::Failed(format!(
+                                "clarabel stopped with status {:?}",
+                                sol.status
+                            ))
+                        },
+                        RawOutcome::Infeasible,
+                    )
+            }
             other => RawOutcome::Failed(format!("clarabel stopped with status {other:?}")),
         }
     }

@@ -67,6 +67,10 @@ pub fn random_instance(rng: &mut StdRng, model: FrictionModel) -> (ContactProble
         let Ok(set) = ContactSet::new(&contacts, mu) else {
             continue;
         };
+        // A line or point support has no V_N chart; these draws want an area.
+        if set.support() != steadfast::Support::Area {
+            continue;
+        }
         let fz = rng.random_range(0.5..5.0);
         let ft = 0.6 * mu * fz;
         let c = set.centroid();

@@ -453,6 +453,9 @@ mod tests {
             let Ok(set) = ContactSet::new(&contacts, mu) else {
                 continue;
             };
+            if set.support() != crate::contact::Support::Area {
+                continue;
+            }
             let m = model(&mut rng);
             let Ok(pr) = ContactProblem::new(set, m).with_origin([0.0; 3]) else {
                 continue;

@@ -82,10 +82,25 @@ pub(super) fn cone_exact(
             ..base
         };
     };
-    let (lo, hi) = (
+    let (mut lo, mut hi) = (
         (100.0 * b.inner / vv).min(100.0),
         (100.0 * b.outer / vv).min(100.0),
     );
+    // When the SOCPs stall (μ = 2.5e5 on Case 1: [16.7, 100] %), the
+    // bracketing pyramids still bound PS (pyramid:N ⊂ cone ⊂ outer:N, eq.
+    // 4.18): the certified interval is the intersection of both brackets.
+    let mut rung = 1;
+    while hi - lo > width && rung < ConeBracket::LADDER.len() - 2 {
+        let faces = ConeBracket::LADDER[rung];
+        rung += 2;
+        let ps = |model| StableSet::new(g, model).map(|s| 100.0 * volumes(g, chart, &s).s / vv);
+        if let Some(v) = ps(FrictionModel::Pyramid { faces }) {
+            lo = lo.max(v.min(100.0));
+        }
+        if let Some(v) = ps(FrictionModel::Outer { faces }) {
+            hi = hi.min(v.min(100.0)).max(lo);
+        }
+    }
     let plot = (nz == 2).then(|| {
         let pts = |c: &Clipped| plot_vertices(c, g.scale);
         Plot {
@@ -104,7 +119,7 @@ pub(super) fn cone_exact(
     Percentage {
         value: Some((lo + hi) / 2.0),
         interval: Some([lo, hi]),
-        potentially_stable: !b.inner_points.is_empty(),
+        potentially_stable: !b.inner_points.is_empty() || lo > 0.0,
         cone: Some(ConeInterval {
             width: hi - lo,
             converged: hi - lo <= width,
