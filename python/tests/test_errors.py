@@ -24,9 +24,7 @@ def test_invalid_input_is_a_value_error():
 
 
 def test_problem_errors_name_the_field():
-    assert field_of(sf.Problem, SQUARE[:2]) == "contacts"
-    assert field_of(sf.Problem, np.zeros((4, 3))) == "contacts"  # coincident points
-    assert field_of(sf.Problem, [[0, 0, 0], [1, 0, 0], [2, 0, 0]]) == "contacts"  # collinear
+    assert field_of(sf.Problem, np.zeros((0, 3))) == "contacts"  # no contact
     assert field_of(sf.Problem, SQUARE, mu=-0.1) == "mu"
     assert field_of(sf.Problem, SQUARE, mu=math.nan) == "mu"
     assert field_of(sf.Problem, SQUARE, mu=[0.3, 0.3]) == "mu"
@@ -117,3 +115,10 @@ def test_query_many_errors_name_the_field():
     loads = np.zeros((4, 6))
     loads[1, 0] = math.inf
     assert field_of(sf.query_many, p, loads) == "loads[1].F_R[0]"
+
+
+def test_point_and_line_supports_are_problems_too():
+    # Two contacts, collinear ones, coincident ones: potential stability is
+    # defined there (the moment about the line or the point must vanish).
+    for pts in (SQUARE[:2], [[0, 0, 0], [1, 0, 0], [2, 0, 0]], np.zeros((4, 3))):
+        sf.Problem(pts)

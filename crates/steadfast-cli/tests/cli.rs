@@ -261,21 +261,38 @@ fn bad_pyramids_are_rejected() {
 }
 
 #[test]
-fn too_few_or_collinear_contacts_are_rejected() {
-    rejects(
-        "two.toml",
-        &format!("mu = 0.3\n[[contacts]]\nposition = [0,0,0]\n[[contacts]]\nposition = [0,1,0]\n{GOOD_LOADS}"),
-        &[],
-        &["contacts", "at least 3"],
-    );
-    rejects(
-        "line.toml",
-        &format!(
-            "mu = 0.3\n[[contacts]]\nposition = [0,0,0]\n[[contacts]]\nposition = [0,1,0]\n\
-             [[contacts]]\nposition = [0,2,0]\n[[contacts]]\nposition = [0,2,0]\n{GOOD_LOADS}"
+fn two_or_collinear_contacts_get_a_verdict_and_no_contact_is_rejected() {
+    // A load off the line of contacts tips about it: unstable, certified;
+    // PS and guaranteed stability say in words why they do not apply.
+    for (name, contacts) in [
+        (
+            "two.toml",
+            "[[contacts]]\nposition = [0,0,0]\n[[contacts]]\nposition = [0,1,0]\n",
         ),
+        (
+            "line.toml",
+            "[[contacts]]\nposition = [0,0,0]\n[[contacts]]\nposition = [0,1,0]\n\
+             [[contacts]]\nposition = [0,2,0]\n[[contacts]]\nposition = [0,2,0]\n",
+        ),
+    ] {
+        let dir = tempdir();
+        let f = dir.join(name);
+        std::fs::write(&f, format!("mu = 0.3\n{contacts}{GOOD_LOADS}")).unwrap();
+        let out = steadfast().arg("check").arg(&f).output().unwrap();
+        let stdout = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            out.status.success(),
+            "{name}: {stdout}\n{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert!(stdout.contains("unstable"), "{name}: {stdout}");
+        assert!(stdout.contains("span a plane"), "{name}: {stdout}");
+    }
+    rejects(
+        "none.toml",
+        &format!("mu = 0.3\ncontacts = []\n{GOOD_LOADS}"),
         &[],
-        &["contacts", "straight line"],
+        &["contacts", "at least one"],
     );
 }
 

@@ -10,6 +10,18 @@ use crate::error::{finite, finite3, Error, Result};
 /// with no collinear points, starting from the lowest-x (then lowest-y) one.
 /// Every point has z = 0. Cubes off the ground are ignored.
 pub fn contact_points(cube_centers: &[[f64; 3]], edge: f64) -> Result<Vec<[f64; 3]>> {
+    contact_points_turned(cube_centers, edge, 0.0)
+}
+
+/// [`contact_points`] for cubes turned by `yaw` (rad) about the vertical:
+/// a passive body system whose θ₁ turns it about z₀ turns its cubes' bottom
+/// faces with it, and so their corners.
+pub fn contact_points_turned(
+    cube_centers: &[[f64; 3]],
+    edge: f64,
+    yaw: f64,
+) -> Result<Vec<[f64; 3]>> {
+    let (sin, cos) = finite("yaw", yaw)?.sin_cos();
     let d = finite("edge", edge)?;
     if d <= 0.0 {
         return Err(Error::invalid("edge", "must be positive"));
@@ -20,12 +32,9 @@ pub fn contact_points(cube_centers: &[[f64; 3]], edge: f64) -> Result<Vec<[f64; 
         // A cube rests on the ground when its bottom face is at z = 0.
         if (z - d / 2.0).abs() <= 1e-9 * d {
             let h = d / 2.0;
-            corners.extend([
-                [x - h, y - h],
-                [x + h, y - h],
-                [x + h, y + h],
-                [x - h, y + h],
-            ]);
+            for (u, v) in [(-h, -h), (h, -h), (h, h), (-h, h)] {
+                corners.push([x + cos * u - sin * v, y + sin * u + cos * v]);
+            }
         }
     }
     if corners.is_empty() {

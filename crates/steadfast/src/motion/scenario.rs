@@ -13,7 +13,7 @@ use crate::dynamics::{
     BodySystemChain, BodySystemChainSpec, Discretisation, TimeGrid, Trajectory, TrajectorySpec,
 };
 use crate::error::{finite, Error, Result};
-use crate::modules::{contact_points, BodyInertia};
+use crate::modules::{contact_points_turned, BodyInertia};
 use crate::motion::model::MotionModel;
 
 /// A motion scenario: the robot, its joint motions, the time grid and the
@@ -275,7 +275,8 @@ impl MotionScenario {
             )
         };
         let d = edge.ok_or_else(no_cube)?;
-        contact_points(&centres, d).map_err(|e| match e.field() {
+        // θ₁ turns the passive system, and its cubes, about z₀ (§5.1).
+        contact_points_turned(&centres, d, self.robot.passive.theta).map_err(|e| match e.field() {
             "cube_centers" => no_cube(),
             _ => Error::invalid("contacts", e.to_string()),
         })
