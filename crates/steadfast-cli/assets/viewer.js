@@ -189,7 +189,8 @@
     tl.addEventListener('pointermove', function (e) { if (dragging) scrubAt(e); });
     $('sfv-note').textContent = M.frames.length + ' of ' + M.report.instants + ' instants posed (h = ' + M.report.h +
       ' s); the bands use the class boundaries refined to ' + M.report.tolerance + ' s. Friction ' + M.report.friction +
-      ', μ = ' + M.report.mu + '. Executable: ' + (M.report.executable ? 'yes' : 'no (unstable or unknown somewhere)') + '.';
+      ', μ = ' + M.report.mu + '. Executable: ' + (M.report.executable ? 'yes' : 'no (unstable or unknown somewhere)') + '.' +
+      (M.note ? ' ' + M.note : '');
     frameCamera([0.45, -1, 0.55]);
   }
   // The interval holding t: the bands' exact class at any time.

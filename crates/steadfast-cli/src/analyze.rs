@@ -12,10 +12,11 @@ use steadfast::motion::{
     AnalysisOptions, AssessorKind, Complete, InstantAssessor, InstantRecord, MotionAnalysis,
     MotionModel, MotionScenario, PotentialOnly, RobotDynamics, DEFAULT_TOLERANCE,
 };
+use steadfast::urdf::UrdfMotionScenario;
 use steadfast::FrictionModel;
 
-use crate::input::{is_urdf_motion, read_motion, read_urdf_motion};
-use crate::output::{json, num, table, vec};
+use crate::input::{read_motion, read_urdf_motion, Source};
+use crate::output::{csv_field, json, num, printable, table, vec};
 use crate::percentage::PercentageArgs;
 use crate::{wrong_kind, Failure, ScenarioKind};
 
@@ -38,7 +39,7 @@ pub enum AnalyzeFormat {
 /// Arguments of `steadfast analyze`.
 #[derive(Args)]
 pub struct AnalyzeArgs {
-    /// Motion scenario file (.toml, or .json).
+    /// Motion scenario file (.toml, or .json; - reads standard input).
     file: String,
     /// Step size h, s, overriding the scenario's discretisation.
     #[arg(long, allow_negative_numbers = true)]
@@ -138,28 +139,52 @@ impl MotionRequest<'_> {
     }
 }
 
-/// Reads `file` as a motion scenario (I-Cubes, or URDF when `[robot]` has
-/// `urdf`) and analyses it.
-pub fn analyse(file: &str, req: &MotionRequest) -> Result<Motion, Failure> {
-    wrong_kind(file, ScenarioKind::Motion)?;
-    if is_urdf_motion(file) {
-        let (mut sc, urdf) = read_urdf_motion(file)?;
-        if let Some(h) = req.step {
-            sc.discretisation.h = Some(h);
-            sc.discretisation.n_d = None;
-        }
-        if let Some(f) = req.friction {
-            sc.friction = f;
-        }
-        let model = sc.build(&urdf)?;
-        let info = ScenarioInfo {
-            name: sc.name,
-            description: sc.description,
-            mu: sc.mu,
-        };
-        analyse_model(info, model, sc.h_s, req)
+/// A motion scenario read: an I-Cubes robot, or a URDF robot with the
+/// URDF text its `[robot]` table names.
+pub enum MotionInput {
+    /// A chain of I-Cubes body systems (thesis ch. 5).
+    ICubes(MotionScenario),
+    /// A URDF robot and its URDF text.
+    Urdf(Box<UrdfMotionScenario>, String),
+}
+
+/// Reads `src` as a motion scenario (URDF when `[robot]` has `urdf`).
+pub fn read_motion_input(src: &Source) -> Result<MotionInput, Failure> {
+    wrong_kind(src, ScenarioKind::Motion)?;
+    Ok(if src.is_urdf_motion() {
+        let (sc, urdf) = read_urdf_motion(src)?;
+        MotionInput::Urdf(Box::new(sc), urdf)
     } else {
-        analyse_scenario(read_motion(file)?, req)
+        MotionInput::ICubes(read_motion(src)?)
+    })
+}
+
+/// Reads `src` as a motion scenario (I-Cubes, or URDF when `[robot]` has
+/// `urdf`) and analyses it.
+pub fn analyse(src: &Source, req: &MotionRequest) -> Result<Motion, Failure> {
+    analyse_input(read_motion_input(src)?, req)
+}
+
+/// Analyses a motion scenario already read.
+pub fn analyse_input(input: MotionInput, req: &MotionRequest) -> Result<Motion, Failure> {
+    match input {
+        MotionInput::ICubes(sc) => analyse_scenario(sc, req),
+        MotionInput::Urdf(mut sc, urdf) => {
+            if let Some(h) = req.step {
+                sc.discretisation.h = Some(h);
+                sc.discretisation.n_d = None;
+            }
+            if let Some(f) = req.friction {
+                sc.friction = f;
+            }
+            let model = sc.build(&urdf)?;
+            let info = ScenarioInfo {
+                name: sc.name,
+                description: sc.description,
+                mu: sc.mu,
+            };
+            analyse_model(info, model, sc.h_s, req)
+        }
     }
 }
 
@@ -251,7 +276,7 @@ pub fn json_text(m: &Motion) -> Result<String, Failure> {
 /// `steadfast analyze FILE`.
 pub fn run(args: &AnalyzeArgs) -> Result<String, Failure> {
     let m = analyse(
-        &args.file,
+        &Source::read(&args.file)?,
         &MotionRequest {
             step: args.step,
             friction: args.friction,
@@ -340,7 +365,7 @@ fn csv(model: &MotionModel, steps: &[StepOut]) -> String {
             }
             #[allow(unreachable_patterns)]
             _ => {
-                let _ = write!(out, ",{name}");
+                let _ = write!(out, ",{}", csv_field(name));
             }
         }
     }
@@ -393,7 +418,7 @@ fn text(
 ) -> String {
     let mut out = String::new();
     if let Some(name) = &sc.name {
-        let _ = writeln!(out, "{name}");
+        let _ = writeln!(out, "{}", printable(name));
     }
     let grid = model.grid();
     let _ = writeln!(

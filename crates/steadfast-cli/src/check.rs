@@ -13,17 +13,18 @@ use steadfast::stability::{
 };
 use steadfast::{FrictionModel, GroundReaction};
 
-use crate::input::read;
-use crate::output::{json, num, table, vec, Format};
+use crate::input::Source;
+use crate::output::{json, num, printable, table, vec, Format};
 use crate::percentage::PercentageArgs;
 use crate::{wrong_kind, Failure, ScenarioKind};
 
-fn load(
-    file: &str,
+/// The static scenario of `src`, its contact problem and its load.
+pub fn load(
+    src: &Source,
     friction: Option<FrictionModel>,
 ) -> Result<(Scenario, ContactProblem, GroundReaction), Failure> {
-    wrong_kind(file, ScenarioKind::Static)?;
-    let sc: Scenario = read(file)?;
+    wrong_kind(src, ScenarioKind::Static)?;
+    let sc: Scenario = src.parse()?;
     let problem = sc.problem_with(friction.unwrap_or(sc.friction))?;
     let reaction = sc.reaction(&problem)?;
     Ok((sc, problem, reaction))
@@ -37,7 +38,8 @@ pub fn check(
     percentage: &PercentageArgs,
     format: Format,
 ) -> Result<String, Failure> {
-    let (_, problem, _, out) = check_out(file, friction, bounds, percentage)?;
+    let src = Source::read(file)?;
+    let (_, problem, _, out) = check_out(&src, friction, bounds, percentage)?;
     match format {
         Format::Json => json(&out),
         Format::Table => Ok(check_table(&out, &problem)),
@@ -47,12 +49,12 @@ pub fn check(
 /// The library's static analysis of a scenario file: what `check` prints
 /// and `report` renders.
 pub fn check_out(
-    file: &str,
+    src: &Source,
     friction: Option<FrictionModel>,
     bounds: bool,
     percentage: &PercentageArgs,
 ) -> Result<(Scenario, ContactProblem, GroundReaction, StaticReport), Failure> {
-    let (sc, problem, reaction) = load(file, friction)?;
+    let (sc, problem, reaction) = load(src, friction)?;
     percentage.check_independent(problem.contacts().len())?;
     let options = StaticOptions {
         percentage: percentage.options(sc.h_s)?,
@@ -146,7 +148,7 @@ fn verdict_line(p: &PotentialReport) -> String {
 fn check_table(out: &StaticReport, problem: &ContactProblem) -> String {
     let mut s = String::new();
     if let Some(name) = &out.scenario {
-        let _ = writeln!(s, "scenario   {name}");
+        let _ = writeln!(s, "scenario   {}", printable(name));
     }
     let _ = writeln!(
         s,
@@ -240,7 +242,7 @@ pub fn mu_min(
     friction: Option<FrictionModel>,
     format: Format,
 ) -> Result<String, Failure> {
-    let (_, problem, reaction) = load(file, friction)?;
+    let (_, problem, reaction) = load(&Source::read(file)?, friction)?;
     let m = compute_mu_min(&problem, &reaction);
     let (mu_min, mu_min_status) = (m.value(), m.status());
     let out = MuMinOut {

@@ -1,12 +1,15 @@
-//! Reading scenario files: TOML by default, JSON for `.json` files. Both
-//! formats follow one set of rules (a fixed-size array such as a position
-//! takes exactly its number of elements; nothing may follow the document),
-//! and errors carry the line and column where the parser knows them and the
-//! path of the offending field; validation errors (from the library) name
-//! the field. Reads are capped at [`MAX_INPUT_BYTES`].
+//! Reading scenario files: TOML by default, JSON for `.json` files (and,
+//! for a name without either extension such as `-` or `/dev/stdin`, a
+//! document whose first character is `{`). Both formats follow one set of
+//! rules (a fixed-size array such as a position takes exactly its number of
+//! elements; nothing may follow the document; a leading UTF-8 byte-order
+//! mark is skipped), and errors carry the line and column where the parser
+//! knows them and the path of the offending field; validation errors (from
+//! the library) name the field. Every input is read once (a pipe cannot be
+//! read twice), with a cap of [`MAX_INPUT_BYTES`], and parsed from memory.
 
 use std::io::Read;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use serde::de::DeserializeOwned;
 use steadfast::urdf::UrdfMotionScenario;
@@ -17,14 +20,16 @@ use crate::Failure;
 /// scenarios are under 4 kB, and 16 MiB of CSV is about a million samples.
 pub const MAX_INPUT_BYTES: u64 = 16 << 20;
 
-/// The text of `path`, read with a limit of [`MAX_INPUT_BYTES`] (so
-/// `/dev/zero` or a huge file is refused after 16 MiB, not read whole).
-pub fn read_text(path: &Path) -> Result<String, Failure> {
-    let shown = path.display();
-    let file = std::fs::File::open(path)
-        .map_err(|e| Failure::Input(format!("{shown}: cannot read: {e}")))?;
+/// How standard input is named in messages when given as `-`.
+pub const STDIN_NAME: &str = "<stdin>";
+
+/// The text of `reader`, named `shown` in messages, read with a limit of
+/// [`MAX_INPUT_BYTES`] (so `/dev/zero` or a huge file is refused after
+/// 16 MiB, not read whole); a leading byte-order mark is dropped.
+fn read_capped(shown: &str, reader: impl Read) -> Result<String, Failure> {
     let mut bytes = Vec::new();
-    file.take(MAX_INPUT_BYTES + 1)
+    reader
+        .take(MAX_INPUT_BYTES + 1)
         .read_to_end(&mut bytes)
         .map_err(|e| Failure::Input(format!("{shown}: cannot read: {e}")))?;
     if bytes.len() as u64 > MAX_INPUT_BYTES {
@@ -33,28 +38,161 @@ pub fn read_text(path: &Path) -> Result<String, Failure> {
             MAX_INPUT_BYTES >> 20
         )));
     }
-    String::from_utf8(bytes).map_err(|e| {
+    let mut text = String::from_utf8(bytes).map_err(|e| {
         Failure::Input(format!(
             "{shown}: not UTF-8 text (invalid byte at offset {})",
             e.utf8_error().valid_up_to()
         ))
-    })
-}
-
-/// Parses `path` as TOML or (by extension) JSON into `T`.
-pub fn read<T: DeserializeOwned>(path: &str) -> Result<T, Failure> {
-    let text = read_text(Path::new(path))?;
-    parse(path, &text)
-}
-
-/// Parses `text`, the contents of `path`, as TOML or (by the extension of
-/// `path`) JSON into `T`.
-pub fn parse<T: DeserializeOwned>(path: &str, text: &str) -> Result<T, Failure> {
-    if path.ends_with(".json") {
-        parse_json(path, text)
-    } else {
-        parse_toml(path, text)
+    })?;
+    if text.starts_with('\u{feff}') {
+        text.drain(..'\u{feff}'.len_utf8());
     }
+    Ok(text)
+}
+
+/// The text of `path` (a CSV or URDF file a scenario names), read once with
+/// a limit of [`MAX_INPUT_BYTES`].
+pub fn read_text(path: &Path) -> Result<String, Failure> {
+    let shown = path.display().to_string();
+    let file = std::fs::File::open(path)
+        .map_err(|e| Failure::Input(format!("{shown}: cannot read: {e}")))?;
+    read_capped(&shown, file)
+}
+
+/// A scenario file read once: its name for messages, its text, its format
+/// and the folder its relative paths (CSV, URDF) are taken from.
+pub struct Source {
+    /// The file as given (`<stdin>` for `-`), the prefix of messages.
+    pub name: String,
+    /// Its text, without a byte-order mark.
+    pub text: String,
+    json: bool,
+    dir: PathBuf,
+}
+
+impl Source {
+    /// Reads `path` once; `-` is standard input. A path that is not a
+    /// regular file (`/dev/stdin`, a pipe from `<(…)`) takes its relative
+    /// paths from the current folder, as `-` does.
+    pub fn read(path: &str) -> Result<Self, Failure> {
+        let (name, text) = if path == "-" {
+            let text = read_capped(STDIN_NAME, std::io::stdin().lock())?;
+            (STDIN_NAME.to_string(), text)
+        } else {
+            (path.to_string(), read_text(Path::new(path))?)
+        };
+        let regular = path != "-" && std::fs::metadata(path).is_ok_and(|m| m.is_file());
+        let dir = if regular {
+            Path::new(path)
+                .parent()
+                .filter(|p| !p.as_os_str().is_empty())
+                .unwrap_or(Path::new("."))
+                .to_path_buf()
+        } else {
+            PathBuf::from(".")
+        };
+        Ok(Self::from_text(name, text, dir))
+    }
+
+    /// A source from text in memory, named `name` (its extension, else its
+    /// first character, gives the format).
+    pub fn from_text(name: String, text: String, dir: PathBuf) -> Self {
+        let json = is_json(&name, &text);
+        Self {
+            name,
+            text,
+            json,
+            dir,
+        }
+    }
+
+    /// Whether the text is read as JSON (else TOML).
+    pub fn is_json(&self) -> bool {
+        self.json
+    }
+
+    /// The folder relative paths in the scenario are taken from.
+    pub fn dir(&self) -> &Path {
+        &self.dir
+    }
+
+    /// Parses the text as TOML or JSON into `T`.
+    pub fn parse<T: DeserializeOwned>(&self) -> Result<T, Failure> {
+        parse_as(&self.name, &self.text, self.json)
+    }
+
+    /// The document as a generic value, `None` when it does not parse (the
+    /// typed reader then reports the error with its line).
+    fn document(&self) -> Option<Document> {
+        if self.json {
+            serde_json::from_str(&self.text).ok().map(Document::Json)
+        } else {
+            self.text.parse().ok().map(Document::Toml)
+        }
+    }
+
+    /// Whether the document has the top-level key `key`.
+    pub fn has_key(&self, key: &str) -> bool {
+        match self.document() {
+            Some(Document::Json(v)) => v.get(key).is_some(),
+            Some(Document::Toml(t)) => t.contains_key(key),
+            None => false,
+        }
+    }
+
+    /// Whether the motion scenario describes a URDF robot: its `[robot]`
+    /// table has a `urdf` key. A document that does not parse is not one
+    /// (its own reader reports the error).
+    pub fn is_urdf_motion(&self) -> bool {
+        match self.document() {
+            Some(Document::Json(v)) => v.get("robot").and_then(|r| r.get("urdf")).is_some(),
+            Some(Document::Toml(t)) => t
+                .get("robot")
+                .and_then(|r| r.as_table())
+                .is_some_and(|r| r.contains_key("urdf")),
+            None => false,
+        }
+    }
+}
+
+/// A parsed document, for looking at its keys before the typed read.
+enum Document {
+    Json(serde_json::Value),
+    Toml(toml::Table),
+}
+
+/// Whether the text of `name` is JSON: by its extension, `.json` or
+/// `.toml`, else (`-`, `/dev/stdin`, a name without either) by its first
+/// character, since a TOML document cannot begin with `{` and a scenario
+/// in JSON must.
+fn is_json(name: &str, text: &str) -> bool {
+    if name.ends_with(".json") {
+        true
+    } else if name.ends_with(".toml") {
+        false
+    } else {
+        text.trim_start().starts_with('{')
+    }
+}
+
+fn parse_as<T: DeserializeOwned>(name: &str, text: &str, json: bool) -> Result<T, Failure> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    if json {
+        parse_json(name, text)
+    } else {
+        parse_toml(name, text)
+    }
+}
+
+/// Parses `text`, the contents of `name`, as [`Source::parse`] does (the
+/// fuzz targets' entry point).
+pub fn parse<T: DeserializeOwned>(name: &str, text: &str) -> Result<T, Failure> {
+    parse_as(name, text, is_json(name, text))
+}
+
+/// Reads `path` once (`-`: standard input) and parses it into `T`.
+pub fn read<T: DeserializeOwned>(path: &str) -> Result<T, Failure> {
+    Source::read(path)?.parse()
 }
 
 /// `field: ` of a serde path, empty at the root.
@@ -175,16 +313,16 @@ fn at(text: &str, e: &toml::de::Error) -> String {
 /// scenario file; two columns t (s), q (rad); a header line and `#` comments
 /// are allowed) with `interpolation = "linear" | "cubic"`. The file's rows
 /// become the entry's `samples`, so the library sees one schema.
-pub fn read_motion<T: DeserializeOwned>(path: &str) -> Result<T, Failure> {
-    let text = read_text(Path::new(path))?;
-    if path.ends_with(".json") || !text.contains("csv") {
-        return parse(path, &text);
+pub fn read_motion<T: DeserializeOwned>(src: &Source) -> Result<T, Failure> {
+    let path = src.name.as_str();
+    if src.is_json() || !src.text.contains("csv") {
+        return src.parse();
     }
-    let mut doc: toml::Table = match toml::from_str(&text) {
+    let mut doc: toml::Table = match toml::from_str(&src.text) {
         Ok(d) => d,
-        Err(_) => return parse(path, &text),
+        Err(_) => return src.parse(),
     };
-    let dir = Path::new(path).parent().unwrap_or(Path::new("."));
+    let dir = src.dir();
     if let Some(toml::Value::Array(motions)) = doc.get_mut("motion") {
         for (k, m) in motions.iter_mut().enumerate() {
             let Some(table) = m.as_table_mut() else {
@@ -288,44 +426,22 @@ pub fn parse_csv(shown: &str, text: &str) -> Result<Vec<toml::Value>, Failure> {
 /// Most rows a joint-trajectory CSV file may have, checked while reading.
 const MAX_CSV_ROWS: usize = 1_000_000;
 
-/// Whether the motion scenario `path` describes a URDF robot: its `[robot]`
-/// table has a `urdf` key. A file that does not parse is not one (its own
-/// reader reports the error).
-pub fn is_urdf_motion(path: &str) -> bool {
-    let Ok(text) = read_text(Path::new(path)) else {
-        return false;
-    };
-    if path.ends_with(".json") {
-        serde_json::from_str::<serde_json::Value>(&text)
-            .is_ok_and(|v| v.get("robot").and_then(|r| r.get("urdf")).is_some())
-    } else {
-        text.parse::<toml::Table>().is_ok_and(|t| {
-            t.get("robot")
-                .and_then(|r| r.as_table())
-                .is_some_and(|r| r.contains_key("urdf"))
-        })
-    }
-}
-
 /// Reads a URDF motion scenario and the URDF text it names (path relative
 /// to the scenario file). Its `motion` is a table keyed by joint name, or
 /// `motion = { csv = "q.csv", interpolation = "linear" | "cubic" }`: a CSV
 /// file (relative to the scenario) whose header is `t` then one column per
 /// joint name, one row per sample (`#` comments and blank lines allowed).
-pub fn read_urdf_motion(path: &str) -> Result<(UrdfMotionScenario, String), Failure> {
-    let text = read_text(Path::new(path))?;
-    let dir = std::path::Path::new(path)
-        .parent()
-        .unwrap_or(std::path::Path::new("."));
-    let csv_motion = !path.ends_with(".json")
-        && toml::from_str::<toml::Table>(&text).is_ok_and(|t| {
+pub fn read_urdf_motion(src: &Source) -> Result<(UrdfMotionScenario, String), Failure> {
+    let (path, text, dir) = (src.name.as_str(), src.text.as_str(), src.dir());
+    let csv_motion = !src.is_json()
+        && toml::from_str::<toml::Table>(text).is_ok_and(|t| {
             t.get("motion")
                 .and_then(|m| m.as_table())
                 .is_some_and(|m| m.get("csv").is_some_and(|c| c.is_str()))
         });
     let sc: UrdfMotionScenario = if csv_motion {
-        let mut doc: toml::Table = toml::from_str(&text)
-            .map_err(|e| Failure::Input(format!("{path}: {}", e.message())))?;
+        let mut doc: toml::Table =
+            toml::from_str(text).map_err(|e| Failure::Input(format!("{path}: {}", e.message())))?;
         let Some(toml::Value::Table(m)) = doc.get_mut("motion") else {
             return Err(Failure::Input(format!("{path}: motion: must be a table")));
         };
@@ -351,7 +467,7 @@ pub fn read_urdf_motion(path: &str) -> Result<(UrdfMotionScenario, String), Fail
         serde_path_to_error::deserialize(doc)
             .map_err(|e| Failure::Input(format!("{path}: {}: {}", e.path(), e.inner())))?
     } else {
-        read(path)?
+        src.parse()?
     };
     let urdf_path = dir.join(&sc.robot.urdf);
     let urdf = read_text(&urdf_path).map_err(|e| match e {

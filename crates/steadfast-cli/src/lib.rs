@@ -5,7 +5,7 @@
 pub mod analyze;
 pub mod bench;
 pub mod check;
-mod input;
+pub mod input;
 pub mod output;
 pub mod peers;
 pub mod percentage;
@@ -55,22 +55,12 @@ pub enum ScenarioKind {
     Motion,
 }
 
-/// Which kind of scenario `file` holds, by its top-level keys; `None` when
-/// it cannot be read or parsed (the reader's error then names the line).
-pub fn scenario_kind(file: &str) -> Option<ScenarioKind> {
-    // The capped reader: a huge or endless file is not read whole here.
-    let text = crate::input::read_text(std::path::Path::new(file)).ok()?;
-    let has = |key: &str| -> bool {
-        if file.ends_with(".json") {
-            serde_json::from_str::<serde_json::Value>(&text).is_ok_and(|v| v.get(key).is_some())
-        } else {
-            text.parse::<toml::Table>()
-                .is_ok_and(|t| t.contains_key(key))
-        }
-    };
-    if has("robot") {
+/// Which kind of scenario `src` holds, by its top-level keys; `None` when
+/// it does not parse (the reader's error then names the line).
+pub fn scenario_kind(src: &input::Source) -> Option<ScenarioKind> {
+    if src.has_key("robot") {
         Some(ScenarioKind::Motion)
-    } else if has("loads") || has("reaction") {
+    } else if src.has_key("loads") || src.has_key("reaction") {
         Some(ScenarioKind::Static)
     } else {
         None
@@ -79,8 +69,9 @@ pub fn scenario_kind(file: &str) -> Option<ScenarioKind> {
 
 /// A static command given a motion scenario, or the reverse: the error
 /// that says which command reads it.
-pub fn wrong_kind(file: &str, wanted: ScenarioKind) -> Result<(), Failure> {
-    match (scenario_kind(file), wanted) {
+pub fn wrong_kind(src: &input::Source, wanted: ScenarioKind) -> Result<(), Failure> {
+    let file = &src.name;
+    match (scenario_kind(src), wanted) {
         (Some(ScenarioKind::Motion), ScenarioKind::Static) => Err(Failure::Input(format!(
             "{file}: a motion scenario (it has a [robot] table): use `steadfast analyze`"
         ))),

@@ -24,7 +24,7 @@ enum Command {
     /// Potential stability of a static scenario: loads, verdict with its
     /// evidence, robustness margin and μ_min.
     Check {
-        /// Scenario file (.toml, or .json).
+        /// Scenario file (.toml, or .json; - reads standard input).
         file: String,
         /// Friction model overriding the scenario's: pyramid:N, outer:N, cone.
         #[arg(long, value_parser = parse_model)]
@@ -40,7 +40,7 @@ enum Command {
     },
     /// μ_min: the smallest friction coefficient that keeps the body still.
     MuMin {
-        /// Scenario file (.toml, or .json).
+        /// Scenario file (.toml, or .json; - reads standard input).
         file: String,
         /// Friction model overriding the scenario's.
         #[arg(long, value_parser = parse_model)]
@@ -96,7 +96,7 @@ enum Command {
     /// along its motion coloured by stability class, or a static body with
     /// its contacts, friction pyramids and evidence.
     View {
-        /// Scenario file (.toml, or .json), motion or static.
+        /// Scenario file (.toml, or .json; - reads standard input), motion or static.
         file: String,
         /// Output file.
         #[arg(short, long, default_value = "view.html")]
@@ -112,7 +112,7 @@ enum Command {
     /// (static scenario: the output of `check --bounds --format json`;
     /// motion scenario, one with `[robot]`: that of `analyze --format json`).
     Report {
-        /// Scenario file (.toml, or .json).
+        /// Scenario file (.toml, or .json; - reads standard input).
         file: String,
         /// Output directory (created if missing).
         #[arg(short, long)]
@@ -139,7 +139,7 @@ enum PlotCommand {
     },
     /// μ_min vs number of faces of a scenario, the cone as a line (Fig. 4.11).
     MuMin {
-        /// Scenario file (.toml, or .json).
+        /// Scenario file (.toml, or .json; - reads standard input).
         file: String,
         /// Output file (.svg); standard output if omitted.
         #[arg(short, long)]
@@ -151,7 +151,7 @@ enum PlotCommand {
     /// V_N, S and the thesis' grid points of a static scenario with
     /// n_z = n_c − 3 ∈ {1, 2} contacts on one plane (Fig. 6.3).
     Region {
-        /// Scenario file (.toml, or .json).
+        /// Scenario file (.toml, or .json; - reads standard input).
         file: String,
         /// Output file (.svg); standard output if omitted.
         #[arg(short, long)]
@@ -165,7 +165,7 @@ enum PlotCommand {
     /// PS(t) over the shaded unstable / partial / guaranteed intervals and
     /// the ground reaction over time, of a motion scenario.
     Motion {
-        /// Motion scenario file (.toml, or .json).
+        /// Motion scenario file (.toml, or .json; - reads standard input).
         file: String,
         /// Output file (.svg); standard output if omitted.
         #[arg(short, long)]
@@ -265,8 +265,38 @@ fn bench_command(
     }
 }
 
+/// The arguments, or the exit code of `--help`, `--version` or a usage
+/// error. clap's own exit ignores a failing standard output, so help is
+/// printed here: `--help > /dev/full` exits 1 with a message, a closed pipe
+/// (`--help | head`) ends quietly.
+fn parse_args() -> Result<Cli, ExitCode> {
+    let e = match Cli::try_parse() {
+        Ok(cli) => return Ok(cli),
+        Err(e) => e,
+    };
+    if e.use_stderr() {
+        // A usage error (exit 2); a failing stderr cannot be reported.
+        let _ = e.print();
+        return Err(ExitCode::from(u8::try_from(e.exit_code()).unwrap_or(2)));
+    }
+    let printed = e.print().and_then(|()| std::io::stdout().flush());
+    match printed {
+        Err(err) if err.kind() != std::io::ErrorKind::BrokenPipe => {
+            let _ = writeln!(
+                std::io::stderr(),
+                "error: standard output: cannot write: {err}"
+            );
+            Err(ExitCode::from(1))
+        }
+        _ => Err(ExitCode::SUCCESS),
+    }
+}
+
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match parse_args() {
+        Ok(cli) => cli,
+        Err(code) => return code,
+    };
     let result = match cli.command {
         Command::Check {
             file,
@@ -339,7 +369,7 @@ fn main() -> ExitCode {
     };
     // A failing stderr cannot be reported anywhere; the exit code still is.
     let report = |msg: String| {
-        let _ = writeln!(std::io::stderr(), "{msg}");
+        let _ = writeln!(std::io::stderr(), "{}", output::printable_message(&msg));
     };
     match result {
         Ok(text) => match output::write_stdout(&text) {

@@ -42,8 +42,8 @@ pub(crate) fn plan_page(
             .bodies
             .iter()
             .map(|b| match b.system {
-                BodySystemId::Passive => pm.parts[0][b.body],
-                BodySystemId::Active { .. } => pm.parts[1][b.body],
+                Some(BodySystemId::Active { .. }) => pm.parts[1][b.body],
+                _ => pm.parts[0][b.body],
             })
             .collect();
         let out = merged.get_or_insert_with(|| MotionView {
@@ -66,13 +66,15 @@ pub(crate) fn plan_page(
             max_force: 0.0,
             bodies: Vec::new(),
             frames: Vec::new(),
+            note: None,
         });
         if out.bodies.is_empty() {
             let mut bodies: Vec<Option<BodyInfo>> = (0..n_parts).map(|_| None).collect();
             for (k, b) in v.bodies.iter().enumerate() {
                 bodies[order[k]] = Some(BodyInfo {
-                    system: BodySystemId::Passive,
+                    system: Some(BodySystemId::Passive),
                     body: order[k],
+                    link: None,
                     mass: b.mass,
                     dims: b.dims,
                 });

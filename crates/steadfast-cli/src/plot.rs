@@ -15,7 +15,7 @@ use steadfast::{FrictionModel, GroundReaction};
 
 use crate::analyze::{self, Motion, MotionRequest};
 use crate::check::mu_min_text;
-use crate::input::read;
+use crate::input::Source;
 use crate::percentage::{MethodArg, PercentageArgs};
 use crate::{wrong_kind, Failure, ScenarioKind};
 
@@ -111,8 +111,9 @@ pub fn scenario_title(sc: &Scenario, file: &str) -> String {
 
 /// `steadfast plot mu-min FILE`.
 pub fn mu_min(file: &str, faces: &[usize], out: Option<&str>) -> Result<String, Failure> {
-    wrong_kind(file, ScenarioKind::Static)?;
-    let sc: Scenario = read(file)?;
+    let src = Source::read(file)?;
+    wrong_kind(&src, ScenarioKind::Static)?;
+    let sc: Scenario = src.parse()?;
     let problem = sc.problem()?;
     let reaction = sc.reaction(&problem)?;
     let rows = mu_min_rows(&problem, &reaction, faces)?;
@@ -315,8 +316,9 @@ pub fn region_command(
     args: &PercentageArgs,
     out: Option<&str>,
 ) -> Result<String, Failure> {
-    wrong_kind(file, ScenarioKind::Static)?;
-    let sc: Scenario = read(file)?;
+    let src = Source::read(file)?;
+    wrong_kind(&src, ScenarioKind::Static)?;
+    let sc: Scenario = src.parse()?;
     let problem = sc.problem_with(friction.unwrap_or(sc.friction))?;
     let reaction = sc.reaction(&problem)?;
     let nc = problem.contacts().len();
@@ -384,7 +386,7 @@ pub fn motion_subtitle(m: &Motion, file: &str) -> String {
 
 /// `steadfast plot motion FILE`.
 pub fn motion(file: &str, req: &MotionRequest, out: Option<&str>) -> Result<String, Failure> {
-    let m = analyze::analyse(file, req)?;
+    let m = analyze::analyse(&Source::read(file)?, req)?;
     emit(
         svg::motion_svg(&motion_plot(&m, motion_subtitle(&m, file)))?,
         out,
@@ -402,10 +404,10 @@ mod tests {
     #[test]
     fn case3_motion_plot_shades_unstable_until_5_90784_s() {
         let args = PercentageArgs::default();
-        let Ok(m) = analyze::analyse(
-            &root("scenarios/thesis/case3-2c1l.toml"),
-            &MotionRequest::defaults(&args),
-        ) else {
+        let Ok(src) = Source::read(&root("scenarios/thesis/case3-2c1l.toml")) else {
+            panic!("Case 3 cannot be read");
+        };
+        let Ok(m) = analyze::analyse(&src, &MotionRequest::defaults(&args)) else {
             panic!("Case 3 does not analyse");
         };
         let p = motion_plot(&m, String::new());

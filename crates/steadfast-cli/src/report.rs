@@ -9,14 +9,14 @@ use std::path::Path;
 
 use steadfast::analysis::{PotentialReport, StaticReport};
 use steadfast::contact::ContactProblem;
-use steadfast::motion::{AssessorKind, MotionScenario};
+use steadfast::motion::AssessorKind;
 use steadfast::scenario::Scenario;
 use steadfast::stability::{MuMin, Verdict};
 use steadfast::FrictionModel;
 
 use crate::analyze::{self, Motion, MotionRequest};
 use crate::check::{check_out, load_scale, mu_min_text, witness_rows};
-use crate::input::{is_urdf_motion, read_motion};
+use crate::input::Source;
 use crate::output::{json, num, vec};
 use crate::percentage::PercentageArgs;
 use crate::plot::{self, svg};
@@ -32,10 +32,11 @@ pub(crate) fn as_kind(kind: &'static str) -> impl Fn(Failure) -> Failure {
 
 /// Writes `DIR/report.html` and `DIR/result.json`.
 pub fn report(file: &str, friction: Option<FrictionModel>, dir: &str) -> Result<String, Failure> {
-    let (page, result) = if scenario_kind(file) == Some(ScenarioKind::Motion) {
-        motion_report(file, friction)?
+    let src = Source::read(file)?;
+    let (page, result) = if scenario_kind(&src) == Some(ScenarioKind::Motion) {
+        motion_report(&src, friction)?
     } else {
-        static_report(file, friction).map_err(as_kind(
+        static_report(&src, friction).map_err(as_kind(
             "static scenario; a motion scenario has a [robot] table",
         ))?
     };
@@ -58,9 +59,13 @@ pub fn report(file: &str, friction: Option<FrictionModel>, dir: &str) -> Result<
 }
 
 /// The page and `check --bounds --format json` of a static scenario.
-fn static_report(file: &str, friction: Option<FrictionModel>) -> Result<(String, String), Failure> {
+fn static_report(
+    src: &Source,
+    friction: Option<FrictionModel>,
+) -> Result<(String, String), Failure> {
+    let file = src.name.as_str();
     let args = PercentageArgs::default();
-    let (sc, problem, reaction, out) = check_out(file, friction, true, &args)?;
+    let (sc, problem, reaction, out) = check_out(src, friction, true, &args)?;
     let result = json(&out)?;
     let faces: Vec<usize> = (4..=20).step_by(2).collect();
     let rows = plot::mu_min_rows(&problem, &reaction, &faces)?;
@@ -84,28 +89,22 @@ fn static_report(file: &str, friction: Option<FrictionModel>) -> Result<(String,
 }
 
 /// The page and `analyze --format json` of a motion scenario.
-fn motion_report(file: &str, friction: Option<FrictionModel>) -> Result<(String, String), Failure> {
+fn motion_report(
+    src: &Source,
+    friction: Option<FrictionModel>,
+) -> Result<(String, String), Failure> {
+    let file = src.name.as_str();
     let args = PercentageArgs::default();
     let req = MotionRequest {
         friction,
         ..MotionRequest::defaults(&args)
     };
-    let m = if is_urdf_motion(file) {
-        analyze::analyse(file, &req)?
-    } else {
-        let sc: MotionScenario =
-            read_motion(file).map_err(as_kind("motion scenario, since it has a [robot] table"))?;
-        analyze::analyse_scenario(sc, &req)?
-    };
+    let input = analyze::read_motion_input(src)
+        .map_err(as_kind("motion scenario, since it has a [robot] table"))?;
+    let m = analyze::analyse_input(input, &req)?;
     let result = analyze::json_text(&m)?;
     let figure = svg::motion_svg(&plot::motion_plot(&m, plot::motion_subtitle(&m, file)))?;
-    // The viewer poses I-Cubes body systems; a URDF robot's page says so.
-    let viewer = if is_urdf_motion(file) {
-        "<p class=\"muted\">The 3-D view draws I-Cubes body systems; URDF links are not drawn yet.</p>\n"
-            .to_string()
-    } else {
-        crate::view::motion_section(&m, file)?
-    };
+    let viewer = crate::view::motion_section(&m, file)?;
     Ok((with_viewer(motion_html(file, &m, &figure), &viewer), result))
 }
 
@@ -265,10 +264,11 @@ struct Page<'a> {
     region: Option<&'a str>,
 }
 
-/// HTML text with `<`, `>`, `&` and quotes escaped.
+/// HTML text with `<`, `>`, `&` and quotes escaped, and control characters
+/// made visible ([`crate::output::printable`]).
 pub(crate) fn esc(s: &str) -> String {
     let mut o = String::with_capacity(s.len());
-    for c in s.chars() {
+    for c in crate::output::printable(s).chars() {
         match c {
             '<' => o.push_str("&lt;"),
             '>' => o.push_str("&gt;"),

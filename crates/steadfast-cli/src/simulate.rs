@@ -12,14 +12,14 @@ use steadfast::stability::{guaranteed_stability, potential_stability, Verdict};
 use steadfast::FrictionModel;
 use steadfast_sim::{agreement, Agreement, SimSettings, Simulation};
 
-use crate::input::{read, read_motion};
+use crate::input::{read_motion, Source};
 use crate::output::{json, num, Format};
 use crate::Failure;
 
 /// Arguments of `steadfast simulate`.
 #[derive(Args)]
 pub struct SimulateArgs {
-    /// Scenario file (.toml, or .json): static, or a motion (one with `[robot]`).
+    /// Scenario file (.toml, or .json; - reads standard input): static, or a motion (one with `[robot]`).
     file: String,
     /// Simulated time of a static scenario, s (a motion runs over its t_f).
     #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
@@ -84,9 +84,17 @@ fn run(a: &SimulateArgs) -> Result<(String, bool), Failure> {
                 .replace("dt:", "--dt:"),
         )
     };
-    let motion = crate::scenario_kind(&a.file) == Some(crate::ScenarioKind::Motion);
+    let src = Source::read(&a.file)?;
+    let motion = crate::scenario_kind(&src) == Some(crate::ScenarioKind::Motion);
+    if motion && src.is_urdf_motion() {
+        return Err(Failure::Input(format!(
+            "{}: simulate: URDF scenarios are not supported by the rapier cross-check yet \
+             (it builds I-Cubes body systems only); `analyze`, `report` and `view` take them",
+            src.name
+        )));
+    }
     let (sim, classes) = if motion {
-        let s: MotionScenario = read_motion(&a.file)?;
+        let s: MotionScenario = read_motion(&src)?;
         let sim = steadfast_sim::simulate_motion(&s, &settings).map_err(flag)?;
         let classes = if a.agree {
             let model = s.build()?.with_friction(FrictionModel::Cone);
@@ -97,7 +105,7 @@ fn run(a: &SimulateArgs) -> Result<(String, bool), Failure> {
         };
         (sim, classes)
     } else {
-        let s: Scenario = read(&a.file)?;
+        let s: Scenario = src.parse()?;
         let sim = steadfast_sim::simulate_static(&s, &settings).map_err(flag)?;
         // One load over the whole run: judged at its end.
         let classes = if a.agree {
@@ -190,15 +198,15 @@ pub fn main(a: &SimulateArgs) -> ExitCode {
             Err(_) => ExitCode::from(1),
         },
         Err(Failure::Input(msg)) => {
-            eprintln!("error: {msg}");
+            eprintln!("error: {}", crate::output::printable_message(&msg));
             ExitCode::from(2)
         }
         Err(Failure::Internal(msg)) => {
-            eprintln!("internal error: {msg}");
+            eprintln!("internal error: {}", crate::output::printable_message(&msg));
             ExitCode::from(1)
         }
         Err(Failure::Io(msg)) => {
-            eprintln!("error: {msg}");
+            eprintln!("error: {}", crate::output::printable_message(&msg));
             ExitCode::from(1)
         }
     }

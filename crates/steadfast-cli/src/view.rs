@@ -10,12 +10,14 @@
 //! (assets/vendor/three, docs/viewer.md), all inlined, with the data as
 //! embedded JSON: nothing is fetched, so it works offline from file://.
 //! Every pose comes from the library's kinematics
-//! ([`MotionModel::body_poses`], §5.2.1); the page only draws.
+//! ([`MotionModel::body_poses`], §5.2.1; a URDF robot's links from its
+//! tree's forward recursion, drawn as spheres at their mass centres); the
+//! page only draws.
 
 use serde::Serialize;
 use steadfast::contact::ContactProblem;
 use steadfast::dynamics::BodySystemId;
-use steadfast::motion::{MotionModel, MotionScenario};
+use steadfast::motion::{MotionModel, MotionWorkspace, RobotDynamics};
 use steadfast::scenario::Scenario;
 use steadfast::stability::Verdict;
 use steadfast::{FrictionModel, GroundReaction};
@@ -24,7 +26,7 @@ use crate::analyze::{self, Motion, MotionRequest};
 use steadfast::analysis::StaticReport;
 
 use crate::check::check_out;
-use crate::input::read_motion;
+use crate::input::Source;
 use crate::percentage::PercentageArgs;
 use crate::Failure;
 
@@ -59,8 +61,10 @@ pub fn view(
     friction: Option<FrictionModel>,
 ) -> Result<String, Failure> {
     let out = out.unwrap_or("view.html");
-    let (page, what) = if crate::scenario_kind(file) == Some(crate::ScenarioKind::Motion) {
-        let sc: MotionScenario = read_motion(file).map_err(crate::report::as_kind(
+    let src = Source::read(file)?;
+    let file = src.name.as_str();
+    let (page, what) = if crate::scenario_kind(&src) == Some(crate::ScenarioKind::Motion) {
+        let input = analyze::read_motion_input(&src).map_err(crate::report::as_kind(
             "motion scenario, since it has a [robot] table",
         ))?;
         let args = PercentageArgs::default();
@@ -69,7 +73,7 @@ pub fn view(
             friction,
             ..MotionRequest::defaults(&args)
         };
-        let m = analyze::analyse_scenario(sc, &req)?;
+        let m = analyze::analyse_input(input, &req)?;
         let data = motion_data(&m, file)?;
         let frames = data.frames.len();
         let title = data.title.clone();
@@ -84,7 +88,7 @@ pub fn view(
             ));
         }
         let args = PercentageArgs::default();
-        let (sc, problem, reaction, check) = check_out(file, friction, true, &args).map_err(
+        let (sc, problem, reaction, check) = check_out(&src, friction, true, &args).map_err(
             crate::report::as_kind("static scenario; a motion scenario has a [robot] table"),
         )?;
         let data = static_data(file, &sc, &problem, &reaction, &check)?;
@@ -126,10 +130,81 @@ pub(crate) enum ViewData<'a> {
 /// A body's fixed properties; its pose is in every frame.
 #[derive(Serialize)]
 pub(crate) struct BodyInfo {
-    pub(crate) system: BodySystemId,
+    /// The I-Cubes body system it belongs to (none for a URDF link).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) system: Option<BodySystemId>,
+    /// Its index in that system (for a URDF link: in the tree, base 0).
     pub(crate) body: usize,
+    /// The URDF link's name.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) link: Option<String>,
     pub(crate) mass: f64,
+    /// Box edges; `None` draws a sphere at the mass centre.
     pub(crate) dims: Option<[f64; 3]>,
+}
+
+/// Where a drawn body is at one instant: its mass centre and rotation.
+struct Placed {
+    center: [f64; 3],
+    rotation: [[f64; 3]; 3],
+}
+
+/// The bodies drawn at `t` and their places. I-Cubes: every body of every
+/// body system, from the library's kinematics (§5.2.1). A URDF robot: each
+/// link with mass, as a sphere at its mass centre (the tree keeps no link
+/// geometry), read from the forward recursion of the instant's Newton–Euler
+/// evaluation (eqs. 5.10–5.23 as the tree generalises them).
+fn bodies_at(
+    model: &MotionModel,
+    ws: &mut MotionWorkspace,
+    t: f64,
+) -> Result<(Vec<BodyInfo>, Vec<Placed>), Failure> {
+    if let RobotDynamics::Tree(tree) = model.robot() {
+        model.ground_reaction(ws, t)?;
+        let MotionWorkspace::Tree(w) = ws else {
+            return Err(Failure::Internal(
+                "a URDF model with another robot's workspace".into(),
+            ));
+        };
+        let mut info = Vec::new();
+        let mut placed = Vec::new();
+        for (k, l) in tree.links().iter().enumerate() {
+            let Some(s) = w.link(k).filter(|_| l.mass > 0.0) else {
+                continue;
+            };
+            info.push(BodyInfo {
+                system: None,
+                body: k,
+                link: Some(l.name.clone()),
+                mass: l.mass,
+                dims: None,
+            });
+            placed.push(Placed {
+                center: std::array::from_fn(|i| s.com[i]),
+                rotation: std::array::from_fn(|i| std::array::from_fn(|j| s.rotation[(i, j)])),
+            });
+        }
+        return Ok((info, placed));
+    }
+    let poses = model.body_poses(ws, t)?;
+    let info = poses
+        .iter()
+        .map(|p| BodyInfo {
+            system: Some(p.system),
+            body: p.body,
+            link: None,
+            mass: p.mass,
+            dims: p.dims,
+        })
+        .collect();
+    let placed = poses
+        .iter()
+        .map(|p| Placed {
+            center: p.center,
+            rotation: p.rotation,
+        })
+        .collect();
+    Ok((info, placed))
 }
 
 /// One posed instant of the grid.
@@ -185,6 +260,9 @@ pub(crate) struct MotionView {
     pub(crate) max_force: f64,
     pub(crate) bodies: Vec<BodyInfo>,
     pub(crate) frames: Vec<Frame>,
+    /// A line the page adds under the viewer (how a URDF robot is drawn).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub(crate) note: Option<String>,
 }
 
 #[derive(Serialize)]
@@ -297,16 +375,7 @@ pub(crate) fn motion_data(m: &Motion, file: &str) -> Result<MotionView, Failure>
     let a = &m.analysis;
     let model: &MotionModel = &m.model;
     let mut ws = model.workspace();
-    let first = model.body_poses(&mut ws, 0.0)?;
-    let bodies: Vec<BodyInfo> = first
-        .iter()
-        .map(|p| BodyInfo {
-            system: p.system,
-            body: p.body,
-            mass: p.mass,
-            dims: p.dims,
-        })
-        .collect();
+    let (bodies, _) = bodies_at(model, &mut ws, 0.0)?;
     let per_frame = FRAME_BYTES + BODY_BYTES * bodies.len();
     let max = (FRAME_BUDGET_BYTES / per_frame).clamp(2, MAX_FRAMES);
     let boundaries: Vec<(usize, usize)> = a
@@ -319,7 +388,7 @@ pub(crate) fn motion_data(m: &Motion, file: &str) -> Result<MotionView, Failure>
     let mut max_force = 0f64;
     for k in steps {
         let st = &a.steps()[k];
-        let poses = model.body_poses(&mut ws, st.t)?;
+        let (_, poses) = bodies_at(model, &mut ws, st.t)?;
         let f = st.reaction.force;
         max_force = max_force.max(f.iter().map(|x| x * x).sum::<f64>().sqrt());
         frames.push(Frame {
@@ -379,6 +448,11 @@ pub(crate) fn motion_data(m: &Motion, file: &str) -> Result<MotionView, Failure>
         contacts,
         support_polygon,
         max_force,
+        note: matches!(model.robot(), RobotDynamics::Tree(_)).then(|| {
+            "URDF links are drawn as spheres at their mass centres (the URDF's visual and \
+             collision geometry is not drawn)."
+                .to_string()
+        }),
         bodies,
         frames,
     })

@@ -8,7 +8,7 @@ pub mod problem;
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{bounded, bounded3, finite3, Error, Result, MAX_LENGTH, MAX_MU};
+use crate::error::{bounded3, finite, finite3, Error, Result, MAX_LENGTH, MAX_MU};
 use crate::limits::MAX_CONTACTS;
 use crate::numerics::vec3::{cross, dot, norm, scale, sub};
 
@@ -216,11 +216,18 @@ impl ContactSet {
 }
 
 fn common_mu(mu: f64) -> Result<f64> {
-    let mu = bounded("mu", mu, MAX_MU, "")?;
-    if mu < 0.0 {
+    friction_coefficient("mu", mu)
+}
+
+/// μ within the range it may take, [0, `MAX_MU`]: a friction coefficient
+/// is never negative, so the message gives the range from 0 (not the
+/// symmetric one of the other bounded quantities).
+fn friction_coefficient(field: &str, mu: f64) -> Result<f64> {
+    finite(field, mu)?;
+    if !(0.0..=MAX_MU).contains(&mu) {
         return Err(Error::invalid(
-            "mu",
-            format!("must be non-negative, got {mu}"),
+            field,
+            format!("{mu:e} is outside the supported range [0, {MAX_MU:e}] (a friction coefficient is non-negative)"),
         ));
     }
     Ok(mu)
@@ -269,20 +276,9 @@ fn frame(i: usize, c: &Contact, mu_common: f64) -> Result<ContactFrame> {
     }
     let normal = scale(n, 1.0 / nn);
     let mu = match c.mu {
-        Some(m) => {
-            let m = if (0.0..=MAX_MU).contains(&m) {
-                m
-            } else {
-                bounded(&format!("contacts[{i}].mu"), m, MAX_MU, "")?
-            };
-            if m < 0.0 {
-                return Err(Error::invalid(
-                    format!("contacts[{i}].mu"),
-                    format!("must be non-negative, got {m}"),
-                ));
-            }
-            m
-        }
+        // The common case formats no field name.
+        Some(m) if (0.0..=MAX_MU).contains(&m) => m,
+        Some(m) => friction_coefficient(&format!("contacts[{i}].mu"), m)?,
         None => mu_common,
     };
     let t1 = match c.tangent {

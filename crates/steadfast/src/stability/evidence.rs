@@ -226,7 +226,8 @@ pub(crate) fn witness_about_pivot(
         m_round += norm(r) * norm(*f);
         if let Err((v, what)) = admissible(normals, apothem, fr.mu, fr.local(*f), scale) {
             return Err(format!(
-                "contact {i}: {what} under {} ({v:.3e} relative to μ·f_n)",
+                "contact P{}: {what} under {} ({v:.3e} relative to μ·f_n)",
+                i + 1,
                 problem.model()
             ));
         }

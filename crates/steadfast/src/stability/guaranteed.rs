@@ -80,12 +80,22 @@ pub enum GuaranteedMethod {
 /// Largest n_c decided by [`GuaranteedMethod::Vertices`].
 pub const VERTEX_METHOD_MAX: usize = 24;
 
+/// Contact indices as people number them, 1 … n_c.
+fn one_based_support<S: serde::Serializer>(
+    v: &[usize; 3],
+    s: S,
+) -> std::result::Result<S::Ok, S::Error> {
+    s.collect_seq(v.iter().map(|i| i + 1))
+}
+
 /// A valid normal-force distribution (a vertex of V_N) outside S.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Counterexample {
     /// F_z1 … F_zn, N (zero off the three basis contacts).
     pub normal_forces: Vec<f64>,
-    /// The basis contacts (0-based).
+    /// The basis contacts (0-based; serialised 1-based, as contacts are
+    /// numbered for people: P1 … Pn, like `percentage.plot.independent`).
+    #[serde(serialize_with = "one_based_support")]
     pub support: [usize; 3],
     /// A unit direction a in (F_x, F_y, M_z/L) with |a·w_t| > Σ_i F_zi h_i(a),
     /// h_i the support of contact i's friction polygon (the disc for the

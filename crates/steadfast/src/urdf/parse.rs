@@ -120,6 +120,13 @@ impl UrdfRobot {
                 format!("more than {MAX_LINKS} links or joints"),
             ));
         }
+        // Without links there is no root either; that is not a loop.
+        if robot.links.is_empty() {
+            return Err(Error::invalid(
+                "urdf",
+                "the robot has no links (a URDF robot needs at least one <link>, its base)",
+            ));
+        }
         let mut index: HashMap<&str, usize> = HashMap::new();
         for (i, l) in robot.links.iter().enumerate() {
             if index.insert(l.name.as_str(), i).is_some() {

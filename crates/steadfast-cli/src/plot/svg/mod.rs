@@ -119,14 +119,14 @@ fn titled<'a>(
     let (w, _) = area.dim_in_pixel();
     let centre = Pos::new(HPos::Center, VPos::Top);
     area.draw(&Text::new(
-        title.to_string(),
+        crate::output::printable(title).into_owned(),
         (w as i32 / 2, 10),
         TextStyle::from((FONT, 22).into_font()).pos(centre),
     ))?;
     let mut top = 40;
     if !subtitle.is_empty() {
         area.draw(&Text::new(
-            subtitle.to_string(),
+            crate::output::printable(subtitle).into_owned(),
             (w as i32 / 2, 38),
             TextStyle::from((FONT, 15).into_font())
                 .pos(centre)
