@@ -143,7 +143,7 @@ impl MotionRequest<'_> {
 /// URDF text its `[robot]` table names.
 pub enum MotionInput {
     /// A chain of I-Cubes body systems (thesis ch. 5).
-    ICubes(MotionScenario),
+    ICubes(Box<MotionScenario>),
     /// A URDF robot and its URDF text.
     Urdf(Box<UrdfMotionScenario>, String),
 }
@@ -155,7 +155,7 @@ pub fn read_motion_input(src: &Source) -> Result<MotionInput, Failure> {
         let (sc, urdf) = read_urdf_motion(src)?;
         MotionInput::Urdf(Box::new(sc), urdf)
     } else {
-        MotionInput::ICubes(read_motion(src)?)
+        MotionInput::ICubes(Box::new(read_motion(src)?))
     })
 }
 
@@ -168,7 +168,7 @@ pub fn analyse(src: &Source, req: &MotionRequest) -> Result<Motion, Failure> {
 /// Analyses a motion scenario already read.
 pub fn analyse_input(input: MotionInput, req: &MotionRequest) -> Result<Motion, Failure> {
     match input {
-        MotionInput::ICubes(sc) => analyse_scenario(sc, req),
+        MotionInput::ICubes(sc) => analyse_scenario(*sc, req),
         MotionInput::Urdf(mut sc, urdf) => {
             if let Some(h) = req.step {
                 sc.discretisation.h = Some(h);

@@ -68,6 +68,9 @@ pub struct Source {
     pub text: String,
     json: bool,
     dir: PathBuf,
+    /// Read from standard input or a pipe: relative paths are taken from
+    /// the current folder.
+    piped: bool,
 }
 
 impl Source {
@@ -91,7 +94,14 @@ impl Source {
         } else {
             PathBuf::from(".")
         };
-        Ok(Self::from_text(name, text, dir))
+        if text.trim().is_empty() {
+            return Err(Failure::Input(format!(
+                "{name}: empty: no scenario to read"
+            )));
+        }
+        let mut src = Self::from_text(name, text, dir);
+        src.piped = !regular;
+        Ok(src)
     }
 
     /// A source from text in memory, named `name` (its extension, else its
@@ -103,6 +113,7 @@ impl Source {
             text,
             json,
             dir,
+            piped: false,
         }
     }
 
@@ -114,6 +125,17 @@ impl Source {
     /// The folder relative paths in the scenario are taken from.
     pub fn dir(&self) -> &Path {
         &self.dir
+    }
+
+    /// A file the scenario names could not be read: say where relative
+    /// paths were looked for when the scenario came through a pipe.
+    fn named_file_error(&self, f: Failure) -> Failure {
+        match f {
+            Failure::Input(m) if self.piped => Failure::Input(format!(
+                "{m} (a scenario read from standard input or a pipe takes its relative paths from the current folder)"
+            )),
+            other => other,
+        }
     }
 
     /// Parses the text as TOML or JSON into `T`.
@@ -335,7 +357,7 @@ pub fn read_motion<T: DeserializeOwned>(src: &Source) -> Result<T, Failure> {
             let name = csv
                 .as_str()
                 .ok_or_else(|| Failure::Input(format!("{path}: {field}: must be a file name")))?;
-            let samples = read_csv(&dir.join(name), &field)?;
+            let samples = read_csv(&dir.join(name), &field).map_err(|f| src.named_file_error(f))?;
             table.insert("kind".into(), toml::Value::String("samples".into()));
             table.insert("samples".into(), toml::Value::Array(samples));
         }
@@ -457,7 +479,9 @@ pub fn read_urdf_motion(src: &Source) -> Result<(UrdfMotionScenario, String), Fa
             )));
         }
         let name = name.unwrap_or_default();
-        for (joint, samples) in read_joint_csv(&dir.join(&name), &name)? {
+        let columns =
+            read_joint_csv(&dir.join(&name), &name).map_err(|f| src.named_file_error(f))?;
+        for (joint, samples) in columns {
             let mut t = toml::Table::new();
             t.insert("kind".into(), toml::Value::String("samples".into()));
             t.insert("samples".into(), toml::Value::Array(samples));
@@ -471,7 +495,9 @@ pub fn read_urdf_motion(src: &Source) -> Result<(UrdfMotionScenario, String), Fa
     };
     let urdf_path = dir.join(&sc.robot.urdf);
     let urdf = read_text(&urdf_path).map_err(|e| match e {
-        Failure::Input(m) => Failure::Input(format!("{path}: robot.urdf: {m}")),
+        Failure::Input(m) => {
+            src.named_file_error(Failure::Input(format!("{path}: robot.urdf: {m}")))
+        }
         other => other,
     })?;
     Ok((sc, urdf))

@@ -96,7 +96,8 @@ enum Command {
     /// along its motion coloured by stability class, or a static body with
     /// its contacts, friction pyramids and evidence.
     View {
-        /// Scenario file (.toml, or .json; - reads standard input), motion or static.
+        /// Scenario file (.toml, or .json; - reads standard input), motion
+        /// (I-Cubes or URDF) or static.
         file: String,
         /// Output file.
         #[arg(short, long, default_value = "view.html")]

@@ -112,6 +112,7 @@ pub fn scenario_title(sc: &Scenario, file: &str) -> String {
 /// `steadfast plot mu-min FILE`.
 pub fn mu_min(file: &str, faces: &[usize], out: Option<&str>) -> Result<String, Failure> {
     let src = Source::read(file)?;
+    let file = src.name.as_str();
     wrong_kind(&src, ScenarioKind::Static)?;
     let sc: Scenario = src.parse()?;
     let problem = sc.problem()?;
@@ -317,6 +318,7 @@ pub fn region_command(
     out: Option<&str>,
 ) -> Result<String, Failure> {
     let src = Source::read(file)?;
+    let file = src.name.as_str();
     wrong_kind(&src, ScenarioKind::Static)?;
     let sc: Scenario = src.parse()?;
     let problem = sc.problem_with(friction.unwrap_or(sc.friction))?;
@@ -386,9 +388,10 @@ pub fn motion_subtitle(m: &Motion, file: &str) -> String {
 
 /// `steadfast plot motion FILE`.
 pub fn motion(file: &str, req: &MotionRequest, out: Option<&str>) -> Result<String, Failure> {
-    let m = analyze::analyse(&Source::read(file)?, req)?;
+    let src = Source::read(file)?;
+    let m = analyze::analyse(&src, req)?;
     emit(
-        svg::motion_svg(&motion_plot(&m, motion_subtitle(&m, file)))?,
+        svg::motion_svg(&motion_plot(&m, motion_subtitle(&m, &src.name)))?,
         out,
     )
 }

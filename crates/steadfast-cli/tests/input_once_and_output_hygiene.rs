@@ -96,6 +96,28 @@ fn check_reads_a_scenario_piped_to_dev_stdin_like_the_file() {
     assert_eq!(direct, through);
 }
 
+#[cfg(unix)]
+#[test]
+fn check_reads_a_process_substitution_like_the_file() {
+    // `check <(cat f.toml)`: a /dev/fd path to a pipe, no extension.
+    let file = scenario("thesis/case1-torque.toml");
+    let direct = ok(&run(&["check", &file, "--format", "json"]));
+    let out = std::process::Command::new("bash")
+        .arg("-c")
+        .arg(r#""$0" check <(cat "$1") --format json"#)
+        .arg(env!("CARGO_BIN_EXE_steadfast"))
+        .arg(&file)
+        .output()
+        .unwrap();
+    assert_eq!(ok(&out), direct);
+}
+
+#[test]
+fn empty_standard_input_is_called_empty() {
+    let out = piped(&["check", "-"], b"", None);
+    fails_with(&out, 2, &["<stdin>: empty"]);
+}
+
 #[test]
 fn a_dash_reads_standard_input_for_every_command() {
     let case1 = read(&scenario("thesis/case1-torque.toml"));
@@ -171,6 +193,10 @@ fn a_piped_urdf_motion_takes_its_urdf_from_the_current_folder() {
         Some(&folder),
     ));
     assert_eq!(direct, through);
+    // From another folder the URDF is not found, and the message says where
+    // it was looked for.
+    let out = piped(&["analyze", "-"], &read(&file), Some(&root()));
+    fails_with(&out, 2, &["robot.urdf", "current folder"]);
 }
 
 #[test]

@@ -9,7 +9,9 @@ pub enum Error {
     /// A field holds a value the engine cannot accept.
     #[error("{field}: {reason}")]
     Invalid {
-        /// Dotted path of the field, e.g. `contacts[3].mu`.
+        /// Dotted path of the field, e.g. `contacts[3].mu`: array indices
+        /// count from 0, as in serde's paths and JSON Pointer (that is
+        /// contact P4); contacts shown as contacts are numbered from 1.
         field: String,
         /// Why the value was rejected.
         reason: String,
