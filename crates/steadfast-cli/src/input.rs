@@ -94,7 +94,9 @@ impl Source {
         } else {
             PathBuf::from(".")
         };
-        if text.trim().is_empty() {
+        // An empty pipe usually means the command feeding it failed: say
+        // so, rather than name the first missing field (as for a file).
+        if !regular && text.trim().is_empty() {
             return Err(Failure::Input(format!(
                 "{name}: empty: no scenario to read"
             )));
