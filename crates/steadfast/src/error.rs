@@ -74,6 +74,17 @@ pub const MAX_MOMENT: f64 = MAX_FORCE * MAX_LENGTH;
 pub const MAX_MASS: f64 = 1e12;
 /// The supported magnitude of a gravity component, m/s².
 pub const MAX_GRAVITY: f64 = 1e4;
+/// The supported magnitude of a moment or product of inertia, kg·m²: a
+/// largest mass at a largest distance (m·r², [`MAX_MASS`]·[`MAX_LENGTH`]²).
+pub const MAX_INERTIA: f64 = MAX_MASS * MAX_LENGTH * MAX_LENGTH;
+/// The supported magnitude of a joint value q, rad (or m, prismatic):
+/// an angle of 1e6 rad still keeps ~1e-10 rad of its digits, so its sine
+/// and cosine mean something; at 1e16 rad and beyond they are noise.
+pub const MAX_JOINT_POSITION: f64 = 1e6;
+/// The supported magnitude of a joint rate q̇, rad/s (or m/s).
+pub const MAX_JOINT_RATE: f64 = 1e6;
+/// The supported magnitude of a joint acceleration q̈, rad/s² (or m/s²).
+pub const MAX_JOINT_ACCELERATION: f64 = 1e9;
 /// The largest friction coefficient accepted: far above any physical μ
 /// (and the ceiling of the μ_min search), so μ·f_n stays representable.
 pub const MAX_MU: f64 = 1e6;

@@ -136,7 +136,10 @@ fn bad_motion_names_its_field() {
         qd: f64::NAN,
         qdd: 0.0,
     };
-    assert_eq!(field_of(chain.ground_loads(&mut ws, &[bad])), "joints[0]");
+    assert_eq!(
+        field_of(chain.ground_loads(&mut ws, &[bad])),
+        "joints[0].qd"
+    );
     let q = Trajectory::from(Quintic::new(0.0, 1.0, 1.0).unwrap());
     assert_eq!(
         field_of(chain.ground_loads_at(&mut ws, &[q.clone(), q.clone()], 0.0)),

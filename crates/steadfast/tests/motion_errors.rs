@@ -108,3 +108,223 @@ fn contacts_are_a_list_or_hull() {
     }
     assert_eq!(field_of(&sc), "contacts[2].normal");
 }
+
+fn error_of(sc: &MotionScenario) -> steadfast::Error {
+    sc.build().expect_err("should be rejected")
+}
+
+#[test]
+fn joint_values_beyond_the_supported_range_are_errors() {
+    use steadfast::dynamics::{Interpolation, TrajectorySpec};
+    // Case 3 with q_f = 1e200 rad was classed guaranteed at every instant.
+    let base = scenario("case3-2c1l.toml");
+    let mut sc = base.clone();
+    sc.motion[0] = TrajectorySpec::Quintic {
+        q0: 0.0,
+        qf: 1e200,
+        t_f: 10.0,
+    };
+    let e = error_of(&sc);
+    assert_eq!(e.field(), "motion[0].qf");
+    assert!(
+        e.to_string().contains("supported range [-1e6, 1e6] rad"),
+        "{e}"
+    );
+    // In range, but its rate (15/8·Δ/t_f) is not.
+    sc.motion[0] = TrajectorySpec::Quintic {
+        q0: 0.0,
+        qf: 1e3,
+        t_f: 1e-3,
+    };
+    let e = error_of(&sc);
+    assert_eq!(e.field(), "motion[0]");
+    assert!(
+        e.to_string().contains("peak rate") && e.to_string().contains("rad/s"),
+        "{e}"
+    );
+    // …or its acceleration (10/√3·Δ/t_f²), with the rate in range.
+    sc.motion[0] = TrajectorySpec::Quintic {
+        q0: 0.0,
+        qf: 500.0,
+        t_f: 1e-3,
+    };
+    let e = error_of(&sc);
+    assert!(e.to_string().contains("peak acceleration"), "{e}");
+    // A sample of 1e300 (as a CSV row would give it).
+    sc.motion[0] = TrajectorySpec::Samples {
+        samples: vec![[0.0, 0.0], [1.0, 1e300], [2.0, 0.0]],
+        interpolation: Interpolation::Linear,
+    };
+    let e = error_of(&sc);
+    assert_eq!(e.field(), "motion[0].samples[1].q");
+    // Samples in range whose interpolation is not: the linear rate, the
+    // cubic's acceleration at a sample and its overshoot between samples.
+    sc.motion[0] = TrajectorySpec::Samples {
+        samples: vec![[0.0, 0.0], [1e-7, 1.0]],
+        interpolation: Interpolation::Linear,
+    };
+    let e = error_of(&sc);
+    assert_eq!(e.field(), "motion[0].samples[1]");
+    assert!(e.to_string().contains("θ̇ = 1e7 rad/s"), "{e}");
+    sc.motion[0] = TrajectorySpec::Samples {
+        samples: vec![[0.0, 0.0], [1e-4, 50.0], [2e-4, 0.0]],
+        interpolation: Interpolation::Cubic,
+    };
+    let e = error_of(&sc);
+    assert!(e.to_string().contains("reaches θ̈ = -1.5e10 rad/s²"), "{e}");
+    // The same samples, linear: every rate 5e5 rad/s, in range.
+    sc.motion[0] = TrajectorySpec::Samples {
+        samples: vec![[0.0, 0.0], [1e-4, 50.0], [2e-4, 0.0]],
+        interpolation: Interpolation::Linear,
+    };
+    assert!(sc.build().is_ok());
+    let overshoot = TrajectorySpec::Samples {
+        // Every sample within 1e6 rad; the spline rises past t = 1 s.
+        samples: vec![[0.0, 9.9e5], [1.0, 1e6], [3.0, 9.9e5]],
+        interpolation: Interpolation::Cubic,
+    };
+    let mut over = base.clone();
+    over.motion[0] = overshoot;
+    over.discretisation.t_f = Some(4.0);
+    let e = error_of(&over);
+    assert!(e.to_string().contains("reaches θ = "), "{e}");
+    // The thesis' own motion is far inside every range.
+    assert!(base.build().is_ok());
+}
+
+#[test]
+fn joint_states_given_directly_are_range_checked() {
+    use steadfast::dynamics::{BodySystemChain, JointState};
+    let sc = scenario("case3-2c1l.toml");
+    let chain = BodySystemChain::new(&sc.robot).unwrap();
+    let mut ws = chain.workspace();
+    for (state, field) in [
+        ((2e6, 0.0, 0.0), "joints[0].q"),
+        ((0.0, -2e6, 0.0), "joints[0].qd"),
+        ((0.0, 0.0, 2e9), "joints[0].qdd"),
+    ] {
+        let j = JointState {
+            q: state.0,
+            qd: state.1,
+            qdd: state.2,
+        };
+        let e = chain.ground_loads(&mut ws, &[j]).unwrap_err();
+        assert_eq!(e.field(), field);
+        assert!(e.to_string().contains("supported range"), "{e}");
+    }
+    let ok = JointState {
+        q: 1e6,
+        qd: 1e6,
+        qdd: 1e9,
+    };
+    assert!(chain.ground_loads(&mut ws, &[ok]).is_ok());
+}
+
+/// An assessor that calls every load guaranteed stable: what a checker
+/// might say on a NaN load, since a NaN fails every inequality it tests.
+struct Credulous;
+
+impl steadfast::motion::InstantAssessor for Credulous {
+    fn assess(
+        &self,
+        _: &steadfast::ContactProblem,
+        _: &steadfast::GroundReaction,
+    ) -> steadfast::motion::Assessment {
+        steadfast::motion::Assessment {
+            potential: steadfast::Verdict::Stable { forces: vec![] },
+            percentage: Some(100.0),
+            guaranteed: Some(true),
+        }
+    }
+}
+
+#[test]
+fn an_unjudgeable_ground_load_is_unknown_never_stable() {
+    use steadfast::motion::{assess_instant, Complete, InstantClass, PotentialOnly};
+    use steadfast::GroundReaction;
+    let model = scenario("case3-2c1l.toml").build().unwrap();
+    let problem = model.problem();
+    let at_rest = GroundReaction {
+        force: [0.0, 0.0, 5.0],
+        moment: [0.1, -0.1, 0.0],
+    };
+    assert_eq!(
+        assess_instant(&Complete::default(), problem, &at_rest).class(),
+        InstantClass::Guaranteed
+    );
+    for bad in [
+        // Case 3 at q_f = 1e200: F_R denoised to 0, M_O NaN.
+        GroundReaction {
+            force: [0.0; 3],
+            moment: [f64::NAN, 0.0, 0.0],
+        },
+        GroundReaction {
+            force: [0.0, 0.0, f64::INFINITY],
+            moment: [0.0; 3],
+        },
+        // Finite, but beyond the supported 1e12 N and 1e20 N·m.
+        GroundReaction {
+            force: [0.0, 0.0, 2e12],
+            moment: [0.0; 3],
+        },
+        GroundReaction {
+            force: [0.0, 0.0, 1.0],
+            moment: [2e20, 0.0, 0.0],
+        },
+    ] {
+        for assessor in [
+            &Credulous as &dyn steadfast::motion::InstantAssessor,
+            &Complete::default(),
+            &PotentialOnly,
+        ] {
+            let a = assess_instant(assessor, problem, &bad);
+            assert_eq!(a.class(), InstantClass::Unknown, "{bad:?}");
+            assert!(
+                matches!(&a.potential, steadfast::Verdict::Unknown { reason } if reason.contains("supported range")),
+                "{a:?}"
+            );
+            assert_eq!((a.percentage, a.guaranteed), (None, None));
+        }
+        // The library's assessors refuse it when called directly, too.
+        use steadfast::motion::InstantAssessor;
+        assert_eq!(
+            Complete::default().assess(problem, &bad).class(),
+            InstantClass::Unknown
+        );
+        assert_eq!(
+            PotentialOnly.assess(problem, &bad).class(),
+            InstantClass::Unknown
+        );
+    }
+}
+
+#[test]
+fn a_motion_whose_ground_load_exceeds_the_supported_range_is_unknown_at_every_instant() {
+    use steadfast::motion::{AnalysisOptions, InstantClass};
+    // Every mass at the 1e12 kg limit: the weight, ~1e13 N, is beyond the
+    // supported 1e12 N, so no instant can be judged (the same robot at
+    // thesis masses is guaranteed stable after t = 6 s).
+    let mut sc = scenario("case3-2c1l.toml");
+    for b in sc.robot.passive.bodies.iter_mut() {
+        b.mass = 1e12;
+    }
+    for a in sc.robot.active.iter_mut() {
+        for b in a.bodies.iter_mut() {
+            b.mass = 1e12;
+        }
+    }
+    let model = sc.build().unwrap();
+    for assessor in [
+        &Credulous as &dyn steadfast::motion::InstantAssessor,
+        &steadfast::motion::Complete::default(),
+    ] {
+        let run = model
+            .analyze(assessor, &AnalysisOptions::default())
+            .unwrap();
+        assert!(run
+            .steps()
+            .iter()
+            .all(|s| s.class() == InstantClass::Unknown));
+        assert!(!run.executable());
+    }
+}

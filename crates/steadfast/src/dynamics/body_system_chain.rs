@@ -12,7 +12,9 @@ use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::dynamics::denavit_hartenberg::{rot_x, rot_z, DhJoint};
-use crate::dynamics::trajectory::{joint_states_at, JointState, Trajectory};
+use crate::dynamics::trajectory::{
+    check_joint_state, joint_state_in_range, joint_states_at, JointState, Trajectory,
+};
 use crate::error::{bounded, bounded3, finite, Error, Result, MAX_GRAVITY, MAX_LENGTH};
 use crate::limits::MAX_ACTIVE_BODY_SYSTEMS;
 use crate::loads::GroundReaction;
@@ -306,8 +308,9 @@ impl BodySystemChain {
             ));
         }
         for (k, j) in joints.iter().enumerate() {
-            if !(j.q.is_finite() && j.qd.is_finite() && j.qdd.is_finite()) {
-                return Err(Error::invalid(format!("joints[{k}]"), "must be finite"));
+            // The common case formats no field names.
+            if !joint_state_in_range(j) {
+                check_joint_state(&format!("joints[{k}]"), j)?;
             }
         }
         Ok(self.newton_euler(&mut ws.links, joints))

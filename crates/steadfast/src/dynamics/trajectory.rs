@@ -3,8 +3,51 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{finite, Error, Result};
+use crate::error::{
+    bounded, finite, Error, Result, MAX_JOINT_ACCELERATION, MAX_JOINT_POSITION, MAX_JOINT_RATE,
+};
 use crate::limits::MAX_TRAJECTORY_SAMPLES;
+
+/// The supported range of a joint's q (rad), q̇ (rad/s) and q̈ (rad/s²):
+/// each within ±[`MAX_JOINT_POSITION`], ±[`MAX_JOINT_RATE`] and
+/// ±[`MAX_JOINT_ACCELERATION`] (m, m/s, m/s² for a prismatic joint), so
+/// that every term of the Newton–Euler recursion stays a finite number
+/// whose size the per-instant load check can judge.
+pub(crate) fn check_joint_state(field: &str, j: &JointState) -> Result<()> {
+    bounded(&format!("{field}.q"), j.q, MAX_JOINT_POSITION, " rad")?;
+    bounded(&format!("{field}.qd"), j.qd, MAX_JOINT_RATE, " rad/s")?;
+    bounded(
+        &format!("{field}.qdd"),
+        j.qdd,
+        MAX_JOINT_ACCELERATION,
+        " rad/s²",
+    )?;
+    Ok(())
+}
+
+/// True when [`check_joint_state`] accepts `j` (NaN fails every `<=`).
+#[inline]
+pub(crate) fn joint_state_in_range(j: &JointState) -> bool {
+    j.q.abs() <= MAX_JOINT_POSITION
+        && j.qd.abs() <= MAX_JOINT_RATE
+        && j.qdd.abs() <= MAX_JOINT_ACCELERATION
+}
+
+/// The peaks of eq. (5.32) per unit Δ = q_f − q_0: max θ̇ = 15/8 · Δ/t_f
+/// (at τ = 1/2) and max |θ̈| = 10/√3 · Δ/t_f² (at τ = 1/2 ∓ √3/6).
+const QUINTIC_PEAK_RATE: f64 = 1.875;
+const QUINTIC_PEAK_ACCELERATION: f64 = 5.773_502_691_896_258;
+
+/// An error for a derived rate or acceleration outside its range.
+fn derived_out_of_range(field: &str, what: &str, x: f64, max: f64, unit: &str) -> Result<()> {
+    if x.abs() <= max {
+        return Ok(());
+    }
+    Err(Error::invalid(
+        field,
+        format!("{what} = {x:e}{unit} is outside the supported range [-{max:e}, {max:e}]{unit}"),
+    ))
+}
 
 /// A joint's angle q = θ_k(t), rate q̇ and acceleration q̈ at one instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -42,13 +85,28 @@ impl Quintic {
 
     /// Checks the fields, naming them under `field`.
     pub fn validate(&self, field: &str) -> Result<()> {
-        finite(&format!("{field}.q0"), self.q0)?;
-        finite(&format!("{field}.qf"), self.qf)?;
+        let q0 = bounded(&format!("{field}.q0"), self.q0, MAX_JOINT_POSITION, " rad")?;
+        let qf = bounded(&format!("{field}.qf"), self.qf, MAX_JOINT_POSITION, " rad")?;
         let t_f = finite(&format!("{field}.t_f"), self.t_f)?;
         if t_f <= 0.0 {
             return Err(Error::invalid(format!("{field}.t_f"), "must be positive"));
         }
-        Ok(())
+        // θ stays between q_0 and q_f; its rate and acceleration peak inside.
+        let dq = qf - q0;
+        derived_out_of_range(
+            field,
+            "the peak rate 15/8·(qf − q0)/t_f",
+            QUINTIC_PEAK_RATE * dq / t_f,
+            MAX_JOINT_RATE,
+            " rad/s",
+        )?;
+        derived_out_of_range(
+            field,
+            "the peak acceleration 10/√3·(qf − q0)/t_f²",
+            QUINTIC_PEAK_ACCELERATION * dq / t_f / t_f,
+            MAX_JOINT_ACCELERATION,
+            " rad/s²",
+        )
     }
 
     /// (a_0, …, a_5) of eq. (5.32): a_0 = q_0, a_1 = a_2 = 0,
@@ -136,7 +194,7 @@ impl SampledTrajectory {
         let mut q = Vec::with_capacity(samples.len());
         for (j, &(tj, qj)) in samples.iter().enumerate() {
             let tj = finite(&format!("samples[{j}].t"), tj)?;
-            let qj = finite(&format!("samples[{j}].q"), qj)?;
+            let qj = bounded(&format!("samples[{j}].q"), qj, MAX_JOINT_POSITION, " rad")?;
             if let Some(&prev) = t.last() {
                 if tj <= prev {
                     return Err(Error::invalid(
@@ -152,12 +210,73 @@ impl SampledTrajectory {
             Interpolation::Linear => vec![0.0; t.len()],
             Interpolation::Cubic => natural_spline_moments(&t, &q),
         };
-        Ok(Self {
+        let trajectory = Self {
             t,
             q,
             m,
             interpolation,
-        })
+        };
+        trajectory.check_range()?;
+        Ok(trajectory)
+    }
+
+    /// Checks the interpolated θ, θ̇, θ̈ between every two samples against
+    /// [`check_joint_state`]'s range, at their exact extremes: θ̈ is linear
+    /// on an interval (extreme at its ends), θ̇ quadratic (at its ends or
+    /// where θ̈ = 0), θ cubic (at its ends or where θ̇ = 0).
+    fn check_range(&self) -> Result<()> {
+        for j in 0..self.t.len() - 1 {
+            let mut at = [0.0, 1.0, f64::NAN, f64::NAN, f64::NAN];
+            if self.interpolation == Interpolation::Cubic {
+                let (m0, m1, h) = (self.m[j], self.m[j + 1], self.t[j + 1] - self.t[j]);
+                if m0 != m1 {
+                    at[2] = m0 / (m0 - m1);
+                }
+                // θ̇(b) = c0 + c1·b + c2·b², b ∈ [0, 1] the fraction of the
+                // interval (from `segment`).
+                let c0 = (self.q[j + 1] - self.q[j]) / h - h * m0 / 3.0 - h * m1 / 6.0;
+                let c1 = h * m0;
+                let c2 = h * (m1 - m0) / 2.0;
+                if c2 != 0.0 {
+                    let disc = c1 * c1 - 4.0 * c2 * c0;
+                    if disc >= 0.0 {
+                        at[3] = (-c1 + disc.sqrt()) / (2.0 * c2);
+                        at[4] = (-c1 - disc.sqrt()) / (2.0 * c2);
+                    }
+                } else if c1 != 0.0 {
+                    at[3] = -c0 / c1;
+                }
+            }
+            for b in at.into_iter().filter(|b| (0.0..=1.0).contains(b)) {
+                let state = self.segment(j, b);
+                let limits = [
+                    ("θ", state.q, MAX_JOINT_POSITION, " rad"),
+                    ("θ̇", state.qd, MAX_JOINT_RATE, " rad/s"),
+                    ("θ̈", state.qdd, MAX_JOINT_ACCELERATION, " rad/s²"),
+                ];
+                for (what, x, max, unit) in limits {
+                    // NaN fails `<=` too (an overflowing spline moment).
+                    if x.abs() <= max {
+                        continue;
+                    }
+                    let kind = match self.interpolation {
+                        Interpolation::Linear => "linear",
+                        Interpolation::Cubic => "cubic",
+                    };
+                    let t = self.t[j] + b * (self.t[j + 1] - self.t[j]);
+                    return Err(Error::invalid(
+                        format!("samples[{}]", j + 1),
+                        format!(
+                            "the {kind} interpolation between samples {j} and {} reaches \
+                             {what} = {x:e}{unit} at t = {t} s, outside the supported range \
+                             [-{max:e}, {max:e}]{unit}",
+                            j + 1
+                        ),
+                    ));
+                }
+            }
+        }
+        Ok(())
     }
 
     /// The interpolation in use.
@@ -183,6 +302,18 @@ impl SampledTrajectory {
         }
         // Interval j with t_j ≤ t < t_{j+1}.
         let j = self.t.partition_point(|&tj| tj <= t) - 1;
+        self.eval_in(j, t)
+    }
+
+    /// θ, θ̇, θ̈ on interval j at the fraction b ∈ [0, 1] of it.
+    fn segment(&self, j: usize, b: f64) -> JointState {
+        let (t0, t1) = (self.t[j], self.t[j + 1]);
+        self.eval_in(j, if b >= 1.0 { t1 } else { t0 + b * (t1 - t0) })
+    }
+
+    /// The interpolant of interval j (t_j ≤ t ≤ t_{j+1}) at t.
+    #[inline]
+    fn eval_in(&self, j: usize, t: f64) -> JointState {
         let (t0, t1) = (self.t[j], self.t[j + 1]);
         let (q0, q1) = (self.q[j], self.q[j + 1]);
         let h = t1 - t0;

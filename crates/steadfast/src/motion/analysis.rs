@@ -7,7 +7,7 @@ use serde::Serialize;
 
 use crate::error::{finite, Error, Result};
 use crate::loads::GroundReaction;
-use crate::motion::assessment::{Assessment, InstantAssessor, InstantClass};
+use crate::motion::assessment::{assess_instant, Assessment, InstantAssessor, InstantClass};
 use crate::motion::intervals::{class_intervals, ClassInterval, DEFAULT_TOLERANCE};
 use crate::motion::model::MotionModel;
 
@@ -111,7 +111,7 @@ impl MotionModel {
         let mut classes = Vec::with_capacity(n);
         for (k, t) in grid.times().enumerate() {
             let reaction = self.ground_reaction(&mut ws, t)?;
-            let assessment = assessor.assess(self.problem(), &reaction);
+            let assessment = assess_instant(assessor, self.problem(), &reaction);
             self.joint_angles(t, &mut theta[k * joints..(k + 1) * joints]);
             times.push(t);
             classes.push(assessment.class());
@@ -124,7 +124,7 @@ impl MotionModel {
         }
         let intervals = class_intervals(&times, &classes, tolerance, |t| {
             let reaction = self.ground_reaction(&mut ws, t)?;
-            Ok(assessor.assess(self.problem(), &reaction).class())
+            Ok(assess_instant(assessor, self.problem(), &reaction).class())
         })?;
         Ok(MotionAnalysis {
             steps,

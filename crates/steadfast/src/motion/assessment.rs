@@ -7,6 +7,7 @@ use serde::Serialize;
 
 use crate::analysis::percentage_applies;
 use crate::contact::ContactProblem;
+use crate::error::{MAX_FORCE, MAX_MOMENT};
 use crate::loads::GroundReaction;
 use std::cell::RefCell;
 
@@ -125,6 +126,52 @@ impl Assessment {
     }
 }
 
+/// Why the ground load of an instant cannot be judged, if it cannot: a
+/// component of F_R or M_O that is not finite or lies beyond the supported
+/// range (|F| ≤ [`MAX_FORCE`], |M| ≤ [`MAX_MOMENT`]). An overflowing
+/// Newton–Euler recursion gives such a load, and no checker's answer on it
+/// means anything (a NaN moment fails every inequality a checker tests).
+pub fn unjudgeable_load(reaction: &GroundReaction) -> Option<String> {
+    let in_range = |v: &[f64; 3], max: f64| v.iter().all(|x| x.abs() <= max);
+    if in_range(&reaction.force, MAX_FORCE) && in_range(&reaction.moment, MAX_MOMENT) {
+        return None;
+    }
+    let [fx, fy, fz] = reaction.force;
+    let [mx, my, mz] = reaction.moment;
+    Some(format!(
+        "the ground load F_R = [{fx:e}, {fy:e}, {fz:e}] N, M_O = [{mx:e}, {my:e}, {mz:e}] N·m \
+         is not finite or outside the supported range (|F| ≤ {MAX_FORCE:e} N, \
+         |M| ≤ {MAX_MOMENT:e} N·m): the instant is not judged"
+    ))
+}
+
+impl Assessment {
+    /// An instant that could not be judged, for `reason`: class Unknown.
+    pub fn unknown(reason: impl Into<String>) -> Self {
+        Self {
+            potential: Verdict::Unknown {
+                reason: reason.into(),
+            },
+            percentage: None,
+            guaranteed: None,
+        }
+    }
+}
+
+/// `assessor`'s assessment of `reaction`, unless the load cannot be judged
+/// ([`unjudgeable_load`]): then Unknown with the reason, whatever the
+/// assessor would say. The motion analysis assesses every instant by it.
+pub fn assess_instant(
+    assessor: &dyn InstantAssessor,
+    problem: &ContactProblem,
+    reaction: &GroundReaction,
+) -> Assessment {
+    match unjudgeable_load(reaction) {
+        Some(reason) => Assessment::unknown(reason),
+        None => assessor.assess(problem, reaction),
+    }
+}
+
 /// Assesses one instant of a motion. Called once per grid instant and again
 /// at the bisection times of every class boundary, so it should be cheap and
 /// should not allocate beyond its [`Assessment`]. It must never class an
@@ -169,6 +216,9 @@ pub struct PotentialOnly;
 
 impl InstantAssessor for PotentialOnly {
     fn assess(&self, problem: &ContactProblem, reaction: &GroundReaction) -> Assessment {
+        if let Some(reason) = unjudgeable_load(reaction) {
+            return Assessment::unknown(reason);
+        }
         Assessment {
             potential: potential(problem, reaction),
             percentage: None,
@@ -191,6 +241,9 @@ pub struct Complete {
 
 impl InstantAssessor for Complete {
     fn assess(&self, problem: &ContactProblem, reaction: &GroundReaction) -> Assessment {
+        if let Some(reason) = unjudgeable_load(reaction) {
+            return Assessment::unknown(reason);
+        }
         let potential = potential(problem, reaction);
         if percentage_applies(problem.contacts()).is_err() {
             return Assessment {

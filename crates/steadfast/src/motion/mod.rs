@@ -10,7 +10,8 @@ pub mod scenario;
 
 pub use analysis::{AnalysisOptions, InstantRecord, MotionAnalysis};
 pub use assessment::{
-    Assessment, AssessorKind, Complete, InstantAssessor, InstantClass, PotentialOnly,
+    assess_instant, unjudgeable_load, Assessment, AssessorKind, Complete, InstantAssessor,
+    InstantClass, PotentialOnly,
 };
 pub use intervals::{class_intervals, refine_boundary, ClassInterval, DEFAULT_TOLERANCE};
 pub use model::{MotionModel, MotionWorkspace, RobotDynamics, GROUND_ORIGIN};

@@ -7,6 +7,7 @@ use crate::contact::{ContactProblem, ContactSet, FrictionModel};
 use crate::dynamics::{BodyPose, BodySystemChain, NewtonEulerWorkspace, TimeGrid, Trajectory};
 use crate::error::{Error, Result};
 use crate::loads::GroundReaction;
+use crate::motion::assessment::unjudgeable_load;
 
 /// O_0, the origin of F_0: the Newton–Euler recursion gives M_O about it
 /// (eqs. 5.28–5.31), so the contact problem takes its moments there too.
@@ -181,17 +182,24 @@ impl MotionModel {
     }
 
     /// F_R(t), M_O(t) about O_0 (eqs. 5.24–5.31), at any time t, not only
-    /// the grid's. Does not allocate.
+    /// the grid's. Does not allocate. A load that cannot be judged
+    /// ([`unjudgeable_load`](crate::motion::unjudgeable_load): not finite or
+    /// beyond the supported range) comes back as computed, not denoised
+    /// (denoising an infinite component would zero the finite ones and it).
     #[inline]
     pub fn ground_reaction(&self, ws: &mut MotionWorkspace, t: f64) -> Result<GroundReaction> {
+        let denoised = |r: GroundReaction| match unjudgeable_load(&r) {
+            None => r.denoised(),
+            Some(_) => r,
+        };
         match (&self.robot, ws) {
-            (RobotDynamics::BodySystems(c), MotionWorkspace::BodySystems(w)) => c
-                .ground_loads_at(w, &self.motion, t)
-                .map(GroundReaction::denoised),
+            (RobotDynamics::BodySystems(c), MotionWorkspace::BodySystems(w)) => {
+                c.ground_loads_at(w, &self.motion, t).map(denoised)
+            }
             #[cfg(feature = "urdf")]
-            (RobotDynamics::Tree(tree), MotionWorkspace::Tree(w)) => tree
-                .ground_loads_at(w, &self.motion, t)
-                .map(GroundReaction::denoised),
+            (RobotDynamics::Tree(tree), MotionWorkspace::Tree(w)) => {
+                tree.ground_loads_at(w, &self.motion, t).map(denoised)
+            }
             #[cfg(feature = "urdf")]
             _ => Err(Error::invalid("workspace", "not a workspace of this model")),
         }

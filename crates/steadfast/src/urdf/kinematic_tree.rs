@@ -14,9 +14,9 @@
 
 use nalgebra::{Matrix3, Rotation3, Unit, Vector3};
 
-use crate::dynamics::trajectory::joint_states_at;
+use crate::dynamics::trajectory::{check_joint_state, joint_state_in_range, joint_states_at};
 use crate::dynamics::{JointState, LinkState, Trajectory};
-use crate::error::{finite, Error, Result};
+use crate::error::{bounded, finite, Error, Result, MAX_MASS};
 use crate::loads::GroundReaction;
 
 /// How a joint moves its child link relative to its parent.
@@ -128,7 +128,7 @@ impl KinematicTree {
         let mut total = 0.0;
         for (k, link) in links.iter_mut().enumerate() {
             let field = format!("link \"{}\"", link.name);
-            let m = finite(&format!("{field}.mass"), link.mass)?;
+            let m = bounded(&format!("{field}.mass"), link.mass, MAX_MASS, " kg")?;
             if m < 0.0 {
                 return Err(Error::invalid(
                     format!("{field}.mass"),
@@ -236,11 +236,9 @@ impl KinematicTree {
             ));
         }
         for (k, j) in joints.iter().enumerate() {
-            if !(j.q.is_finite() && j.qd.is_finite() && j.qdd.is_finite()) {
-                return Err(Error::invalid(
-                    format!("joint \"{}\"", self.joint_names[k]),
-                    "state must be finite",
-                ));
+            // The common case formats no field names.
+            if !joint_state_in_range(j) {
+                check_joint_state(&format!("joint \"{}\"", self.joint_names[k]), j)?;
             }
         }
         Ok(self.newton_euler(&mut ws.links, joints))
