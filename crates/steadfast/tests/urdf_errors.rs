@@ -253,3 +253,120 @@ fn cylinders_and_spheres_give_their_ground_points() {
     .unwrap();
     assert_eq!(ball, [[0.0, 0.0, 0.0]]);
 }
+
+/// A chain of `n` links on fixed joints, one link and one joint per line
+/// (link k on line 2k + 2, joint k on line 2k + 3); `mass(k)` is link k's mass.
+fn long_chain(n: usize, mass: impl Fn(usize) -> String) -> String {
+    let inertia = r#"<inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>"#;
+    let mut t = String::from("<robot name=\"chain\">\n");
+    for k in 0..n {
+        t += &format!(
+            "  <link name=\"l{k}\"><inertial><mass value=\"{}\"/>{inertia}</inertial></link>\n",
+            mass(k)
+        );
+        if k > 0 {
+            t += &format!(
+                "  <joint name='j{k}' type=\"fixed\"><origin xyz=\"0 0 0.01\"/><parent link=\"l{}\"/><child link=\"l{k}\"/></joint>\n",
+                k - 1
+            );
+        } else {
+            t += "\n";
+        }
+    }
+    t + "</robot>\n"
+}
+
+#[test]
+fn line_numbers_in_errors_stay_right_deep_in_a_big_urdf() {
+    let n = 3000;
+    let ok = long_chain(n, |_| "1".into());
+    assert_eq!(UrdfRobot::parse(&ok).unwrap().links.len(), n);
+    let bad = long_chain(n, |k| if k == 2717 { "-1".into() } else { "1".into() });
+    let e = err(&bad);
+    assert!(
+        e.starts_with("link \"l2717\" (line 5436): inertial.mass"),
+        "{e}"
+    );
+    // A joint's line (single-quoted name), deep in the file.
+    let bad = ok.replace(
+        "<joint name='j2999' type=\"fixed\"><origin xyz=\"0 0 0.01\"/>",
+        "<joint name='j2999' type=\"fixed\"><origin xyz=\"0 0 nan\"/>",
+    );
+    assert!(
+        err(&bad).starts_with("joint \"j2999\" (line 6001): origin.xyz[2]"),
+        "{}",
+        err(&bad)
+    );
+    assert_eq!(steadfast::urdf::line_of(&ok, "joint", "j1500"), Some(3003));
+    assert_eq!(steadfast::urdf::line_of(&ok, "link", "l0"), Some(2));
+    assert_eq!(steadfast::urdf::line_of(&ok, "link", "j1500"), None);
+}
+
+#[test]
+fn a_second_link_of_one_name_is_shown_at_its_own_line() {
+    let text = robot("revolute", "").replace("</robot>", "<link name=\"arm\"/>\n</robot>");
+    let e = err(&text);
+    assert!(
+        e.contains("link \"arm\" (line 16)") && e.contains("a second link"),
+        "{e}"
+    );
+}
+
+#[test]
+fn urdf_numbers_beyond_the_supported_ranges_name_the_element_and_line() {
+    let base = robot("revolute", "");
+    let cases = [
+        // (replace, with, the error's start, its range)
+        (
+            r#"<mass value="0.2"/>"#,
+            r#"<mass value="1e13"/>"#,
+            "link \"arm\" (line 6): inertial.mass",
+            "[-1e12, 1e12] kg",
+        ),
+        (
+            r#"<mass value="0.2"/>"#,
+            r#"<mass value="1e300"/>"#,
+            "link \"arm\" (line 6): inertial.mass",
+            "[-1e12, 1e12] kg",
+        ),
+        (
+            r#"ixx="0.001""#,
+            r#"ixx="1e308""#,
+            "link \"arm\" (line 6): inertial.inertia.ixx",
+            "[-1e28, 1e28] kg·m²",
+        ),
+        (
+            r#"<origin xyz="0 0 0.1"/>"#,
+            r#"<origin xyz="0 1e200 0.1"/>"#,
+            "joint \"j1\" (line 9): origin.xyz[1]",
+            "[-1e8, 1e8] m",
+        ),
+        (
+            r#"<origin xyz="0.1 0 0"/>"#,
+            r#"<origin xyz="1e9 0 0"/>"#,
+            "link \"arm\" (line 6): inertial.origin.xyz[0]",
+            "[-1e8, 1e8] m",
+        ),
+        (
+            r#"<origin xyz="0 0 0.05"/>"#,
+            r#"<origin xyz="0 0 1e9"/>"#,
+            "link \"base\" (line 2): collision[0].origin.xyz[2]",
+            "[-1e8, 1e8] m",
+        ),
+        (
+            r#"<box size="0.2 0.2 0.1"/>"#,
+            r#"<box size="0.2 2e8 0.1"/>"#,
+            "link \"base\" (line 2): collision[0].geometry",
+            "[-1e8, 1e8] m",
+        ),
+    ];
+    for (from, to, start, range) in cases {
+        let text = base.replacen(from, to, 1);
+        assert_ne!(text, base, "{from}");
+        let e = err(&text);
+        assert!(e.starts_with(start) && e.contains(range), "{e}");
+    }
+    // The largest values in range are accepted.
+    let text = base.replacen(r#"<mass value="0.2"/>"#, r#"<mass value="1e12"/>"#, 1);
+    assert!(UrdfRobot::parse(&text).is_ok());
+}

@@ -4,7 +4,7 @@
 use nalgebra::Matrix3;
 use serde::{Deserialize, Serialize};
 
-use crate::error::{bounded, bounded3, finite3, Error, Result, MAX_LENGTH, MAX_MASS};
+use crate::error::{bounded, bounded3, finite3, Error, Result, MAX_INERTIA, MAX_LENGTH, MAX_MASS};
 use crate::modules::cube::{CUBE_EDGE, CUBE_MASS};
 use crate::modules::homogeneous_box::box_centroidal_inertia;
 use crate::modules::link::{SUB_LINK_DIMS, SUB_LINK_MASS};
@@ -123,7 +123,7 @@ pub(crate) fn rotation_matrix(field: &str, rows: &[[f64; 3]; 3]) -> Result<Matri
 /// realisable (principal moments ≥ 0 and obeying the triangle inequality).
 pub(crate) fn inertia_tensor(field: &str, rows: &[[f64; 3]; 3]) -> Result<Matrix3<f64>> {
     for (i, row) in rows.iter().enumerate() {
-        finite3(&format!("{field}[{i}]"), *row)?;
+        bounded3(&format!("{field}[{i}]"), *row, MAX_INERTIA, " kg·m²")?;
     }
     let j = Matrix3::from_fn(|i, k| rows[i][k]);
     let scale = j.abs().max().max(f64::MIN_POSITIVE);

@@ -14,7 +14,7 @@ use std::collections::HashMap;
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::error::{Error, Result};
+use crate::error::{bounded, bounded3, Error, Result, MAX_INERTIA, MAX_LENGTH, MAX_MASS};
 use crate::modules::body::inertia_tensor;
 use crate::urdf::kinematic_tree::{rpy_rotation, JointKind, TreeJoint, TreeLink};
 
@@ -68,28 +68,115 @@ pub struct UrdfRobot {
 
 /// The 1-based line of the first `<tag ... name="name"` in `text`, if any.
 pub fn line_of(text: &str, tag: &str, name: &str) -> Option<usize> {
-    let open = format!("<{tag}");
+    named_tags(text)
+        .find(|t| t.tag == tag && t.name == name)
+        .map(|t| t.line)
+}
+
+/// An opening tag `<tag ... name="…"` of the text, with its 1-based line.
+struct NamedTag<'a> {
+    tag: &'a str,
+    name: &'a str,
+    line: usize,
+}
+
+/// Every opening tag with a `name` attribute, in text order, in one pass:
+/// the line count is carried forward, never recounted from the start (a
+/// count per link made a 10 000-link URDF take over a minute).
+fn named_tags(text: &str) -> impl Iterator<Item = NamedTag<'_>> {
     let mut from = 0;
-    while let Some(i) = text[from..].find(&open) {
-        let start = from + i;
-        let rest = &text[start + open.len()..];
-        let end = rest.find('>').unwrap_or(rest.len());
-        let head = &rest[..end];
-        if rest.starts_with(|c: char| c.is_whitespace())
-            && (head.contains(&format!("name=\"{name}\""))
-                || head.contains(&format!("name='{name}'")))
-        {
-            return Some(text[..start].matches('\n').count() + 1);
+    let mut line = 1;
+    let mut counted = 0;
+    std::iter::from_fn(move || loop {
+        let start = from + text[from..].find('<')?;
+        let rest = &text[start + 1..];
+        let tag_len = rest
+            .find(|c: char| c.is_whitespace() || c == '/' || c == '>')
+            .unwrap_or(rest.len());
+        let tag = &rest[..tag_len];
+        let after = &rest[tag_len..];
+        // The head ends at the next `>` (an attribute value cannot hold a
+        // raw `<`, so the next tag starts after it).
+        let head_len = after.find('>').unwrap_or(after.len());
+        let head = &after[..head_len];
+        from = start + 1 + tag_len + head_len;
+        if !after.starts_with(|c: char| c.is_whitespace()) {
+            continue;
         }
-        from = start + open.len();
+        let Some(name) = name_attribute(head) else {
+            continue;
+        };
+        line += text.as_bytes()[counted..start]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count();
+        counted = start;
+        return Some(NamedTag { tag, name, line });
+    })
+}
+
+/// The value of the `name` attribute in a tag's attribute text.
+fn name_attribute(head: &str) -> Option<&str> {
+    let mut from = 0;
+    while let Some(i) = head[from..].find("name") {
+        let at = from + i;
+        from = at + 4;
+        if !head[..at].ends_with(|c: char| c.is_whitespace()) {
+            continue;
+        }
+        let Some(rest) = head[from..].trim_start().strip_prefix('=') else {
+            continue;
+        };
+        let rest = rest.trim_start();
+        let Some(quote) = rest.chars().next().filter(|c| *c == '"' || *c == '\'') else {
+            continue;
+        };
+        let value = &rest[1..];
+        return value.find(quote).map(|end| &value[..end]);
     }
     None
 }
 
-fn at(text: &str, tag: &str, name: &str) -> String {
-    match line_of(text, tag, name) {
-        Some(l) => format!("{tag} \"{name}\" (line {l})"),
-        None => format!("{tag} \"{name}\""),
+/// The lines of the `<link>` and `<joint>` tags by name, from one pass over
+/// the text; for a name given twice, every line in text order.
+struct Lines<'a> {
+    links: HashMap<&'a str, Vec<usize>>,
+    joints: HashMap<&'a str, Vec<usize>>,
+}
+
+impl<'a> Lines<'a> {
+    fn new(text: &'a str) -> Self {
+        let mut lines = Self {
+            links: HashMap::new(),
+            joints: HashMap::new(),
+        };
+        for t in named_tags(text) {
+            let map = match t.tag {
+                "link" => &mut lines.links,
+                "joint" => &mut lines.joints,
+                _ => continue,
+            };
+            map.entry(t.name).or_default().push(t.line);
+        }
+        lines
+    }
+
+    /// `tag "name" (line L)`, the `k`-th tag of that name (0: the first),
+    /// without the line when it is not found.
+    fn at_nth(&self, tag: &str, name: &str, k: usize) -> String {
+        let map = if tag == "link" {
+            &self.links
+        } else {
+            &self.joints
+        };
+        match map.get(name).and_then(|l| l.get(k).or(l.first())) {
+            Some(l) => format!("{tag} \"{name}\" (line {l})"),
+            None => format!("{tag} \"{name}\""),
+        }
+    }
+
+    fn at(&self, tag: &str, name: &str) -> String {
+        self.at_nth(tag, name, 0)
     }
 }
 
@@ -120,11 +207,12 @@ impl UrdfRobot {
                 format!("more than {MAX_LINKS} links or joints"),
             ));
         }
+        let lines = Lines::new(text);
         let mut index: HashMap<&str, usize> = HashMap::new();
         for (i, l) in robot.links.iter().enumerate() {
             if index.insert(l.name.as_str(), i).is_some() {
                 return Err(Error::invalid(
-                    at(text, "link", &l.name),
+                    lines.at_nth("link", &l.name, 1),
                     "a second link of this name",
                 ));
             }
@@ -134,9 +222,12 @@ impl UrdfRobot {
         let mut children: Vec<Vec<usize>> = vec![Vec::new(); robot.links.len()];
         let mut names = HashMap::new();
         for (ji, j) in robot.joints.iter().enumerate() {
-            let here = || at(text, "joint", &j.name);
+            let here = || lines.at("joint", &j.name);
             if names.insert(j.name.as_str(), ji).is_some() {
-                return Err(Error::invalid(here(), "a second joint of this name"));
+                return Err(Error::invalid(
+                    lines.at_nth("joint", &j.name, 1),
+                    "a second joint of this name",
+                ));
             }
             match j.joint_type {
                 urdf_rs::JointType::Revolute
@@ -197,7 +288,7 @@ impl UrdfRobot {
             many => {
                 let list: Vec<String> = many
                     .iter()
-                    .map(|&i| at(text, "link", &robot.links[i].name))
+                    .map(|&i| lines.at("link", &robot.links[i].name))
                     .collect();
                 return Err(Error::invalid(
                     "urdf",
@@ -213,9 +304,11 @@ impl UrdfRobot {
             stack.extend(children[i].iter().rev());
         }
         if order.len() != robot.links.len() {
+            let mut reached = vec![false; robot.links.len()];
+            order.iter().for_each(|&i| reached[i] = true);
             let lost = (0..robot.links.len())
-                .find(|i| !order.contains(i))
-                .map(|i| at(text, "link", &robot.links[i].name))
+                .find(|&i| !reached[i])
+                .map(|i| lines.at("link", &robot.links[i].name))
                 .unwrap_or_default();
             return Err(Error::invalid(
                 "urdf",
@@ -229,20 +322,43 @@ impl UrdfRobot {
         let mut links = Vec::with_capacity(order.len());
         for &i in &order {
             let l = &robot.links[i];
-            let here = at(text, "link", &l.name);
+            let here = lines.at("link", &l.name);
             let inl = &l.inertial;
-            finite_all(
-                &format!("{here}: inertial.origin"),
-                &[*inl.origin.xyz, *inl.origin.rpy].concat(),
+            bounded3(
+                &format!("{here}: inertial.origin.xyz"),
+                *inl.origin.xyz,
+                MAX_LENGTH,
+                " m",
             )?;
-            let m = inl.mass.value;
-            if !m.is_finite() || m < 0.0 {
+            finite_all(&format!("{here}: inertial.origin.rpy"), &*inl.origin.rpy)?;
+            let m = bounded(
+                &format!("{here}: inertial.mass"),
+                inl.mass.value,
+                MAX_MASS,
+                " kg",
+            )?;
+            if m < 0.0 {
                 return Err(Error::invalid(
                     format!("{here}: inertial.mass"),
                     "must be finite and not negative",
                 ));
             }
             let t = &inl.inertia;
+            for (attribute, x) in [
+                ("ixx", t.ixx),
+                ("ixy", t.ixy),
+                ("ixz", t.ixz),
+                ("iyy", t.iyy),
+                ("iyz", t.iyz),
+                ("izz", t.izz),
+            ] {
+                bounded(
+                    &format!("{here}: inertial.inertia.{attribute}"),
+                    x,
+                    MAX_INERTIA,
+                    " kg·m²",
+                )?;
+            }
             let rows = [
                 [t.ixx, t.ixy, t.ixz],
                 [t.ixy, t.iyy, t.iyz],
@@ -254,11 +370,14 @@ impl UrdfRobot {
                 None => None,
                 Some(ji) => {
                     let j = &robot.joints[ji];
-                    let jhere = at(text, "joint", &j.name);
-                    finite_all(
-                        &format!("{jhere}: origin"),
-                        &[*j.origin.xyz, *j.origin.rpy].concat(),
+                    let jhere = lines.at("joint", &j.name);
+                    bounded3(
+                        &format!("{jhere}: origin.xyz"),
+                        *j.origin.xyz,
+                        MAX_LENGTH,
+                        " m",
                     )?;
+                    finite_all(&format!("{jhere}: origin.rpy"), &*j.origin.rpy)?;
                     finite_all(&format!("{jhere}: axis"), &*j.axis.xyz)?;
                     let kind = match j.joint_type {
                         urdf_rs::JointType::Revolute => JointKind::Revolute,
@@ -295,11 +414,14 @@ impl UrdfRobot {
         let b = &robot.links[base];
         let mut base_collisions = Vec::with_capacity(b.collision.len());
         for (ci, c) in b.collision.iter().enumerate() {
-            let field = format!("{}: collision[{ci}]", at(text, "link", &b.name));
-            finite_all(
-                &format!("{field}.origin"),
-                &[*c.origin.xyz, *c.origin.rpy].concat(),
+            let field = format!("{}: collision[{ci}]", lines.at("link", &b.name));
+            bounded3(
+                &format!("{field}.origin.xyz"),
+                *c.origin.xyz,
+                MAX_LENGTH,
+                " m",
             )?;
+            finite_all(&format!("{field}.origin.rpy"), &*c.origin.rpy)?;
             let geometry = match &c.geometry {
                 urdf_rs::Geometry::Box { size } => Shape::Box(**size),
                 urdf_rs::Geometry::Cylinder { radius, length } => Shape::Cylinder {
@@ -321,6 +443,9 @@ impl UrdfRobot {
                     format!("{field}.geometry"),
                     "dimensions must be positive and finite",
                 ));
+            }
+            for d in &dims {
+                bounded(&format!("{field}.geometry"), *d, MAX_LENGTH, " m")?;
             }
             base_collisions.push(CollisionShape {
                 rotation: rpy_rotation(*c.origin.rpy),

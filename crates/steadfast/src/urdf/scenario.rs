@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::contact::{Contact, ContactSet, FrictionModel};
 use crate::dynamics::{Discretisation, TimeGrid, Trajectory, TrajectorySpec, THESIS_GRAVITY};
-use crate::error::{finite, finite3, Error, Result};
+use crate::error::{bounded, bounded3, finite, finite3, Error, Result, MAX_GRAVITY, MAX_LENGTH};
 use crate::motion::scenario::keyword_or_contacts;
 use crate::motion::{DiscretisationSpec, MotionModel, RobotDynamics};
 use crate::urdf::ground_contacts::ground_contacts;
@@ -113,9 +113,9 @@ impl UrdfMotionScenario {
     pub fn tree(&self, urdf: &str) -> Result<(UrdfRobot, KinematicTree)> {
         let robot = UrdfRobot::parse(urdf).map_err(|e| under("robot.urdf: ", e))?;
         let r = &self.robot;
-        let xyz = finite3("robot.base_xyz", r.base_xyz)?;
+        let xyz = bounded3("robot.base_xyz", r.base_xyz, MAX_LENGTH, " m")?;
         let rpy = finite3("robot.base_rpy", r.base_rpy)?;
-        let gravity = finite("robot.gravity", r.gravity)?;
+        let gravity = bounded("robot.gravity", r.gravity, MAX_GRAVITY, " m/s²")?;
         let tree = KinematicTree::new(
             robot.links.clone(),
             rpy_rotation(rpy),
