@@ -2,6 +2,7 @@
 //! (static or motion), with the helpers of the crate root.
 
 use super::*;
+use steadfast::text::{AnyScenario, Format};
 
 enum ScenarioKind {
     Static(Box<StaticScenario>),
@@ -16,50 +17,56 @@ pub struct Scenario {
     path: String,
 }
 
-fn parse_file<T: serde::de::DeserializeOwned>(
-    py: Python<'_>,
-    path: &str,
-    text: &str,
-) -> PyResult<T> {
-    let at = |p: &serde_path_to_error::Path| {
-        let s = p.to_string();
-        if s == "." {
-            path.to_string()
-        } else {
-            s
-        }
-    };
-    if path.ends_with(".json") {
-        let de = &mut serde_json::Deserializer::from_str(text);
-        serde_path_to_error::deserialize(de)
-            .map_err(|e| invalid(py, &at(e.path()), &e.inner().to_string()))
-    } else {
-        let de = toml::Deserializer::parse(text).map_err(|e| invalid(py, path, e.message()))?;
-        serde_path_to_error::deserialize(de)
-            .map_err(|e| invalid(py, &at(e.path()), e.inner().message()))
+/// The text of `path`, read with the library's cap on scenario text (so a
+/// huge file is refused after 16 MiB, not read whole).
+fn read_text(py: Python<'_>, path: &str) -> PyResult<String> {
+    use std::io::Read;
+    let cannot = |e: std::io::Error| invalid(py, "path", &format!("{path}: cannot read: {e}"));
+    let max = steadfast::text::MAX_TEXT_BYTES;
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .map_err(cannot)?
+        .take(max as u64 + 1)
+        .read_to_end(&mut bytes)
+        .map_err(cannot)?;
+    if bytes.len() > max {
+        return Err(invalid(
+            py,
+            "path",
+            &format!(
+                "{path}: larger than the {} MiB limit on scenario text",
+                max >> 20
+            ),
+        ));
     }
+    String::from_utf8(bytes).map_err(|e| {
+        let at = e.utf8_error().valid_up_to();
+        invalid(
+            py,
+            "path",
+            &format!("{path}: not UTF-8 text (invalid byte at offset {at})"),
+        )
+    })
 }
 
-/// Reads a scenario file (TOML, or JSON by extension); a file with a `robot`
-/// table is a motion scenario.
+/// Reads a scenario file (TOML, or JSON by extension) by the library's one
+/// reader, the CLI's ([`steadfast::text`]); a file with a `robot` table is a
+/// motion scenario.
 #[pyfunction]
 pub(crate) fn load_scenario(py: Python<'_>, path: &str) -> PyResult<Scenario> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| invalid(py, "path", &format!("{path}: cannot read: {e}")))?;
-    let is_motion = if path.ends_with(".json") {
-        serde_json::from_str::<serde_json::Value>(&text)
-            .map_err(|e| invalid(py, path, &e.to_string()))?
-            .get("robot")
-            .is_some()
-    } else {
-        toml::from_str::<toml::Table>(&text)
-            .map_err(|e| invalid(py, path, e.message()))?
-            .contains_key("robot")
-    };
-    let kind = if is_motion {
-        ScenarioKind::Motion(Box::new(parse_file(py, path, &text)?))
-    } else {
-        ScenarioKind::Static(Box::new(parse_file(py, path, &text)?))
+    let text = read_text(py, path)?;
+    let kind = match steadfast::text::parse_scenario(&text, Format::of_path(path)) {
+        Ok(AnyScenario::Static(s)) => ScenarioKind::Static(s),
+        Ok(AnyScenario::Motion(m)) => ScenarioKind::Motion(m),
+        Err(e) => {
+            // The document itself (a syntax error) is named by its file.
+            let field = if e.field.is_empty() { path } else { &e.field };
+            let reason = match e.location {
+                Some((l, c)) => format!("{} (line {l}, column {c})", e.reason),
+                None => e.reason,
+            };
+            return Err(invalid(py, field, &reason));
+        }
     };
     Ok(Scenario {
         kind,

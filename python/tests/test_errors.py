@@ -93,6 +93,42 @@ def test_scenario_errors_name_the_field(tmp_path, root):
     assert field_of(sf.analyze, static) == "robot"
 
 
+def test_load_scenario_rejects_a_four_element_position(tmp_path, root):
+    """The library's reader, the CLI's: a fixed-size array takes exactly its
+    elements (TOML's own reader took [0, 0, 0, 9] as [0, 0, 0])."""
+    text = "mu = 0.3\ncontacts = [{ position = [0, 0, 0, 9] }, { position = [1, 0, 0] }, { position = [0, 1, 0] }]\n" \
+        "[reaction]\nF_R = [0, 0, 1]\nM_O = [0, 0, 0]\n"
+    bad = tmp_path / "long.toml"
+    bad.write_text(text)
+    with pytest.raises(sf.InvalidInput) as e:
+        sf.load_scenario(str(bad))
+    assert e.value.field == "contacts[0].position"
+    assert "too many elements (4)" in e.value.reason
+    js = tmp_path / "long.json"
+    js.write_text('{"mu": 0.3, "contacts": [{"position": [0, 0, 0, 9]}, {"position": [1, 0, 0]}, '
+                  '{"position": [0, 1, 0]}], "reaction": {"F_R": [0, 0, 1], "M_O": [0, 0, 0]}}')
+    assert field_of(sf.load_scenario, str(js)) == "contacts[0].position"
+    motion = (root / "scenarios/thesis/case2-1c1l.toml").read_text()
+    long_origin = tmp_path / "motion.toml"
+    long_origin.write_text(motion.replace("origin = [0.03, 0.06, 0.03]", "origin = [0.03, 0.06, 0.03, 1]", 1))
+    assert long_origin.read_text() != motion
+    assert field_of(sf.load_scenario, str(long_origin)) == "robot.passive.origin"
+    # The three-element form loads, with a byte-order mark in front too.
+    ok = tmp_path / "ok.toml"
+    ok.write_text("\ufeff" + text.replace("[0, 0, 0, 9]", "[0, 0, 0]"))
+    assert len(sf.load_scenario(str(ok)).problem()) == 3
+
+
+def test_load_scenario_refuses_text_over_16_mib(tmp_path):
+    big = tmp_path / "big.toml"
+    with open(big, "w") as f:
+        f.write("mu = 0.3\n# " + "x" * (16 << 20) + "\n")
+    with pytest.raises(sf.InvalidInput) as e:
+        sf.load_scenario(str(big))
+    assert e.value.field == "path"
+    assert "16 MiB" in e.value.reason
+
+
 def test_solver_outcomes_are_values_not_errors():
     """An unstable load is a verdict with a certificate, not an exception."""
     p = sf.Problem(SQUARE, mu=0.3)

@@ -9,13 +9,14 @@ use std::io::Read;
 use std::path::Path;
 
 use serde::de::DeserializeOwned;
+use steadfast::text::Format;
 use steadfast::urdf::UrdfMotionScenario;
 
 use crate::Failure;
 
 /// The largest scenario or CSV file read, bytes (16 MiB): the thesis'
 /// scenarios are under 4 kB, and 16 MiB of CSV is about a million samples.
-pub const MAX_INPUT_BYTES: u64 = 16 << 20;
+pub const MAX_INPUT_BYTES: u64 = steadfast::text::MAX_TEXT_BYTES as u64;
 
 /// The text of `path`, read with a limit of [`MAX_INPUT_BYTES`] (so
 /// `/dev/zero` or a huge file is refused after 16 MiB, not read whole).
@@ -48,126 +49,10 @@ pub fn read<T: DeserializeOwned>(path: &str) -> Result<T, Failure> {
 }
 
 /// Parses `text`, the contents of `path`, as TOML or (by the extension of
-/// `path`) JSON into `T`.
+/// `path`) JSON into `T`, by the library's one rule set for every front end
+/// ([`steadfast::text`]).
 pub fn parse<T: DeserializeOwned>(path: &str, text: &str) -> Result<T, Failure> {
-    if path.ends_with(".json") {
-        parse_json(path, text)
-    } else {
-        parse_toml(path, text)
-    }
-}
-
-/// `field: ` of a serde path, empty at the root.
-fn field(p: &serde_path_to_error::Path) -> String {
-    let s = p.to_string();
-    if s == "." {
-        String::new()
-    } else {
-        format!("{s}: ")
-    }
-}
-
-/// serde_json's message without its ` at line L column C` suffix (the
-/// location is printed in front, as for TOML).
-fn json_message(e: &serde_json::Error) -> String {
-    let s = e.to_string();
-    let suffix = format!(" at line {} column {}", e.line(), e.column());
-    s.strip_suffix(&suffix).unwrap_or(&s).to_string()
-}
-
-/// Deserializes `T` from a document already parsed into a generic value,
-/// which checks every fixed-size array for its length both ways (the TOML
-/// reader ignores extra elements; serde_json's reader calls them "trailing
-/// characters"). The message is `field: reason`.
-fn strict<T: DeserializeOwned>(value: serde_json::Value) -> Result<T, String> {
-    serde_path_to_error::deserialize(value).map_err(|e| {
-        let msg = json_message(e.inner());
-        let msg = match msg
-            .strip_prefix("invalid length ")
-            .and_then(|m| m.strip_suffix(", expected fewer elements in array"))
-        {
-            Some(n) => {
-                format!("too many elements ({n}): the array is longer than this field takes")
-            }
-            None => msg,
-        };
-        format!("{}{msg}", field(e.path()))
-    })
-}
-
-fn parse_json<T: DeserializeOwned>(path: &str, text: &str) -> Result<T, Failure> {
-    let de = &mut serde_json::Deserializer::from_str(text);
-    match serde_path_to_error::deserialize::<_, T>(&mut *de) {
-        Ok(v) => {
-            de.end().map_err(|e| {
-                Failure::Input(format!(
-                    "{path}:{}:{}: unexpected text after the JSON document",
-                    e.line(),
-                    e.column()
-                ))
-            })?;
-            Ok(v)
-        }
-        Err(e) => {
-            let (line, col) = (e.inner().line(), e.inner().column());
-            // A document that is valid JSON gets the message TOML would give.
-            let msg = match serde_json::from_str::<serde_json::Value>(text) {
-                Ok(v) => strict::<T>(v).err(),
-                Err(_) => None,
-            }
-            .unwrap_or_else(|| format!("{}{}", field(e.path()), json_message(e.inner())));
-            Err(Failure::Input(format!("{path}:{line}:{col}: {msg}")))
-        }
-    }
-}
-
-fn parse_toml<T: DeserializeOwned>(path: &str, text: &str) -> Result<T, Failure> {
-    let de = toml::Deserializer::parse(text)
-        .map_err(|e| Failure::Input(format!("{path}:{}{}", at(text, &e), e.message())))?;
-    let typed: T = serde_path_to_error::deserialize(de).map_err(|e| {
-        Failure::Input(format!(
-            "{path}:{}{}{}",
-            at(text, e.inner()),
-            field(e.path()),
-            e.inner().message()
-        ))
-    })?;
-    // The typed read above gives line and column; this one checks lengths.
-    let doc: toml::Table = toml::from_str(text)
-        .map_err(|e| Failure::Input(format!("{path}:{}{}", at(text, &e), e.message())))?;
-    check_lengths::<T>(doc).map_err(|m| Failure::Input(format!("{path}: {m}")))?;
-    Ok(typed)
-}
-
-/// Checks a TOML document against `T` through [`strict`], only for the
-/// lengths of its arrays: the value read is the typed one, since a generic
-/// JSON value cannot hold the NaN and infinities TOML may write (they are
-/// replaced by 0 here, and the library names them as non-finite later).
-fn check_lengths<T: DeserializeOwned>(doc: toml::Table) -> Result<(), String> {
-    fn finite(v: &mut toml::Value) {
-        match v {
-            toml::Value::Float(x) if !x.is_finite() => *x = 0.0,
-            toml::Value::Array(a) => a.iter_mut().for_each(finite),
-            toml::Value::Table(t) => t.iter_mut().for_each(|(_, v)| finite(v)),
-            _ => {}
-        }
-    }
-    let mut doc = toml::Value::Table(doc);
-    finite(&mut doc);
-    let value = serde_json::to_value(&doc).map_err(|e| json_message(&e))?;
-    strict::<T>(value).map(|_| ())
-}
-
-/// `line:col: ` of a TOML error's span, when it has one.
-fn at(text: &str, e: &toml::de::Error) -> String {
-    e.span()
-        .map(|s| {
-            let before = &text[..s.start.min(text.len())];
-            let line = before.matches('\n').count() + 1;
-            let col = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
-            format!("{line}:{col}: ")
-        })
-        .unwrap_or_default()
+    steadfast::text::parse(text, Format::of_path(path)).map_err(|e| Failure::Input(e.in_file(path)))
 }
 
 /// Reads a motion scenario. A `[[motion]]` entry may give its samples in a
@@ -202,10 +87,7 @@ pub fn read_motion<T: DeserializeOwned>(path: &str) -> Result<T, Failure> {
             table.insert("samples".into(), toml::Value::Array(samples));
         }
     }
-    let typed: T = serde_path_to_error::deserialize(toml::Value::Table(doc.clone()))
-        .map_err(|e| Failure::Input(format!("{path}: {}{}", field(e.path()), e.inner())))?;
-    check_lengths::<T>(doc).map_err(|m| Failure::Input(format!("{path}: {m}")))?;
-    Ok(typed)
+    steadfast::text::from_toml_table(doc).map_err(|e| Failure::Input(e.in_file(path)))
 }
 
 /// `[t, q]` rows of a two-column CSV file: blank lines and `#` comments
@@ -348,8 +230,7 @@ pub fn read_urdf_motion(path: &str) -> Result<(UrdfMotionScenario, String), Fail
             t.insert("interpolation".into(), interpolation.clone());
             m.insert(joint, toml::Value::Table(t));
         }
-        serde_path_to_error::deserialize(doc)
-            .map_err(|e| Failure::Input(format!("{path}: {}: {}", e.path(), e.inner())))?
+        steadfast::text::from_toml_table(doc).map_err(|e| Failure::Input(e.in_file(path)))?
     } else {
         read(path)?
     };

@@ -76,6 +76,7 @@ pub mod plan;
 pub mod polytope;
 pub mod scenario;
 pub mod stability;
+pub mod text;
 #[cfg(feature = "urdf")]
 pub mod urdf;
 

@@ -1,5 +1,5 @@
-//! The scenario file schema (TOML or JSON; the CLI parses, the library
-//! validates). A static scenario holds contacts, μ, the friction model and
+//! The scenario file schema (TOML or JSON, read from text by [`crate::text`]
+//! for every front end; the library validates). A static scenario holds contacts, μ, the friction model and
 //! either the loads on the body or the ground reaction directly.
 
 use serde::{Deserialize, Serialize};
@@ -8,6 +8,9 @@ use crate::contact::{Contact, ContactProblem, ContactSet, FrictionModel};
 use crate::error::{finite, finite3, Error, Result};
 use crate::limits::MAX_LOAD_TERMS;
 use crate::loads::{GroundReaction, Loads, PointForce, STANDARD_GRAVITY};
+
+/// Reading a scenario from its text: [`crate::text`].
+pub use crate::text::{parse_static, Format, TextError};
 
 /// A static contact-stability scenario (thesis §4, Cases 1 and 6).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
