@@ -13,7 +13,7 @@
 mod common;
 mod motion_support;
 
-use common::{random_instance, rng};
+use common::{apply, random_instance, rng, rotation};
 use rand::rngs::StdRng;
 use rand::Rng;
 use steadfast::contact::FrictionModel;
@@ -30,24 +30,9 @@ use steadfast::stability::{
 
 type Mat = [[f64; 3]; 3];
 
-fn apply(r: &Mat, v: [f64; 3]) -> [f64; 3] {
-    [0, 1, 2].map(|i| r[i][0] * v[0] + r[i][1] * v[1] + r[i][2] * v[2])
-}
 
 fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-
-fn rotation(axis: [f64; 3], angle: f64) -> Mat {
-    let n = (axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]).sqrt();
-    let [x, y, z] = axis.map(|a| a / n);
-    let (s, c) = angle.sin_cos();
-    let t = 1.0 - c;
-    [
-        [t * x * x + c, t * x * y - s * z, t * x * z + s * y],
-        [t * x * y + s * z, t * y * y + c, t * y * z - s * x],
-        [t * x * z - s * y, t * y * z + s * x, t * z * z + c],
-    ]
 }
 
 fn unit_vector(g: &mut StdRng) -> [f64; 3] {

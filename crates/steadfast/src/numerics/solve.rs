@@ -68,12 +68,13 @@ pub(crate) fn solve6_semidefinite(mut a: [[f64; 6]; 6], mut b: [f64; 6]) -> Opti
         }
         b.swap(k, p);
         perm.swap(k, p);
-        for i in k + 1..6 {
-            let f = a[i][k] / a[k][k];
-            for j in k..6 {
-                a[i][j] -= f * a[k][j];
+        let (pivot_row, bk) = (a[k], b[k]);
+        for (row, bi) in a.iter_mut().zip(b.iter_mut()).skip(k + 1) {
+            let f = row[k] / pivot_row[k];
+            for (v, p) in row.iter_mut().zip(&pivot_row).skip(k) {
+                *v -= f * p;
             }
-            b[i] -= f * b[k];
+            *bi -= f * bk;
         }
         rank = k + 1;
     }

@@ -318,14 +318,23 @@ fn polish_in_place(problem: &ContactProblem, l: f64, rc: &GroundReaction, forces
     if !(total > 0.0 && total.is_finite()) || forces.len() != frames.len() {
         return;
     }
-    // The columns a contact may be corrected along: the world axes, or its
-    // normal alone when it has no friction.
-    let directions = |fr: &ContactFrame| -> ([[f64; 3]; 3], usize) {
-        if fr.mu > 0.0 {
-            ([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], 3)
+    // The columns a contact may be corrected along (the world axes, or its
+    // normal alone when it has no friction) as wrench columns about C per
+    // unit L, and the contact's weight ω_i.
+    let columns = |fr: &ContactFrame, f: [f64; 3]| {
+        let w = dot(fr.normal, f).max(0.0) / total;
+        let axes = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        let (dirs, n) = if fr.mu > 0.0 {
+            (axes, 3)
         } else {
             ([fr.normal, [0.0; 3], [0.0; 3]], 1)
-        }
+        };
+        let r = sub(fr.position, c).map(|x| x / l);
+        let cols = dirs.map(|e| {
+            let m = cross(r, e);
+            (e, [e[0], e[1], e[2], m[0], m[1], m[2]])
+        });
+        (w, cols, n)
     };
     for _ in 0..2 {
         let (mut f_sum, mut m_sum) = ([0.0; 3], [0.0; 3]);
@@ -340,15 +349,8 @@ fn polish_in_place(problem: &ContactProblem, l: f64, rc: &GroundReaction, forces
         }
         let mut a = [[0.0; 6]; 6];
         for (fr, f) in frames.iter().zip(forces.iter()) {
-            let w = dot(fr.normal, *f).max(0.0) / total;
-            if w == 0.0 {
-                continue;
-            }
-            let r = sub(fr.position, c).map(|x| x / l);
-            let (dirs, n) = directions(fr);
-            for e in &dirs[..n] {
-                let m = cross(r, *e);
-                let col = [e[0], e[1], e[2], m[0], m[1], m[2]];
+            let (w, cols, n) = columns(fr, *f);
+            for (_, col) in cols.iter().take(if w > 0.0 { n } else { 0 }) {
                 for (i, row) in a.iter_mut().enumerate() {
                     for (j, v) in row.iter_mut().enumerate() {
                         *v += w * col[i] * col[j];
@@ -360,15 +362,8 @@ fn polish_in_place(problem: &ContactProblem, l: f64, rc: &GroundReaction, forces
             return;
         };
         for (fr, f) in frames.iter().zip(forces.iter_mut()) {
-            let w = dot(fr.normal, *f).max(0.0) / total;
-            if w == 0.0 {
-                continue;
-            }
-            let r = sub(fr.position, c).map(|x| x / l);
-            let (dirs, n) = directions(fr);
-            for e in &dirs[..n] {
-                let m = cross(r, *e);
-                let col = [e[0], e[1], e[2], m[0], m[1], m[2]];
+            let (w, cols, n) = columns(fr, *f);
+            for (e, col) in cols.iter().take(if w > 0.0 { n } else { 0 }) {
                 let step = w * col.iter().zip(&y).map(|(p, q)| p * q).sum::<f64>();
                 *f = add(*f, e.map(|x| x * step));
             }
