@@ -17,7 +17,7 @@ res = json.loads(subprocess.run([binary, "plan", problem, "--format", "json", "-
                                 check=True, capture_output=True, text=True).stdout)
 if not res["executable"]:
     sys.exit(f"{problem}: no executable plan ({res['outcome']})")
-moves = sorted(out.glob("move-*.toml"))
+moves = sorted(out.glob("*-move-*.toml"))
 texts = [m.read_text() for m in moves]
 turns = [abs(round(float(re.search(r"qf = (\S+)", t).group(1)) / (3.141592653589793 / 2))) for t in texts]
 

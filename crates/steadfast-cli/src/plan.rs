@@ -2,6 +2,7 @@
 //! a motion certified executable (issue 16; library `steadfast::plan`).
 
 use std::fmt::Write;
+use std::path::Path;
 
 use clap::Args;
 use steadfast::plan::{plan, Move, PlanProblem, PlanResult};
@@ -18,7 +19,11 @@ pub struct PlanArgs {
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     format: Format,
-    /// Write each rotation as a motion scenario `move-NN.toml` in DIR.
+    /// Write each rotation as a motion scenario PLAN-move-NN.toml in DIR
+    /// (PLAN: the plan file's name, NN: the move's number). DIR must be new
+    /// or empty, or hold only a previous export (listed in its
+    /// .steadfast-export file), which is then replaced whole; any other
+    /// content is refused (exit 2).
     #[arg(long, value_name = "DIR")]
     export: Option<String>,
     /// Write the 3-D viewer page animating the whole plan to OUT.html.
@@ -31,7 +36,7 @@ pub fn run(args: &PlanArgs) -> Result<String, Failure> {
     let problem: PlanProblem = read(&args.file)?;
     let result = plan(&problem).map_err(|e| Failure::Input(format!("{}: {e}", args.file)))?;
     if let Some(dir) = &args.export {
-        export(&result, dir)?;
+        export(&result, &args.file, dir)?;
     }
     if let Some(out) = &args.view {
         view(&problem, &result, out)?;
@@ -42,17 +47,144 @@ pub fn run(args: &PlanArgs) -> Result<String, Failure> {
     }
 }
 
-fn export(result: &PlanResult, dir: &str) -> Result<(), Failure> {
-    std::fs::create_dir_all(dir)
-        .map_err(|e| Failure::Io(format!("--export {dir}: cannot create: {e}")))?;
+/// The file in an export folder that lists the files of the export, one
+/// name a line: what lets the next export recognise and replace them.
+pub const EXPORT_LIST: &str = ".steadfast-export";
+
+/// The name part of an exported move: the plan file's stem, with anything
+/// but letters, digits, `-`, `_` and `.` replaced by `_`.
+fn plan_stem(file: &str) -> String {
+    let stem = Path::new(file)
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let stem: String = stem
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.') {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    if stem.is_empty() || stem == "-" {
+        "plan".into()
+    } else {
+        stem
+    }
+}
+
+/// The files of the previous export in `dir` (none when `dir` is missing
+/// or empty). A folder with anything else is refused: a second export
+/// must not leave the first one's moves beside its own, nor delete files
+/// steadfast did not write.
+fn previous_export(dir: &Path) -> Result<Vec<String>, Failure> {
+    let shown = dir.display();
+    let refuse = |why: String| Failure::Input(format!("--export {shown}: {why}"));
+    match std::fs::metadata(dir) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Vec::new()),
+        Err(e) => return Err(Failure::Io(format!("--export {shown}: cannot read: {e}"))),
+        Ok(m) if !m.is_dir() => return Err(refuse("exists and is not a folder".into())),
+        Ok(_) => {}
+    }
+    let io = |e: std::io::Error| Failure::Io(format!("--export {shown}: cannot read: {e}"));
+    let mut entries = Vec::new();
+    for e in std::fs::read_dir(dir).map_err(io)? {
+        let e = e.map_err(io)?;
+        let is_file = e.file_type().map_err(io)?.is_file();
+        entries.push((e.file_name().to_string_lossy().into_owned(), is_file));
+    }
+    if entries.is_empty() {
+        return Ok(Vec::new());
+    }
+    let list_path = dir.join(EXPORT_LIST);
+    if !entries.iter().any(|(n, f)| n == EXPORT_LIST && *f) {
+        return Err(refuse(format!(
+            "the folder is not empty and holds no previous export of steadfast \
+             (no {EXPORT_LIST} list): choose a new or empty folder"
+        )));
+    }
+    // A list of a few hundred names: anything larger did not come from us.
+    let list = std::fs::metadata(&list_path)
+        .map_err(io)
+        .and_then(|m| {
+            if m.len() > 1 << 20 {
+                Err(refuse(format!("{EXPORT_LIST} is larger than 1 MiB")))
+            } else {
+                std::fs::read_to_string(&list_path).map_err(io)
+            }
+        })?;
+    let listed: Vec<String> = list
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty() && !l.starts_with('#'))
+        .map(String::from)
+        .collect();
+    for (name, is_file) in &entries {
+        if name != EXPORT_LIST && !(*is_file && listed.contains(name)) {
+            return Err(refuse(format!(
+                "the folder holds {name}, which is not part of the previous export \
+                 (listed in {EXPORT_LIST}): refusing to replace the folder; \
+                 choose a new or empty folder"
+            )));
+        }
+    }
+    // Only the listed files that exist, and only plain names: the list
+    // never reaches outside the folder.
+    Ok(listed
+        .into_iter()
+        .filter(|n| entries.iter().any(|(e, _)| e == n))
+        .collect())
+}
+
+fn write_list(dir: &Path, names: &[&str]) -> Result<(), Failure> {
+    let mut text = String::from(
+        "# steadfast plan --export: the files of this export, replaced whole by the next\n",
+    );
+    for n in names {
+        text.push_str(n);
+        text.push('\n');
+    }
+    crate::output::write_atomic(&dir.join(EXPORT_LIST), text.as_bytes())
+}
+
+/// Writes each rotation of `result` as `PLAN-move-NN.toml` in `dir`,
+/// replacing a previous export there whole.
+fn export(result: &PlanResult, plan_file: &str, dir: &str) -> Result<(), Failure> {
+    let path = Path::new(dir);
+    let old = previous_export(path)?;
+    let stem = plan_stem(plan_file);
+    let mut files = Vec::new();
     for (i, m) in result.moves.iter().enumerate() {
         let Some(sc) = &m.scenario else { continue };
         let text = toml::to_string(sc)
             .map_err(|e| Failure::Internal(format!("cannot write move {}: {e}", i + 1)))?;
-        let path = std::path::Path::new(dir).join(format!("move-{:02}.toml", i + 1));
-        crate::output::write_atomic(&path, text.as_bytes())?;
+        files.push((format!("{stem}-move-{:02}.toml", i + 1), text));
     }
-    Ok(())
+    std::fs::create_dir_all(path)
+        .map_err(|e| Failure::Io(format!("--export {dir}: cannot create: {e}")))?;
+    let new: Vec<&str> = files.iter().map(|(n, _)| n.as_str()).collect();
+    // The list names old and new files while both may be there, so an
+    // interrupted export is still recognised (and replaced) by the next.
+    let both: Vec<&str> = old
+        .iter()
+        .map(String::as_str)
+        .chain(new.iter().copied().filter(|n| !old.iter().any(|o| o == n)))
+        .collect();
+    write_list(path, &both)?;
+    let paths: Vec<_> = files.iter().map(|(n, _)| path.join(n)).collect();
+    let contents: Vec<(&Path, &[u8])> = paths
+        .iter()
+        .zip(&files)
+        .map(|(p, (_, t))| (p.as_path(), t.as_bytes()))
+        .collect();
+    crate::output::write_all_atomic(&contents)?;
+    for o in old.iter().filter(|o| !new.contains(&o.as_str())) {
+        std::fs::remove_file(path.join(o))
+            .map_err(|e| Failure::Io(format!("--export {dir}: cannot remove {o}: {e}")))?;
+    }
+    write_list(path, &new)
 }
 
 fn view(problem: &PlanProblem, result: &PlanResult, out: &str) -> Result<(), Failure> {

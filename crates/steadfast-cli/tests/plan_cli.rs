@@ -15,6 +15,98 @@ fn steadfast() -> Command {
     c
 }
 
+/// The exported moves in `dir` (its `.toml` files; the export's own list
+/// `.steadfast-export` aside), sorted.
+fn exported_moves(dir: &std::path::Path) -> Vec<PathBuf> {
+    let mut files: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    files.sort();
+    files
+}
+
+fn names(dir: &std::path::Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    v.sort();
+    v
+}
+
+fn export(plan: &str, dir: &std::path::Path) -> std::process::Output {
+    steadfast()
+        .args(["plan", plan, "--export", dir.to_str().unwrap()])
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn exporting_twice_replaces_the_first_export_whole() {
+    let dir = std::env::temp_dir().join(format!("steadfast-plan-twice-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    // One plan, then another (the same problem under another file name)
+    // into the same folder.
+    let other = std::env::temp_dir().join(format!("second-plan-{}.toml", std::process::id()));
+    std::fs::copy(root().join("scenarios/planning/3l3c-detour.toml"), &other).unwrap();
+    let out = export("scenarios/planning/3l3c-detour.toml", &dir);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let first = names(&dir);
+    // Named after the plan and the move's number (the rotations only).
+    assert!(first.contains(&"3l3c-detour-move-03.toml".to_string()), "{first:?}");
+    assert!(first.iter().all(|n| n == ".steadfast-export" || n.starts_with("3l3c-detour-move-")));
+    assert!(first.contains(&".steadfast-export".to_string()), "{first:?}");
+    let out = export(other.to_str().unwrap(), &dir);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let second = names(&dir);
+    // Only the second plan's moves, named after it: none of the first's left.
+    let prefix = format!("second-plan-{}-move-", std::process::id());
+    for n in &second {
+        assert!(
+            n == ".steadfast-export" || n.starts_with(&prefix),
+            "{n} left in {second:?}"
+        );
+    }
+    assert_eq!(second.len(), first.len());
+    let listed = std::fs::read_to_string(dir.join(".steadfast-export")).unwrap();
+    let moves = exported_moves(&dir);
+    assert!(!moves.is_empty());
+    for m in &moves {
+        let name = m.file_name().unwrap().to_string_lossy().into_owned();
+        assert!(listed.lines().any(|l| l == name), "{name} not listed");
+    }
+    // A file the export did not write: the folder is refused, untouched.
+    std::fs::write(dir.join("notes.txt"), "mine").unwrap();
+    let out = export("scenarios/planning/3l3c-detour.toml", &dir);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("--export") && err.contains(dir.to_str().unwrap()), "{err}");
+    assert!(err.contains("notes.txt"), "{err}");
+    let mut after = second.clone();
+    after.push("notes.txt".into());
+    after.sort();
+    assert_eq!(names(&dir), after);
+    let _ = std::fs::remove_dir_all(&dir);
+    let _ = std::fs::remove_file(&other);
+}
+
+#[test]
+fn export_refuses_a_non_empty_folder_it_did_not_write() {
+    let dir = std::env::temp_dir().join(format!("steadfast-plan-foreign-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("move-01.toml"), "mine").unwrap();
+    let out = export("scenarios/planning/3l3c-detour.toml", &dir);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains(dir.to_str().unwrap()) && err.contains("not empty"), "{err}");
+    assert_eq!(std::fs::read_to_string(dir.join("move-01.toml")).unwrap(), "mine");
+    assert_eq!(names(&dir), vec!["move-01.toml".to_string()]);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 #[test]
 fn every_exported_move_is_reanalysed_as_executable() {
     let dir = std::env::temp_dir().join(format!("steadfast-plan-{}", std::process::id()));
@@ -61,11 +153,7 @@ fn every_exported_move_is_reanalysed_as_executable() {
         }
         assert_eq!(m["stability"]["executable"], true);
     }
-    let mut files: Vec<_> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .collect();
-    files.sort();
+    let files = exported_moves(&dir);
     assert_eq!(files.len(), rotations.len());
     for f in &files {
         let out = steadfast()
@@ -205,11 +293,7 @@ fn the_climb_of_a_2d_step_exports_moves_that_reanalyse_as_executable() {
     for c in last.as_array().unwrap() {
         assert!(c[2].as_i64().unwrap() >= 2, "{c}");
     }
-    let mut files: Vec<_> = std::fs::read_dir(&moves_dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .collect();
-    files.sort();
+    let files = exported_moves(&moves_dir);
     let exported = v["moves"]
         .as_array()
         .unwrap()
