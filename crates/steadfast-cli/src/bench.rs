@@ -84,6 +84,83 @@ pub struct BenchRow {
     pub setup_us: f64,
 }
 
+/// The most timed samples per row (`--samples`): a sample lasts at least
+/// [`BenchOptions::sample_us`] (2 ms), so 10⁴ is 20 s a row.
+pub const MAX_SAMPLES: usize = 10_000;
+
+/// The most values of one list flag (`--contacts`, `--friction`, `--mode`).
+pub const MAX_LIST: usize = 64;
+
+/// The flags of `steadfast bench` as given (`None`: not given).
+pub struct BenchFlags<'a> {
+    /// `--contacts`.
+    pub contacts: Option<&'a [usize]>,
+    /// `--friction`.
+    pub friction: Option<&'a [FrictionModel]>,
+    /// `--mode`.
+    pub modes: Option<&'a [Mode]>,
+    /// `--suite`.
+    pub suite: Suite,
+    /// `--samples`.
+    pub samples: Option<usize>,
+}
+
+/// Checks every flag before anything is run or allocated: each within its
+/// range, and none that its suite would ignore. The error names the flag
+/// and its range (exit 2).
+pub fn check_flags(f: &BenchFlags) -> Result<(), String> {
+    if let Some(n) = f.samples {
+        if !(1..=MAX_SAMPLES).contains(&n) {
+            return Err(format!("--samples: must be 1 … {MAX_SAMPLES}, got {n}"));
+        }
+        if f.suite == Suite::Large {
+            return Err("--samples: does not apply to --suite large (each item is timed \
+                 in its own process, up to 5 runs)"
+                .into());
+        }
+    }
+    let potential = f.suite == Suite::Potential;
+    for (flag, given, applies, suites) in [
+        (
+            "--contacts",
+            f.contacts.map(<[_]>::len),
+            potential || f.suite == Suite::Peers,
+            "--suite peers and --suite potential only",
+        ),
+        (
+            "--friction",
+            f.friction.map(<[_]>::len),
+            potential,
+            "--suite potential only",
+        ),
+        (
+            "--mode",
+            f.modes.map(<[_]>::len),
+            potential,
+            "--suite potential only",
+        ),
+    ] {
+        let Some(len) = given else { continue };
+        // The other suites time fixed tasks: a flag that would not change
+        // them is refused rather than silently ignored.
+        if !applies {
+            return Err(format!("{flag}: applies to {suites}"));
+        }
+        if !(1..=MAX_LIST).contains(&len) {
+            return Err(format!(
+                "{flag}: takes 1 … {MAX_LIST} comma-separated values, got {len}"
+            ));
+        }
+    }
+    let max = steadfast::limits::MAX_CONTACTS;
+    if let Some(n) = f.contacts.into_iter().flatten().find(|&&n| !(4..=max).contains(&n)) {
+        return Err(format!(
+            "--contacts: the standard instance takes n_c = 4 … {max}, got {n}"
+        ));
+    }
+    Ok(())
+}
+
 /// Median time per call of `f`, µs, over `samples` samples: the one timing
 /// harness (`bench` and `plot timing`).
 pub fn median_us(samples: usize, sample_us: f64, mut f: impl FnMut()) -> f64 {

@@ -66,25 +66,26 @@ enum Command {
     /// In-process timings (medians): the potential check on the standard
     /// instance, or another suite.
     Bench {
-        /// n_c values of the standard instance (square of side 0.06 m plus
-        /// grid-cell centres, loads (4.21), μ = 0.3) [default: 4,64,256,1024;
-        /// potential suite only].
+        /// n_c values of the standard instance, each 4 … 100000, at most 64
+        /// (square of side 0.06 m plus grid-cell centres, loads (4.21),
+        /// μ = 0.3) [default: 4,64,256,1024; potential and peers suites].
         #[arg(long, value_delimiter = ',')]
         contacts: Option<Vec<usize>>,
-        /// Friction models, comma separated [default: pyramid:4; potential
-        /// suite only].
+        /// Friction models, comma separated, at most 64 [default: pyramid:4;
+        /// potential suite only].
         #[arg(long, value_delimiter = ',', value_parser = parse_model)]
         friction: Option<Vec<FrictionModel>>,
-        /// Modes, comma separated [default: one-shot,repeated; potential
-        /// suite only].
+        /// Modes, comma separated, at most 64 [default: one-shot,repeated;
+        /// potential suite only].
         #[arg(long, value_enum, value_delimiter = ',')]
         mode: Option<Vec<bench::Mode>>,
         /// Which benchmarks.
         #[arg(long, value_enum, default_value_t = bench::Suite::Potential)]
         suite: bench::Suite,
-        /// Timed samples per row (the median is reported).
-        #[arg(long, default_value_t = 31)]
-        samples: usize,
+        /// Timed samples per row, 1 … 10000 (the median is reported)
+        /// [default: 31; not for --suite large].
+        #[arg(long)]
+        samples: Option<usize>,
         /// Output format.
         #[arg(long, value_enum, default_value_t = Format::Table)]
         format: Format,
@@ -200,36 +201,23 @@ fn bench_command(
     friction: Option<Vec<FrictionModel>>,
     modes: Option<Vec<bench::Mode>>,
     suite: bench::Suite,
-    samples: usize,
+    samples: Option<usize>,
     format: Format,
 ) -> Result<String, Failure> {
-    if samples == 0 {
-        return Err(Failure::Input("--samples: must be at least 1".into()));
-    }
-    if !matches!(suite, bench::Suite::Potential | bench::Suite::Peers) {
-        // The other suites time fixed tasks: a flag that would not change
-        // them is refused rather than silently ignored.
-        for (flag, given) in [
-            ("--contacts", contacts.is_some()),
-            ("--friction", friction.is_some()),
-            ("--mode", modes.is_some()),
-        ] {
-            if given {
-                return Err(Failure::Input(format!(
-                    "{flag}: applies to --suite potential only"
-                )));
-            }
-        }
-    }
+    // Every flag first, before anything is allocated or timed.
+    bench::check_flags(&bench::BenchFlags {
+        contacts: contacts.as_deref(),
+        friction: friction.as_deref(),
+        modes: modes.as_deref(),
+        suite,
+        samples,
+    })
+    .map_err(Failure::Input)?;
     let defaults = bench::BenchOptions::default();
+    let samples = samples.unwrap_or(defaults.samples);
     let contacts = contacts.unwrap_or(defaults.contacts);
     let friction = friction.unwrap_or(defaults.friction);
     let modes = modes.unwrap_or(defaults.modes);
-    if let Some(n) = contacts.iter().find(|&&n| n < 4) {
-        return Err(Failure::Input(format!(
-            "--contacts: the standard instance needs n_c ≥ 4, got {n}"
-        )));
-    }
     if suite == bench::Suite::Peers {
         let rows = peers::run(&contacts, samples).map_err(|e| Failure::Internal(e.to_string()))?;
         return match format {

@@ -231,6 +231,61 @@ fn bench_refuses_flags_its_suite_does_not_use() {
         assert!(err.contains(flag[0]), "{err}");
         assert!(err.contains("--suite potential only"), "{err}");
     }
+    // The peers suite takes contacts, not friction models or modes.
+    for flag in [["--friction", "cone"], ["--mode", "general"]] {
+        let err = refused(&["bench", "--suite", "peers", flag[0], flag[1]]);
+        assert!(err.contains(flag[0]) && err.contains("--suite potential only"), "{err}");
+    }
+    let err = refused(&["bench", "--suite", "large", "--samples", "3"]);
+    assert!(err.contains("--samples") && err.contains("--suite large"), "{err}");
+}
+
+#[test]
+fn bench_samples_out_of_range_are_refused_naming_the_range() {
+    // 10¹² used to abort on an 8 TB allocation.
+    for n in ["0", "1000000000000", "10001"] {
+        let err = refused(&["bench", "--samples", n]);
+        assert!(err.contains("--samples: must be 1 … 10000"), "{n}: {err}");
+        assert!(err.contains(n), "{n}: {err}");
+    }
+    let err = refused(&["bench", "--suite", "percentage", "--samples", "1000000000000"]);
+    assert!(err.contains("--samples: must be 1 … 10000"), "{err}");
+}
+
+#[test]
+fn bench_contacts_out_of_range_are_refused_before_any_row() {
+    // 10⁹ took 6.3 GB before the contact limit; 100 001 printed an empty
+    // table and exited 0.
+    for n in ["3", "100001", "1000000000"] {
+        for suite in ["potential", "peers"] {
+            let out = run(&["bench", "--suite", suite, "--contacts", n, "--samples", "1"]);
+            assert_eq!(out.status.code(), Some(2), "{suite} {n}");
+            assert!(out.stdout.is_empty(), "{suite} {n}");
+            let err = String::from_utf8_lossy(&out.stderr);
+            assert!(err.contains("--contacts") && err.contains("4 … 100000"), "{err}");
+            assert!(err.contains(n), "{err}");
+        }
+    }
+    // The one bad value among good ones is found before any is timed.
+    let out = run(&["bench", "--contacts", "4,100001", "--samples", "1"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(out.stdout.is_empty());
+}
+
+#[test]
+fn bench_lists_longer_than_their_limit_are_refused() {
+    let many = vec!["4"; 65].join(",");
+    let err = refused(&["bench", "--contacts", &many]);
+    assert!(err.contains("--contacts: takes 1 … 64"), "{err}");
+    let many = vec!["pyramid:4"; 65].join(",");
+    let err = refused(&["bench", "--friction", &many]);
+    assert!(err.contains("--friction: takes 1 … 64"), "{err}");
+    let many = vec!["general"; 65].join(",");
+    let err = refused(&["bench", "--mode", &many]);
+    assert!(err.contains("--mode: takes 1 … 64"), "{err}");
+    // A friction model out of its own range is the parser's error (exit 2).
+    let err = refused(&["bench", "--friction", "pyramid:1000"]);
+    assert!(err.contains("--friction"), "{err}");
 }
 
 #[test]

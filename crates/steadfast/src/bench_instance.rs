@@ -26,6 +26,17 @@ pub fn standard(contacts: usize, model: FrictionModel) -> Result<ContactProblem>
             format!("the standard instance needs at least 4 contacts, got {contacts}"),
         ));
     }
+    // Before the points are allocated: the contact set would refuse them
+    // only once built.
+    if contacts > crate::limits::MAX_CONTACTS {
+        return Err(Error::invalid(
+            "contacts",
+            format!(
+                "at most {} contacts are supported, got {contacts}",
+                crate::limits::MAX_CONTACTS
+            ),
+        ));
+    }
     let h = SIDE / 2.0;
     let mut pts = vec![[-h, -h, 0.0], [h, -h, 0.0], [h, h, 0.0], [-h, h, 0.0]];
     let inner = contacts - 4;
