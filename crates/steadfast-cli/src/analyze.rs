@@ -2,7 +2,6 @@
 //! and the intervals of each class with refined boundaries.
 
 use std::collections::BTreeSet;
-use std::fmt::Write;
 use std::io::IsTerminal;
 
 use clap::{Args, ValueEnum};
@@ -15,7 +14,7 @@ use steadfast::motion::{
 use steadfast::FrictionModel;
 
 use crate::input::{is_urdf_motion, read_motion, read_urdf_motion};
-use crate::output::{json, num, table, vec};
+use crate::output::{num, vec, write_table};
 use crate::percentage::PercentageArgs;
 use crate::{wrong_kind, Failure, ScenarioKind};
 
@@ -93,9 +92,32 @@ struct AnalyzeOut<'a> {
     instants: usize,
     tolerance: f64,
     assessor: AssessorKind,
-    steps: Vec<StepOut<'a>>,
-    intervals: Vec<IntervalOut>,
+    steps: Steps<'a>,
+    intervals: Intervals<'a>,
     executable: bool,
+}
+
+/// The instants of an analysis as a JSON array, each serialised when the
+/// writer reaches it: none is built ahead, so the output streams.
+struct Steps<'a>(&'a MotionAnalysis, AssessorKind);
+
+impl Serialize for Steps<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq((0..self.0.steps().len()).map(|k| step_out(self.0, k, self.1)))
+    }
+}
+
+/// The class intervals as a JSON array, serialised one at a time.
+struct Intervals<'a>(&'a MotionAnalysis, AssessorKind);
+
+impl Serialize for Intervals<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(self.0.intervals().iter().map(|i| IntervalOut {
+            from: i.from,
+            to: i.to,
+            class: i.class.label_under(self.1),
+        }))
+    }
 }
 
 /// What the pages show of a scenario, I-Cubes or URDF.
@@ -222,8 +244,16 @@ fn analyse_model(
 
 /// `analyze --format json`: every instant, the intervals and the verdict.
 pub fn json_text(m: &Motion) -> Result<String, Failure> {
+    let mut out = Vec::new();
+    write_json(m, &mut out).map_err(|e| Failure::Internal(format!("cannot write JSON: {e}")))?;
+    String::from_utf8(out).map_err(|e| Failure::Internal(format!("cannot write JSON: {e}")))
+}
+
+/// [`json_text`] written to `w` as it is serialised (pretty, with a
+/// trailing newline): the document is never whole in memory.
+pub fn write_json(m: &Motion, w: &mut dyn std::io::Write) -> std::io::Result<()> {
     let (sc, model) = (&m.scenario, &m.model);
-    json(&AnalyzeOut {
+    let doc = AnalyzeOut {
         scenario: sc.name.as_deref(),
         joints: match model.robot() {
             RobotDynamics::BodySystems(_) => None,
@@ -242,15 +272,18 @@ pub fn json_text(m: &Motion) -> Result<String, Failure> {
         instants: model.grid().len(),
         tolerance: m.options.tolerance,
         assessor: m.assessor,
-        steps: steps_out(&m.analysis, m.assessor),
-        intervals: intervals_out(&m.analysis, m.assessor),
+        steps: Steps(&m.analysis, m.assessor),
+        intervals: Intervals(&m.analysis, m.assessor),
         executable: m.analysis.executable(),
-    })
+    };
+    serde_json::to_writer_pretty(&mut *w, &doc)?;
+    w.write_all(b"\n")
 }
 
-/// `steadfast analyze FILE`.
-pub fn run(args: &AnalyzeArgs) -> Result<String, Failure> {
-    let m = analyse(
+/// `steadfast analyze FILE`: the analysis (bad input fails here, before
+/// anything is written); [`write`] then renders it.
+pub fn run(args: &AnalyzeArgs) -> Result<Motion, Failure> {
+    analyse(
         &args.file,
         &MotionRequest {
             step: args.step,
@@ -259,18 +292,23 @@ pub fn run(args: &AnalyzeArgs) -> Result<String, Failure> {
             potential_only: args.potential_only,
             percentage: &args.percentage,
         },
-    )?;
+    )
+}
+
+/// Writes `m` to `w` in the format of `args`, instant by instant (table,
+/// JSON or CSV): the output is never built whole in memory.
+pub fn write(m: &Motion, args: &AnalyzeArgs, w: &mut dyn std::io::Write) -> std::io::Result<()> {
     match args.format {
-        AnalyzeFormat::Json => json_text(&m),
-        AnalyzeFormat::Csv => Ok(csv(&m.model, &steps_out(&m.analysis, m.assessor))),
-        AnalyzeFormat::Table => Ok(text(
+        AnalyzeFormat::Json => write_json(m, w),
+        AnalyzeFormat::Csv => write_csv(&m.model, &m.analysis, m.assessor, w),
+        AnalyzeFormat::Table => write_text(
             &m.scenario,
             &m.model,
             &m.analysis,
             &m.options,
-            &steps_out(&m.analysis, m.assessor),
             m.assessor,
-        )),
+            w,
+        ),
     }
 }
 
@@ -296,73 +334,62 @@ fn analyze_with_bar(
     Ok(result?)
 }
 
-fn steps_out(a: &MotionAnalysis, assessor: AssessorKind) -> Vec<StepOut<'_>> {
-    a.steps()
-        .iter()
-        .enumerate()
-        .map(|(k, s): (usize, &InstantRecord)| StepOut {
-            t: s.t,
-            theta: a.theta(k),
-            F_R: s.reaction.force,
-            M_O: s.reaction.moment,
-            potential: s.assessment.potential.label(),
-            percentage: s.assessment.percentage,
-            guaranteed: s.assessment.guaranteed,
-            class: s.class().label_under(assessor),
-        })
-        .collect()
-}
-
-fn intervals_out(a: &MotionAnalysis, assessor: AssessorKind) -> Vec<IntervalOut> {
-    a.intervals()
-        .iter()
-        .map(|i| IntervalOut {
-            from: i.from,
-            to: i.to,
-            class: i.class.label_under(assessor),
-        })
-        .collect()
+/// Instant `k` of `a` as the JSON and CSV show it.
+fn step_out(a: &MotionAnalysis, k: usize, assessor: AssessorKind) -> StepOut<'_> {
+    let s: &InstantRecord = &a.steps()[k];
+    StepOut {
+        t: s.t,
+        theta: a.theta(k),
+        F_R: s.reaction.force,
+        M_O: s.reaction.moment,
+        potential: s.assessment.potential.label(),
+        percentage: s.assessment.percentage,
+        guaranteed: s.assessment.guaranteed,
+        class: s.class().label_under(assessor),
+    }
 }
 
 fn opt<T: ToString>(x: Option<T>) -> String {
     x.map_or_else(String::new, |v| v.to_string())
 }
 
-fn csv(model: &MotionModel, steps: &[StepOut]) -> String {
-    let mut out = String::from("t");
+fn write_csv(
+    model: &MotionModel,
+    a: &MotionAnalysis,
+    assessor: AssessorKind,
+    out: &mut dyn std::io::Write,
+) -> std::io::Result<()> {
+    out.write_all(b"t")?;
     // I-Cubes: joint k + 1 is the k-th moving joint, θ_2 … as in the table
     // (θ_1 is the passive body system's fixed angle, thesis Fig. 6.1, input
     // I-1); a URDF robot's columns are its joint names.
     for (k, name) in model.joint_names().iter().enumerate() {
         match model.robot() {
-            RobotDynamics::BodySystems(_) => {
-                let _ = write!(out, ",theta_{}", k + 2);
-            }
+            RobotDynamics::BodySystems(_) => write!(out, ",theta_{}", k + 2)?,
             #[allow(unreachable_patterns)]
-            _ => {
-                let _ = write!(out, ",{name}");
-            }
+            _ => write!(out, ",{name}")?,
         }
     }
-    out.push_str(",F_Rx,F_Ry,F_Rz,M_Ox,M_Oy,M_Oz,potential,percentage,guaranteed,class\n");
-    for s in steps {
-        let _ = write!(out, "{}", s.t);
+    out.write_all(b",F_Rx,F_Ry,F_Rz,M_Ox,M_Oy,M_Oz,potential,percentage,guaranteed,class\n")?;
+    for k in 0..a.steps().len() {
+        let s = step_out(a, k, assessor);
+        write!(out, "{}", s.t)?;
         for q in s.theta {
-            let _ = write!(out, ",{q}");
+            write!(out, ",{q}")?;
         }
         for x in s.F_R.iter().chain(&s.M_O) {
-            let _ = write!(out, ",{x}");
+            write!(out, ",{x}")?;
         }
-        let _ = writeln!(
+        writeln!(
             out,
             ",{},{},{},{}",
             s.potential,
             opt(s.percentage),
             opt(s.guaranteed),
             s.class
-        );
+        )?;
     }
-    out
+    Ok(())
 }
 
 /// The rows the table shows: about `TABLE_ROWS` (25) evenly spaced instants
@@ -383,20 +410,19 @@ pub fn table_rows(a: &MotionAnalysis) -> BTreeSet<usize> {
     rows
 }
 
-fn text(
+fn write_text(
     sc: &ScenarioInfo,
     model: &MotionModel,
     a: &MotionAnalysis,
     options: &AnalysisOptions,
-    steps: &[StepOut],
     assessor: AssessorKind,
-) -> String {
-    let mut out = String::new();
+    out: &mut dyn std::io::Write,
+) -> std::io::Result<()> {
     if let Some(name) = &sc.name {
-        let _ = writeln!(out, "{name}");
+        writeln!(out, "{name}")?;
     }
     let grid = model.grid();
-    let _ = writeln!(
+    writeln!(
         out,
         "friction {}, μ = {}, {} contacts, h = {} s ({} instants), boundaries refined to {} s",
         model.problem().model(),
@@ -405,18 +431,18 @@ fn text(
         num(grid.step()),
         grid.len(),
         num(options.tolerance)
-    );
-    let rows = table_rows(a);
-    if rows.len() < steps.len() {
-        let _ = writeln!(
+    )?;
+    let rows: Vec<usize> = table_rows(a).into_iter().collect();
+    let n = a.steps().len();
+    if rows.len() < n {
+        writeln!(
             out,
-            "showing {} of {} instants (every instant: --format csv or json)",
+            "showing {} of {n} instants (every instant: --format csv or json)",
             rows.len(),
-            steps.len()
-        );
+        )?;
     }
-    out.push('\n');
-    let mut cells = vec![{
+    out.write_all(b"\n")?;
+    let head = || {
         let mut h = vec!["t (s)".to_string()];
         h.extend((0..model.joint_count()).map(|k| joint_header(model, k)));
         h.extend(
@@ -425,9 +451,9 @@ fn text(
                 .map(|s| s.to_string()),
         );
         h
-    }];
-    for &k in &rows {
-        let s = &steps[k];
+    };
+    let row = |k: usize| {
+        let s = step_out(a, k, assessor);
         let mut r = vec![num(s.t)];
         r.extend(s.theta.iter().map(|&q| num(q)));
         r.push(vec(&s.F_R));
@@ -435,24 +461,29 @@ fn text(
         r.push(s.potential.to_string());
         r.push(s.percentage.map_or_else(|| "-".into(), num));
         r.push(s.guaranteed.map_or_else(|| "-".into(), |g| g.to_string()));
-        cells.push(r);
-    }
-    out.push_str(&table(&cells));
-    out.push_str(if assessor == AssessorKind::Potential {
-        "\nintervals (potential stability only: PS and guaranteed not computed)\n"
+        r
+    };
+    write_table(out, || {
+        std::iter::once(head()).chain(rows.iter().map(|&k| row(k)))
+    })?;
+    out.write_all(if assessor == AssessorKind::Potential {
+        "\nintervals (potential stability only: PS and guaranteed not computed)\n".as_bytes()
     } else {
         "\nintervals (unstable: PS = 0; partial: 0 < PS < 100 %; guaranteed: PS = 100 %)\n"
-    });
-    let mut iv = vec![vec!["from (s)".into(), "to (s)".into(), "class".into()]];
-    for i in a.intervals() {
-        iv.push(vec![
-            num(i.from),
-            num(i.to),
-            i.class.label_under(assessor).into(),
-        ]);
-    }
-    out.push_str(&table(&iv));
-    let _ = writeln!(
+            .as_bytes()
+    })?;
+    write_table(out, || {
+        std::iter::once(vec!["from (s)".into(), "to (s)".into(), "class".into()]).chain(
+            a.intervals().iter().map(|i| {
+                vec![
+                    num(i.from),
+                    num(i.to),
+                    i.class.label_under(assessor).into(),
+                ]
+            }),
+        )
+    })?;
+    writeln!(
         out,
         "\nexecutable: {}",
         if a.executable() {
@@ -460,6 +491,5 @@ fn text(
         } else {
             "no"
         }
-    );
-    out
+    )
 }

@@ -269,7 +269,10 @@ fn main() -> ExitCode {
             format,
         } => check::mu_min(&file, friction, format),
         Command::Efficiency { faces, format } => check::efficiency(&faces, format),
-        Command::Analyze(args) => analyze::run(&args),
+        // Per instant, so streamed: written as rendered, never whole.
+        Command::Analyze(args) => analyze::run(&args).and_then(|m| {
+            output::stream_stdout(|w| analyze::write(&m, &args, w)).map(|()| String::new())
+        }),
         Command::Plan(args) => plan::run(&args),
         Command::Bench {
             contacts,

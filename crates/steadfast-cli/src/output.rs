@@ -160,3 +160,48 @@ pub fn table(rows: &[Vec<String>]) -> String {
     }
     out
 }
+
+/// [`table`]'s layout written to `w` row by row: `rows()` is called twice,
+/// once for the column widths and once to write, so a long table (one row
+/// per interval of a motion) is never whole in memory.
+pub fn write_table<I>(w: &mut dyn std::io::Write, rows: impl Fn() -> I) -> std::io::Result<()>
+where
+    I: Iterator<Item = Vec<String>>,
+{
+    let mut widths: Vec<usize> = Vec::new();
+    for r in rows() {
+        if widths.len() < r.len() {
+            widths.resize(r.len(), 0);
+        }
+        for (c, cell) in r.iter().enumerate() {
+            widths[c] = widths[c].max(cell.chars().count());
+        }
+    }
+    let mut line = String::new();
+    for r in rows() {
+        line.clear();
+        for (c, cell) in r.iter().enumerate() {
+            line.push_str(cell);
+            if c + 1 < r.len() {
+                let pad = widths[c] - cell.chars().count();
+                line.extend(std::iter::repeat_n(' ', pad + 2));
+            }
+        }
+        writeln!(w, "{}", line.trim_end())?;
+    }
+    Ok(())
+}
+
+/// Streams a command's output to standard output, buffered, as `render`
+/// writes it; errors as [`write_stdout`]: a closed pipe ends the output
+/// quietly, any other failure is an I/O error.
+pub fn stream_stdout(
+    render: impl FnOnce(&mut dyn std::io::Write) -> std::io::Result<()>,
+) -> Result<(), Failure> {
+    let mut out = std::io::BufWriter::with_capacity(1 << 16, std::io::stdout().lock());
+    match render(&mut out).and_then(|()| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        Err(e) => Err(Failure::Io(format!("standard output: cannot write: {e}"))),
+    }
+}

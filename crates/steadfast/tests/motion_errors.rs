@@ -108,3 +108,54 @@ fn contacts_are_a_list_or_hull() {
     }
     assert_eq!(field_of(&sc), "contacts[2].normal");
 }
+
+/// `base` with its one active body system and motion repeated `joints`
+/// times, on `n_d` intervals.
+fn long_chain(base: &MotionScenario, joints: usize, n_d: usize) -> MotionScenario {
+    let mut sc = base.clone();
+    sc.robot.active = vec![base.robot.active[0].clone(); joints];
+    sc.motion = vec![base.motion[0].clone(); joints];
+    sc.discretisation.h = None;
+    sc.discretisation.n_d = Some(n_d);
+    sc
+}
+
+#[test]
+fn joints_times_instants_beyond_the_product_limit_are_refused_before_the_analysis() {
+    use steadfast::limits::{MAX_INTERVALS, MAX_JOINT_INSTANTS};
+    let base = scenario("case2-1c1l.toml");
+    // 25 joints at 10⁶ intervals: each factor within its own limit, the
+    // product (2.5·10⁷ angles) not.
+    let sc = long_chain(&base, 25, MAX_INTERVALS);
+    let e = sc.build().expect_err("25 × 10⁶ joint angles");
+    assert_eq!(e.field(), "discretisation.n_d × joints");
+    let msg = e.to_string();
+    assert!(msg.contains("1000001 instants × 25 joints"), "{msg}");
+    assert!(msg.contains(&MAX_JOINT_INSTANTS.to_string()), "{msg}");
+    // Given as a step, the field is h.
+    let mut sc = long_chain(&base, 50, 1);
+    sc.discretisation.n_d = None;
+    sc.discretisation.h = Some(2e-5);
+    assert_eq!(field_of(&sc), "discretisation.h × joints");
+    // Real runs stay inside: every thesis case at the finest grid, and
+    // 10 000 instants of a chain of 1 000 joints (the body-system limit).
+    for case in motion_support::CASES {
+        let mut sc = scenario(case);
+        sc.discretisation.h = None;
+        sc.discretisation.n_d = Some(MAX_INTERVALS);
+        sc.build().unwrap_or_else(|e| panic!("{case}: {e}"));
+    }
+    long_chain(&base, 1000, 9_999).build().unwrap();
+}
+
+#[test]
+fn a_grid_set_after_building_is_checked_by_the_analysis_too() {
+    use steadfast::dynamics::{Discretisation, TimeGrid};
+    use steadfast::motion::{AnalysisOptions, PotentialOnly};
+    let model = long_chain(&scenario("case2-1c1l.toml"), 25, 4).build().unwrap();
+    let fine = model.with_grid(TimeGrid::new(10.0, Discretisation::Intervals(1_000_000)).unwrap());
+    let e = fine
+        .analyze(&PotentialOnly, &AnalysisOptions::default())
+        .expect_err("25 × 10⁶ joint angles");
+    assert_eq!(e.field(), "grid × joints");
+}

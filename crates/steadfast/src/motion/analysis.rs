@@ -104,6 +104,9 @@ impl MotionModel {
         let grid = self.grid();
         let n = grid.len();
         let joints = self.joint_count();
+        // The scenarios check this naming their field; a grid set since
+        // (`with_grid`) is checked here, before the per-instant storage.
+        crate::limits::check_motion_size("grid", n, joints, self.robot().body_count())?;
         let mut ws = self.workspace();
         let mut steps = Vec::with_capacity(n);
         let mut theta = vec![0.0; n * joints];

@@ -31,6 +31,16 @@ impl RobotDynamics {
             RobotDynamics::Tree(t) => t.joint_count(),
         }
     }
+
+    /// The bodies the Newton–Euler recursion evaluates at each instant:
+    /// the passive and the active body systems, or the tree's links.
+    pub(crate) fn body_count(&self) -> usize {
+        match self {
+            RobotDynamics::BodySystems(c) => c.links().len() + 1,
+            #[cfg(feature = "urdf")]
+            RobotDynamics::Tree(t) => t.links().len(),
+        }
+    }
 }
 
 /// Per-instant storage of a [`MotionModel`], from [`MotionModel::workspace`].

@@ -62,6 +62,18 @@ pub struct DiscretisationSpec {
     pub t_f: Option<f64>,
 }
 
+impl DiscretisationSpec {
+    /// The field the grid's instants come from, for errors about their
+    /// number: `discretisation.n_d` when given, else `discretisation.h`.
+    pub fn grid_field(&self) -> &'static str {
+        if self.n_d.is_some() {
+            "discretisation.n_d"
+        } else {
+            "discretisation.h"
+        }
+    }
+}
+
 /// The contact points (I-5): given, or the §5.6 convex hull of the bottom
 /// corners of the passive cubes that rest on the ground.
 #[derive(Clone, Debug, PartialEq)]
@@ -147,6 +159,14 @@ impl MotionScenario {
         }
         let motion = self.trajectories()?;
         let grid = self.grid()?;
+        // Before anything per instant: the work and the output grow as
+        // joints × instants (crate::limits).
+        crate::limits::check_motion_size(
+            self.discretisation.grid_field(),
+            grid.len(),
+            chain.joint_count(),
+            chain.links().len() + 1,
+        )?;
         if let Some(h_s) = self.h_s {
             if finite("h_s", h_s)? <= 0.0 {
                 return Err(Error::invalid("h_s", "must be positive"));

@@ -158,6 +158,14 @@ impl UrdfMotionScenario {
             motion.push(trajectory(&field, spec)?);
         }
         let grid = self.grid()?;
+        // Before anything per instant: the work and the output grow as
+        // joints × instants and links × instants (crate::limits).
+        crate::limits::check_motion_size(
+            self.discretisation.grid_field(),
+            grid.len(),
+            names.len(),
+            tree.links().len(),
+        )?;
         if let Some(h_s) = self.h_s {
             if finite("h_s", h_s)? <= 0.0 {
                 return Err(Error::invalid("h_s", "must be positive"));
