@@ -165,11 +165,15 @@ impl PercentageArgs {
     }
 }
 
-/// A progress bar on stderr for percentage stability's Monte Carlo, drawn
-/// only when stderr is a terminal and the run is long enough to watch.
+/// A progress bar on stderr for percentage stability's Monte Carlo (and
+/// `simulate`'s time steps), drawn only when stderr is a terminal and the
+/// run is long enough to watch.
 pub struct SampleBar {
     bar: Option<indicatif::ProgressBar>,
     terminal: bool,
+    from: u64,
+    start: std::time::Instant,
+    delay: std::time::Duration,
 }
 
 /// Fewest Monte Carlo samples that get a bar.
@@ -178,16 +182,32 @@ const BAR_FROM: u64 = 100_000;
 impl SampleBar {
     /// A bar that appears on the first report of a long enough run.
     pub fn new() -> Self {
+        Self::with(BAR_FROM, std::time::Duration::ZERO)
+    }
+
+    /// A bar that appears on the first report after `delay`: for work whose
+    /// length in units (steps) says little about its time.
+    pub fn after(delay: std::time::Duration) -> Self {
+        Self::with(0, delay)
+    }
+
+    fn with(from: u64, delay: std::time::Duration) -> Self {
         use std::io::IsTerminal;
         Self {
             bar: None,
             terminal: std::io::stderr().is_terminal(),
+            from,
+            start: std::time::Instant::now(),
+            delay,
         }
     }
 
     /// The library's progress report.
     pub fn update(&mut self, p: steadfast::stability::Progress) {
-        if !self.terminal || p.total < BAR_FROM {
+        if !self.terminal || p.total < self.from {
+            return;
+        }
+        if self.bar.is_none() && self.start.elapsed() < self.delay {
             return;
         }
         let bar = self.bar.get_or_insert_with(|| {

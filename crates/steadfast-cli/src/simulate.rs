@@ -24,7 +24,8 @@ pub struct SimulateArgs {
     /// Simulated time of a static scenario, s (a motion runs over its t_f).
     #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
     duration: f64,
-    /// Time step, s.
+    /// Time step, s: 1e-6 … 0.1, and below the simulated time (--duration,
+    /// or a motion's t_f).
     #[arg(long, default_value_t = 1.0 / 480.0, allow_negative_numbers = true)]
     dt: f64,
     /// Also run the analysis (under the friction cone, the engine's model)
@@ -65,6 +66,10 @@ fn static_class(s: &Scenario) -> Result<InstantClass, Failure> {
     })
 }
 
+/// How long a run goes before it shows a progress bar: a step's cost
+/// grows with the scene (docs/simulate.md), so the bar waits on time.
+const BAR_AFTER: std::time::Duration = std::time::Duration::from_secs(1);
+
 fn run(a: &SimulateArgs) -> Result<(String, bool), Failure> {
     if !(a.grace.is_finite() && a.grace >= 0.0) {
         return Err(Failure::Input(format!(
@@ -85,9 +90,18 @@ fn run(a: &SimulateArgs) -> Result<(String, bool), Failure> {
         )
     };
     let motion = crate::scenario_kind(&a.file) == Some(crate::ScenarioKind::Motion);
+    // Long runs show a bar (stderr, terminals only), as check's Monte Carlo.
+    let mut bar = crate::percentage::SampleBar::after(BAR_AFTER);
+    let mut progress = |done: usize, total: usize| {
+        bar.update(steadfast::stability::Progress {
+            done: done as u64,
+            total: total as u64,
+        })
+    };
     let (sim, classes) = if motion {
         let s: MotionScenario = read_motion(&a.file)?;
-        let sim = steadfast_sim::simulate_motion(&s, &settings).map_err(flag)?;
+        let sim = steadfast_sim::simulate_motion_with_progress(&s, &settings, &mut progress)
+            .map_err(flag)?;
         let classes = if a.agree {
             let model = s.build()?.with_friction(FrictionModel::Cone);
             let an = model.analyze(&Complete::default(), &AnalysisOptions::default())?;
@@ -98,7 +112,8 @@ fn run(a: &SimulateArgs) -> Result<(String, bool), Failure> {
         (sim, classes)
     } else {
         let s: Scenario = read(&a.file)?;
-        let sim = steadfast_sim::simulate_static(&s, &settings).map_err(flag)?;
+        let sim = steadfast_sim::simulate_static_with_progress(&s, &settings, &mut progress)
+            .map_err(flag)?;
         // One load over the whole run: judged at its end.
         let classes = if a.agree {
             vec![(settings.duration, static_class(&s)?)]

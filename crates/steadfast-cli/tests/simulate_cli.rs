@@ -119,3 +119,51 @@ fn bad_simulate_input_names_the_flag_and_exits_2() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("contacts["));
 }
+
+#[test]
+fn a_time_step_not_below_the_simulated_time_or_outside_its_range_is_refused_naming_dt() {
+    // It used to report "moved at t = 1e9 s" of a 1 s run.
+    let short_case2 = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("case2-short.toml");
+    let text = std::fs::read_to_string(root().join("scenarios/thesis/case2-1c1l.toml")).unwrap();
+    assert!(text.contains("t_f = 10.0") && text.contains("h = 2.0"));
+    std::fs::write(
+        &short_case2,
+        text.replace("t_f = 10.0", "t_f = 0.05")
+            .replace("h = 2.0", "h = 0.01"),
+    )
+    .unwrap();
+    let short_case2 = short_case2.to_string_lossy().into_owned();
+    for (file, args, needle) in [
+        (
+            "scenarios/thesis/case1-torque.toml",
+            vec!["--dt", "1e9", "--duration", "1"],
+            "1e-6 … 0.1 s",
+        ),
+        (
+            "scenarios/thesis/case1-torque.toml",
+            vec!["--dt", "0.05", "--duration", "0.05"],
+            "below the duration (0.05 s)",
+        ),
+        (
+            "scenarios/thesis/case1-torque.toml",
+            vec!["--dt", "1e-7", "--duration", "0.01"],
+            "1e-6 … 0.1 s",
+        ),
+        // A motion runs over its t_f (0.05 s here): dt must be below it.
+        (
+            short_case2.as_str(),
+            vec!["--dt", "0.08"],
+            "below the motion's t_f (0.05 s)",
+        ),
+    ] {
+        let out = steadfast()
+            .args(["simulate", file])
+            .args(&args)
+            .output()
+            .unwrap();
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains("--dt:"), "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+}

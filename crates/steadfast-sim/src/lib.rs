@@ -15,7 +15,9 @@ mod agree;
 mod scene;
 
 pub use agree::{agreement, Agreement, InstantAgreement, Judgement};
-pub use scene::{simulate_motion, simulate_static};
+pub use scene::{
+    simulate_motion, simulate_motion_with_progress, simulate_static, simulate_static_with_progress,
+};
 
 use serde::Serialize;
 
@@ -76,8 +78,25 @@ impl Default for Thresholds {
 }
 
 /// Largest number of time steps one run may take (checked before anything
-/// is allocated): 10⁷ steps is about a minute of optimised rapier.
-pub const MAX_STEPS: f64 = 1e7;
+/// is allocated). Measured (release build, 2-core VM): a step of a thesis
+/// case (one to five bodies, four or five contacts) takes 46–58 µs of CPU,
+/// so 10⁶ steps are about a minute (docs/simulate.md).
+pub const MAX_STEPS: f64 = 1e6;
+
+/// Largest steps × (bodies + contact points) of one run: a step costs
+/// rapier about 6–10 µs per body or contact ball (a thesis case 46–58 µs,
+/// the 1 024-contact grid 6.5 ms), so this too is about a minute, whatever
+/// the scene's size.
+pub const MAX_STEP_WORK: f64 = 1e7;
+
+/// Smallest time step, s: below it a second of simulated time is more than
+/// [`MAX_STEPS`] steps.
+pub const DT_MIN: f64 = 1e-6;
+
+/// Largest time step, s: rapier's soft contacts are springs of 30 Hz
+/// (60 Hz against the ground), which a step of 0.1 s already under-samples
+/// by 3–6×; rapier itself only needs dt > 0 (its default is 1/60 s).
+pub const DT_MAX: f64 = 0.1;
 
 impl Default for SimSettings {
     fn default() -> Self {
@@ -108,6 +127,12 @@ impl SimSettings {
         };
         pos("duration", self.duration)?;
         pos("dt", self.dt)?;
+        if !(DT_MIN..=DT_MAX).contains(&self.dt) {
+            return Err(steadfast::Error::invalid(
+                "dt",
+                format!("must be within {DT_MIN:e} … {DT_MAX} s, got {} s", self.dt),
+            ));
+        }
         pos("contact_radius", self.contact_radius)?;
         pos("length_unit", self.length_unit)?;
         pos("thresholds.displacement_m", self.thresholds.displacement_m)?;
@@ -122,13 +147,42 @@ impl SimSettings {
         Ok(())
     }
 
-    pub(crate) fn steps(&self, duration: f64) -> steadfast::Result<usize> {
+    /// The steps over `duration` (the static run's, or the motion's t_f,
+    /// named by `what` in the error) of a scene of `colliders` bodies and
+    /// contact balls: dt must be below `duration`, the steps within
+    /// [`MAX_STEPS`] and steps × colliders within [`MAX_STEP_WORK`].
+    pub(crate) fn steps(
+        &self,
+        duration: f64,
+        what: &str,
+        colliders: usize,
+    ) -> steadfast::Result<usize> {
+        // One step would report the body's pose at t = dt, past the run.
+        if !(self.dt < duration) {
+            return Err(steadfast::Error::invalid(
+                "dt",
+                format!("must be below {what} ({duration} s), got {} s", self.dt),
+            ));
+        }
         let n = (duration / self.dt).ceil();
         if n.is_nan() || n > MAX_STEPS {
             return Err(steadfast::Error::invalid(
                 "duration",
                 format!(
-                    "{duration} s at dt = {} s is {n} steps, more than the limit {MAX_STEPS}",
+                    "{duration} s at dt = {} s is {n} steps, more than the limit {MAX_STEPS} \
+                     (about a minute of rapier)",
+                    self.dt
+                ),
+            ));
+        }
+        let work = n * colliders as f64;
+        if work > MAX_STEP_WORK {
+            return Err(steadfast::Error::invalid(
+                "duration",
+                format!(
+                    "{duration} s at dt = {} s is {n} steps of {colliders} bodies and contact \
+                     points = {work:e}, more than the limit {MAX_STEP_WORK:e} (about a minute \
+                     of rapier): shorten the run or take a larger dt",
                     self.dt
                 ),
             ));

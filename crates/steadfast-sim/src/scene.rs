@@ -175,8 +175,13 @@ impl Scene {
     }
 }
 
+/// Steps between two progress reports: often enough for a bar to move,
+/// rare enough to cost nothing beside a rapier step.
+const PROGRESS_EVERY: usize = 256;
+
 /// Runs `steps` steps of `scene`, calling `drive(scene, t_next)` before each,
-/// `track(scene, t)` after each; samples at `times`.
+/// `track(scene, t)` after each and `progress(done, steps)` every
+/// [`PROGRESS_EVERY`] steps and at the end; samples at `times`.
 fn run(
     mut scene: Scene,
     settings: &SimSettings,
@@ -184,6 +189,7 @@ fn run(
     times: &[f64],
     mut drive: impl FnMut(&mut Scene, f64),
     mut track: impl FnMut(&Scene, f64) -> f64,
+    progress: &mut dyn FnMut(usize, usize),
 ) -> Simulation {
     let dt = settings.dt;
     let th = settings.thresholds;
@@ -225,6 +231,9 @@ fn run(
             moved_at = Some(t);
         }
         record(s, &mut samples, &mut next);
+        if (i + 1) % PROGRESS_EVERY == 0 || i + 1 == steps {
+            progress(i + 1, steps);
+        }
     }
     Simulation {
         outcome: if moved_at.is_some() {
@@ -248,6 +257,16 @@ fn run(
 /// footprint and twice the height of the mass centre (a static scenario
 /// gives none; it changes how fast the body moves, not whether).
 pub fn simulate_static(s: &Scenario, settings: &SimSettings) -> Result<Simulation> {
+    simulate_static_with_progress(s, settings, &mut |_, _| {})
+}
+
+/// [`simulate_static`], calling `progress(done, total)` every few hundred
+/// time steps (for a progress bar; the library itself prints nothing).
+pub fn simulate_static_with_progress(
+    s: &Scenario,
+    settings: &SimSettings,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<Simulation> {
     settings.validate()?;
     let loads = s
         .loads
@@ -275,7 +294,8 @@ pub fn simulate_static(s: &Scenario, settings: &SimSettings) -> Result<Simulatio
             "must be above the ground plane of the contacts for simulate",
         ));
     }
-    let steps = settings.steps(settings.duration)?;
+    // The passive body and one ball per contact.
+    let steps = settings.steps(settings.duration, "the duration", s.contacts.len() + 1)?;
     let (mut lo, mut hi) = (com, com);
     for c in &s.contacts {
         lo = lo.min(v3(c.position));
@@ -300,7 +320,15 @@ pub fn simulate_static(s: &Scenario, settings: &SimSettings) -> Result<Simulatio
     let times: Vec<f64> = (0..=20)
         .map(|k| settings.duration * k as f64 / 20.0)
         .collect();
-    Ok(run(scene, settings, steps, &times, |_, _| {}, |_, _| 0.0))
+    Ok(run(
+        scene,
+        settings,
+        steps,
+        &times,
+        |_, _| {},
+        |_, _| 0.0,
+        progress,
+    ))
 }
 
 /// A motion scenario over its t_f: the passive body system as one free
@@ -309,16 +337,28 @@ pub fn simulate_static(s: &Scenario, settings: &SimSettings) -> Result<Simulatio
 /// mass and inertia (eqs. 5.2–5.9), jointed to the one before about
 /// u_3^(k−1) and driven along θ_k(t).
 pub fn simulate_motion(s: &MotionScenario, settings: &SimSettings) -> Result<Simulation> {
+    simulate_motion_with_progress(s, settings, &mut |_, _| {})
+}
+
+/// [`simulate_motion`], calling `progress(done, total)` every few hundred
+/// time steps (for a progress bar; the library itself prints nothing).
+pub fn simulate_motion_with_progress(
+    s: &MotionScenario,
+    settings: &SimSettings,
+    progress: &mut dyn FnMut(usize, usize),
+) -> Result<Simulation> {
     settings.validate()?;
     let model = s.build()?;
     let contacts = s.contact_points()?;
     let z0 = ground_plane(&contacts)?;
     let grid = model.grid();
     let t_f = grid.time(grid.len() - 1).unwrap_or(0.0);
-    let steps = settings.steps(t_f)?;
     let chain = model
         .chain()
         .ok_or_else(|| Error::invalid("robot", "the simulation drives I-Cubes body systems"))?;
+    // The passive body, one ball per contact, one body per active system.
+    let colliders = 1 + contacts.len() + chain.joint_count();
+    let steps = settings.steps(t_f, "the motion's t_f", colliders)?;
     let mut ws = model.workspace();
     model.ground_reaction(&mut ws, 0.0)?;
     let pb = chain.passive();
@@ -400,5 +440,5 @@ pub fn simulate_motion(s: &MotionScenario, settings: &SimSettings) -> Result<Sim
         }
         worst
     };
-    Ok(run(scene, settings, steps, &times, drive, track))
+    Ok(run(scene, settings, steps, &times, drive, track, progress))
 }

@@ -203,3 +203,59 @@ fn weightless_fast_swing_reaction_reaches_the_passive_body() {
     assert_eq!(sim.outcome, Outcome::Moved);
     assert!(sim.max_tilt_deg > 0.5, "{}", sim.max_tilt_deg);
 }
+
+#[test]
+fn progress_reports_every_step_up_to_the_total() {
+    // 1 s at dt = 1/480: 480 steps, reported in order and once at the end.
+    let mut seen = Vec::new();
+    let sim = steadfast_sim::simulate_static_with_progress(
+        &case1(true, 0.0),
+        &SimSettings::default(),
+        &mut |done, total| seen.push((done, total)),
+    )
+    .unwrap();
+    assert_eq!(sim.outcome, Outcome::Stayed);
+    assert_eq!(seen.last(), Some(&(480, 480)), "{seen:?}");
+    assert!(seen.windows(2).all(|w| w[0].0 < w[1].0), "{seen:?}");
+    assert!(seen.len() >= 2, "{seen:?}");
+}
+
+#[test]
+fn step_limits_and_the_time_step_range_are_checked_before_the_run() {
+    use steadfast_sim::{DT_MAX, DT_MIN, MAX_STEPS, MAX_STEP_WORK};
+    let s = case1(true, 0.0);
+    let with = |duration: f64, dt: f64| SimSettings {
+        duration,
+        dt,
+        ..SimSettings::default()
+    };
+    let err = |st: SimSettings| simulate_static(&s, &st).unwrap_err();
+    // dt below the run, and within its range.
+    assert_eq!(err(with(1.0, 1e9)).field(), "dt");
+    assert_eq!(err(with(0.01, 0.01)).field(), "dt");
+    assert_eq!(err(with(1.0, DT_MIN / 2.0)).field(), "dt");
+    assert_eq!(err(with(1.0, DT_MAX * 1.5)).field(), "dt");
+    // More steps than the cap.
+    let e = err(with(2.0 * MAX_STEPS * 1e-5, 1e-5));
+    assert_eq!(e.field(), "duration");
+    assert!(e.to_string().contains("about a minute"), "{e}");
+    // Within the step cap, beyond the work cap: the 1 024-contact grid
+    // (1 025 bodies and balls) for 10⁴ steps.
+    let grid: Scenario = toml::from_str(
+        &std::fs::read_to_string(format!(
+            "{}/../../scenarios/large/grid-1024.toml",
+            env!("CARGO_MANIFEST_DIR")
+        ))
+        .unwrap(),
+    )
+    .unwrap();
+    assert!(1e4 < MAX_STEPS && 1e4 * 1025.0 > MAX_STEP_WORK);
+    let e = simulate_static(&grid, &with(10.0, 1e-3)).unwrap_err();
+    assert_eq!(e.field(), "duration");
+    assert!(
+        e.to_string().contains("1025 bodies and contact points"),
+        "{e}"
+    );
+    // A thesis-sized run well inside both.
+    simulate_static(&grid, &with(0.01, 1e-3)).unwrap();
+}
