@@ -474,13 +474,9 @@ fn write_text(
     })?;
     write_table(out, || {
         std::iter::once(vec!["from (s)".into(), "to (s)".into(), "class".into()]).chain(
-            a.intervals().iter().map(|i| {
-                vec![
-                    num(i.from),
-                    num(i.to),
-                    i.class.label_under(assessor).into(),
-                ]
-            }),
+            a.intervals()
+                .iter()
+                .map(|i| vec![num(i.from), num(i.to), i.class.label_under(assessor).into()]),
         )
     })?;
     writeln!(

@@ -114,9 +114,11 @@ pub fn check_flags(f: &BenchFlags) -> Result<(), String> {
             return Err(format!("--samples: must be 1 … {MAX_SAMPLES}, got {n}"));
         }
         if f.suite == Suite::Large {
-            return Err("--samples: does not apply to --suite large (each item is timed \
+            return Err(
+                "--samples: does not apply to --suite large (each item is timed \
                  in its own process, up to 5 runs)"
-                .into());
+                    .into(),
+            );
         }
     }
     let potential = f.suite == Suite::Potential;
@@ -153,7 +155,12 @@ pub fn check_flags(f: &BenchFlags) -> Result<(), String> {
         }
     }
     let max = steadfast::limits::MAX_CONTACTS;
-    if let Some(n) = f.contacts.into_iter().flatten().find(|&&n| !(4..=max).contains(&n)) {
+    if let Some(n) = f
+        .contacts
+        .into_iter()
+        .flatten()
+        .find(|&&n| !(4..=max).contains(&n))
+    {
         return Err(format!(
             "--contacts: the standard instance takes n_c = 4 … {max}, got {n}"
         ));

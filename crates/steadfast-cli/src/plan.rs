@@ -106,15 +106,13 @@ fn previous_export(dir: &Path) -> Result<Vec<String>, Failure> {
         )));
     }
     // A list of a few hundred names: anything larger did not come from us.
-    let list = std::fs::metadata(&list_path)
-        .map_err(io)
-        .and_then(|m| {
-            if m.len() > 1 << 20 {
-                Err(refuse(format!("{EXPORT_LIST} is larger than 1 MiB")))
-            } else {
-                std::fs::read_to_string(&list_path).map_err(io)
-            }
-        })?;
+    let list = std::fs::metadata(&list_path).map_err(io).and_then(|m| {
+        if m.len() > 1 << 20 {
+            Err(refuse(format!("{EXPORT_LIST} is larger than 1 MiB")))
+        } else {
+            std::fs::read_to_string(&list_path).map_err(io)
+        }
+    })?;
     let listed: Vec<String> = list
         .lines()
         .map(str::trim)

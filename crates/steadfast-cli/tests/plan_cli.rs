@@ -52,14 +52,30 @@ fn exporting_twice_replaces_the_first_export_whole() {
     let other = std::env::temp_dir().join(format!("second-plan-{}.toml", std::process::id()));
     std::fs::copy(root().join("scenarios/planning/3l3c-detour.toml"), &other).unwrap();
     let out = export("scenarios/planning/3l3c-detour.toml", &dir);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let first = names(&dir);
     // Named after the plan and the move's number (the rotations only).
-    assert!(first.contains(&"3l3c-detour-move-03.toml".to_string()), "{first:?}");
-    assert!(first.iter().all(|n| n == ".steadfast-export" || n.starts_with("3l3c-detour-move-")));
-    assert!(first.contains(&".steadfast-export".to_string()), "{first:?}");
+    assert!(
+        first.contains(&"3l3c-detour-move-03.toml".to_string()),
+        "{first:?}"
+    );
+    assert!(first
+        .iter()
+        .all(|n| n == ".steadfast-export" || n.starts_with("3l3c-detour-move-")));
+    assert!(
+        first.contains(&".steadfast-export".to_string()),
+        "{first:?}"
+    );
     let out = export(other.to_str().unwrap(), &dir);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let second = names(&dir);
     // Only the second plan's moves, named after it: none of the first's left.
     let prefix = format!("second-plan-{}-move-", std::process::id());
@@ -82,7 +98,10 @@ fn exporting_twice_replaces_the_first_export_whole() {
     let out = export("scenarios/planning/3l3c-detour.toml", &dir);
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("--export") && err.contains(dir.to_str().unwrap()), "{err}");
+    assert!(
+        err.contains("--export") && err.contains(dir.to_str().unwrap()),
+        "{err}"
+    );
     assert!(err.contains("notes.txt"), "{err}");
     let mut after = second.clone();
     after.push("notes.txt".into());
@@ -101,8 +120,14 @@ fn export_refuses_a_non_empty_folder_it_did_not_write() {
     let out = export("scenarios/planning/3l3c-detour.toml", &dir);
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains(dir.to_str().unwrap()) && err.contains("not empty"), "{err}");
-    assert_eq!(std::fs::read_to_string(dir.join("move-01.toml")).unwrap(), "mine");
+    assert!(
+        err.contains(dir.to_str().unwrap()) && err.contains("not empty"),
+        "{err}"
+    );
+    assert_eq!(
+        std::fs::read_to_string(dir.join("move-01.toml")).unwrap(),
+        "mine"
+    );
     assert_eq!(names(&dir), vec!["move-01.toml".to_string()]);
     let _ = std::fs::remove_dir_all(&dir);
 }

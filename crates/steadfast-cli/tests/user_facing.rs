@@ -234,10 +234,16 @@ fn bench_refuses_flags_its_suite_does_not_use() {
     // The peers suite takes contacts, not friction models or modes.
     for flag in [["--friction", "cone"], ["--mode", "general"]] {
         let err = refused(&["bench", "--suite", "peers", flag[0], flag[1]]);
-        assert!(err.contains(flag[0]) && err.contains("--suite potential only"), "{err}");
+        assert!(
+            err.contains(flag[0]) && err.contains("--suite potential only"),
+            "{err}"
+        );
     }
     let err = refused(&["bench", "--suite", "large", "--samples", "3"]);
-    assert!(err.contains("--samples") && err.contains("--suite large"), "{err}");
+    assert!(
+        err.contains("--samples") && err.contains("--suite large"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -248,7 +254,13 @@ fn bench_samples_out_of_range_are_refused_naming_the_range() {
         assert!(err.contains("--samples: must be 1 … 10000"), "{n}: {err}");
         assert!(err.contains(n), "{n}: {err}");
     }
-    let err = refused(&["bench", "--suite", "percentage", "--samples", "1000000000000"]);
+    let err = refused(&[
+        "bench",
+        "--suite",
+        "percentage",
+        "--samples",
+        "1000000000000",
+    ]);
     assert!(err.contains("--samples: must be 1 … 10000"), "{err}");
 }
 
@@ -262,7 +274,10 @@ fn bench_contacts_out_of_range_are_refused_before_any_row() {
             assert_eq!(out.status.code(), Some(2), "{suite} {n}");
             assert!(out.stdout.is_empty(), "{suite} {n}");
             let err = String::from_utf8_lossy(&out.stderr);
-            assert!(err.contains("--contacts") && err.contains("4 … 100000"), "{err}");
+            assert!(
+                err.contains("--contacts") && err.contains("4 … 100000"),
+                "{err}"
+            );
             assert!(err.contains(n), "{err}");
         }
     }

@@ -152,7 +152,9 @@ fn joints_times_instants_beyond_the_product_limit_are_refused_before_the_analysi
 fn a_grid_set_after_building_is_checked_by_the_analysis_too() {
     use steadfast::dynamics::{Discretisation, TimeGrid};
     use steadfast::motion::{AnalysisOptions, PotentialOnly};
-    let model = long_chain(&scenario("case2-1c1l.toml"), 25, 4).build().unwrap();
+    let model = long_chain(&scenario("case2-1c1l.toml"), 25, 4)
+        .build()
+        .unwrap();
     let fine = model.with_grid(TimeGrid::new(10.0, Discretisation::Intervals(1_000_000)).unwrap());
     let e = fine
         .analyze(&PotentialOnly, &AnalysisOptions::default())
