@@ -157,8 +157,9 @@ impl SimSettings {
         what: &str,
         colliders: usize,
     ) -> steadfast::Result<usize> {
-        // One step would report the body's pose at t = dt, past the run.
-        if !(self.dt < duration) {
+        // One step would report the body's pose at t = dt, past the run
+        // (both are finite: `validate` and the time grid checked them).
+        if self.dt >= duration {
             return Err(steadfast::Error::invalid(
                 "dt",
                 format!("must be below {what} ({duration} s), got {} s", self.dt),

@@ -249,7 +249,7 @@ fn step_limits_and_the_time_step_range_are_checked_before_the_run() {
         .unwrap(),
     )
     .unwrap();
-    assert!(1e4 < MAX_STEPS && 1e4 * 1025.0 > MAX_STEP_WORK);
+    const { assert!(1e4 < MAX_STEPS && 1e4 * 1025.0 > MAX_STEP_WORK) };
     let e = simulate_static(&grid, &with(10.0, 1e-3)).unwrap_err();
     assert_eq!(e.field(), "duration");
     assert!(
