@@ -380,3 +380,4 @@ fn a_grid_set_after_building_is_checked_by_the_analysis_too() {
         .analyze(&PotentialOnly, &AnalysisOptions::default())
         .expect_err("25 × 10⁶ joint angles");
     assert_eq!(e.field(), "grid × joints");
+}

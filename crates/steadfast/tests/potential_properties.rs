@@ -105,7 +105,6 @@ fn inner_pyramid_implies_cone_implies_outer_pyramid() {
     }
 }
 
-
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(200))]
 

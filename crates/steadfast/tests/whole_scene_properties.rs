@@ -30,7 +30,6 @@ use steadfast::stability::{
 
 type Mat = [[f64; 3]; 3];
 
-
 fn add(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
 }
