@@ -285,7 +285,10 @@ fn two_or_collinear_contacts_get_a_verdict_and_no_contact_is_rejected() {
             "{name}: {stdout}\n{}",
             String::from_utf8_lossy(&out.stderr)
         );
-        assert!(stdout.contains("unstable"), "{name}: {stdout}");
+        assert!(
+            stdout.contains("NOT potentially stable"),
+            "{name}: {stdout}"
+        );
         assert!(stdout.contains("span a plane"), "{name}: {stdout}");
     }
     rejects(

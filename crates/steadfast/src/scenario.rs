@@ -9,9 +9,6 @@ use crate::error::{finite, finite3, Error, Result};
 use crate::limits::MAX_LOAD_TERMS;
 use crate::loads::{GroundReaction, Loads, PointForce, STANDARD_GRAVITY};
 
-/// Reading a scenario from its text: [`crate::text`].
-pub use crate::text::{parse_static, Format, TextError};
-
 /// A static contact-stability scenario (thesis §4, Cases 1 and 6).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

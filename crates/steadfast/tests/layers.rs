@@ -13,7 +13,7 @@ const ROOMS: &[&[&str]] = &[
     &["polytope"],
     &["stability", "fast"],
     &["scenario", "analysis", "bench_instance"],
-    &["dynamics", "urdf", "motion", "plan"],
+    &["dynamics", "urdf", "motion", "plan", "text"],
 ];
 
 fn room(module: &str) -> Option<usize> {

@@ -529,9 +529,11 @@ fn case3_boundaries_are_invariant_under_moving_and_turning_the_robot() {
             "X = {shift}, φ = {phi}: {b:?} vs {base:?}"
         );
         for (x, y) in b.iter().zip(&base) {
-            // The refinement tolerance is 1e-6 s.
+            // The refinement tolerance is 1e-6 s, plus what positions at
+            // that distance carry (ulp(1e7 m) = 1.9e-9 m, 3e-8 of a cube:
+            // 2.9e-6 s measured at 1e7 m), as in whole_scene_properties.rs.
             assert!(
-                (x - y).abs() <= 2e-6,
+                (x - y).abs() <= 2e-6 + 1e-12 * shift,
                 "X = {shift}, φ = {phi}: {b:?} vs {base:?}"
             );
         }
