@@ -38,3 +38,12 @@ pub const MAX_CONTACTS: usize = 24;
 pub const MAX_FACES: usize = 32;
 /// Instants of a motion in a target.
 pub const MAX_INSTANTS: usize = 64;
+/// Links of a URDF tree in a target.
+pub const MAX_LINKS: usize = 64;
+/// `limits.max_nodes` of a planning problem in a target (configurations
+/// expanded; each costs a motion check per successor).
+pub const PLAN_MAX_NODES: usize = 8;
+/// `limits.max_open` of a planning problem in a target.
+pub const PLAN_MAX_OPEN: usize = 256;
+/// `steps_per_turn` (N_d per 90°) of a planning problem in a target.
+pub const PLAN_MAX_STEPS: usize = 16;

@@ -5,9 +5,10 @@
 # linked, no coverage instrumentation, no cargo-fuzz needed) in the
 # workspace's target folder, reusing what `cargo test` built, and each one
 # runs every input of its seed corpus (fuzz/seeds/TARGET, the thesis
-# scenarios) and of the regression inputs (fuzz/regressions/TARGET): any
-# panic, timeout (> 1 s), resident memory over 1 GB or single allocation
-# over 1 GiB (the targets' allocator aborts) fails the step. Installing
+# scenarios, the shipped URDF robots and planning problems) and of the
+# regression inputs (fuzz/regressions/TARGET): any panic, timeout (> 1 s),
+# resident memory over 1 GB or single allocation over 1 GiB (the targets'
+# allocator aborts) fails the step. Installing
 # cargo-fuzz and building instrumented targets takes about 30 min on the
 # 2-core CI machine, too slow for this step.
 #
@@ -16,7 +17,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 export CARGO_BUILD_JOBS="${CARGO_BUILD_JOBS:-2}" RAYON_NUM_THREADS=1
-targets=(scenario check analyze trajectory_csv)
+targets=(scenario check analyze trajectory_csv urdf plan)
 
 if ! command -v c++ >/dev/null 2>&1; then
   # libfuzzer-sys compiles libFuzzer (C++).
