@@ -60,11 +60,11 @@ pub fn check_motion_size(
     instants: usize,
     joints: usize,
     bodies: usize,
-) -> crate::Result<()> {
+) -> crate::error::Result<()> {
     let over = |what: &str, n: usize, limit: usize| {
         let product = (instants as u128) * (n as u128);
         (product > limit as u128).then(|| {
-            crate::Error::invalid(
+            crate::error::Error::invalid(
                 format!("{grid_field} × {what}"),
                 format!(
                     "{instants} instants × {n} {what} = {product} exceeds the limit {limit} \
