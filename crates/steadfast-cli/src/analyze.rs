@@ -306,7 +306,7 @@ pub fn write_json(m: &Motion, w: &mut dyn std::io::Write) -> std::io::Result<()>
 }
 
 /// `steadfast analyze FILE`: the analysis (bad input fails here, before
-/// anything is written); [`write`] then renders it.
+/// anything is written); [`write()`] then renders it.
 pub fn run(args: &AnalyzeArgs) -> Result<Motion, Failure> {
     analyse(
         &Source::read(&args.file)?,

@@ -49,7 +49,7 @@ fn is_unprintable(c: char) -> bool {
         )
 }
 
-/// `s` for people: every character of [`is_unprintable`] written as an
+/// `s` for people: every character of `is_unprintable` written as an
 /// escape (`\n`, `\r`, `\t`, else `\u{1b}`), the rest unchanged. A
 /// backslash is kept as it is: the escapes only have to be visible, not
 /// reversible (the JSON output keeps the exact text).

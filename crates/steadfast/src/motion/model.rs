@@ -193,7 +193,7 @@ impl MotionModel {
 
     /// F_R(t), M_O(t) about O_0 (eqs. 5.24–5.31), at any time t, not only
     /// the grid's. Does not allocate. A load that cannot be judged
-    /// ([`unjudgeable_load`](crate::motion::unjudgeable_load): not finite or
+    /// ([`unjudgeable_load`]: not finite or
     /// beyond the supported range) comes back as computed, not denoised
     /// (denoising an infinite component would zero the finite ones and it).
     #[inline]
