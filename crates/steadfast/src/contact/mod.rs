@@ -176,7 +176,7 @@ impl ContactSet {
         let noise = coordinate_noise(&frames);
         let support = if length <= noise {
             Support::Point
-        } else if spans_a_plane(&frames, far, length) {
+        } else if spans_a_plane(&frames, far, length, noise) {
             Support::Area
         } else {
             Support::Line
@@ -370,12 +370,13 @@ fn project(v: [f64; 3], n: [f64; 3]) -> Option<[f64; 3]> {
 }
 
 /// `far` is the farthest point from P_0, relative to it: it fixes a
-/// direction, and any point off that line by more than DEGENERATE·L (plus
-/// the coordinates' own noise) makes the set non-collinear.
-fn spans_a_plane(frames: &[ContactFrame], far: [f64; 3], length: f64) -> bool {
+/// direction, and any point off that line by more than DEGENERATE·L plus
+/// `noise` (the coordinates' own, [`coordinate_noise`]) makes the set
+/// non-collinear.
+fn spans_a_plane(frames: &[ContactFrame], far: [f64; 3], length: f64, noise: f64) -> bool {
     let p0 = frames[0].position;
     let nf = norm(far);
-    let tol = DEGENERATE * length + coordinate_noise(frames);
+    let tol = DEGENERATE * length + noise;
     if nf <= tol {
         return false;
     }

@@ -286,9 +286,7 @@ pub(crate) fn polish(
     rc: &GroundReaction,
     forces: &mut [[f64; 3]],
 ) -> bool {
-    let Some(before) = (forces.len() <= MAX_POLISHED).then(|| forces.to_vec()) else {
-        return false;
-    };
+    let before = forces.to_vec();
     polish_in_place(problem, l, rc, forces);
     let geometry = problem.friction_geometry();
     let frames = problem.contacts().frames();
@@ -303,9 +301,6 @@ pub(crate) fn polish(
     }
     strict
 }
-
-/// Most contacts whose witness is polished (a copy is kept to undo it).
-const MAX_POLISHED: usize = crate::limits::MAX_CONTACTS;
 
 fn polish_in_place(problem: &ContactProblem, l: f64, rc: &GroundReaction, forces: &mut [[f64; 3]]) {
     let frames = problem.contacts().frames();
