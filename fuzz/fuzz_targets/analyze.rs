@@ -1,4 +1,4 @@
-//! `analyze`: a parsed motion scenario built and analysed instant by
+//! `analyze`: a parsed motion scenario built and analyzed instant by
 //! instant (potential stability; the complete assessor on short grids), on
 //! inputs bounded to fit the time limit.
 #![no_main]

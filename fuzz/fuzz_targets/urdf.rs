@@ -1,7 +1,7 @@
 //! `urdf`: a URDF text parsed, built into the kinematic tree, and, with a
 //! fixed small motion (every moving joint a quintic over 1 s, N_d = 4, μ =
 //! 0.5), into a motion model whose ground loads (the recursive
-//! Newton–Euler of §5.2–5.3 over the tree) are evaluated and analysed at a
+//! Newton–Euler of §5.2–5.3 over the tree) are evaluated and analyzed at a
 //! few instants, on trees bounded to fit the time limit.
 #![no_main]
 

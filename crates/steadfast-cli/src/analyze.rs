@@ -128,7 +128,7 @@ pub struct ScenarioInfo {
     pub mu: f64,
 }
 
-/// A motion analysed: what `analyze`, `plot motion` and `report` show.
+/// A motion analyzed: what `analyze`, `plot motion` and `report` show.
 pub struct Motion {
     pub scenario: ScenarioInfo,
     pub model: MotionModel,
@@ -138,7 +138,7 @@ pub struct Motion {
     pub assessor: AssessorKind,
 }
 
-/// How a motion is analysed (the options `analyze` shares with `plot
+/// How a motion is analyzed (the options `analyze` shares with `plot
 /// motion` and `report`).
 pub struct MotionRequest<'a> {
     pub step: Option<f64>,
@@ -183,14 +183,14 @@ pub fn read_motion_input(src: &Source) -> Result<MotionInput, Failure> {
 
 /// Reads `src` as a motion scenario (I-Cubes, or URDF when `[robot]` has
 /// `urdf`) and analyses it.
-pub fn analyse(src: &Source, req: &MotionRequest) -> Result<Motion, Failure> {
-    analyse_input(read_motion_input(src)?, req)
+pub fn analyze(src: &Source, req: &MotionRequest) -> Result<Motion, Failure> {
+    analyze_input(read_motion_input(src)?, req)
 }
 
 /// Analyses a motion scenario already read.
-pub fn analyse_input(input: MotionInput, req: &MotionRequest) -> Result<Motion, Failure> {
+pub fn analyze_input(input: MotionInput, req: &MotionRequest) -> Result<Motion, Failure> {
     match input {
-        MotionInput::ICubes(sc) => analyse_scenario(*sc, req),
+        MotionInput::ICubes(sc) => analyze_scenario(*sc, req),
         MotionInput::Urdf(mut sc, urdf) => {
             if let Some(h) = req.step {
                 sc.discretisation.h = Some(h);
@@ -205,7 +205,7 @@ pub fn analyse_input(input: MotionInput, req: &MotionRequest) -> Result<Motion, 
                 description: sc.description,
                 mu: sc.mu,
             };
-            analyse_model(info, model, sc.h_s, req)
+            analyze_model(info, model, sc.h_s, req)
         }
     }
 }
@@ -220,7 +220,7 @@ pub fn joint_header(model: &MotionModel, k: usize) -> String {
 }
 
 /// Analyses a motion scenario already read.
-pub fn analyse_scenario(mut sc: MotionScenario, req: &MotionRequest) -> Result<Motion, Failure> {
+pub fn analyze_scenario(mut sc: MotionScenario, req: &MotionRequest) -> Result<Motion, Failure> {
     if let Some(h) = req.step {
         sc.discretisation.h = Some(h);
         sc.discretisation.n_d = None;
@@ -234,11 +234,11 @@ pub fn analyse_scenario(mut sc: MotionScenario, req: &MotionRequest) -> Result<M
         description: sc.description,
         mu: sc.mu,
     };
-    analyse_model(info, model, sc.h_s, req)
+    analyze_model(info, model, sc.h_s, req)
 }
 
 /// Analyses a built motion model.
-fn analyse_model(
+fn analyze_model(
     info: ScenarioInfo,
     model: MotionModel,
     h_s: Option<f64>,
@@ -308,7 +308,7 @@ pub fn write_json(m: &Motion, w: &mut dyn std::io::Write) -> std::io::Result<()>
 /// `steadfast analyze FILE`: the analysis (bad input fails here, before
 /// anything is written); [`write()`] then renders it.
 pub fn run(args: &AnalyzeArgs) -> Result<Motion, Failure> {
-    analyse(
+    analyze(
         &Source::read(&args.file)?,
         &MotionRequest {
             step: args.step,

@@ -1,5 +1,5 @@
 //! `steadfast plan FILE --view OUT.html`: the whole plan in the 3-D viewer
-//! (docs/viewer.md), one motion after another. Each rotation is analysed as
+//! (docs/viewer.md), one motion after another. Each rotation is analyzed as
 //! `analyze` would (the viewer's own pipeline, potential and percentage
 //! stability at the default tolerance); its bodies are put in the plan's
 //! fixed order (cubes, then sub-links) so that the page draws one robot,
@@ -35,7 +35,7 @@ pub(crate) fn plan_page(
     let mut merged: Option<MotionView> = None;
     let (mut t0, mut k0) = (0.0, 0usize);
     for (i, pm) in moves.iter().enumerate() {
-        let m = analyze::analyse_scenario(pm.scenario.clone(), &req)?;
+        let m = analyze::analyze_scenario(pm.scenario.clone(), &req)?;
         let mut v = motion_data(&m, &format!("move {}", i + 1))?;
         // Body k of this move is plan part order[k].
         let order: Vec<usize> = v

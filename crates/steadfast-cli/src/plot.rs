@@ -338,7 +338,7 @@ pub fn region_command(
     }
 }
 
-/// The plot data of an analysed motion.
+/// The plot data of an analyzed motion.
 pub fn motion_plot(m: &Motion, subtitle: String) -> MotionPlot {
     let steps = m.analysis.steps();
     let intervals = m
@@ -389,7 +389,7 @@ pub fn motion_subtitle(m: &Motion, file: &str) -> String {
 /// `steadfast plot motion FILE`.
 pub fn motion(file: &str, req: &MotionRequest, out: Option<&str>) -> Result<String, Failure> {
     let src = Source::read(file)?;
-    let m = analyze::analyse(&src, req)?;
+    let m = analyze::analyze(&src, req)?;
     emit(
         svg::motion_svg(&motion_plot(&m, motion_subtitle(&m, &src.name)))?,
         out,
@@ -410,8 +410,8 @@ mod tests {
         let Ok(src) = Source::read(&root("scenarios/thesis/case3-2c1l.toml")) else {
             panic!("Case 3 cannot be read");
         };
-        let Ok(m) = analyze::analyse(&src, &MotionRequest::defaults(&args)) else {
-            panic!("Case 3 does not analyse");
+        let Ok(m) = analyze::analyze(&src, &MotionRequest::defaults(&args)) else {
+            panic!("Case 3 does not analyze");
         };
         let p = motion_plot(&m, String::new());
         let unstable: Vec<_> = p

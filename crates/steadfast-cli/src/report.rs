@@ -101,7 +101,7 @@ fn motion_report(
     };
     let input = analyze::read_motion_input(src)
         .map_err(as_kind("motion scenario, since it has a [robot] table"))?;
-    let m = analyze::analyse_input(input, &req)?;
+    let m = analyze::analyze_input(input, &req)?;
     let result = analyze::json_text(&m)?;
     let figure = svg::motion_svg(&plot::motion_plot(&m, plot::motion_subtitle(&m, file)))?;
     let viewer = crate::view::motion_section(&m, file)?;

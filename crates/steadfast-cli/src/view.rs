@@ -73,7 +73,7 @@ pub fn view(
             friction,
             ..MotionRequest::defaults(&args)
         };
-        let m = analyze::analyse_input(input, &req)?;
+        let m = analyze::analyze_input(input, &req)?;
         let data = motion_data(&m, file)?;
         let frames = data.frames.len();
         let title = data.title.clone();

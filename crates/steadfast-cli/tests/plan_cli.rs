@@ -1,4 +1,4 @@
-//! `steadfast plan`: JSON fields, every exported move re-analysed as
+//! `steadfast plan`: JSON fields, every exported move re-analyzed as
 //! executable by `steadfast analyze`, and bad input (exit 2).
 
 use std::path::PathBuf;
@@ -278,7 +278,7 @@ fn the_viewer_page_animates_every_rotation_of_the_plan() {
 }
 
 #[test]
-fn the_climb_of_a_2d_step_exports_moves_that_reanalyse_as_executable() {
+fn the_climb_of_a_2d_step_exports_moves_that_reanalyze_as_executable() {
     let dir = std::env::temp_dir().join(format!("steadfast-plan-climb-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();

@@ -1,4 +1,4 @@
-//! A motion analysed: thesis Case 3 (§6.5, 2C1L), an I-Cubes link lifting a
+//! A motion analyzed: thesis Case 3 (§6.5, 2C1L), an I-Cubes link lifting a
 //! cube over another, read from the shipped scenario file. Prints the
 //! maximal intervals of each class (refined by bisection) and whether the
 //! motion may be executed.

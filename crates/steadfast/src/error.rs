@@ -1,6 +1,6 @@
 //! Typed errors for bad input. Outcomes of an analysis (stable, unstable,
 //! unknown) are values, never errors; an [`Error`] always means the input was
-//! not something the engine can analyse.
+//! not something the engine can analyze.
 
 /// Bad input: names the offending field (a dotted path such as
 /// `contacts[2].normal`) and says why it was rejected.

@@ -8,7 +8,7 @@ use dynamics_support::{case2, case3, case4, case5, close, world_bodies, D};
 use steadfast::dynamics::{
     BodySystemChain, BodySystemChainSpec, Discretisation, JointState, Quintic, TimeGrid, Trajectory,
 };
-use steadfast::modules::{contact_points, convex_hull, Body, BodyInertia};
+use steadfast::icubes::{contact_points, convex_hull, Body, BodyInertia};
 
 fn cases() -> Vec<(&'static str, BodySystemChainSpec, Quintic)> {
     vec![

@@ -8,7 +8,7 @@ use steadfast::dynamics::{
     BodySystemChain, Discretisation, Interpolation, JointState, Quintic, SampledTrajectory,
     TimeGrid, Trajectory,
 };
-use steadfast::modules::{box_centroidal_inertia, contact_points, convex_hull, BodyInertia};
+use steadfast::icubes::{box_centroidal_inertia, contact_points, convex_hull, BodyInertia};
 
 fn field_of(r: Result<impl std::fmt::Debug, steadfast::Error>) -> String {
     r.expect_err("expected an error").field().to_string()

@@ -12,7 +12,7 @@ use steadfast::dynamics::{
     ActiveBodySystem, BodySystemChain, BodySystemChainSpec, DhJoint, PassiveBodySystem, Quintic,
     Trajectory,
 };
-use steadfast::modules::{Body, BodyInertia};
+use steadfast::icubes::{Body, BodyInertia};
 
 /// x(t) with its first two time derivatives.
 #[derive(Clone, Copy, Debug, Default)]

@@ -8,7 +8,7 @@ use std::f64::consts::PI;
 
 use dynamics_support::{case2, close, D};
 use steadfast::dynamics::{BodySystemChain, Trajectory};
-use steadfast::modules::{cube_inertia, sub_link_inertia, RigidBody, SUB_LINK_DIMS, SUB_LINK_MASS};
+use steadfast::icubes::{cube_inertia, sub_link_inertia, RigidBody, SUB_LINK_DIMS, SUB_LINK_MASS};
 
 /// Half a unit in the last printed significant digit of `s`.
 fn printed_tolerance(s: &str) -> f64 {
@@ -236,7 +236,7 @@ fn inertias_with_the_one_twelfth_factor() {
 #[test]
 fn printed_eq_5_7_contradicts_table_6_2() {
     use nalgebra::{Matrix3, Vector3};
-    use steadfast::modules::{Body, BodyInertia};
+    use steadfast::icubes::{Body, BodyInertia};
     let (spec, quintic) = case2();
     let abs = RigidBody::combine("abs", &spec.active[0].bodies).unwrap();
     let p = SUB_LINK_MASS * D * D / 2.0;

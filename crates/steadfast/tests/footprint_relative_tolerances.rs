@@ -8,7 +8,7 @@ mod motion_support;
 
 use steadfast::analysis::StaticOptions;
 use steadfast::contact::FrictionModel;
-use steadfast::modules::contact_points;
+use steadfast::icubes::contact_points;
 use steadfast::motion::{AnalysisOptions, ClassInterval, Complete, ContactsSpec, InstantClass};
 use steadfast::scenario::{ReactionSpec, Scenario};
 use steadfast::stability::{potential_stability, robustness_margin, Margin, Verdict};

@@ -1,5 +1,5 @@
 //! The per-thread tables of S's rows and of the guaranteed test's normals
-//! (`polytope::ground::GeometryCache`) are reused across loads on one
+//! (`ground::problem::GeometryCache`) are reused across loads on one
 //! geometry. A hit must give what a rebuild gives: here every answer on a
 //! warm thread, met in a shuffled order of geometries that share points but
 //! differ in μ, in one contact's μ, or in the model, is compared with the

@@ -5,8 +5,8 @@ mod common;
 
 use common::case1;
 use steadfast::contact::FrictionModel;
-use steadfast::polytope::valid_normal_forces::vertices;
-use steadfast::polytope::{Chart, GroundProblem};
+use steadfast::ground::valid_normal_forces::vertices;
+use steadfast::ground::{Chart, GroundProblem};
 
 #[test]
 fn every_vertex_of_v_n_balances_the_normal_load_of_eq_4_8() {

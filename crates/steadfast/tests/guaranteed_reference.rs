@@ -7,9 +7,9 @@
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
 use steadfast::contact::{Contact, ContactProblem, ContactSet, FrictionModel};
+use steadfast::ground::valid_normal_forces::vertices;
+use steadfast::ground::{GroundProblem, StableSet};
 use steadfast::loads::GroundReaction;
-use steadfast::polytope::valid_normal_forces::vertices;
-use steadfast::polytope::{GroundProblem, StableSet};
 use steadfast::stability::guaranteed_stability;
 
 /// The zonotope test's tolerance (scaled units), as in the library.

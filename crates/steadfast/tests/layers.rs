@@ -9,8 +9,8 @@ use std::path::Path;
 /// Rooms bottom first, each by its top-level modules.
 const ROOMS: &[&[&str]] = &[
     &["numerics"],
-    &["error", "limits", "loads", "contact", "modules"],
-    &["polytope"],
+    &["error", "limits", "loads", "contact", "icubes"],
+    &["ground"],
     &["stability", "fast"],
     &["scenario", "analysis", "bench_instance"],
     &["dynamics", "urdf", "motion", "plan", "text"],

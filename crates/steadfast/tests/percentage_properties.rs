@@ -9,8 +9,8 @@ use common::case1;
 use microlp::{ComparisonOp, OptimizationDirection, Problem};
 use proptest::prelude::*;
 use steadfast::contact::{Contact, ContactProblem, ContactSet, FrictionModel};
+use steadfast::ground::{GroundProblem, StableSet};
 use steadfast::loads::GroundReaction;
-use steadfast::polytope::{GroundProblem, StableSet};
 use steadfast::stability::percentage::Measure;
 use steadfast::stability::{guaranteed_stability, percentage_stability, Method, PercentageOptions};
 

@@ -17,7 +17,7 @@ pub(super) fn support_polygon(frames: &[ContactFrame]) -> Result<Vec<[f64; 2]>, 
         .iter()
         .map(|c| [c.position[0], c.position[1]])
         .collect();
-    Ok(steadfast::modules::convex_hull(&pts)?)
+    Ok(steadfast::icubes::convex_hull(&pts)?)
 }
 
 /// z of the ground when every contact lies on one horizontal plane with an

@@ -16,10 +16,10 @@ use crate::dynamics::trajectory::{
     check_joint_state, joint_state_in_range, joint_states_at, JointState, Trajectory,
 };
 use crate::error::{bounded, bounded3, finite, Error, Result, MAX_GRAVITY, MAX_LENGTH};
+use crate::icubes::body::{Body, BodyInertia};
+use crate::icubes::body_system::RigidBody;
 use crate::limits::MAX_ACTIVE_BODY_SYSTEMS;
 use crate::loads::GroundReaction;
-use crate::modules::body::{Body, BodyInertia};
-use crate::modules::body_system::RigidBody;
 
 /// g = 9.81 m/s², the value that reproduces the thesis' printed numbers
 /// (e.g. F_Rz = 3.924 N = 0.4 kg × 9.81 in Table 6.2).

@@ -182,7 +182,7 @@ pub trait InstantAssessor {
     fn assess(&self, problem: &ContactProblem, reaction: &GroundReaction) -> Assessment;
 }
 
-/// Which of the library's assessors analysed a motion.
+/// Which of the library's assessors analyzed a motion.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum AssessorKind {

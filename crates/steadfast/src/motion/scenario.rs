@@ -13,7 +13,7 @@ use crate::dynamics::{
     BodySystemChain, BodySystemChainSpec, Discretisation, TimeGrid, Trajectory, TrajectorySpec,
 };
 use crate::error::{finite, Error, Result};
-use crate::modules::{contact_points_turned, BodyInertia};
+use crate::icubes::{contact_points_turned, BodyInertia};
 use crate::motion::model::MotionModel;
 
 /// Reading a motion scenario from its text: [`crate::text`].

@@ -11,7 +11,7 @@
 //! moving (§5.1) the ground loads depend on θ, θ̇² and θ̈ only, and the
 //! quintic run backwards, θ(T − t), has the same θ, θ̇² and θ̈ at mirrored
 //! instants (eq. 5.32 is symmetric), so the §5.5 grid sees the same loads.
-//! The plan is still re-analysed move by move from the start side.
+//! The plan is still re-analyzed move by move from the start side.
 //!
 //! Optimality: with μ the cheapest meeting found, the search stops when
 //! μ ≤ max(C, fmin_F, fmin_B, gmin_F + gmin_B), C the smaller top
@@ -299,7 +299,7 @@ pub fn plan_bidirectional(problem: &PlanProblem, goal: &Configuration) -> Result
         here = sides[0].nodes[i].config.clone();
     }
     // The meeting edge, then the backward half: each backward edge found
-    // again as a forward move from the current configuration, re-analysed.
+    // again as a forward move from the current configuration, re-analyzed.
     let mut hops = Vec::new();
     if let Some(c) = bridge {
         hops.push((sides[1].nodes[b].config.canonical(), c));
@@ -346,7 +346,7 @@ pub fn plan_bidirectional(problem: &PlanProblem, goal: &Configuration) -> Result
     Ok(r)
 }
 
-/// A forward move of the plan, re-analysed from its own start.
+/// A forward move of the plan, re-analyzed from its own start.
 fn forward_move(
     checker: &mut Checker,
     from: &Configuration,

@@ -13,7 +13,7 @@ use crate::dynamics::{
     ActiveBodySystem, BodySystemChainSpec, DhJoint, TrajectorySpec, THESIS_GRAVITY,
 };
 use crate::error::Result;
-use crate::modules::{convex_hull, Body, CUBE_EDGE};
+use crate::icubes::{convex_hull, Body, CUBE_EDGE};
 use crate::motion::{
     AnalysisOptions, ClassInterval, ContactsSpec, DiscretisationSpec, InstantClass, MotionModel,
     MotionScenario, PotentialOnly,
@@ -236,7 +236,7 @@ pub struct StabilitySummary {
 /// Bisection tolerance of the planner's analyses, s. Executability depends
 /// only on the classes of the grid instants (bisection places a boundary,
 /// it never adds a class), so a coarse tolerance changes no verdict; the
-/// exported scenarios are re-analysed at the default one.
+/// exported scenarios are re-analyzed at the default one.
 pub const PLANNER_TOLERANCE: f64 = 1e-3;
 
 /// Analyses a motion scenario by potential stability (§4.1) at every grid

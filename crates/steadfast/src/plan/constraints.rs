@@ -7,7 +7,7 @@
 use std::collections::HashSet;
 
 use crate::error::{Error, Result};
-use crate::modules::{CUBE_EDGE, SUB_LINK_DIMS};
+use crate::icubes::{CUBE_EDGE, SUB_LINK_DIMS};
 use crate::plan::lattice::{Cell, Configuration, Terrain};
 
 /// Width of a link section in its layer: the sub-link's d_l2 (§5.1.2).

@@ -28,14 +28,14 @@ mod facets;
 
 use crate::contact::{ContactProblem, FrictionModel};
 use crate::error::Result;
+use crate::ground::containing_triangles::for_each_vertex_by_angle;
+use crate::ground::membership::MEMBER_TOL;
+use crate::ground::problem::GeometryCache;
+use crate::ground::tangential::{tangential_decision, Tangential};
+use crate::ground::valid_normal_forces::Vertex;
+use crate::ground::GroundProblem;
 use crate::loads::GroundReaction;
 use crate::numerics::vec3::{cross, dot, norm};
-use crate::polytope::containing_triangles::for_each_vertex_by_angle;
-use crate::polytope::ground::GeometryCache;
-use crate::polytope::membership::MEMBER_TOL;
-use crate::polytope::tangential::{tangential_decision, Tangential};
-use crate::polytope::valid_normal_forces::Vertex;
-use crate::polytope::GroundProblem;
 
 /// The answer of [`guaranteed_stability`].
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -481,8 +481,8 @@ fn by_vertices_with(
 mod tests {
     use super::*;
     use crate::contact::{Contact, ContactSet};
+    use crate::ground::membership::tests::cone_instance;
     use crate::loads::GroundReaction;
-    use crate::polytope::membership::tests::cone_instance;
     use rand::rngs::StdRng;
     use rand::{Rng, SeedableRng};
 

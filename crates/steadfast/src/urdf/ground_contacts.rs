@@ -7,7 +7,7 @@
 use nalgebra::{Matrix3, Vector3};
 
 use crate::error::{finite, Error, Result};
-use crate::modules::contact_selection::convex_hull;
+use crate::icubes::contact_selection::convex_hull;
 use crate::urdf::parse::{CollisionShape, Shape};
 
 /// Vertices of the polygon inscribed in a cylinder's end circle when the

@@ -15,7 +15,7 @@ use std::collections::HashMap;
 use nalgebra::{Matrix3, Vector3};
 
 use crate::error::{bounded, bounded3, Error, Result, MAX_INERTIA, MAX_LENGTH, MAX_MASS};
-use crate::modules::body::inertia_tensor;
+use crate::icubes::body::inertia_tensor;
 use crate::urdf::kinematic_tree::{rpy_rotation, JointKind, TreeJoint, TreeLink};
 
 /// Most links (and so joints) a URDF robot may have, checked before the

@@ -6,7 +6,7 @@ use std::f64::consts::FRAC_PI_2;
 use steadfast::dynamics::{
     ActiveBodySystem, BodySystemChainSpec, DhJoint, PassiveBodySystem, Quintic, THESIS_GRAVITY,
 };
-use steadfast::modules::{Body, CUBE_EDGE};
+use steadfast::icubes::{Body, CUBE_EDGE};
 
 pub const D: f64 = CUBE_EDGE;
 pub const I3: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];

@@ -7,7 +7,7 @@ use std::fmt::Write;
 
 use nalgebra::{Matrix3, Rotation3, Vector3};
 use steadfast::dynamics::BodySystemChainSpec;
-use steadfast::modules::{box_centroidal_inertia, Body, BodyInertia};
+use steadfast::icubes::{box_centroidal_inertia, Body, BodyInertia};
 
 /// A rigid pose (R, p): x ↦ R x + p.
 #[derive(Clone, Copy, Debug)]

@@ -33,11 +33,11 @@
 use super::{Counterexample, Guaranteed, GuaranteedMethod};
 use crate::contact::friction::ConeBracket;
 use crate::contact::FrictionModel;
+use crate::ground::lowest_vertex::{LowestVertex, Start};
+use crate::ground::membership::MEMBER_TOL;
+use crate::ground::valid_normal_forces::{Vertex, FEAS};
+use crate::ground::GroundProblem;
 use crate::numerics::vec3::{cross, dot, norm};
-use crate::polytope::lowest_vertex::{LowestVertex, Start};
-use crate::polytope::membership::MEMBER_TOL;
-use crate::polytope::valid_normal_forces::{Vertex, FEAS};
-use crate::polytope::GroundProblem;
 
 /// Lines or normals closer than this (scaled units) count as one.
 const SAME: f64 = 1e-12;
@@ -373,8 +373,8 @@ mod tests {
     use super::super::by_vertices;
     use super::*;
     use crate::contact::{Contact, ContactProblem, ContactSet};
+    use crate::ground::StableSet;
     use crate::loads::GroundReaction;
-    use crate::polytope::StableSet;
     use rand::rngs::StdRng;
     use rand::{Rng, SeedableRng};
 

@@ -11,10 +11,10 @@ use super::plot::plot_vertices;
 use super::{Percentage, PercentageOptions, Plot};
 use crate::contact::friction::ConeBracket;
 use crate::contact::FrictionModel;
-use crate::polytope::cone_stable_set::cone_bracket;
-use crate::polytope::valid_normal_forces::Vertex;
-use crate::polytope::volume::{clip_all, Clipped};
-use crate::polytope::{Chart, GroundProblem, StableSet};
+use crate::ground::cone_stable_set::cone_bracket;
+use crate::ground::valid_normal_forces::Vertex;
+use crate::ground::volume::{clip_all, Clipped};
+use crate::ground::{Chart, GroundProblem, StableSet};
 
 /// The certified PS interval under the exact cone for n_z ≤ 2 (see
 /// `polytope::cone_stable_set`): its lower end is the measure of the hull of

@@ -3,9 +3,9 @@
 
 use super::{Measure, Percentage};
 use crate::contact::FrictionModel;
-use crate::polytope::membership::Membership;
-use crate::polytope::valid_normal_forces::{for_each_vertex, Vertex};
-use crate::polytope::GroundProblem;
+use crate::ground::membership::Membership;
+use crate::ground::valid_normal_forces::{for_each_vertex, Vertex};
+use crate::ground::GroundProblem;
 
 /// What V_N's vertices say before any volume: none, one point, or more.
 pub(super) enum Extent {

@@ -10,10 +10,10 @@ use super::plot::plot_vertices;
 use super::{Percentage, PercentageOptions, Plot};
 use crate::contact::{ContactProblem, FrictionModel};
 use crate::error::{Error, Result};
-use crate::polytope::polytope_volume::{self, VolumeFailure, MAX_DIM};
-use crate::polytope::valid_normal_forces::{best_dependent, Vertex};
-use crate::polytope::volume::{clip_all, Clipped, Halfspace};
-use crate::polytope::{Chart, GroundProblem, StableSet};
+use crate::ground::polytope_volume::{self, VolumeFailure, MAX_DIM};
+use crate::ground::valid_normal_forces::{best_dependent, Vertex};
+use crate::ground::volume::{clip_all, Clipped, Halfspace};
+use crate::ground::{Chart, GroundProblem, StableSet};
 
 /// The chart asked for, or, when its solved contacts are collinear and none
 /// was asked for, the best-conditioned one.

@@ -5,10 +5,10 @@ use serde::Serialize;
 
 use super::Percentage;
 use crate::error::{Error, Result};
-use crate::polytope::membership::Membership;
-use crate::polytope::tangential::tangential_witness;
-use crate::polytope::valid_normal_forces::for_each_vertex;
-use crate::polytope::{Chart, GroundProblem};
+use crate::ground::membership::Membership;
+use crate::ground::tangential::tangential_witness;
+use crate::ground::valid_normal_forces::for_each_vertex;
+use crate::ground::{Chart, GroundProblem};
 
 /// One grid point of the thesis' search (a row of Table 6.1).
 #[derive(Clone, Debug, PartialEq, Serialize)]

@@ -10,11 +10,11 @@ use serde::Serialize;
 
 use crate::contact::{ContactProblem, FrictionModel};
 use crate::error::{Error, Result};
+use crate::ground::membership::Membership;
+use crate::ground::polytope_volume;
+use crate::ground::valid_normal_forces::vertices;
+use crate::ground::{Chart, GroundProblem};
 use crate::loads::GroundReaction;
-use crate::polytope::membership::Membership;
-use crate::polytope::polytope_volume;
-use crate::polytope::valid_normal_forces::vertices;
-use crate::polytope::{Chart, GroundProblem};
 use crate::stability::potential::potential_stability;
 
 mod cone;

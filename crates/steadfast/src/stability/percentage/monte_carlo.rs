@@ -7,9 +7,9 @@ use serde::Serialize;
 use super::wilson::{batch_means, wilson};
 use super::{one_based, Percentage, Progress, SamplerKind, Sampling};
 use crate::error::{Error, Result};
-use crate::polytope::membership::{Decider, MAX_TABLE_ENTRIES};
-use crate::polytope::sampling::{run_lanes, HitAndRun, Rng, Sampler};
-use crate::polytope::GroundProblem;
+use crate::ground::membership::{Decider, MAX_TABLE_ENTRIES};
+use crate::ground::sampling::{run_lanes, HitAndRun, Rng, Sampler};
+use crate::ground::GroundProblem;
 
 /// Monte Carlo counts.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -473,10 +473,10 @@ fn unknown(base: Percentage, reason: String) -> Percentage {
 mod tests {
     use super::{Tuning, MAX_TABLE_ENTRIES};
     use crate::contact::{ContactProblem, ContactSet, FrictionModel};
+    use crate::ground::membership::Decider;
+    use crate::ground::sampling::{HitAndRun, Rng, Sampler};
+    use crate::ground::GroundProblem;
     use crate::loads::Loads;
-    use crate::polytope::membership::Decider;
-    use crate::polytope::sampling::{HitAndRun, Rng, Sampler};
-    use crate::polytope::GroundProblem;
     use crate::stability::percentage::{
         percentage_stability_tuned, Method, PercentageOptions, Sampling,
     };

@@ -7,11 +7,11 @@ use super::exact::{chart, volumes};
 use super::{one_based, one_based_index, PercentageOptions};
 use crate::contact::{ContactProblem, FrictionModel};
 use crate::error::Result;
+use crate::ground::cone_stable_set::cone_bracket;
+use crate::ground::valid_normal_forces::vertices;
+use crate::ground::volume::{clip_all, Clipped};
+use crate::ground::{GroundProblem, StableSet};
 use crate::loads::GroundReaction;
-use crate::polytope::cone_stable_set::cone_bracket;
-use crate::polytope::valid_normal_forces::vertices;
-use crate::polytope::volume::{clip_all, Clipped};
-use crate::polytope::{GroundProblem, StableSet};
 
 /// For plotting Fig. 6.3 (n_z = 2): V_N and S in the chart's coordinates, N.
 #[derive(Clone, Debug, PartialEq, Serialize)]

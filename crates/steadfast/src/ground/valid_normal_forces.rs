@@ -4,8 +4,8 @@
 //! solutions with at most 3 loaded contacts.
 
 use crate::error::{Error, Result};
+use crate::ground::problem::GroundProblem;
 use crate::numerics::solve::{det3, solve3};
-use crate::polytope::ground::GroundProblem;
 
 /// Relative tolerance for feasibility of a normal force (scaled units).
 pub(crate) const FEAS: f64 = 1e-12;

@@ -1,7 +1,7 @@
 //! The I-Cubes cube (thesis §5.1.2, data from its reference \[37\]).
 
 use crate::error::Result;
-use crate::modules::homogeneous_box::box_centroidal_inertia;
+use crate::icubes::homogeneous_box::box_centroidal_inertia;
 
 /// d, the cube edge, m (6 cm).
 pub const CUBE_EDGE: f64 = 0.06;

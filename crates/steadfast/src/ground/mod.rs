@@ -4,16 +4,16 @@
 
 pub(crate) mod cone_stable_set;
 pub(crate) mod containing_triangles;
-pub mod ground;
 pub(crate) mod lowest_vertex;
 pub(crate) mod membership;
 pub(crate) mod polytope_volume;
+pub mod problem;
 pub(crate) mod sampling;
 pub mod stable_set;
 pub(crate) mod tangential;
 pub mod valid_normal_forces;
 pub(crate) mod volume;
 
-pub use ground::GroundProblem;
+pub use problem::GroundProblem;
 pub use stable_set::StableSet;
 pub use valid_normal_forces::{Chart, Vertex};

@@ -12,9 +12,9 @@
 
 use crate::contact::constraints::friction_excess;
 use crate::contact::FrictionModel;
+use crate::ground::GroundProblem;
 use crate::numerics::conic::Conic;
 use crate::numerics::vec3::norm;
-use crate::polytope::GroundProblem;
 
 /// Re-check tolerance (scaled units).
 const CHECK: f64 = 1e-7;

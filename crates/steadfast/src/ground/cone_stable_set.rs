@@ -25,12 +25,12 @@
 //! cuts, converge quadratically in the number of boundary points.
 
 use crate::contact::FrictionModel;
+use crate::ground::problem::GroundProblem;
+use crate::ground::valid_normal_forces::Chart;
+use crate::ground::volume::Clipped;
 use crate::numerics::conic::Conic;
 use crate::numerics::hull::convex_hull;
 use crate::numerics::solve::solve3_scaled;
-use crate::polytope::ground::GroundProblem;
-use crate::polytope::valid_normal_forces::Chart;
-use crate::polytope::volume::Clipped;
 
 /// A point's certificate tolerance (scaled units): the witness must satisfy
 /// Σ B_i λ_i = w_t to this after its correction, and ‖λ_i‖ ≤ μ_i F_zi to

@@ -17,9 +17,9 @@
 //! asymptotically uniform and correlated, which the caller's interval must
 //! account for (batch means).
 
+use crate::ground::problem::GroundProblem;
+use crate::ground::valid_normal_forces::{best_dependent, for_each_vertex, Chart, FEAS};
 use crate::numerics::solve::{det3, solve3};
-use crate::polytope::ground::GroundProblem;
-use crate::polytope::valid_normal_forces::{best_dependent, for_each_vertex, Chart, FEAS};
 
 /// xoshiro256++, a small fast generator (Blackman & Vigna).
 #[derive(Clone, Debug)]
@@ -567,7 +567,7 @@ mod tests {
     use super::{run_lanes, run_lanes_kernel, HitAndRun, Rng, Sampler};
     use crate::bench_instance::standard;
     use crate::contact::FrictionModel;
-    use crate::polytope::GroundProblem;
+    use crate::ground::GroundProblem;
     use crate::GroundReaction;
 
     /// Square and rectangular grids (3 × 3 … 12 × 13, centred on the origin

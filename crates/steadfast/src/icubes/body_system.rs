@@ -4,8 +4,8 @@
 use nalgebra::{Matrix3, Vector3};
 
 use crate::error::{Error, Result};
+use crate::icubes::body::Body;
 use crate::limits::MAX_BODIES;
-use crate::modules::body::Body;
 
 /// A rigid body system (PBS or ABS) reduced to one rigid body, expressed in
 /// the body system's frame F_k: m_k, Ḡ_k^(k) and Î_k^(k) about G_k.

@@ -5,9 +5,9 @@ use nalgebra::Matrix3;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{bounded, bounded3, finite3, Error, Result, MAX_INERTIA, MAX_LENGTH, MAX_MASS};
-use crate::modules::cube::{CUBE_EDGE, CUBE_MASS};
-use crate::modules::homogeneous_box::box_centroidal_inertia;
-use crate::modules::link::{SUB_LINK_DIMS, SUB_LINK_MASS};
+use crate::icubes::cube::{CUBE_EDGE, CUBE_MASS};
+use crate::icubes::homogeneous_box::box_centroidal_inertia;
+use crate::icubes::link::{SUB_LINK_DIMS, SUB_LINK_MASS};
 
 const IDENTITY: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 

@@ -11,9 +11,9 @@
 //! and every later LP starts from the previous optimum, since only the
 //! costs change between them.
 
+use crate::ground::problem::GroundProblem;
+use crate::ground::valid_normal_forces::{Vertex, FEAS};
 use crate::numerics::solve::det3;
-use crate::polytope::ground::GroundProblem;
-use crate::polytope::valid_normal_forces::{Vertex, FEAS};
 
 /// Most pivots of one LP before it is given up (never reached in tests: a
 /// 3-row LP walks across a few contact triangles).

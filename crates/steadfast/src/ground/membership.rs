@@ -13,9 +13,9 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::OnceLock;
 
 use crate::contact::FrictionModel;
-use crate::polytope::stable_set::facet_normals;
-use crate::polytope::tangential::tangential_membership;
-use crate::polytope::{GroundProblem, StableSet};
+use crate::ground::stable_set::facet_normals;
+use crate::ground::tangential::tangential_membership;
+use crate::ground::{GroundProblem, StableSet};
 
 /// Tolerance of the zonotope test (scaled units).
 pub(crate) const MEMBER_TOL: f64 = 1e-9;
@@ -274,8 +274,8 @@ impl Decider {
 pub(crate) mod tests {
     use super::*;
     use crate::contact::{Contact, ContactProblem, ContactSet};
+    use crate::ground::tangential::separation;
     use crate::loads::GroundReaction;
-    use crate::polytope::tangential::separation;
     use rand::rngs::StdRng;
     use rand::{Rng, SeedableRng};
 

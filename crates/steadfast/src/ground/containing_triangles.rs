@@ -13,9 +13,9 @@
 //! strict angular test would miss them: then every triple is tried
 //! ([`for_each_vertex`]), which is exact there too.
 
+use crate::ground::problem::GroundProblem;
+use crate::ground::valid_normal_forces::{for_each_vertex, Vertex, FEAS};
 use crate::numerics::solve::solve3;
-use crate::polytope::ground::GroundProblem;
-use crate::polytope::valid_normal_forces::{for_each_vertex, Vertex, FEAS};
 
 /// Relative tolerance below which p counts as on a contact or on the line
 /// through two contacts (sine of the angle they make at p).

@@ -15,8 +15,8 @@ use std::cell::RefCell;
 use std::collections::HashSet;
 
 use crate::contact::FrictionModel;
+use crate::ground::problem::{GeometryCache, GroundProblem};
 use crate::numerics::vec3::{cross, dot, norm};
-use crate::polytope::ground::{GeometryCache, GroundProblem};
 
 /// Most supports h_i(a) (rows × n_c) of a stable set kept for reuse.
 const CACHED_MAX: usize = 1 << 15;

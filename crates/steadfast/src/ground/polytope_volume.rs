@@ -20,7 +20,7 @@
 //! decides S's zero volume exactly (the vertices' affine rank), where qhull
 //! would report a precision error.
 
-use crate::polytope::volume::Halfspace;
+use crate::ground::volume::Halfspace;
 
 /// Largest dimension handled (n_z = 7, n_c = 10).
 pub(crate) const MAX_DIM: usize = 7;
@@ -377,7 +377,7 @@ pub(crate) fn volume(d: usize, side: f64, hs: &[Halfspace]) -> Result<f64, Volum
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::polytope::volume::clip_all;
+    use crate::ground::volume::clip_all;
 
     #[test]
     fn unit_simplex_in_seven_dimensions_has_volume_one_over_seven_factorial() {

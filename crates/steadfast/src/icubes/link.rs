@@ -1,7 +1,7 @@
 //! The I-Cubes link: two sub-links (thesis Figure 5.2, §5.1.2).
 
 use crate::error::Result;
-use crate::modules::homogeneous_box::box_centroidal_inertia;
+use crate::icubes::homogeneous_box::box_centroidal_inertia;
 
 /// m_l = m_l1 = m_l2, the mass of one sub-link, kg (97.5 g).
 pub const SUB_LINK_MASS: f64 = 0.0975;
