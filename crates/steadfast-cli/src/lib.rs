@@ -7,7 +7,6 @@ pub mod bench;
 pub mod check;
 pub mod input;
 pub mod output;
-pub mod peers;
 pub mod percentage;
 pub mod plan;
 mod plan_view;

@@ -7,8 +7,7 @@ use clap::{Parser, Subcommand};
 use steadfast::FrictionModel;
 use steadfast_cli::output::{self, Format};
 use steadfast_cli::{
-    analyze, bench, check, parse_model, peers, percentage, plan, plot, report, simulate, view,
-    Failure,
+    analyze, bench, check, parse_model, percentage, plan, plot, report, simulate, view, Failure,
 };
 
 /// Does a modular robot stay put on the ground, and how sure is that?
@@ -65,31 +64,7 @@ enum Command {
     Plan(plan::PlanArgs),
     /// In-process timings (medians): the potential check on the standard
     /// instance, or another suite.
-    Bench {
-        /// n_c values of the standard instance, each 4 … 100000, at most 64
-        /// (square of side 0.06 m plus grid-cell centres, loads (4.21),
-        /// μ = 0.3) [default: 4,64,256,1024; potential and peers suites].
-        #[arg(long, value_delimiter = ',')]
-        contacts: Option<Vec<usize>>,
-        /// Friction models, comma separated, at most 64 [default: pyramid:4;
-        /// potential suite only].
-        #[arg(long, value_delimiter = ',', value_parser = parse_model)]
-        friction: Option<Vec<FrictionModel>>,
-        /// Modes, comma separated, at most 64 [default: one-shot,repeated;
-        /// potential suite only].
-        #[arg(long, value_enum, value_delimiter = ',')]
-        mode: Option<Vec<bench::Mode>>,
-        /// Which benchmarks.
-        #[arg(long, value_enum, default_value_t = bench::Suite::Potential)]
-        suite: bench::Suite,
-        /// Timed samples per row, 1 … 10000 (the median is reported)
-        /// [default: 31; not for --suite large].
-        #[arg(long)]
-        samples: Option<usize>,
-        /// Output format.
-        #[arg(long, value_enum, default_value_t = Format::Table)]
-        format: Format,
-    },
+    Bench(bench::BenchArgs),
     /// SVG figures (standard output unless -o).
     #[command(subcommand)]
     Plot(PlotCommand),
@@ -197,63 +172,6 @@ enum PlotCommand {
     },
 }
 
-fn bench_command(
-    contacts: Option<Vec<usize>>,
-    friction: Option<Vec<FrictionModel>>,
-    modes: Option<Vec<bench::Mode>>,
-    suite: bench::Suite,
-    samples: Option<usize>,
-    format: Format,
-) -> Result<String, Failure> {
-    // Every flag first, before anything is allocated or timed.
-    bench::check_flags(&bench::BenchFlags {
-        contacts: contacts.as_deref(),
-        friction: friction.as_deref(),
-        modes: modes.as_deref(),
-        suite,
-        samples,
-    })
-    .map_err(Failure::Input)?;
-    let defaults = bench::BenchOptions::default();
-    let samples = samples.unwrap_or(defaults.samples);
-    let contacts = contacts.unwrap_or(defaults.contacts);
-    let friction = friction.unwrap_or(defaults.friction);
-    let modes = modes.unwrap_or(defaults.modes);
-    if suite == bench::Suite::Peers {
-        let rows = peers::run(&contacts, samples).map_err(|e| Failure::Internal(e.to_string()))?;
-        return match format {
-            Format::Json => output::json(&rows),
-            Format::Table => Ok(peers::table(&rows)),
-        };
-    }
-    if suite == bench::Suite::Large {
-        let rows = bench::large::run().map_err(Failure::Internal)?;
-        return match format {
-            Format::Json => output::json(&rows),
-            Format::Table => Ok(bench::large::table(&rows)),
-        };
-    }
-    if suite != bench::Suite::Potential {
-        let rows = bench::run_suite(suite, samples).map_err(Failure::Internal)?;
-        return match format {
-            Format::Json => output::json(&rows),
-            Format::Table => Ok(bench::task_table(&rows)),
-        };
-    }
-    let opts = bench::BenchOptions {
-        contacts,
-        friction,
-        modes,
-        samples,
-        ..defaults
-    };
-    let rows = bench::run(&opts);
-    match format {
-        Format::Json => output::json(&rows),
-        Format::Table => Ok(bench::table(&rows)),
-    }
-}
-
 /// The arguments, or the exit code of `--help`, `--version` or a usage
 /// error. clap's own exit ignores a failing standard output, so help is
 /// printed here: `--help > /dev/full` exits 1 with a message, a closed pipe
@@ -305,14 +223,7 @@ fn main() -> ExitCode {
             output::stream_stdout(|w| analyze::write(&m, &args, w)).map(|()| String::new())
         }),
         Command::Plan(args) => plan::run(&args),
-        Command::Bench {
-            contacts,
-            friction,
-            mode,
-            suite,
-            samples,
-            format,
-        } => bench_command(contacts, friction, mode, suite, samples, format),
+        Command::Bench(args) => bench::run(&args),
         Command::Plot(PlotCommand::Efficiency { out, faces }) => {
             plot::efficiency(&faces, out.as_deref())
         }

@@ -126,7 +126,7 @@ pub fn mu_min(file: &str, faces: &[usize], out: Option<&str>) -> Result<String, 
 /// seconds are spent (at least 3, at most 25 runs, after one warm-up).
 /// Median seconds per general potential check, by `bench`'s harness.
 fn median_time(problem: &ContactProblem, load: &GroundReaction) -> f64 {
-    1e-6 * crate::bench::median_us(5, 0.0, || {
+    1e-6 * steadfast_bench::median_us(5, 0.0, || {
         std::hint::black_box(potential_stability(problem, load));
     })
 }

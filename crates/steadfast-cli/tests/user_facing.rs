@@ -154,7 +154,7 @@ fn rounding_noise_is_not_printed_as_a_number() {
 
 #[test]
 fn durations_are_printed_in_a_fitting_unit() {
-    use steadfast_cli::bench::duration;
+    use steadfast_bench::duration;
     assert_eq!(duration(814_094.216), "814.1 ms");
     assert_eq!(duration(12.3456), "12.35 µs");
     assert_eq!(duration(2_500_000.0), "2.500 s");

@@ -2,8 +2,9 @@
 //! `scenarios/large/` (written by `scripts/large-grid.py`), each item of
 //! `check` timed and its peak resident memory measured on its own.
 //!
-//! Every item runs in a fresh child process (this binary again, told by
-//! [`ITEM_ENV`] what to run), so its peak RSS (VmHWM of /proc/self/status)
+//! Every item runs in a fresh child process (the running binary again,
+//! with the arguments its caller gives [`run`], told by [`ITEM_ENV`] what
+//! to run), so its peak RSS (VmHWM of /proc/self/status)
 //! is its own, and a watchdog in the child stops an item that passes the
 //! time or memory budget instead of taking the machine down.
 
@@ -20,7 +21,10 @@ use steadfast::stability::{
     guaranteed_stability, mu_min, percentage_stability, potential_stability, robustness_margin,
     PercentageOptions,
 };
+use steadfast::text::{parse_static, Format};
 use steadfast::{analyze_static, GroundReaction, StaticOptions};
+
+use crate::timing::duration;
 
 /// Free moments about z added for the extra guaranteed-stability rows, m
 /// (N·m per newton of weight): one the grid cannot hold at every vertex of
@@ -98,8 +102,10 @@ fn locate(file: &str) -> Option<PathBuf> {
 }
 
 /// Runs the suite: every item of every scenario in its own child, without
-/// and (guaranteed) with twisting moments.
-pub fn run() -> Result<Vec<LargeRow>, String> {
+/// and (guaranteed) with twisting moments. A child is the running binary
+/// started with `child_args` (those that bring it back here, printing its
+/// rows as JSON); in a child (`ITEM_ENV` set), times its one item.
+pub fn run(child_args: &[&str]) -> Result<Vec<LargeRow>, String> {
     if let Ok(spec) = std::env::var(ITEM_ENV) {
         return Ok(vec![child(&spec)]);
     }
@@ -114,7 +120,7 @@ pub fn run() -> Result<Vec<LargeRow>, String> {
         for (item, twist) in items {
             let spec = format!("{item}\t{}\t{twist}", path.display());
             let out = Command::new(&exe)
-                .args(["bench", "--suite", "large", "--format", "json"])
+                .args(child_args)
                 .env(ITEM_ENV, &spec)
                 .stdin(Stdio::null())
                 .stderr(Stdio::inherit())
@@ -163,7 +169,7 @@ fn child(spec: &str) -> LargeRow {
         std::fs::File::open(Path::new(&file))
             .and_then(|mut f| f.read_to_string(&mut text))
             .map_err(|e| format!("{file}: {e}"))?;
-        let sc: Scenario = toml::from_str(&text).map_err(|e| format!("{file}: {e}"))?;
+        let sc: Scenario = parse_static(&text, Format::Toml).map_err(|e| format!("{file}: {e}"))?;
         let p = sc.problem().map_err(|e| e.to_string())?;
         let mut r = sc.reaction(&p).map_err(|e| e.to_string())?;
         r.moment[2] += twist * r.force[2];
@@ -291,7 +297,7 @@ pub fn table(rows: &[LargeRow]) -> String {
             "{:>8}  {:<24}  {:>10}  {:>9}  {:<8}  {}\n",
             r.contacts,
             r.item,
-            r.seconds.map_or("-".into(), |t| super::duration(t * 1e6)),
+            r.seconds.map_or("-".into(), |t| duration(t * 1e6)),
             r.peak_rss_mb.map_or("-".into(), |m| format!("{m:.0} MB")),
             r.status,
             r.outcome

@@ -12,7 +12,7 @@ use steadfast::bench_instance::standard;
 use steadfast::fast::{EdgeSimplex, FastAnswer, RepeatedChecker};
 use steadfast::{ContactProblem, ContactSet, FrictionModel, GroundReaction, Loads};
 
-use crate::bench::median_us;
+use crate::timing::median_us;
 
 /// m, kg.
 pub const MASS: f64 = 0.4;
