@@ -6,7 +6,7 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use steadfast::plan::{plan, PlanProblem};
+use steadfast_plan::{plan, PlanProblem};
 use steadfast_fuzz::alloc_limit::{report_at_exit, LimitedAlloc};
 use steadfast_fuzz::{input, split, PLAN_MAX_NODES, PLAN_MAX_OPEN, PLAN_MAX_STEPS};
 

@@ -1,11 +1,11 @@
 //! `plan`: a reconfiguration plan for an I-Cubes group whose every move is
-//! a motion certified executable (issue 16; library `steadfast::plan`).
+//! a motion certified executable (issue 16; the `steadfast-plan` crate).
 
 use std::fmt::Write;
 use std::path::Path;
 
 use clap::Args;
-use steadfast::plan::{plan, Move, PlanProblem, PlanResult};
+use steadfast_plan::{plan, Move, PlanProblem, PlanResult};
 
 use crate::input::read;
 use crate::output::{json, num, table, Format};
@@ -189,13 +189,11 @@ fn view(problem: &PlanProblem, result: &PlanResult, out: &str) -> Result<(), Fai
     let mut from = problem.start.clone();
     let mut moves = Vec::new();
     for m in &result.moves {
-        if let (Some(sc), Some(r)) = (
-            &m.scenario,
-            steadfast::plan::moves::rotation(&from, &m.step),
-        ) {
+        if let (Some(sc), Some(r)) = (&m.scenario, steadfast_plan::moves::rotation(&from, &m.step))
+        {
             moves.push(crate::plan_view::PlanMotion {
                 scenario: sc.clone(),
-                parts: steadfast::plan::scenario_parts(&from, &r),
+                parts: steadfast_plan::scenario_parts(&from, &r),
             });
         }
         from = m.after.clone();

@@ -73,7 +73,6 @@ pub mod limits;
 pub mod loads;
 pub mod motion;
 mod numerics;
-pub mod plan;
 pub mod scenario;
 pub mod stability;
 pub mod text;

@@ -16,8 +16,7 @@
 use std::cmp::Ordering;
 
 use serde::{Deserialize, Serialize};
-
-use crate::error::{Error, Result};
+use steadfast::error::{Error, Result};
 
 /// A lattice point (x, y, z), in units of d; z is up, z = 0 rests on the
 /// ground. Also used for unit lattice directions.

@@ -2,7 +2,7 @@
 //! target, or the start translated by k·d): A* from the start and from the
 //! goal at once, meeting in the middle (the MM rule of Holte et al., 2016:
 //! each side expands by priority max(g + h, 2g), h the admissible
-//! front-to-end bound of [`crate::plan::search`]).
+//! front-to-end bound of [`crate::search`]).
 //!
 //! Why backward search is sound here: every move has an inverse (the same
 //! joint turned back, attach ↔ detach) that the move generator produces
@@ -21,11 +21,12 @@
 use std::collections::{BTreeMap, BinaryHeap, HashMap};
 use std::time::Instant;
 
-use crate::error::Result;
-use crate::plan::lattice::{CanonicalKey, Configuration};
-use crate::plan::moves::{apply, rotation, successors, Move};
-use crate::plan::problem::{Goal, Objective, PlanProblem};
-use crate::plan::search::{
+use steadfast::error::Result;
+
+use crate::lattice::{CanonicalKey, Configuration};
+use crate::moves::{apply, rotation, successors, Move};
+use crate::problem::{Goal, Objective, PlanProblem};
+use crate::search::{
     cell_deficit, planned_move, reach_per_turn, result, turns_bound, Checker, Entry, Outcome,
     PlanResult, SearchStats,
 };
@@ -355,7 +356,7 @@ fn forward_move(
     after: Configuration,
     problem: &PlanProblem,
     stats: &mut SearchStats,
-) -> Result<crate::plan::search::PlannedMove> {
+) -> Result<crate::search::PlannedMove> {
     let s = match rotation(from, &m) {
         Some(r) => Some(checker.check(from, &r, t, stats)?),
         None => None,

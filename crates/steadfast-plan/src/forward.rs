@@ -23,12 +23,13 @@
 use std::collections::{BinaryHeap, HashSet};
 use std::time::Instant;
 
-use crate::error::Result;
-use crate::plan::certify::{MoveSettings, StabilitySummary};
-use crate::plan::lattice::{CanonicalKey, Cell, Configuration, Terrain};
-use crate::plan::moves::{apply, rotation, successors, Move};
-use crate::plan::problem::{Goal, Objective, PlanProblem};
-use crate::plan::search::{
+use steadfast::error::Result;
+
+use crate::certify::{MoveSettings, StabilitySummary};
+use crate::lattice::{CanonicalKey, Cell, Configuration, Terrain};
+use crate::moves::{apply, rotation, successors, Move};
+use crate::problem::{Goal, Objective, PlanProblem};
+use crate::search::{
     deficit, goal_cubes, height_heuristic, is_goal, planned_move, reach_per_turn, result,
     turns_bound, Checker, Entry, Outcome, PlanResult, PlannedMove, SearchStats,
 };

@@ -20,8 +20,8 @@
 //! the step top z = H (§5.6: on the ground it would be at z = 0 < h), so a
 //! cube must have z ≡ H (mod 2) and H ≥ h.
 
-use crate::plan::lattice::{Cell, Configuration, Terrain};
-use crate::plan::problem::{Goal, PlanProblem};
+use crate::lattice::{Cell, Configuration, Terrain};
+use crate::problem::{Goal, PlanProblem};
 
 /// The parity vector (x, y, z mod 2) of a cell.
 pub fn parity(c: Cell) -> [i32; 3] {

@@ -15,12 +15,11 @@
 //! reports a T it has certified.)
 
 use serde::Serialize;
+use steadfast::dynamics::TrajectorySpec;
+use steadfast::error::Result;
+use steadfast::motion::MotionScenario;
 
-use crate::dynamics::TrajectorySpec;
-use crate::error::Result;
-use crate::motion::MotionScenario;
-use crate::plan::certify::certify;
-use crate::plan::search::PlannedMove;
+use crate::certify::certify;
 
 /// Bisection steps: the interval shrinks by 2⁻²⁴ (≈ 6e-8 relative).
 const STEPS: usize = 24;
@@ -85,10 +84,10 @@ fn bisect(mut lo: f64, mut hi: f64, mut ok: impl FnMut(f64) -> Result<bool>) -> 
     Ok((hi, hi - lo))
 }
 
-/// The margins of an executable plan with μ = `mu` and T = `t0` per 90°;
+/// The margins of an executable plan with μ = `mu` and T = `t0` per 90°,
+/// given the motion scenarios of its rotations (`PlannedMove::scenario`);
 /// `None` when the plan has no rotation.
-pub fn margins(moves: &[PlannedMove], mu: f64, t0: f64) -> Result<Option<Margins>> {
-    let scs: Vec<MotionScenario> = moves.iter().filter_map(|m| m.scenario.clone()).collect();
+pub fn margins(scs: &[MotionScenario], mu: f64, t0: f64) -> Result<Option<Margins>> {
     if scs.is_empty() {
         return Ok(None);
     }

@@ -3,12 +3,12 @@
 //! objective and search limits. Every error names its field.
 
 use serde::{Deserialize, Serialize};
+use steadfast::contact::FrictionModel;
+use steadfast::error::{Error, Result};
 
-use crate::contact::FrictionModel;
-use crate::error::{finite, Error, Result};
-use crate::plan::certify::MoveSettings;
-use crate::plan::constraints::{check_lattice, connected};
-use crate::plan::lattice::{Configuration, Terrain};
+use crate::certify::MoveSettings;
+use crate::constraints::{check_lattice, connected};
+use crate::lattice::{Configuration, Terrain};
 
 /// Most cubes or links a problem may have (checked before any search
 /// storage is allocated).
@@ -305,5 +305,17 @@ impl PlanProblem {
         self.settings()?;
         self.duration_set()?;
         Ok(())
+    }
+}
+
+/// Rejects NaN and infinities in a scalar, naming the field.
+fn finite(field: &str, x: f64) -> Result<f64> {
+    if x.is_finite() {
+        Ok(x)
+    } else {
+        Err(Error::invalid(
+            field,
+            format!("must be a finite number, got {x}"),
+        ))
     }
 }

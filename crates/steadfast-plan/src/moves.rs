@@ -5,10 +5,8 @@
 
 use serde::Serialize;
 
-use crate::plan::constraints::{
-    connected, has_cube, has_section, lattice_ok, split, sweep_clear, Joint,
-};
-use crate::plan::lattice::{turn, turn_about, Cell, Configuration, Terrain};
+use crate::constraints::{connected, has_cube, has_section, lattice_ok, split, sweep_clear, Joint};
+use crate::lattice::{turn, turn_about, Cell, Configuration, Terrain};
 
 /// One move of a plan.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]

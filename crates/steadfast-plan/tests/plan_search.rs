@@ -6,8 +6,8 @@ use std::cmp::Reverse;
 use std::collections::{BinaryHeap, HashMap};
 
 use steadfast::motion::MotionScenario;
-use steadfast::plan::lattice::CanonicalKey;
-use steadfast::plan::{
+use steadfast_plan::lattice::CanonicalKey;
+use steadfast_plan::{
     certify, motion_scenario, plan, successors, Configuration, Goal, Outcome, PlanProblem,
 };
 
@@ -168,8 +168,8 @@ fn shortest_plan_is_not_executable_so_the_planner_takes_a_longer_one() {
         let mut from = p.start.clone();
         let mut all = true;
         for m in &r.moves {
-            if let Some(rot) = steadfast::plan::moves::rotation(&from, &m.step) {
-                let s = steadfast::plan::MoveSettings { mu, ..settings };
+            if let Some(rot) = steadfast_plan::moves::rotation(&from, &m.step) {
+                let s = steadfast_plan::MoveSettings { mu, ..settings };
                 all &= certify(&motion_scenario(&from, &p.terrain, &rot, t, &s))
                     .unwrap()
                     .executable;
@@ -300,7 +300,7 @@ fn bad_problems_name_the_field() {
 #[test]
 fn least_time_picks_per_move_the_fastest_executable_duration() {
     let mut p = load("3l3c-detour.toml");
-    p.objective = steadfast::plan::Objective::Time;
+    p.objective = steadfast_plan::Objective::Time;
     p.duration = None;
     p.durations = Some(vec![2.0, 0.5]);
     let r = plan(&p).unwrap();
@@ -310,7 +310,7 @@ fn least_time_picks_per_move_the_fastest_executable_duration() {
     let settings = p.settings().unwrap();
     let mut from = p.start.clone();
     for m in &r.moves {
-        if let Some(rot) = steadfast::plan::moves::rotation(&from, &m.step) {
+        if let Some(rot) = steadfast_plan::moves::rotation(&from, &m.step) {
             let t = m.duration / m.rotations as f64;
             assert!(t == 0.5 || t == 2.0);
             // A slower move is only taken where the fast one is not executable.
@@ -336,7 +336,7 @@ fn next(state: &mut u64) -> u64 {
 
 #[test]
 fn every_move_keeps_each_cubes_cell_parity() {
-    use steadfast::plan::parity::{parity, signature};
+    use steadfast_plan::parity::{parity, signature};
     let mut checked = 0usize;
     for (file, seed) in [
         ("3l3c-translate.toml", 1u64),
@@ -386,9 +386,9 @@ fn a_step_of_odd_height_is_proved_unclimbable_without_search() {
     // The same start, unchanged, is reachable by an even translation: the
     // invariant rules out nothing it should not.
     t.goal = Goal::Translate { cells: 4, rise: 0 };
-    assert!(steadfast::plan::parity::unreachable(&t).is_none());
+    assert!(steadfast_plan::parity::unreachable(&t).is_none());
     let step2 = load("4l4c-step-2d.toml");
-    assert!(steadfast::plan::parity::unreachable(&step2).is_none());
+    assert!(steadfast_plan::parity::unreachable(&step2).is_none());
 }
 
 /// Two cubes and one link beside a step of height 2d: the smallest climb.
@@ -493,7 +493,7 @@ fn guided_plans_and_their_proof_match_brute_force_on_height_goals() {
 
 #[test]
 fn one_turn_moves_no_cube_farther_than_the_reach_bound() {
-    use steadfast::plan::search::reach_per_turn;
+    use steadfast_plan::search::reach_per_turn;
     let mut checked = 0usize;
     for (file, seed) in [
         ("3l3c-translate.toml", 11u64),
@@ -527,8 +527,8 @@ fn one_turn_moves_no_cube_farther_than_the_reach_bound() {
 
 #[test]
 fn height_heuristic_is_consistent_on_every_successor_of_random_walks() {
-    use steadfast::plan::search::height_heuristic;
-    use steadfast::plan::Objective;
+    use steadfast_plan::search::height_heuristic;
+    use steadfast_plan::Objective;
     let step_2d = std::fs::read_to_string(format!("{ROOT}4l4c-step-2d.toml")).unwrap();
     let mut checked = 0usize;
     let mut support_bound_above_one = 0usize;
@@ -583,7 +583,7 @@ fn height_heuristic_is_consistent_on_every_successor_of_random_walks() {
 
 #[test]
 fn height_heuristic_never_exceeds_the_brute_force_optimum() {
-    use steadfast::plan::search::height_heuristic;
+    use steadfast_plan::search::height_heuristic;
     for (text, horizon) in [(LAST_LEG_OF_THE_CLIMB, 3u32), (TINY_CLIMB, 6)] {
         let p: PlanProblem = toml::from_str(text).unwrap();
         let Goal::Height { height } = p.goal else {

@@ -7,20 +7,20 @@
 //! valid only when executable: never unstable, and never undecided.
 
 use serde::Serialize;
-
-use crate::contact::{Contact, FrictionModel};
-use crate::dynamics::{
+use steadfast::contact::{Contact, FrictionModel};
+use steadfast::dynamics::{
     ActiveBodySystem, BodySystemChainSpec, DhJoint, TrajectorySpec, THESIS_GRAVITY,
 };
-use crate::error::Result;
-use crate::icubes::{convex_hull, Body, CUBE_EDGE};
-use crate::motion::{
+use steadfast::error::Result;
+use steadfast::icubes::{convex_hull, Body, CUBE_EDGE};
+use steadfast::motion::{
     AnalysisOptions, ClassInterval, ContactsSpec, DiscretisationSpec, InstantClass, MotionModel,
     MotionScenario, PotentialOnly,
 };
-use crate::plan::constraints::{has_cube, has_section, section_axes, world};
-use crate::plan::lattice::{Cell, Configuration, Terrain};
-use crate::plan::moves::Rotation;
+
+use crate::constraints::{has_cube, has_section, section_axes, world};
+use crate::lattice::{Cell, Configuration, Terrain};
+use crate::moves::Rotation;
 
 /// The physical settings of every move.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -171,7 +171,7 @@ pub fn motion_scenario(
             origin[2]
         )),
         robot: BodySystemChainSpec {
-            passive: crate::dynamics::PassiveBodySystem {
+            passive: steadfast::dynamics::PassiveBodySystem {
                 bodies: passive,
                 origin,
                 alpha,

@@ -12,15 +12,15 @@ use std::collections::HashMap;
 use std::time::Instant;
 
 use serde::Serialize;
+use steadfast::error::Result;
+use steadfast::motion::MotionScenario;
 
-use crate::error::Result;
-use crate::motion::MotionScenario;
-use crate::plan::certify::{certify, motion_scenario, MoveSettings, StabilitySummary};
-use crate::plan::constraints::{has_cube, has_section};
-use crate::plan::lattice::{CanonicalKey, Cell, Configuration, Terrain};
-use crate::plan::margins::Margins;
-use crate::plan::moves::{Move, Rotation};
-use crate::plan::problem::{Goal, Objective, PlanProblem};
+use crate::certify::{certify, motion_scenario, MoveSettings, StabilitySummary};
+use crate::constraints::{has_cube, has_section};
+use crate::lattice::{CanonicalKey, Cell, Configuration, Terrain};
+use crate::margins::Margins;
+use crate::moves::{Move, Rotation};
+use crate::problem::{Goal, Objective, PlanProblem};
 
 /// One move of the plan found, with its evidence.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -117,7 +117,7 @@ pub struct PlanResult {
     /// The objective.
     pub objective: Objective,
     /// Why no plan exists, when proved before any search by the lattice
-    /// parity invariant ([`crate::plan::parity`]).
+    /// parity invariant ([`crate::parity`]).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub certificate: Option<String>,
     /// The limit that stopped the optimality proof of a plan found
@@ -376,35 +376,6 @@ pub(crate) fn cell_deficit(c: &Configuration, cells: &[Cell]) -> i32 {
         .unwrap_or(0)
 }
 
-/// Plans: A* from the start to the goal under the problem's objective
-/// (bidirectional, [`crate::plan::bidirectional`], for a target or a
-/// translation counted in rotations or moves). Errors only for bad input
-/// (the problem is validated first).
-pub fn plan(problem: &PlanProblem) -> Result<PlanResult> {
-    problem.validate()?;
-    if let Some(why) = crate::plan::parity::unreachable(problem) {
-        let mut r = result(
-            Outcome::NoPlan,
-            Vec::new(),
-            None,
-            None,
-            problem.objective,
-            SearchStats::default(),
-        );
-        r.certificate = Some(why);
-        return Ok(r);
-    }
-    let mut r = match crate::plan::bidirectional::goal_configuration(problem) {
-        Some(goal) => crate::plan::bidirectional::plan_bidirectional(problem, &goal)?,
-        None => crate::plan::forward::plan_forward(problem)?,
-    };
-    if r.executable && problem.margins && problem.objective != Objective::Time {
-        let t0 = problem.duration_set()?[0];
-        r.margins = crate::plan::margins::margins(&r.moves, problem.mu, t0)?;
-    }
-    Ok(r)
-}
-
 /// One move of a plan with its evidence and its motion scenario.
 pub(crate) fn planned_move(
     from: &Configuration,
@@ -415,8 +386,8 @@ pub(crate) fn planned_move(
     terrain: &Terrain,
     settings: &MoveSettings,
 ) -> PlannedMove {
-    let scenario = crate::plan::moves::rotation(from, &m)
-        .map(|r| motion_scenario(from, terrain, &r, t, settings));
+    let scenario =
+        crate::moves::rotation(from, &m).map(|r| motion_scenario(from, terrain, &r, t, settings));
     PlannedMove {
         step: m,
         module: format!("link {}", m.link() + 1),

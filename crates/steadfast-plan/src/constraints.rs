@@ -6,9 +6,10 @@
 
 use std::collections::HashSet;
 
-use crate::error::{Error, Result};
-use crate::icubes::{CUBE_EDGE, SUB_LINK_DIMS};
-use crate::plan::lattice::{Cell, Configuration, Terrain};
+use steadfast::error::{Error, Result};
+use steadfast::icubes::{CUBE_EDGE, SUB_LINK_DIMS};
+
+use crate::lattice::{Cell, Configuration, Terrain};
 
 /// Width of a link section in its layer: the sub-link's d_l2 (§5.1.2).
 pub const LINK_WIDTH: f64 = SUB_LINK_DIMS[1];
@@ -335,7 +336,7 @@ fn cube_box(q: Cell) -> Obb {
 /// axis 1 along the section, axis 3 along n (the thin d_l3 normal to the
 /// faceplate), axis 2 = axis 3 × axis 1 (Fig. 5.2, §5.1.2).
 pub(crate) fn section_axes(p: Cell, r: Cell, n: Cell) -> [[f64; 3]; 3] {
-    let s = unit(crate::plan::lattice::sub(r, p));
+    let s = unit(crate::lattice::sub(r, p));
     let n = unit(n);
     [s, fcross(n, s), n]
 }
@@ -364,7 +365,7 @@ fn terrain_boxes(terrain: &Terrain) -> Vec<Obb> {
 }
 
 /// The sections of link `l`: (section index, J, J, connector side).
-fn sections(k: &crate::plan::lattice::Link) -> [(usize, Cell, Cell, Cell); 2] {
+fn sections(k: &crate::lattice::Link) -> [(usize, Cell, Cell, Cell); 2] {
     [(0, k.a, k.j2, k.na), (1, k.j2, k.b, k.nb)]
 }
 
