@@ -5,6 +5,7 @@
 pub mod analyze;
 pub mod bench;
 pub mod check;
+pub mod html;
 pub mod input;
 pub mod output;
 pub mod percentage;
@@ -79,5 +80,13 @@ pub fn wrong_kind(src: &input::Source, wanted: ScenarioKind) -> Result<(), Failu
              use `steadfast check`"
         ))),
         _ => Ok(()),
+    }
+}
+
+/// Adds which schema the file was read against to an input error.
+pub(crate) fn as_kind(kind: &'static str) -> impl Fn(Failure) -> Failure {
+    move |f| match f {
+        Failure::Input(m) => Failure::Input(format!("{m} (read as a {kind})")),
+        other => other,
     }
 }

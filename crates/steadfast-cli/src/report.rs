@@ -16,19 +16,12 @@ use steadfast::FrictionModel;
 
 use crate::analyze::{self, Motion, MotionRequest};
 use crate::check::{check_out, load_scale, mu_min_text, witness_rows};
+use crate::html::esc;
 use crate::input::Source;
 use crate::output::{json, num, vec};
 use crate::percentage::PercentageArgs;
 use crate::plot::{self, svg};
-use crate::{scenario_kind, Failure, ScenarioKind};
-
-/// Adds which schema the file was read against to an input error.
-pub(crate) fn as_kind(kind: &'static str) -> impl Fn(Failure) -> Failure {
-    move |f| match f {
-        Failure::Input(m) => Failure::Input(format!("{m} (read as a {kind})")),
-        other => other,
-    }
-}
+use crate::{as_kind, scenario_kind, Failure, ScenarioKind};
 
 /// Writes `DIR/report.html` and `DIR/result.json`.
 pub fn report(file: &str, friction: Option<FrictionModel>, dir: &str) -> Result<String, Failure> {
@@ -262,23 +255,6 @@ struct Page<'a> {
     figures: &'a [(&'a str, &'a str)],
     /// Fig. 6.3 (n_z ∈ {1, 2}), SVG text.
     region: Option<&'a str>,
-}
-
-/// HTML text with `<`, `>`, `&` and quotes escaped, and control characters
-/// made visible ([`crate::output::printable`]).
-pub(crate) fn esc(s: &str) -> String {
-    let mut o = String::with_capacity(s.len());
-    for c in crate::output::printable(s).chars() {
-        match c {
-            '<' => o.push_str("&lt;"),
-            '>' => o.push_str("&gt;"),
-            '&' => o.push_str("&amp;"),
-            '"' => o.push_str("&quot;"),
-            '\'' => o.push_str("&#39;"),
-            c => o.push(c),
-        }
-    }
-    o
 }
 
 /// A table with a header row; cells are escaped.

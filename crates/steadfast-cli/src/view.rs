@@ -30,8 +30,10 @@ use crate::input::Source;
 use crate::percentage::PercentageArgs;
 use crate::Failure;
 
+mod digits;
 mod scene;
-use scene::{body_box, generators, ground_z, support_polygon};
+use digits::{round, round3};
+use scene::{body_box, generators, ground_z, support_polygon, BodyBox};
 
 const THREE: &str = include_str!("../assets/vendor/three/three.bundle.min.js");
 const THREE_LICENSE: &str = include_str!("../assets/vendor/three/LICENSE");
@@ -64,7 +66,7 @@ pub fn view(
     let src = Source::read(file)?;
     let file = src.name.as_str();
     let (page, what) = if crate::scenario_kind(&src) == Some(crate::ScenarioKind::Motion) {
-        let input = analyze::read_motion_input(&src).map_err(crate::report::as_kind(
+        let input = analyze::read_motion_input(&src).map_err(crate::as_kind(
             "motion scenario, since it has a [robot] table",
         ))?;
         let args = PercentageArgs::default();
@@ -89,7 +91,7 @@ pub fn view(
         }
         let args = PercentageArgs::default();
         let (sc, problem, reaction, check) = check_out(&src, friction, true, &args).map_err(
-            crate::report::as_kind("static scenario; a motion scenario has a [robot] table"),
+            crate::as_kind("static scenario; a motion scenario has a [robot] table"),
         )?;
         let data = static_data(file, &sc, &problem, &reaction, &check)?;
         let title = data.title.clone();
@@ -275,14 +277,6 @@ struct ContactView {
     generators: Vec<[f64; 3]>,
 }
 
-/// The box drawn for a static body and how it was chosen.
-#[derive(Serialize)]
-struct BodyBox {
-    min: [f64; 3],
-    max: [f64; 3],
-    rule: &'static str,
-}
-
 #[derive(Serialize)]
 #[allow(non_snake_case)]
 pub(crate) struct StaticView<'a> {
@@ -330,22 +324,6 @@ pub(crate) fn centre_of_pressure(
     let ry = (moment[0] + rz * fy) / fz;
     let p = [origin[0] + rx, origin[1] + ry, plane_z];
     p.iter().all(|x| x.is_finite()).then_some(p)
-}
-
-/// Rounds to `digits` decimals: the page needs no more, and short numbers
-/// keep it small.
-fn round(x: f64, digits: i32) -> f64 {
-    let s = 10f64.powi(digits);
-    let r = (x * s).round() / s;
-    if r == 0.0 {
-        0.0
-    } else {
-        r
-    }
-}
-
-fn round3(v: [f64; 3], digits: i32) -> [f64; 3] {
-    v.map(|x| round(x, digits))
 }
 
 /// The grid instants that become frames: evenly spaced ones (at most
@@ -543,7 +521,7 @@ pub(crate) fn page(title: &str, data_json: &str) -> String {
          <title>steadfast view: {t}</title>\n<style>\nbody{{font-family:system-ui,sans-serif;\
          margin:1em auto;max-width:1100px;padding:0 1em;color:#222}}h1{{font-size:1.3em}}\n\
          </style>\n</head>\n<body>\n<h1>{t}</h1>\n{s}</body>\n</html>\n",
-        t = crate::report::esc(title),
+        t = crate::html::esc(title),
         s = section(data_json),
     )
 }

@@ -1,10 +1,11 @@
 //! The static scene's geometry for the viewer: the support polygon, the
 //! ground plane, the friction sets' edge directions and the body's box.
 
+use serde::Serialize;
 use steadfast::contact::ContactFrame;
 use steadfast::FrictionModel;
 
-use super::{round3, BodyBox};
+use super::digits::round3;
 use crate::Failure;
 
 /// The support polygon: the convex hull of the contacts, when they all lie
@@ -90,4 +91,12 @@ pub(super) fn body_box(frames: &[ContactFrame], com: Option<[f64; 3]>) -> BodyBo
         max: round3(max, 7),
         rule,
     }
+}
+
+/// The box drawn for a static body and how it was chosen.
+#[derive(Serialize)]
+pub(super) struct BodyBox {
+    min: [f64; 3],
+    max: [f64; 3],
+    rule: &'static str,
 }

@@ -3,8 +3,8 @@
 
 use plotters::prelude::*;
 
-use super::colour::{CONE, INSCRIBED, OUTER, PALETTE};
-use super::{extent, finite, headroom, padded, render, titled, PlotError, FONT};
+use super::chart::colour::{CONE, INSCRIBED, OUTER, PALETTE};
+use super::chart::{extent, finite, headroom, padded, render, titled, PlotError, FONT};
 
 /// How the points of a series are marked.
 #[derive(Clone, Copy)]

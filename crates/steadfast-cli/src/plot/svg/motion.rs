@@ -3,8 +3,10 @@
 
 use plotters::prelude::*;
 
-use super::colour::{PARTIAL, STABLE, UNSTABLE, XYZ};
-use super::{extent, finite, padded, render, side_legend, tick, titled, Mark, PlotError, FONT};
+use super::chart::colour::{PARTIAL, STABLE, UNSTABLE, XYZ};
+use super::chart::{
+    extent, finite, padded, render, side_legend, tick, titled, Mark, PlotError, FONT,
+};
 
 /// How stable the body is over an interval of the motion.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -3,8 +3,10 @@
 
 use plotters::prelude::*;
 
-use super::colour::{STABLE, STABLE_EDGE, STABLE_REGION, UNSTABLE, VALID, VALID_EDGE};
-use super::{extent, finite, padded, render, side_legend, tick, titled, Mark, PlotError, FONT};
+use super::chart::colour::{STABLE, STABLE_EDGE, STABLE_REGION, UNSTABLE, VALID, VALID_EDGE};
+use super::chart::{
+    extent, finite, padded, render, side_legend, tick, titled, Mark, PlotError, FONT,
+};
 
 /// A grid point of the normal-force parameter space and its class.
 #[derive(Clone, Copy, Debug, PartialEq)]
