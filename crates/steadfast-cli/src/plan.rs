@@ -1,5 +1,5 @@
 //! `plan`: a reconfiguration plan for an I-Cubes group whose every move is
-//! a motion certified executable (issue 16; library `steadfast::plan`).
+//! a motion certified executable (library `steadfast::plan`).
 
 use std::fmt::Write;
 use std::path::Path;

@@ -1,6 +1,6 @@
-//! `check` on a load on the boundary of potential stability (issue 9:
-//! "within the tolerance band of the boundary, the answer is an explicit
-//! boundary/unknown with the measured margin"): Case 1 at its μ_min = √2/6
+//! `check` on a load on the boundary of potential stability: within the
+//! tolerance band of the boundary the answer is an explicit boundary or
+//! unknown with the measured margin. Case 1 at its μ_min = √2/6
 //! under pyramid:4 says so in the table and carries the signed margin and
 //! the band in the JSON; at μ = 0.3 neither appears.
 

@@ -1,4 +1,4 @@
-//! The standard benchmark instance of issue 3: a square of contacts under
+//! The standard benchmark instance: a square of contacts under
 //! the load of thesis eq. (4.21).
 
 use crate::contact::{ContactProblem, ContactSet, FrictionModel};

@@ -3,7 +3,7 @@
 //! mass centre P_k (eq. 5.19), rotations stay proper, and the passive bodies
 //! stay where the scenario put them, at every instant of every thesis case.
 
-mod motion_support;
+use crate::motion_support;
 
 use nalgebra::{Matrix3, Vector3};
 use steadfast::dynamics::{BodySystemId, NewtonEulerWorkspace};

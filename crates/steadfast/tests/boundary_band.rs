@@ -5,7 +5,7 @@
 //! boundary (`StaticReport::on_boundary`) with a signed margin |m| ≤ band;
 //! loads 1e-3 away must not, and carry the verdict of their side.
 
-mod common;
+use crate::common;
 
 use steadfast::analysis::{analyze_static, Boundary, StaticOptions, StaticReport};
 use steadfast::contact::{ContactProblem, ContactSet, FrictionModel};

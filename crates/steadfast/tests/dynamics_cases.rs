@@ -2,9 +2,7 @@
 //! the evidence for the errata about Case 5's printed data.
 #![allow(clippy::needless_range_loop)] // index loops read like the matrix algebra
 
-mod dynamics_support;
-
-use dynamics_support::{case2, case3, case4, case5, close, world_bodies, D};
+use crate::dynamics_support::{case2, case3, case4, case5, close, world_bodies, D};
 use steadfast::dynamics::{
     BodySystemChain, BodySystemChainSpec, Discretisation, JointState, Quintic, TimeGrid, Trajectory,
 };

@@ -1,9 +1,7 @@
 //! Bad input is an error naming the field, never a panic.
 #![allow(clippy::needless_range_loop)] // index loops read like the matrix algebra
 
-mod dynamics_support;
-
-use dynamics_support::case2;
+use crate::dynamics_support::case2;
 use steadfast::dynamics::{
     BodySystemChain, Discretisation, Interpolation, JointState, Quintic, SampledTrajectory,
     TimeGrid, Trajectory,

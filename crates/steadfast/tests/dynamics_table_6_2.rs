@@ -2,11 +2,9 @@
 //! before it (§6.5, Case 2), θ_2(t), and the intermediate quantities of §6.5.
 #![allow(clippy::needless_range_loop)] // index loops read like the matrix algebra
 
-mod dynamics_support;
-
 use std::f64::consts::PI;
 
-use dynamics_support::{case2, close, D};
+use crate::dynamics_support::{case2, close, D};
 use steadfast::dynamics::{BodySystemChain, Trajectory};
 use steadfast::icubes::{cube_inertia, sub_link_inertia, RigidBody, SUB_LINK_DIMS, SUB_LINK_MASS};
 

@@ -3,7 +3,7 @@
 //! clarabel, on random instances with O near and far from the contacts,
 //! loads over 10⁻¹²…10¹², and loads placed in the tolerance band of a face.
 
-mod common;
+use crate::common;
 
 use rand::Rng;
 use steadfast::fast::{query_many, stable_many, BatchQuery, RepeatedChecker};

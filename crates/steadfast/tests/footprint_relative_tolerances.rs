@@ -4,7 +4,7 @@
 //! witness re-check answer the same at the origin and at 1e8 m, about any
 //! reference point, for loads with tiny components.
 
-mod motion_support;
+use crate::motion_support;
 
 use steadfast::analysis::StaticOptions;
 use steadfast::contact::FrictionModel;

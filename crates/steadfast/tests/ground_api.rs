@@ -1,9 +1,7 @@
 //! The public read-only view of the ground problem of §4.1 and of a chart of
 //! V_N (eq. 4.24): the accessors agree with the equations they name.
 
-mod common;
-
-use common::case1;
+use crate::common::case1;
 use steadfast::contact::FrictionModel;
 use steadfast::ground::valid_normal_forces::vertices;
 use steadfast::ground::{Chart, GroundProblem};

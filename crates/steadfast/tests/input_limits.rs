@@ -1,5 +1,5 @@
 //! The limits of `steadfast::limits`, each checked where the input is
-//! validated and reported as an error naming the field (issue 9).
+//! validated and reported as an error naming the field.
 
 use steadfast::dynamics::{Discretisation, Interpolation, SampledTrajectory, TimeGrid};
 use steadfast::limits::{

@@ -1,4 +1,4 @@
-//! Large contact sets (issue 9): the hull reduction of coplanar contacts
+//! Large contact sets: the hull reduction of coplanar contacts
 //! with one frame and one μ checked against the full problem on random
 //! instances, and guaranteed stability by facet LPs on grids of 1024 and
 //! 10 000 contacts. Speed is measured in `steadfast bench --suite large`,

@@ -1,8 +1,8 @@
 //! Bad motion input: every error names its field; nothing panics.
 
-mod motion_support;
+use crate::motion_support;
 
-use motion_support::{scenario, text};
+use crate::motion_support::{scenario, text};
 use steadfast::motion::{ContactsSpec, MotionScenario};
 
 fn field_of(sc: &MotionScenario) -> String {

@@ -2,9 +2,7 @@
 //! on a bare class function and through a synthetic assessor on a real
 //! motion; an undecided instant is never classed stable.
 
-mod motion_support;
-
-use motion_support::scenario;
+use crate::motion_support::scenario;
 use steadfast::contact::ContactProblem;
 use steadfast::motion::{
     class_intervals, AnalysisOptions, Assessment, InstantAssessor, InstantClass,

@@ -2,9 +2,7 @@
 //! assessor): Cases 2, 4 and 5 are 100 % stable at every step, Case 3 is
 //! unstable until its refined boundary and 100 % stable after.
 
-mod motion_support;
-
-use motion_support::{scenario, text};
+use crate::motion_support::{scenario, text};
 use steadfast::motion::{AnalysisOptions, Complete, InstantClass, MotionScenario};
 
 fn classes(sc: &MotionScenario, h: f64) -> Vec<(f64, f64, InstantClass)> {

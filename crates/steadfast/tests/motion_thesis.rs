@@ -3,9 +3,7 @@
 //! boundary just before t = 6 s (thesis: "unstable during 0 < t < 6 s"),
 //! Cases 2, 4 and 5 are potentially stable throughout.
 
-mod motion_support;
-
-use motion_support::{scenario, CASES};
+use crate::motion_support::{scenario, CASES};
 use steadfast::motion::{AnalysisOptions, ContactsSpec, InstantClass, PotentialOnly};
 use steadfast::potential_stability;
 

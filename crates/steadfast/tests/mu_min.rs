@@ -1,9 +1,7 @@
 //! μ_min (Fig. 4.11) to 1e-9: closed forms, and bisection with an
 //! independent simplex solver (to its feasibility tolerance).
 
-mod common;
-
-use common::{microlp_solve, random_instance, rng};
+use crate::common::{microlp_solve, random_instance, rng};
 use steadfast::contact::{ContactProblem, ContactSet, FrictionModel};
 use steadfast::stability::{mu_min, MuMin};
 use steadfast::GroundReaction;

@@ -1,8 +1,6 @@
 //! Percentage stability of thesis Case 1 (§6.3, Table 6.1, Fig. 6.3).
 
-mod common;
-
-use common::{case1, D};
+use crate::common::{case1, D};
 
 use steadfast::contact::FrictionModel;
 use steadfast::stability::percentage::Measure;

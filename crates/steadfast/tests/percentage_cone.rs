@@ -1,9 +1,7 @@
 //! The exact cone's certified PS interval (n_z ≤ 2), and the honest
 //! reporting of zero-volume S and degenerate V_N.
 
-mod common;
-
-use common::{case1, D};
+use crate::common::{case1, D};
 
 use steadfast::contact::{ContactProblem, ContactSet, FrictionModel};
 use steadfast::loads::GroundReaction;

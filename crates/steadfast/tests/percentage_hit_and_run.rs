@@ -2,9 +2,7 @@
 //! the exact PS, its batch-means interval covers it, it is reproducible,
 //! and it answers where rejection sampling gives up.
 
-mod common;
-
-use common::case1;
+use crate::common::case1;
 use steadfast::bench_instance::standard;
 use steadfast::contact::FrictionModel;
 use steadfast::stability::{

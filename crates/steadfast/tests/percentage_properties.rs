@@ -2,9 +2,7 @@
 //! (eq. 4.24), convergence of grid and Monte Carlo to the exact value, the
 //! zonotope test against an independent LP, guaranteed ⟺ PS = 100 %.
 
-mod common;
-
-use common::case1;
+use crate::common::case1;
 
 use microlp::{ComparisonOp, OptimizationDirection, Problem};
 use proptest::prelude::*;

@@ -1,6 +1,6 @@
 //! The planner against brute force, the detour forced by stability, the
 //! lattice rotation against the dynamics' forward kinematics, limits and
-//! bad input (issue 16).
+//! bad input.
 
 use std::cmp::Reverse;
 use std::collections::{BinaryHeap, HashMap};

@@ -6,9 +6,7 @@
 //! own (microlp) on random supports whose loads are held by construction
 //! or pushed off by a moment about the support or by too much friction.
 
-mod common;
-
-use common::{microlp_solve, rng};
+use crate::common::{microlp_solve, rng};
 use rand::Rng;
 use steadfast::contact::{Contact, ContactProblem, ContactSet, FrictionModel};
 use steadfast::fast::potential_stability_fast;

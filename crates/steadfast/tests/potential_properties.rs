@@ -2,9 +2,7 @@
 //! monotone in μ, inner ⇒ exact ⇒ outer, invariant under rigid motions and
 //! permutations of the contacts.
 
-mod common;
-
-use common::{all_models, apply, microlp_solve, random_instance, rng, rotation};
+use crate::common::{all_models, apply, microlp_solve, random_instance, rng, rotation};
 use proptest::prelude::*;
 use steadfast::contact::{Contact, ContactProblem, ContactSet, FrictionModel};
 use steadfast::stability::potential::check_witness;

@@ -7,10 +7,9 @@
 //! Verdicts come from the fast path (its evidence re-checked; clarabel
 //! answers where it cannot), and a subset is checked against clarabel alone.
 
-mod common;
-mod motion_support;
+use crate::motion_support;
 
-use common::{apply, rng, rotation};
+use crate::common::{apply, rng, rotation};
 use rand::rngs::StdRng;
 use rand::Rng;
 use steadfast::contact::{Contact, ContactProblem, ContactSet, FrictionModel};

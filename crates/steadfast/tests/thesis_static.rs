@@ -1,8 +1,6 @@
 //! Thesis chapter 4 and Cases 1 and 6 (§6.3, §6.6) as acceptance tests.
 
-mod common;
-
-use common::{case1, D};
+use crate::common::{case1, D};
 
 use steadfast::contact::{Contact, ContactProblem, ContactSet, FrictionModel};
 use steadfast::loads::{GroundReaction, Loads, PointForce};

@@ -6,18 +6,15 @@
 //! `STEADFAST_WRITE_URDF=1`).
 #![cfg(feature = "urdf")]
 
-mod motion_support;
-mod urdf_support;
-
 use std::collections::BTreeMap;
 use std::fmt::Write;
 use std::path::PathBuf;
 
-use motion_support::{scenario, CASES};
+use crate::motion_support::{scenario, CASES};
+use crate::urdf_support::chain_urdf;
 use steadfast::dynamics::TrajectorySpec;
 use steadfast::motion::{AnalysisOptions, MotionScenario, PotentialOnly};
 use steadfast::urdf::{UrdfContactsSpec, UrdfMotionScenario, UrdfRobotSpec};
-use urdf_support::chain_urdf;
 
 fn stem(name: &str) -> &str {
     name.split('-').next().unwrap()

@@ -10,10 +10,9 @@
 //! - a non-finite number anywhere in a scenario file is an error or an
 //!   unknown, never a verdict of stable.
 
-mod common;
-mod motion_support;
+use crate::motion_support;
 
-use common::{apply, random_instance, rng, rotation};
+use crate::common::{apply, random_instance, rng, rotation};
 use rand::rngs::StdRng;
 use rand::Rng;
 use steadfast::contact::FrictionModel;

@@ -1,4 +1,4 @@
-//! How much margin a plan has (issue 16): the smallest μ and the shortest
+//! How much margin a plan has: the smallest μ and the shortest
 //! move duration T per 90° at which every rotation of the plan stays
 //! executable, each found by bisection over re-certifying the plan's own
 //! motion scenarios (the moves are kept; only μ or T changes).

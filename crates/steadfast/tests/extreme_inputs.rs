@@ -1,8 +1,8 @@
-//! Issue 9, "Wrong answers seen" 1–5: each reproduction as a regression
+//! Wrong answers once seen at the edges of the input range, each as a regression
 //! test. Tiny μ, far frames, a translated motion, numbers beyond f64's
 //! reach, and a zero load with a torque.
 
-mod motion_support;
+use crate::motion_support;
 
 use steadfast::contact::{ContactProblem, FrictionModel};
 use steadfast::fast::potential_stability_fast;
