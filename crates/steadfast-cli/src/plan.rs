@@ -1,5 +1,5 @@
 //! `plan`: a reconfiguration plan for an I-Cubes group whose every move is
-//! a motion certified executable (issue 16; the `steadfast-plan` crate).
+//! a motion certified executable (the `steadfast-plan` crate).
 
 use std::fmt::Write;
 use std::path::Path;
