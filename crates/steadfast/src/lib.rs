@@ -66,7 +66,9 @@ pub mod bench_instance;
 pub mod contact;
 pub mod dynamics;
 pub mod error;
-pub mod fast;
+/// The fast potential-stability checkers, at their short path
+/// ([`stability::potential::fast`]).
+pub use stability::potential::fast;
 pub mod ground;
 pub mod icubes;
 pub mod limits;

@@ -1,11 +1,14 @@
 //! Dynamics of the I-Cubes (thesis chapter 5): D-H frames, the passive and
 //! active body systems, the recursive Newton–Euler ground loads, the joint
-//! motion (quintic or sampled) and its time discretisation.
+//! motion (quintic or sampled) and its time discretisation; with feature
+//! `urdf`, the same Newton–Euler recursion over a kinematic tree.
 
 pub mod body_poses;
 pub mod body_system_chain;
 pub mod denavit_hartenberg;
 pub mod discretisation;
+#[cfg(feature = "urdf")]
+pub mod kinematic_tree;
 pub mod trajectory;
 
 pub use body_poses::{BodyPose, BodySystemId};

@@ -6,7 +6,6 @@ pub(crate) mod cone_stable_set;
 pub(crate) mod containing_triangles;
 pub(crate) mod lowest_vertex;
 pub(crate) mod membership;
-pub(crate) mod polytope_volume;
 pub mod problem;
 pub(crate) mod sampling;
 pub mod stable_set;

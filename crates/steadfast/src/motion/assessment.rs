@@ -11,7 +11,7 @@ use crate::error::{MAX_FORCE, MAX_MOMENT};
 use crate::loads::GroundReaction;
 use std::cell::RefCell;
 
-use crate::fast::{EdgeSimplex, RepeatedChecker};
+use crate::stability::potential::fast::{EdgeSimplex, RepeatedChecker};
 use crate::stability::{guaranteed_stability, percentage_stability, PercentageOptions, Verdict};
 
 thread_local! {

@@ -21,7 +21,7 @@ pub enum RobotDynamics {
     BodySystems(BodySystemChain),
     /// A kinematic tree (a URDF robot).
     #[cfg(feature = "urdf")]
-    Tree(crate::urdf::KinematicTree),
+    Tree(crate::dynamics::kinematic_tree::KinematicTree),
 }
 
 impl RobotDynamics {
@@ -51,7 +51,7 @@ pub enum MotionWorkspace {
     BodySystems(NewtonEulerWorkspace),
     /// For [`RobotDynamics::Tree`].
     #[cfg(feature = "urdf")]
-    Tree(crate::urdf::TreeWorkspace),
+    Tree(crate::dynamics::kinematic_tree::TreeWorkspace),
 }
 
 impl MotionWorkspace {

@@ -1,7 +1,6 @@
 //! Stability of a body on its contacts: potential (§4.1–4.3), percentage
 //! and guaranteed (§4.3), μ_min (Fig. 4.11) and the robustness margin.
 
-pub(crate) mod evidence;
 pub mod guaranteed;
 pub mod margin;
 pub mod mu_min;

@@ -21,10 +21,10 @@ use crate::contact::constraints::wrench_block;
 use crate::contact::generating::generating_contacts;
 use crate::contact::ContactProblem;
 use crate::error::MAX_MU;
-use crate::fast::EdgeSimplex;
 use crate::loads::GroundReaction;
 use crate::numerics::conic::Conic;
 use crate::numerics::vec3::{cross, dot};
+use crate::stability::potential::fast::EdgeSimplex;
 use crate::stability::potential::Verdict;
 
 /// The answer of [`mu_min`].

@@ -6,18 +6,22 @@
 //! contacts from the base link's collision geometry (§5.6), and the same
 //! motion analysis of Fig. 6.1 ([`crate::motion`]).
 //!
+//! The tree's Newton–Euler dynamics live with the chain's in
+//! [`crate::dynamics::kinematic_tree`], below the motion analysis; this folder
+//! is the URDF format (parsing, contacts from collision shapes, the URDF
+//! motion scenario), above it.
+//!
 //! The library reads no files: [`UrdfMotionScenario::build`] takes the URDF
 //! text.
 
 pub mod ground_contacts;
-pub mod kinematic_tree;
 pub mod parse;
 pub mod scenario;
 
-pub use ground_contacts::{ground_contacts, CIRCLE_VERTICES};
-pub use kinematic_tree::{
+pub use crate::dynamics::kinematic_tree::{
     rpy_rotation, JointKind, KinematicTree, TreeJoint, TreeLink, TreeWorkspace,
 };
+pub use ground_contacts::{ground_contacts, CIRCLE_VERTICES};
 pub use parse::{line_of, CollisionShape, Shape, UrdfRobot, MAX_LINKS, MAX_URDF_BYTES};
 pub use scenario::{
     UrdfContactsSpec, UrdfMotionScenario, UrdfRobotSpec, DEFAULT_CONTACT_TOLERANCE,

@@ -14,9 +14,9 @@ use std::collections::HashMap;
 
 use nalgebra::{Matrix3, Vector3};
 
+use crate::dynamics::kinematic_tree::{rpy_rotation, JointKind, TreeJoint, TreeLink};
 use crate::error::{bounded, bounded3, Error, Result, MAX_INERTIA, MAX_LENGTH, MAX_MASS};
 use crate::icubes::body::inertia_tensor;
-use crate::urdf::kinematic_tree::{rpy_rotation, JointKind, TreeJoint, TreeLink};
 
 /// Most links (and so joints) a URDF robot may have, checked before the
 /// tree is built.

@@ -12,12 +12,12 @@ use serde::ser::Serializer;
 use serde::{Deserialize, Serialize};
 
 use crate::contact::{Contact, ContactSet, FrictionModel};
+use crate::dynamics::kinematic_tree::{rpy_rotation, KinematicTree};
 use crate::dynamics::{Discretisation, TimeGrid, Trajectory, TrajectorySpec, THESIS_GRAVITY};
 use crate::error::{bounded, bounded3, finite, finite3, Error, Result, MAX_GRAVITY, MAX_LENGTH};
 use crate::motion::scenario::keyword_or_contacts;
 use crate::motion::{DiscretisationSpec, MotionModel, RobotDynamics};
 use crate::urdf::ground_contacts::ground_contacts;
-use crate::urdf::kinematic_tree::{rpy_rotation, KinematicTree};
 use crate::urdf::parse::{line_of, UrdfRobot};
 
 /// Default height tolerance of the ground contacts from geometry, m.

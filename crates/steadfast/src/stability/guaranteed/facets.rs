@@ -30,7 +30,7 @@
 //! member's by that much, far inside the 1e-9 tolerance of the test.
 //! Memory is O(n_c·k); candidates are processed in bounded chunks.
 
-use super::{Counterexample, Guaranteed, GuaranteedMethod};
+use super::outcome::{Counterexample, Guaranteed, GuaranteedMethod};
 use crate::contact::friction::ConeBracket;
 use crate::contact::FrictionModel;
 use crate::ground::lowest_vertex::{LowestVertex, Start};

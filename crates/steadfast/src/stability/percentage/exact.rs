@@ -2,7 +2,7 @@
 //! 4.24): S's rows pulled back into the chart cut V_N. For n_z ≤ 3 the box
 //! is clipped (`polytope::volume`, which also gives the plot's polygons);
 //! for 4 ≤ n_z ≤ 7 the vertices of V_N and of S ∩ V_N are enumerated and
-//! triangulated (`polytope::polytope_volume`).
+//! triangulated (`polytope::polytope`).
 
 use super::cone::cone_exact;
 use super::degenerate::degenerate;
@@ -10,8 +10,8 @@ use super::plot::plot_vertices;
 use super::{Percentage, PercentageOptions, Plot};
 use crate::contact::{ContactProblem, FrictionModel};
 use crate::error::{Error, Result};
-use crate::ground::polytope_volume::{self, VolumeFailure, MAX_DIM};
 use crate::ground::valid_normal_forces::{best_dependent, Vertex};
+use crate::ground::volume::polytope::{self, VolumeFailure, MAX_DIM};
 use crate::ground::volume::{clip_all, Clipped, Halfspace};
 use crate::ground::{Chart, GroundProblem, StableSet};
 
@@ -74,9 +74,9 @@ fn polytope_volumes(
 ) -> std::result::Result<(f64, f64), VolumeFailure> {
     let side = g.b[0].max(0.0);
     let mut hs = chart.vn_halfspaces();
-    let vn = polytope_volume::volume(chart.dim(), side, &hs)?;
+    let vn = polytope::volume(chart.dim(), side, &hs)?;
     hs.extend(s_halfspaces(chart, s));
-    let vs = polytope_volume::volume(chart.dim(), side, &hs)?;
+    let vs = polytope::volume(chart.dim(), side, &hs)?;
     Ok((vn, vs))
 }
 
@@ -107,7 +107,7 @@ fn failure(nz: usize, e: VolumeFailure) -> Error {
             ),
             VolumeFailure::TooManyVertices => format!(
                 "S ∩ V_N has more than {} vertices (n_z = {nz}): use the Monte Carlo method (`monte-carlo`)",
-                polytope_volume::MAX_VERTICES
+                polytope::MAX_VERTICES
             ),
         },
     )

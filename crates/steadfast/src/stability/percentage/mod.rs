@@ -11,8 +11,8 @@ use serde::Serialize;
 use crate::contact::{ContactProblem, FrictionModel};
 use crate::error::{Error, Result};
 use crate::ground::membership::Membership;
-use crate::ground::polytope_volume;
 use crate::ground::valid_normal_forces::vertices;
+use crate::ground::volume::polytope;
 use crate::ground::{Chart, GroundProblem};
 use crate::loads::GroundReaction;
 use crate::stability::potential::potential_stability;
@@ -341,9 +341,7 @@ pub(crate) fn percentage_stability_tuned(
     }
     let model = problem.model();
     let method = match &options.method {
-        Method::Auto
-            if nz <= 3 || (model != FrictionModel::Cone && nz <= polytope_volume::MAX_DIM) =>
-        {
+        Method::Auto if nz <= 3 || (model != FrictionModel::Cone && nz <= polytope::MAX_DIM) => {
             Method::Exact
         }
         Method::Auto => Method::MonteCarlo {

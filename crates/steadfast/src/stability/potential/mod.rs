@@ -7,17 +7,20 @@
 //! solver failure, or evidence that does not survive the re-check, is
 //! "unknown", never a verdict.
 
+pub(crate) mod evidence;
+pub mod fast;
+
 use crate::contact::constraints::wrench_block;
 use crate::contact::generating::generating_contacts;
 use crate::contact::{ContactProblem, FrictionModel};
 use crate::loads::GroundReaction;
 use crate::numerics::conic::Conic;
 
-pub use super::evidence::{
+pub use evidence::{
     check_certificate, check_witness, friction_violation, load_scale, Certificate, RawOutcome,
     Verdict, TOLERANCE,
 };
-pub(crate) use super::evidence::{scale_with_lever, verify};
+pub(crate) use evidence::{scale_with_lever, verify};
 
 /// A general solver of the potential-stability problem. Its answers are
 /// re-checked in plain arithmetic before a verdict is returned (see

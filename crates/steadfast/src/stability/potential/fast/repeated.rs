@@ -10,7 +10,7 @@ use crate::stability::Verdict;
 use super::faces::{FaceMatrix, FaceMatrixError};
 use super::simplex::{EdgeSimplex, FastAnswer};
 use crate::contact::generating::generating_contacts;
-use crate::stability::evidence::{self as recheck, ModelCache};
+use crate::stability::potential::evidence::{self as recheck, ModelCache};
 
 /// The fast boolean answer for one load.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -206,7 +206,8 @@ impl FaceMatrix {
 
     /// [`FaceMatrix::face_beyond`] for a positive `top`.
     fn face_beyond_tolerance(&self, rc: &GroundReaction, w: &[f64; 6], top: f64) -> Option<usize> {
-        let limit = TOLERANCE * crate::stability::evidence::scale_with_lever(rc, self.lever);
+        let limit =
+            TOLERANCE * crate::stability::potential::evidence::scale_with_lever(rc, self.lever);
         if top <= limit {
             return None;
         }

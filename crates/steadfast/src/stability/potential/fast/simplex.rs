@@ -20,7 +20,7 @@ use crate::numerics::vec3::{cross, dot};
 use crate::stability::potential::{Certificate, PotentialSolver, RawOutcome};
 use crate::stability::{potential_stability, Verdict};
 
-use crate::stability::evidence::{self as recheck, ModelCache};
+use crate::stability::potential::evidence::{self as recheck, ModelCache};
 
 const ROWS: usize = 6;
 /// Phase-1 objective (in units of the load's scale) below which the basis
