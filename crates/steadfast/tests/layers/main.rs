@@ -71,10 +71,6 @@ const KNOWN_CIRCLES: &[(&str, &[&str])] = &[
             "stability/percentage/plot.rs",
         ],
     ),
-    (
-        "steadfast",
-        &["stability/guaranteed.rs", "stability/guaranteed/facets.rs"],
-    ),
 ];
 
 fn sources(dir: &Path, base: &Path, out: &mut BTreeMap<String, String>) {

@@ -1,8 +1,8 @@
 //! PS as an exact ratio of volumes, eq. (4.23), in a chart of V_N (eq.
 //! 4.24): S's rows pulled back into the chart cut V_N. For n_z ≤ 3 the box
-//! is clipped (`polytope::volume`, which also gives the plot's polygons);
+//! is clipped (`ground::volume::clip`, which also gives the plot's polygons);
 //! for 4 ≤ n_z ≤ 7 the vertices of V_N and of S ∩ V_N are enumerated and
-//! triangulated (`polytope::polytope`).
+//! triangulated (`ground::volume::polytope`).
 
 use super::cone::cone_exact;
 use super::degenerate::degenerate;
