@@ -44,7 +44,8 @@ const ROOMS: &[&[&str]] = &[
 ];
 
 /// Circles that work in progress is breaking: the planner's dispatcher
-/// (moving to its own crate), the CLI's HTML helpers and its input reader.
+/// (the planner moving to its own crate), the CLI's HTML helpers
+/// (`report.rs` ↔ `view.rs`) and the CLI's failure type ↔ its input reader.
 /// The test asserts each is still there, so it fails the day one
 /// disappears: then delete its line. Each is (crate folder, its files).
 const KNOWN_CIRCLES: &[(&str, &[&str])] = &[
@@ -59,18 +60,6 @@ const KNOWN_CIRCLES: &[(&str, &[&str])] = &[
     ),
     ("steadfast-cli", &["report.rs", "view.rs", "view/scene.rs"]),
     ("steadfast-cli", &["input.rs", "lib.rs"]),
-    (
-        "steadfast",
-        &[
-            "stability/percentage/cone.rs",
-            "stability/percentage/degenerate.rs",
-            "stability/percentage/exact.rs",
-            "stability/percentage/grid.rs",
-            "stability/percentage/mod.rs",
-            "stability/percentage/monte_carlo.rs",
-            "stability/percentage/plot.rs",
-        ],
-    ),
 ];
 
 fn sources(dir: &Path, base: &Path, out: &mut BTreeMap<String, String>) {

@@ -3,38 +3,16 @@
 //! S's boundary located by SOCPs (`polytope::cone_stable_set`), for larger
 //! n_z from the bracketing pyramids' exact volumes.
 
-use serde::Serialize;
-
+use super::chart::{plot_vertices, volumes};
 use super::degenerate::degenerate;
-use super::exact::volumes;
-use super::plot::plot_vertices;
-use super::{Percentage, PercentageOptions, Plot};
+use super::options::PercentageOptions;
+use super::outcome::{ConeInterval, Percentage, Plot};
 use crate::contact::friction::ConeBracket;
 use crate::contact::FrictionModel;
 use crate::ground::cone_stable_set::cone_bracket;
 use crate::ground::valid_normal_forces::Vertex;
 use crate::ground::volume::{clip_all, Clipped};
 use crate::ground::{Chart, GroundProblem, StableSet};
-
-/// The certified PS interval under the exact cone for n_z ≤ 2 (see
-/// `polytope::cone_stable_set`): its lower end is the measure of the hull of
-/// points proven in S by friction forces re-checked in plain arithmetic, its
-/// upper end that of V_N cut by halfspaces h_F(a) ≥ |a·w_t|, each valid for
-/// S by the cone's support function.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct ConeInterval {
-    /// Width of the interval reached, PS points (≤ `cone_width` unless
-    /// `cone_max_solves` ran out).
-    pub width: f64,
-    /// Whether `cone_width` was reached.
-    pub converged: bool,
-    /// Certified points of S on the inner hull.
-    pub inner_points: usize,
-    /// Halfspaces bounding S from outside.
-    pub cuts: usize,
-    /// SOCPs solved.
-    pub solves: usize,
-}
 
 /// The cone for n_z ≤ 2: S's boundary located by gauge SOCPs until the
 /// certified interval is `cone_width` wide.

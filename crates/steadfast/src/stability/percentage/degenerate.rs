@@ -1,7 +1,7 @@
 //! Degenerate V_N (§4.3): a single point, or non-empty with zero volume,
 //! where PS is decided from V_N's vertices since S is convex.
 
-use super::{Measure, Percentage};
+use super::outcome::{Measure, Percentage};
 use crate::contact::FrictionModel;
 use crate::ground::membership::Membership;
 use crate::ground::valid_normal_forces::{for_each_vertex, Vertex};
@@ -67,7 +67,7 @@ pub(super) fn degenerate(
     let unknown = ins
         .iter()
         .any(Option::is_none)
-        .then(|| super::UNDECIDED_CONE.to_string());
+        .then(|| super::outcome::UNDECIDED_CONE.to_string());
     let value = all.then_some(100.0);
     Percentage {
         value,

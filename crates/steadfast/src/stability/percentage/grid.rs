@@ -1,51 +1,12 @@
 //! The thesis' grid search (§4.3, Case 1; Table 6.1): grid points k·h_s in
 //! the independent F_z's of a chart, counted in V_N and in S.
 
-use serde::Serialize;
-
-use super::Percentage;
+use super::outcome::{Grid, GridPoint, Percentage};
 use crate::error::{Error, Result};
 use crate::ground::membership::Membership;
 use crate::ground::tangential::tangential_witness;
 use crate::ground::valid_normal_forces::for_each_vertex;
 use crate::ground::{Chart, GroundProblem};
-
-/// One grid point of the thesis' search (a row of Table 6.1).
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct GridPoint {
-    /// The independent F_z's, N.
-    pub coordinates: Vec<f64>,
-    /// All F_z1 … F_zn, N.
-    pub normal_forces: Vec<f64>,
-    /// Whether the point is proven to lie in S (false also for an
-    /// undecided point, counted in [`Grid::undecided`]).
-    pub stable: bool,
-    /// Witness friction forces (F_xi, F_yi) in the plane frame, N, for
-    /// stable points (when the grid has at most 10⁴ points).
-    pub tangential: Option<Vec<[f64; 2]>>,
-}
-
-/// The thesis' grid search.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Grid {
-    /// h_s, N.
-    pub hs: f64,
-    /// Grid points in V_N.
-    pub points: usize,
-    /// Of which stable.
-    pub stable: usize,
-    /// Of which undecided (the cone only: between the bracketing pyramids,
-    /// with neither a re-checked witness nor a separating direction); PS is
-    /// then unknown, bracketed by `stable` and `stable + undecided`.
-    #[serde(skip_serializing_if = "is_zero")]
-    pub undecided: usize,
-    /// Every grid point in V_N, in lexicographic order of the coordinates.
-    pub nodes: Vec<GridPoint>,
-}
-
-fn is_zero(n: &usize) -> bool {
-    *n == 0
-}
 
 /// The error of a grid coarser than V_N: `than` says what h_s exceeds,
 /// `limit` (N) is the largest h_s that passes.

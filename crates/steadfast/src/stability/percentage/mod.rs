@@ -6,8 +6,6 @@
 //! This module holds the options, the result types and the dispatch; each
 //! method lives in its own file.
 
-use serde::Serialize;
-
 use crate::contact::{ContactProblem, FrictionModel};
 use crate::error::{Error, Result};
 use crate::ground::membership::Membership;
@@ -17,256 +15,29 @@ use crate::ground::{Chart, GroundProblem};
 use crate::loads::GroundReaction;
 use crate::stability::potential::potential_stability;
 
+mod chart;
 mod cone;
 mod degenerate;
 mod exact;
 mod grid;
 mod monte_carlo;
+mod options;
+mod outcome;
 mod plot;
 mod wilson;
 
 use degenerate::Extent;
+use outcome::UNDECIDED_CONE;
 
-pub use cone::ConeInterval;
-pub use grid::{Grid, GridPoint};
-pub use monte_carlo::Samples;
-pub use plot::{segment, Plot, Segment};
-
-/// How PS is computed.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Method {
-    /// [`Method::Exact`] when n_z ≤ 3, and for the pyramid models when
-    /// n_z ≤ 7; else (or when the exact volume gives up on too many
-    /// vertices) [`Method::MonteCarlo`] with 10⁵ samples and seed 0.
-    Auto,
-    /// The thesis' search (§4.3, Case 1): grid points k·h_s in the
-    /// independent F_z's, counted in V_N and in S.
-    Grid {
-        /// h_s, N (the thesis prints metres; it is a force step).
-        hs: f64,
-        /// The independent contacts (0-based); `None` takes the thesis'
-        /// F_z4 … F_zn, solving F_z1, F_z2, F_z3.
-        independent: Option<Vec<usize>>,
-    },
-    /// The exact volume ratio (n_z ≤ 7: clipping for n_z ≤ 3, vertex
-    /// enumeration and triangulation beyond). For the cone a certified interval:
-    /// for n_z ≤ 2 from witnessed points of S (inner) and cuts of the cone's
-    /// support function (outer), refined to `cone_width`; for n_z = 3 from
-    /// the inscribed and circumscribed pyramids.
-    Exact,
-    /// Uniform samples of V_N (exact rejection sampling), with a 95 %
-    /// Wilson interval.
-    MonteCarlo {
-        /// Number of samples of V_N.
-        samples: u64,
-        /// Seed of the generator: equal seeds give equal results.
-        seed: u64,
-    },
-}
-
-/// The sampler of [`Method::MonteCarlo`].
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Sampling {
-    /// Rejection where a pilot keeps at least one box draw in 1000 (exactly
-    /// uniform, independent samples), hit-and-run elsewhere.
-    Auto,
-    /// Always rejection (fails with a typed error when V_N fills too little
-    /// of its bounding box).
-    Rejection,
-    /// Always coordinate hit-and-run (asymptotically uniform; the interval
-    /// from batch means).
-    HitAndRun,
-}
-
-/// Options of [`percentage_stability`].
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct PercentageOptions {
-    /// The method.
-    pub method: Method,
-    /// Largest width (in PS points) of the cone's certified interval.
-    pub cone_width: f64,
-    /// Most pyramid faces tried while narrowing the cone's interval
-    /// (n_z = 3; for n_z ≤ 2 the cone's boundary is located directly).
-    pub max_faces: usize,
-    /// Most SOCPs spent locating the cone's S (n_z ≤ 2) before the interval
-    /// is returned wider than `cone_width`.
-    pub cone_max_solves: usize,
-    /// How Monte Carlo draws its samples of V_N.
-    pub sampling: Sampling,
-    /// Independent contacts of the chart used by `Exact` for its plot
-    /// coordinates (`None`: the thesis' choice); PS does not depend on it.
-    pub independent: Option<Vec<usize>>,
-}
-
-impl Default for PercentageOptions {
-    fn default() -> Self {
-        Self {
-            method: Method::Auto,
-            cone_width: 1e-6,
-            max_faces: crate::limits::MAX_FACES,
-            cone_max_solves: 20_000,
-            sampling: Sampling::Auto,
-            independent: None,
-        }
-    }
-}
-
-impl PercentageOptions {
-    /// Default options with the given method.
-    pub fn with_method(method: Method) -> Self {
-        Self {
-            method,
-            ..Self::default()
-        }
-    }
-}
+pub use options::{Method, PercentageOptions, Sampling};
+pub use outcome::{
+    ConeInterval, Grid, GridPoint, Measure, Percentage, PercentageMethod, Plot, Progress,
+    SamplerKind, Samples,
+};
+pub use plot::{segment, Segment};
 
 /// Monte Carlo samples of [`Method::Auto`].
 const AUTO_SAMPLES: u64 = 100_000;
-
-/// How a [`Percentage`] was obtained.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum PercentageMethod {
-    /// The exact volume ratio (pyramids, n_z ≤ 7).
-    Exact,
-    /// The cone's certified interval (n_z ≤ 7).
-    ExactBracket,
-    /// The thesis' grid search.
-    Grid,
-    /// Monte Carlo samples of V_N.
-    MonteCarlo,
-}
-
-impl PercentageMethod {
-    /// "exact", "exact_bracket", "grid" or "monte_carlo", as in JSON.
-    pub fn label(&self) -> &'static str {
-        match self {
-            PercentageMethod::Exact => "exact",
-            PercentageMethod::ExactBracket => "exact_bracket",
-            PercentageMethod::Grid => "grid",
-            PercentageMethod::MonteCarlo => "monte_carlo",
-        }
-    }
-
-    /// True for the exact methods (a volume ratio or a certified interval).
-    pub fn is_exact(&self) -> bool {
-        matches!(
-            self,
-            PercentageMethod::Exact | PercentageMethod::ExactBracket
-        )
-    }
-}
-
-impl std::fmt::Display for PercentageMethod {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.label())
-    }
-}
-
-/// The sampler a Monte Carlo [`Samples`] used.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum SamplerKind {
-    /// Rejection from a bounding box: exactly uniform, independent samples.
-    Rejection,
-    /// Coordinate hit-and-run: a Markov chain, asymptotically uniform.
-    HitAndRun,
-}
-
-impl SamplerKind {
-    /// "rejection" or "hit-and-run", as in JSON.
-    pub fn label(&self) -> &'static str {
-        match self {
-            SamplerKind::Rejection => "rejection",
-            SamplerKind::HitAndRun => "hit-and-run",
-        }
-    }
-}
-
-impl std::fmt::Display for SamplerKind {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.label())
-    }
-}
-
-/// Whether V_N has positive n_z-volume.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Measure {
-    /// V_N is full-dimensional: PS is a ratio of volumes.
-    Full,
-    /// V_N is empty: no normal forces ≥ 0 balance the load, the body tips;
-    /// PS = 0 and it is not potentially stable.
-    Empty,
-    /// V_N is a single point: PS is 100 or 0.
-    Point,
-    /// V_N is non-empty with zero volume: PS is 100 when all of V_N is
-    /// stable, 0 when none is, and undefined (`value: null`) otherwise —
-    /// a ratio of n_z-volumes is 0/0 there, and we do not substitute a
-    /// lower-dimensional measure the thesis never defines.
-    Degenerate,
-}
-
-/// Why a cone's PS on a zero-volume V_N is unknown.
-pub(super) const UNDECIDED_CONE: &str = "a point of V_N lies between the cone's bracketing pyramids, and the tangential SOCP gave neither a re-checked witness nor a re-checked separating direction";
-
-/// A contact index as people number it, 1 … n_c.
-pub(super) fn one_based_index<S: serde::Serializer>(
-    i: &usize,
-    s: S,
-) -> std::result::Result<S::Ok, S::Error> {
-    s.serialize_u64(*i as u64 + 1)
-}
-
-/// Contact indices as people number them, 1 … n_c.
-pub(super) fn one_based<S: serde::Serializer>(
-    v: &[usize],
-    s: S,
-) -> std::result::Result<S::Ok, S::Error> {
-    s.collect_seq(v.iter().map(|i| i + 1))
-}
-/// Percentage stability, eq. (4.23).
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Percentage {
-    /// PS in percent; `None` only for a degenerate V_N part stable, part not.
-    pub value: Option<f64>,
-    /// Exact, exact bracket (cone), grid or Monte Carlo.
-    pub method: PercentageMethod,
-    /// Cone: the certified interval (see [`Method::Exact`]); Monte Carlo: the
-    /// 95 % Wilson interval; exact pyramids: [PS, PS]; grid: none.
-    pub interval: Option<[f64; 2]>,
-    /// S ≠ ∅ (the body can stand; PS may still be 0).
-    pub potentially_stable: bool,
-    /// S ≠ ∅ with zero volume (exact methods): a face or a point of V_N, as
-    /// on a stability boundary. PS = 0 although the body can stand; a small
-    /// disturbance decides.
-    pub zero_volume_stable_set: bool,
-    /// Whether V_N is full-dimensional.
-    pub measure: Measure,
-    /// n_z = n_c − 3.
-    pub dimension: usize,
-    /// The friction model.
-    pub model: FrictionModel,
-    /// Cone with n_z = 3: the N of the bracketing pyramids.
-    pub faces: Option<usize>,
-    /// Cone with n_z ≤ 2: how its certified interval was obtained.
-    pub cone: Option<ConeInterval>,
-    /// Grid results.
-    pub grid: Option<Grid>,
-    /// Monte Carlo counts.
-    pub samples: Option<Samples>,
-    /// V_N and S for plotting when n_z = 2 (exact method).
-    pub plot: Option<Plot>,
-    /// Why PS could not be computed, when it could not: a computational
-    /// outcome (rejection sampling ran out of draws, no well-conditioned
-    /// chart to sample V_N in), not bad input. `value` and `interval` are
-    /// then `None`.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub unknown: Option<String>,
-}
 
 /// PS of the body on its contacts under `reaction` (thesis §4.3). Errors
 /// name the field: `contacts` (not on one plane, fewer than 4),
@@ -278,16 +49,6 @@ pub fn percentage_stability(
     options: &PercentageOptions,
 ) -> Result<Percentage> {
     percentage_stability_with_progress(problem, reaction, options, &mut |_| {})
-}
-
-/// How far a Monte Carlo run has got: `done` of `total` samples. The other
-/// methods report nothing.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Progress {
-    /// Samples drawn and tested so far.
-    pub done: u64,
-    /// Samples asked for.
-    pub total: u64,
 }
 
 /// [`percentage_stability`], telling `progress` every few thousand Monte

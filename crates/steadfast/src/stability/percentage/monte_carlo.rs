@@ -2,50 +2,13 @@
 //! a bounding box, or by coordinate hit-and-run where rejection accepts too
 //! little; 95 % intervals by Wilson's score or by batch means.
 
-use serde::Serialize;
-
+use super::options::Sampling;
+use super::outcome::{Percentage, Progress, SamplerKind, Samples};
 use super::wilson::{batch_means, wilson};
-use super::{one_based, Percentage, Progress, SamplerKind, Sampling};
 use crate::error::{Error, Result};
 use crate::ground::membership::{Decider, MAX_TABLE_ENTRIES};
 use crate::ground::sampling::{run_lanes, HitAndRun, Rng, Sampler};
 use crate::ground::GroundProblem;
-
-/// Monte Carlo counts.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Samples {
-    /// Samples of V_N.
-    pub samples: u64,
-    /// Of which stable.
-    pub stable: u64,
-    /// Box draws needed (rejections included); for hit-and-run, the moves
-    /// of the chain (burn-in included).
-    pub draws: u64,
-    /// Rejection (exactly uniform, independent samples) or hit-and-run (a
-    /// Markov chain, for n_z where rejection accepts under 1 draw in 1000;
-    /// the interval then comes from batch means).
-    pub sampler: SamplerKind,
-    /// The seed.
-    pub seed: u64,
-    /// Independent chains of hit-and-run (each on its own stream of the
-    /// seed, fixed by the request, not by the thread count); 1 for
-    /// rejection.
-    pub chains: u64,
-    /// The independent contacts of the sampling chart (0-based; serialised
-    /// 1-based, as contacts are numbered for people: P1 … Pn).
-    #[serde(serialize_with = "one_based")]
-    pub independent: Vec<usize>,
-    /// Samples whose membership in S stayed undecided (many contacts only:
-    /// the tangential LP found no re-checked witness and no row of S ruled
-    /// them out). They count as unstable for the interval's lower end and
-    /// as stable for its upper end; with any, PS is left unknown.
-    #[serde(skip_serializing_if = "is_zero")]
-    pub undecided: u64,
-}
-
-fn is_zero(n: &u64) -> bool {
-    *n == 0
-}
 
 /// From this many contacts on, Monte Carlo sets up in O(n_c) (see
 /// [`Sampler::new_large`]) instead of streaming V_N's O(n_c³) vertices.

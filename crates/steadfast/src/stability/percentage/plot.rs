@@ -3,8 +3,9 @@
 
 use serde::Serialize;
 
-use super::exact::{chart, volumes};
-use super::{one_based, one_based_index, PercentageOptions};
+use super::chart::{chart, volumes};
+use super::options::PercentageOptions;
+use super::outcome::one_based_index;
 use crate::contact::{ContactProblem, FrictionModel};
 use crate::error::Result;
 use crate::ground::cone_stable_set::cone_bracket;
@@ -12,28 +13,6 @@ use crate::ground::valid_normal_forces::vertices;
 use crate::ground::volume::{clip_all, Clipped};
 use crate::ground::{GroundProblem, StableSet};
 use crate::loads::GroundReaction;
-
-/// For plotting Fig. 6.3 (n_z = 2): V_N and S in the chart's coordinates, N.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Plot {
-    /// The independent contacts (axes), 0-based (serialised 1-based, as
-    /// contacts are numbered for people: P1 … Pn).
-    #[serde(serialize_with = "one_based")]
-    pub independent: Vec<usize>,
-    /// Vertices of V_N, counter-clockwise.
-    pub valid_normal_forces: Vec<[f64; 2]>,
-    /// Vertices of S, counter-clockwise (empty when S has no area).
-    pub stable_set: Vec<[f64; 2]>,
-}
-
-/// A clipped polygon's vertices in newtons (the chart works in units of the
-/// load).
-pub(super) fn plot_vertices(c: &Clipped, scale: f64) -> Vec<[f64; 2]> {
-    c.vertices()
-        .iter()
-        .map(|v| [v[0] * scale, v[1] * scale])
-        .collect()
-}
 
 /// For plotting Fig. 6.3 when n_z = 1: V_N and S as intervals of the one
 /// independent normal force, N (the companion of [`Plot`] for n_z = 2).
