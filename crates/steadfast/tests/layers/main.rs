@@ -6,6 +6,7 @@
 //! crate under `crates/` is checked for circles too.
 
 mod graph;
+mod parse;
 
 use std::collections::{BTreeMap, BTreeSet};
 use std::fs;
@@ -226,6 +227,21 @@ fn the_numerics_room_imports_nothing_from_the_crate_but_itself() {
             assert!(numerics.contains(&b), "{} uses {}", c.files[a], c.files[b]);
         }
     }
+}
+
+/// One concept per file, small enough to read: no file of the library
+/// (its unit tests included) is over 650 lines.
+#[test]
+fn no_library_file_is_over_650_lines() {
+    let src = crates_dir().join("steadfast/src");
+    let mut texts = BTreeMap::new();
+    sources(&src, &src, &mut texts);
+    let long: Vec<String> = texts
+        .iter()
+        .filter(|(_, t)| t.lines().count() > 650)
+        .map(|(f, t)| format!("{f}: {} lines", t.lines().count()))
+        .collect();
+    assert!(long.is_empty(), "split by concept: {long:#?}");
 }
 
 /// The parser, resolver, circle finder and room check on planted crates.
