@@ -8,7 +8,7 @@ use steadfast::bench_instance::standard;
 use steadfast::contact::FrictionModel;
 use steadfast::GroundReaction;
 
-use crate::tasks::{err, push, TaskRow};
+use crate::row::{err, push, TaskRow};
 use crate::timing::median_us;
 
 /// 10⁵ loads around the standard one, at n_c = 4, 64 and 256.

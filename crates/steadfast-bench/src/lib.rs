@@ -14,10 +14,12 @@ pub mod large;
 pub mod options;
 pub mod peers;
 pub mod potential;
+pub mod row;
 pub mod tasks;
 pub mod timing;
 
 pub use options::{check_flags, BenchFlags, BenchOptions, Mode, Suite, MAX_LIST, MAX_SAMPLES};
 pub use potential::{run, table, BenchRow};
-pub use tasks::{run_suite, task_table, TaskRow};
+pub use row::TaskRow;
+pub use tasks::{run_suite, task_table};
 pub use timing::{duration, median_us};

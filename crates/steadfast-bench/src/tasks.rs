@@ -3,7 +3,6 @@
 
 use std::hint::black_box;
 
-use serde::Serialize;
 use steadfast::bench_instance::standard;
 use steadfast::contact::FrictionModel;
 use steadfast::motion::{AnalysisOptions, Complete};
@@ -12,21 +11,8 @@ use steadfast::text::{parse_motion, parse_static, Format};
 use steadfast::GroundReaction;
 
 use crate::options::Suite;
+use crate::row::{err, push, TaskRow};
 use crate::timing::{duration, median_us};
-
-/// One timed task of the percentage, motion and batch suites.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct TaskRow {
-    /// `percentage`, `motion` or `batch`.
-    pub suite: &'static str,
-    /// What was timed.
-    pub task: String,
-    /// Median wall time of one run, µs.
-    pub median_us: f64,
-    /// For `batch`: checks per second.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub per_second: Option<f64>,
-}
 
 const CASE1: &str = include_str!("../../../scenarios/thesis/case1-torque.toml");
 const CASE3: &str = include_str!("../../../scenarios/thesis/case3-2c1l.toml");
@@ -40,27 +26,6 @@ pub fn run_suite(suite: Suite, samples: usize) -> Result<Vec<TaskRow>, String> {
         Suite::Motion => motion(samples),
         Suite::Batch => crate::batch::run(samples),
     }
-}
-
-/// Appends one row.
-pub(crate) fn push(
-    rows: &mut Vec<TaskRow>,
-    suite: &'static str,
-    task: &str,
-    median_us: f64,
-    per_second: Option<f64>,
-) {
-    rows.push(TaskRow {
-        suite,
-        task: task.to_string(),
-        median_us,
-        per_second,
-    });
-}
-
-/// A library error as the suites report it.
-pub(crate) fn err(e: steadfast::Error) -> String {
-    e.to_string()
 }
 
 /// Exact PS of thesis Case 1, guaranteed stability at n_c = 64, exact PS

@@ -5,6 +5,7 @@
 pub mod analyze;
 pub mod bench;
 pub mod check;
+mod failure;
 pub mod html;
 pub mod input;
 pub mod output;
@@ -16,29 +17,14 @@ pub mod report;
 pub mod simulate;
 pub mod view;
 
+pub use failure::Failure;
+
 /// Rendering the library's results: aligned tables and JSON ([`output`]),
 /// SVG figures ([`plot::svg`], pure: data in, text out) and the HTML report
 /// ([`report`]).
 pub mod render {
     pub use crate::output::{json, num, table, vec, Format};
     pub use crate::plot::svg;
-}
-
-/// Why a command failed: bad input (exit 2) or an internal failure (exit 1).
-pub enum Failure {
-    /// The user's input is wrong; the message names the field.
-    Input(String),
-    /// Something inside failed.
-    Internal(String),
-    /// Reading or writing a file or a stream failed (exit 1); the message
-    /// names the path.
-    Io(String),
-}
-
-impl From<steadfast::Error> for Failure {
-    fn from(e: steadfast::Error) -> Self {
-        Failure::Input(e.to_string())
-    }
 }
 
 /// A friction model from the command line: `pyramid:N`, `outer:N`, `cone`.

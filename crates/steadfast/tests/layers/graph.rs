@@ -5,7 +5,7 @@
 
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 
-use crate::parse::{parse, Parsed};
+use super::parse::{parse, Parsed};
 
 /// A crate's files (paths relative to `src`, e.g. `ground/problem.rs`) and
 /// their module paths, from the root's `mod` tree.
@@ -38,7 +38,7 @@ impl Crate {
             let parsed = parse(text);
             // A child of `a/b.rs` or `a/b/mod.rs` lives in `a/b/`; of the root, beside it.
             let dir = match file.rsplit_once('/') {
-                Some((d, f)) if f == "mod.rs" => format!("{d}/"),
+                Some((d, "mod.rs")) => format!("{d}/"),
                 _ if module.is_empty() => String::new(),
                 _ => format!("{}/", file.trim_end_matches(".rs")),
             };

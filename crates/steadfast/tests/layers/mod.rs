@@ -40,27 +40,7 @@ const ROOMS: &[&[&str]] = &[
     &["dynamics"],
     &["motion"],
     &["urdf"],
-    &["plan"],
     &["text"],
-];
-
-/// Circles that work in progress is breaking: the planner's dispatcher
-/// (the planner moving to its own crate), the CLI's HTML helpers
-/// (`report.rs` ↔ `view.rs`) and the CLI's failure type ↔ its input reader.
-/// The test asserts each is still there, so it fails the day one
-/// disappears: then delete its line. Each is (crate folder, its files).
-const KNOWN_CIRCLES: &[(&str, &[&str])] = &[
-    (
-        "steadfast",
-        &[
-            "plan/bidirectional.rs",
-            "plan/forward.rs",
-            "plan/margins.rs",
-            "plan/search.rs",
-        ],
-    ),
-    ("steadfast-cli", &["report.rs", "view.rs", "view/scene.rs"]),
-    ("steadfast-cli", &["input.rs", "lib.rs"]),
 ];
 
 fn sources(dir: &Path, base: &Path, out: &mut BTreeMap<String, String>) {
@@ -141,26 +121,11 @@ fn findings() -> Vec<(String, Vec<String>, String)> {
 
 #[test]
 fn no_files_import_one_another_in_a_circle() {
-    let found = findings();
-    let mut unexpected = Vec::new();
-    for (krate, files, walk) in &found {
-        let known = KNOWN_CIRCLES
-            .iter()
-            .any(|(k, fs)| k == krate && fs.iter().copied().eq(files.iter().map(String::as_str)));
-        if !known {
-            unexpected.push(format!("crates/{krate}/src: {walk} (of {files:?})"));
-        }
-    }
+    let unexpected: Vec<String> = findings()
+        .iter()
+        .map(|(krate, files, walk)| format!("crates/{krate}/src: {walk} (of {files:?})"))
+        .collect();
     assert!(unexpected.is_empty(), "import circles: {unexpected:#?}");
-    for (k, fs) in KNOWN_CIRCLES {
-        let still = found
-            .iter()
-            .any(|(kk, ff, _)| kk == k && fs.iter().copied().eq(ff.iter().map(String::as_str)));
-        assert!(
-            still,
-            "the known circle {fs:?} in crates/{k} is gone: delete it from KNOWN_CIRCLES"
-        );
-    }
 }
 
 /// The room of a module path (`a::b::c`), as (level, room).
