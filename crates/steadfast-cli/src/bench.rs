@@ -11,6 +11,7 @@ use steadfast::fast::{EdgeSimplex, FastAnswer, RepeatedChecker};
 use steadfast::potential_stability;
 
 pub mod large;
+pub mod static_suite;
 
 /// What is timed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, clap::ValueEnum)]
@@ -296,6 +297,9 @@ pub enum Suite {
     /// Thesis Case 3 at h = 1 ms (10 001 instants): potential, percentage
     /// and guaranteed stability at each, boundaries refined.
     Motion,
+    /// The full static analysis (potential, margin, μ_min, PS, guaranteed)
+    /// and each component at n_c = 4, 5 and 8.
+    Static,
     /// Batch throughput on every core: `check_many` (re-checked verdicts),
     /// `query_many` (face-matrix answers), `BatchQuery::stable_into` and
     /// `stable_many` (plain wrenches, f32 screen) and, at n_c = 4, the bare
@@ -313,7 +317,7 @@ pub enum Suite {
 /// One timed task of the percentage, motion and batch suites.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct TaskRow {
-    /// `percentage`, `motion` or `batch`.
+    /// `percentage`, `motion`, `static` or `batch`.
     pub suite: &'static str,
     /// What was timed.
     pub task: String,
@@ -410,6 +414,11 @@ pub fn run_suite(suite: Suite, samples: usize) -> Result<Vec<TaskRow>, String> {
                 t,
                 None,
             );
+        }
+        Suite::Static => {
+            for (task, t) in static_suite::run(samples)? {
+                push("static", &task, t, None);
+            }
         }
         Suite::Batch => {
             let loads: Vec<GroundReaction> = (0..100_000)

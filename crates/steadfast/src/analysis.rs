@@ -15,6 +15,7 @@ use serde::{Serialize, Serializer};
 
 use crate::contact::{ContactProblem, ContactSet, FrictionModel, Support};
 use crate::error::Result;
+use crate::fast::{EdgeSimplex, FastAnswer};
 use crate::loads::GroundReaction;
 use crate::scenario::Scenario;
 use crate::stability::potential::load_scale;
@@ -35,10 +36,14 @@ pub struct StaticOptions {
 
 /// The solver behind a potential-stability verdict.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
+#[serde(rename_all = "snake_case")]
 pub enum Solver {
+    /// The fast path ([`EdgeSimplex`]): a dense revised simplex on the
+    /// 6-row LP of eq. (4.7), its witness or Farkas certificate re-checked.
+    EdgeSimplex,
     /// The interior-point conic solver Clarabel (an LP for the pyramids, an
-    /// SOCP for the cone).
+    /// SOCP for the cone), which answers when the fast path's evidence does
+    /// not survive the re-check.
     Clarabel,
 }
 
@@ -46,6 +51,7 @@ impl Solver {
     /// The name printed for it: "clarabel".
     pub fn label(&self) -> &'static str {
         match self {
+            Solver::EdgeSimplex => "edge_simplex",
             Solver::Clarabel => "clarabel",
         }
     }
@@ -72,8 +78,33 @@ pub struct PotentialReport {
 }
 
 impl PotentialReport {
-    /// Potential stability of `reaction` on `problem` by the general solver.
+    /// Potential stability of `reaction` on `problem` by the fast path,
+    /// the general solver answering when its evidence fails the re-check.
     pub fn new(problem: &ContactProblem, reaction: &GroundReaction) -> Self {
+        let mut lp = EdgeSimplex::new();
+        let (verdict, solver) = match lp.check(problem, reaction) {
+            FastAnswer::Stable => (
+                Verdict::Stable {
+                    forces: lp.forces().to_vec(),
+                },
+                Solver::EdgeSimplex,
+            ),
+            FastAnswer::Unstable(certificate) => {
+                (Verdict::Unstable { certificate }, Solver::EdgeSimplex)
+            }
+            FastAnswer::Unknown(_) => (potential_stability(problem, reaction), Solver::Clarabel),
+        };
+        Self {
+            friction: problem.model(),
+            verdict,
+            solver,
+            tolerance: TOLERANCE,
+        }
+    }
+
+    /// Potential stability of `reaction` on `problem` by the general solver
+    /// alone.
+    pub fn general(problem: &ContactProblem, reaction: &GroundReaction) -> Self {
         Self {
             friction: problem.model(),
             verdict: potential_stability(problem, reaction),
@@ -353,7 +384,14 @@ pub fn analyze_static_with_progress(
             }
         }
     };
-    let potential = PotentialReport::new(problem, reaction);
+    let mut potential = PotentialReport::new(problem, reaction);
+    potential.verdict = reconcile(
+        potential.verdict,
+        percentage.percentage().map(|p| !p.potentially_stable),
+        percentage
+            .guaranteed()
+            .and_then(|g| g.unknown.is_none().then_some(g.verdict)),
+    );
     let margin = robustness_margin(problem, reaction, &potential.verdict);
     let boundary = Boundary::of(problem, reaction, &potential.verdict, &margin);
     let bounds = options.bounds.then(|| {
@@ -379,6 +417,34 @@ pub fn analyze_static_with_progress(
         percentage,
         bounds,
     })
+}
+
+/// The one rule by which an assessment's independent answers are made to
+/// agree (docs/reliability.md, "One assessor"): the potential verdict
+/// stands unless percentage stability found S empty while it says stable,
+/// or found S non-empty or a guarantee while it says unstable; then it is
+/// [`Verdict::Unknown`], never a side. `stable_set_empty` and `guaranteed`
+/// are `None` where they were not computed or are unknown.
+pub fn reconcile(
+    potential: Verdict,
+    stable_set_empty: Option<bool>,
+    guaranteed: Option<bool>,
+) -> Verdict {
+    let contradiction = match &potential {
+        Verdict::Unstable { .. } => stable_set_empty == Some(false) || guaranteed == Some(true),
+        Verdict::Stable { .. } => stable_set_empty == Some(true),
+        Verdict::Unknown { .. } => false,
+    };
+    if contradiction {
+        Verdict::Unknown {
+            reason: format!(
+                "the potential check ({}) and the percentage/guaranteed tests disagree",
+                potential.label()
+            ),
+        }
+    } else {
+        potential
+    }
 }
 
 impl Scenario {

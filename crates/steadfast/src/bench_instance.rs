@@ -61,3 +61,73 @@ pub fn standard_load() -> GroundReaction {
         moment: [0.01, 0.01, 0.05],
     }
 }
+
+/// One instance of the static-analysis benchmark: a contact problem and the
+/// ground reaction on it.
+#[derive(Clone, Debug)]
+pub struct StaticInstance {
+    /// Short name: the contact layout, n_c and the friction model.
+    pub name: String,
+    /// The contacts and friction model, O as documented per instance.
+    pub problem: ContactProblem,
+    /// F_R and M_O about the problem's origin.
+    pub reaction: GroundReaction,
+}
+
+/// The instances of the static-analysis benchmark (`steadfast bench
+/// static`, `cargo bench --bench static_analysis`):
+///
+/// - `square-4`: [`standard`] with n_c = 4 under [`standard_load`];
+/// - `case1-5`: thesis §6.3 Case 1 (scenarios/thesis/case1-torque.toml), the
+///   cube's four bottom corners and the face centre, O = P1, F_R = (0, 0,
+///   1) N, M_O = (0.03, −0.03, −0.01) N·m;
+/// - `grid-8`: a 2×4 grid of contacts 0.06 m apart (μ = 0.3, O at the
+///   first), under 5 N pushed by (0.4, 0.2) N at (0.08, 0.035, 0.05) m
+///   with a 0.02 N·m twist;
+///
+/// each with the inscribed pyramid of 4 faces, and `square-4` and `case1-5`
+/// again with the cone.
+pub fn static_instances() -> Result<Vec<StaticInstance>> {
+    let pyramid = FrictionModel::Pyramid { faces: 4 };
+    let case1 = |model| -> Result<ContactProblem> {
+        let pts = [
+            [0.0, 0.0, 0.0],
+            [0.0, 0.06, 0.0],
+            [0.06, 0.06, 0.0],
+            [0.06, 0.0, 0.0],
+            [0.03, 0.03, 0.0],
+        ];
+        ContactProblem::new(ContactSet::on_ground(&pts, 0.3)?, model).with_origin([0.0; 3])
+    };
+    let case1_load = GroundReaction {
+        force: [0.0, 0.0, 1.0],
+        moment: [0.03, -0.03, -0.01],
+    };
+    let grid = |model| -> Result<ContactProblem> {
+        let pts: Vec<[f64; 3]> = (0..2)
+            .flat_map(|iy| (0..4).map(move |ix| [0.06 * ix as f64, 0.06 * iy as f64, 0.0]))
+            .collect();
+        ContactProblem::new(ContactSet::on_ground(&pts, MU)?, model).with_origin([0.0; 3])
+    };
+    // M_O = p × F + (0, 0, 0.02) for F = (0.4, 0.2, 5) at p = (0.08, 0.035, 0.05).
+    let grid_load = GroundReaction {
+        force: [0.4, 0.2, 5.0],
+        moment: [0.165, -0.38, 0.022],
+    };
+    let inst = |name: &str, problem, reaction| StaticInstance {
+        name: name.to_string(),
+        problem,
+        reaction,
+    };
+    Ok(vec![
+        inst("square-4/pyramid:4", standard(4, pyramid)?, standard_load()),
+        inst("case1-5/pyramid:4", case1(pyramid)?, case1_load),
+        inst("grid-8/pyramid:4", grid(pyramid)?, grid_load),
+        inst(
+            "square-4/cone",
+            standard(4, FrictionModel::Cone)?,
+            standard_load(),
+        ),
+        inst("case1-5/cone", case1(FrictionModel::Cone)?, case1_load),
+    ])
+}

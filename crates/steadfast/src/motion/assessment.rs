@@ -5,7 +5,7 @@
 
 use serde::Serialize;
 
-use crate::analysis::percentage_applies;
+use crate::analysis::{percentage_applies, reconcile};
 use crate::contact::ContactProblem;
 use crate::error::{MAX_FORCE, MAX_MOMENT};
 use crate::loads::GroundReaction;
@@ -261,21 +261,7 @@ impl InstantAssessor for Complete {
             Ok(p) => (p.value, Some(!p.potentially_stable)),
             Err(_) => (None, None),
         };
-        let contradiction = match &potential {
-            Verdict::Unstable { .. } => stable_set_empty == Some(false) || guaranteed == Some(true),
-            Verdict::Stable { .. } => stable_set_empty == Some(true),
-            Verdict::Unknown { .. } => false,
-        };
-        let potential = if contradiction {
-            Verdict::Unknown {
-                reason: format!(
-                    "the potential check ({}) and the percentage/guaranteed tests disagree",
-                    potential.label()
-                ),
-            }
-        } else {
-            potential
-        };
+        let potential = reconcile(potential, stable_set_empty, guaranteed);
         Assessment {
             potential,
             percentage,

@@ -21,8 +21,10 @@
 use serde::Serialize;
 
 use crate::contact::constraints::wrench_block;
+use crate::contact::friction::{edge_force, wrench};
 use crate::contact::generating::generating_contacts;
 use crate::contact::ContactProblem;
+use crate::fast::FaceMatrix;
 use crate::loads::GroundReaction;
 use crate::numerics::conic::Conic;
 use crate::numerics::vec3::norm;
@@ -102,6 +104,21 @@ enum Side {
 }
 
 fn side_margin(problem: &ContactProblem, reaction: &GroundReaction, side: Side) -> Margin {
+    side_margin_by(problem, reaction, side, true)
+}
+
+/// The inner margin by the 64-corner LP alone (the tests' reference).
+#[cfg(test)]
+fn general_inside(problem: &ContactProblem, reaction: &GroundReaction) -> Margin {
+    side_margin_by(problem, reaction, Side::Inside, false)
+}
+
+fn side_margin_by(
+    problem: &ContactProblem,
+    reaction: &GroundReaction,
+    side: Side,
+    faces: bool,
+) -> Margin {
     let set = problem.contacts();
     let (c, l) = (set.centroid(), problem.lever());
     let w = reaction.about(problem.origin(), c);
@@ -134,6 +151,11 @@ fn side_margin(problem: &ContactProblem, reaction: &GroundReaction, side: Side) 
             .flat_map(|(i, b)| (0..3).map(move |j| (off + 3 * i + j, b[k][j])))
             .collect()
     };
+    if faces && side == Side::Inside {
+        if let Some(e) = inside_by_faces(problem, &target) {
+            return Margin::Value(e);
+        }
+    }
     let (lp, eps) = match side {
         Side::Inside => {
             // One copy of the contact forces per corner of the box.
@@ -185,5 +207,139 @@ fn side_margin(problem: &ContactProblem, reaction: &GroundReaction, side: Side) 
             },
         },
         Err(reason) => Margin::Unknown { reason },
+    }
+}
+
+/// The inner margin of a polyhedral model from the face matrix of the
+/// contact wrench cone, {ŵ : h_f·ŵ ≤ 0 ∀f} in the margin's scaled
+/// coordinates: a box of radius ε about t lies in it iff h_f·t + ε‖h_f‖₁ ≤ 0
+/// for every face (the box's worst corner per face), so ε = min_f
+/// (−h_f·t)/‖h_f‖₁, the optimum of the 64-corner LP without solving it.
+///
+/// Each face is re-checked in plain arithmetic against every generator of
+/// the cone (ĝ·h ≤ 1e-9·‖ĝ‖‖h‖): then every face is a valid inequality and
+/// ε cannot exceed the true margin by more than that. `None` (the LP
+/// answers) for the exact cone, a degenerate cone, or a face that fails.
+fn inside_by_faces(problem: &ContactProblem, target: &[f64; 6]) -> Option<f64> {
+    let fm = FaceMatrix::new(problem).ok()?;
+    let l = fm.lever();
+    let frames = problem.contacts().frames();
+    let edges = &problem.friction_geometry().edges;
+    let gens: Vec<[f64; 6]> = generating_contacts(problem)
+        .into_iter()
+        .flat_map(|i| {
+            let f = &frames[i];
+            let r = problem.lever_arm(f.position);
+            let axes = [f.t1, f.t2, f.normal];
+            edges
+                .iter()
+                .map(move |&e| wrench(r, edge_force(&axes, f.mu, e)))
+        })
+        .collect();
+    let dot6 = |a: &[f64; 6], b: &[f64; 6]| -> f64 { (0..6).map(|k| a[k] * b[k]).sum() };
+    let norm6 = |a: &[f64; 6]| dot6(a, a).sqrt();
+    let mut best = f64::INFINITY;
+    for f in 0..fm.faces() {
+        let q = fm.row(f);
+        // q takes world moments; the scaled coordinates divide them by L.
+        let h = [q[0], q[1], q[2], l * q[3], l * q[4], l * q[5]];
+        let hn = norm6(&h);
+        if hn.is_nan() || hn <= 0.0 || gens.iter().any(|g| dot6(&h, g) > 1e-9 * hn * norm6(g)) {
+            return None;
+        }
+        let n1: f64 = h.iter().map(|x| x.abs()).sum();
+        best = best.min(-dot6(&h, target) / n1);
+    }
+    best.is_finite().then(|| best.clamp(0.0, MARGIN_CAP))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::contact::{ContactSet, FrictionModel};
+    use rand::{Rng, SeedableRng};
+
+    /// The face-matrix margin against the 64-corner LP on random contact
+    /// sets and loads, to 1e-6 in the margin's own (scale-free) norm: the
+    /// LP's accuracy, not the faces', sets the tolerance.
+    #[test]
+    fn face_margin_matches_the_corner_lp() {
+        let mut rng = rand::rngs::StdRng::seed_from_u64(7);
+        let (mut compared, mut stable) = (0, 0);
+        for _ in 0..3000 {
+            let n = rng.random_range(3..=8);
+            let scale = 10f64.powf(rng.random_range(-2.0..2.0));
+            let pts: Vec<[f64; 3]> = (0..n)
+                .map(|_| {
+                    [
+                        scale * rng.random_range(-1.0..1.0),
+                        scale * rng.random_range(-1.0..1.0),
+                        0.0,
+                    ]
+                })
+                .collect();
+            let mu = rng.random_range(0.05..1.0);
+            let faces = [4, 6, 8][rng.random_range(0..3)];
+            let model = if rng.random_bool(0.5) {
+                FrictionModel::Pyramid { faces }
+            } else {
+                FrictionModel::Outer { faces }
+            };
+            let Ok(set) = ContactSet::on_ground(&pts, mu) else {
+                continue;
+            };
+            let Ok(p) = ContactProblem::new(set, model).with_origin([0.0; 3]) else {
+                continue;
+            };
+            // A centre of pressure among the contacts and a push within
+            // friction, so that most loads are stable and the LP answers.
+            let w = 10f64.powf(rng.random_range(-1.0..2.0));
+            let weights: Vec<f64> = pts.iter().map(|_| rng.random_range(0.0..1.0)).collect();
+            let total: f64 = weights.iter().sum::<f64>().max(1e-12);
+            let cop = pts.iter().zip(&weights).fold([0.0; 3], |a, (q, k)| {
+                [a[0] + q[0] * k / total, a[1] + q[1] * k / total, 0.0]
+            });
+            let force = [
+                w * mu * rng.random_range(-0.6..0.6),
+                w * mu * rng.random_range(-0.6..0.6),
+                w,
+            ];
+            let tz = w * mu * scale * rng.random_range(-0.05..0.05);
+            let m = crate::numerics::vec3::cross(cop, force);
+            let r = GroundReaction {
+                force,
+                moment: [m[0], m[1], m[2] + tz],
+            };
+            let set = p.contacts();
+            let (c, l) = (set.centroid(), p.lever());
+            let wc = r.about(p.origin(), c);
+            let wref = norm(wc.force);
+            let t = [
+                wc.force[0] / wref,
+                wc.force[1] / wref,
+                wc.force[2] / wref,
+                wc.moment[0] / (l * wref),
+                wc.moment[1] / (l * wref),
+                wc.moment[2] / (l * wref),
+            ];
+            let Some(fast) = inside_by_faces(&p, &t) else {
+                continue;
+            };
+            let lp = match general_inside(&p, &r) {
+                Margin::Value(v) => v,
+                Margin::Unknown { .. } => continue,
+            };
+            compared += 1;
+            if lp > 1e-6 {
+                stable += 1;
+            }
+            assert!(
+                (fast - lp).abs() <= 1e-6 * (1.0 + lp.abs()),
+                "faces {fast} vs LP {lp} on {pts:?}, μ = {mu}, {model}, {r:?}"
+            );
+        }
+        eprintln!("face margin: {compared} instances compared, {stable} with a positive margin");
+        assert!(compared >= 1500, "only {compared} instances compared");
+        assert!(stable >= 1000, "only {stable} stable instances");
     }
 }

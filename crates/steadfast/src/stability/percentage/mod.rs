@@ -15,7 +15,6 @@ use crate::ground::polytope_volume;
 use crate::ground::valid_normal_forces::vertices;
 use crate::ground::{Chart, GroundProblem};
 use crate::loads::GroundReaction;
-use crate::stability::potential::potential_stability;
 
 mod cone;
 mod degenerate;
@@ -448,7 +447,8 @@ pub(crate) fn percentage_stability_tuned(
     // S may be non-empty with zero volume (or missed by every sample): the
     // general solver, with re-checked evidence, settles potential stability.
     if !out.potentially_stable {
-        out.potentially_stable = potential_stability(problem, reaction).is_stable();
+        out.potentially_stable =
+            crate::fast::potential_stability_fast(problem, reaction).is_stable();
         if !out.potentially_stable && out.value.is_none() && out.unknown.is_none() {
             out.value = Some(0.0);
             out.interval = Some([0.0, 0.0]);
