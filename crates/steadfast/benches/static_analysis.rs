@@ -2,12 +2,13 @@
 //! potential stability, robustness margin, μ_min, percentage stability and
 //! guaranteed stability) and of each of its components, at n_c = 4 (the
 //! standard 4-contact square), 5 (thesis Case 1) and 8 (a 2×4 grid under a
-//! moderate load), pyramid:4 and cone.
+//! moderate load), pyramid:4 and cone. `potential` is the fast path the
+//! analysis uses, `potential-general` clarabel alone.
 
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use steadfast::analysis::{analyze_static, StaticOptions};
+use steadfast::analysis::{analyze_static, PotentialReport, StaticOptions};
 use steadfast::bench_instance::static_instances;
 use steadfast::stability::{
     guaranteed_stability, mu_min, percentage_stability, potential_stability, robustness_margin,
@@ -24,6 +25,9 @@ fn components(c: &mut Criterion) {
             b.iter(|| analyze_static(black_box(p), black_box(r), &opts))
         });
         g.bench_function(BenchmarkId::from_parameter("potential"), |b| {
+            b.iter(|| PotentialReport::new(black_box(p), black_box(r)))
+        });
+        g.bench_function(BenchmarkId::from_parameter("potential-general"), |b| {
             b.iter(|| potential_stability(black_box(p), black_box(r)))
         });
         let verdict = potential_stability(p, r);
