@@ -15,6 +15,7 @@ pub mod options;
 pub mod peers;
 pub mod potential;
 pub mod row;
+pub mod static_suite;
 pub mod tasks;
 pub mod timing;
 

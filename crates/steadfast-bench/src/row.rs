@@ -6,7 +6,7 @@ use serde::Serialize;
 /// One timed task of the percentage, motion and batch suites.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct TaskRow {
-    /// `percentage`, `motion` or `batch`.
+    /// `percentage`, `motion`, `static` or `batch`.
     pub suite: &'static str,
     /// What was timed.
     pub task: String,

@@ -24,6 +24,15 @@ pub fn run_suite(suite: Suite, samples: usize) -> Result<Vec<TaskRow>, String> {
         Suite::Potential | Suite::Peers | Suite::Large => Ok(Vec::new()),
         Suite::Percentage => percentage(samples),
         Suite::Motion => motion(samples),
+        Suite::Static => Ok(crate::static_suite::run(samples)?
+            .into_iter()
+            .map(|(task, median_us)| TaskRow {
+                suite: "static",
+                task,
+                median_us,
+                per_second: None,
+            })
+            .collect()),
         Suite::Batch => crate::batch::run(samples),
     }
 }

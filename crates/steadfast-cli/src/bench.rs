@@ -70,6 +70,9 @@ pub enum SuiteArg {
     /// Thesis Case 3 at h = 1 ms (10 001 instants): potential, percentage
     /// and guaranteed stability at each, boundaries refined.
     Motion,
+    /// The full static analysis (potential, margin, μ_min, PS, guaranteed)
+    /// and each component at n_c = 4, 5 and 8.
+    Static,
     /// Batch throughput on every core: `check_many` (re-checked verdicts),
     /// `query_many` (face-matrix answers), `BatchQuery::stable_into` and
     /// `stable_many` (plain wrenches, f32 screen) and, at n_c = 4, the bare
@@ -90,6 +93,7 @@ impl From<SuiteArg> for Suite {
             SuiteArg::Potential => Suite::Potential,
             SuiteArg::Percentage => Suite::Percentage,
             SuiteArg::Motion => Suite::Motion,
+            SuiteArg::Static => Suite::Static,
             SuiteArg::Batch => Suite::Batch,
             SuiteArg::Peers => Suite::Peers,
             SuiteArg::Large => Suite::Large,
