@@ -1,7 +1,7 @@
 //! `steadfast bench --suite static`: the full static analysis
 //! (`analyze_static`: potential, margin, μ_min, PS, guaranteed) and each of
 //! its components on the instances of
-//! [`static_instances`](steadfast::bench_instance::static_instances)
+//! [`static_instances`]
 //! (n_c = 4, 5 and 8), the same as `cargo bench --bench static_analysis`.
 
 use std::hint::black_box;
