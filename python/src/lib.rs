@@ -354,7 +354,7 @@ fn verdict_dict<'py>(py: Python<'py>, v: Verdict) -> PyResult<Bound<'py, PyDict>
             c.set_item("load_value", certificate.load_value)?;
             d.set_item("certificate", c)?;
         }
-        Verdict::Unknown { reason } => d.set_item("reason", reason)?,
+        Verdict::Unknown { reason } => d.set_item("reason", reason.to_string())?,
     }
     Ok(d)
 }

@@ -344,7 +344,10 @@ fn evidence(p: &PotentialReport, problem: &ContactProblem, scale: f64) -> String
             )
         }
         Verdict::Unknown { reason } => {
-            format!("<p>The solver could not decide: {}</p>\n", esc(reason))
+            format!(
+                "<p>The solver could not decide: {}</p>\n",
+                esc(&reason.to_string())
+            )
         }
     }
 }
@@ -451,7 +454,7 @@ fn html(p: &Page) -> String {
                     Verdict::Unstable { certificate } => {
                         format!("certificate, c·w = {} N", num(certificate.load_value))
                     }
-                    Verdict::Unknown { reason } => reason.clone(),
+                    Verdict::Unknown { reason } => reason.to_string(),
                 };
                 vec![
                     b.friction.to_string(),

@@ -17,7 +17,7 @@ impl InstantAssessor for EdgeOnly {
             Verdict::Stable { forces: Vec::new() }
         } else {
             Verdict::Unknown {
-                reason: String::new(),
+                reason: steadfast::stability::UnknownReason::Numerical(""),
             }
         };
         Assessment {

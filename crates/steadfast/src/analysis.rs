@@ -21,7 +21,7 @@ use crate::stability::potential::load_scale;
 use crate::stability::{
     guaranteed_stability, measured_margin, mu_min, percentage_stability_with_progress,
     potential_stability, robustness_margin, Guaranteed, Margin, Method, MuMin, MuMinStatus,
-    Percentage, PercentageOptions, Progress, Verdict, TOLERANCE,
+    Percentage, PercentageOptions, Progress, UnknownReason, Verdict, TOLERANCE,
 };
 
 /// Options of [`analyze_static`].
@@ -210,7 +210,7 @@ pub enum PercentageReport {
     /// ran.
     Unknown {
         /// Why PS is unknown.
-        reason: String,
+        reason: UnknownReason,
         /// PS = 100 % exactly, checked on the vertices of V_N.
         guaranteed: Guaranteed,
     },
@@ -345,7 +345,7 @@ pub fn analyze_static_with_progress(
                 // is an error; the default one that cannot is an unknown PS.
                 Err(e) if popts.method == Method::Auto && popts.independent.is_none() => {
                     PercentageReport::Unknown {
-                        reason: e.to_string(),
+                        reason: UnknownReason::MethodLimit(e),
                         guaranteed,
                     }
                 }
@@ -417,14 +417,14 @@ struct Wire<'a> {
     potential: &'a PotentialReport,
     margin: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    margin_reason: Option<&'a str>,
+    margin_reason: Option<&'a UnknownReason>,
     margin_norm: &'static str,
     #[serde(skip_serializing_if = "Option::is_none")]
     boundary: Option<&'a Boundary>,
     mu_min: Option<f64>,
     mu_min_status: MuMinStatus,
     #[serde(skip_serializing_if = "Option::is_none")]
-    mu_min_reason: Option<&'a str>,
+    mu_min_reason: Option<&'a UnknownReason>,
     percentage: Option<&'a Percentage>,
     guaranteed: Option<&'a Guaranteed>,
     #[serde(skip_serializing_if = "Option::is_none")]

@@ -25,7 +25,7 @@ fn rejection_out_of_draws_is_an_unknown_ps_in_the_static_report() {
     let report = analyze_static(&p, &r, &options).unwrap();
     match &report.percentage {
         PercentageReport::Unknown { reason, .. } => {
-            assert!(reason.contains("ran out of"), "{reason}")
+            assert!(reason.to_string().contains("ran out of"), "{reason}")
         }
         other => panic!("expected an unknown PS, got {other:?}"),
     }

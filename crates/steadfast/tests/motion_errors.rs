@@ -280,7 +280,7 @@ fn an_unjudgeable_ground_load_is_unknown_never_stable() {
             let a = assess_instant(assessor, problem, &bad);
             assert_eq!(a.class(), InstantClass::Unknown, "{bad:?}");
             assert!(
-                matches!(&a.potential, steadfast::Verdict::Unknown { reason } if reason.contains("supported range")),
+                matches!(&a.potential, steadfast::Verdict::Unknown { reason } if matches!(reason, steadfast::stability::UnknownReason::LoadOutOfRange { .. }) && reason.to_string().contains("supported range")),
                 "{a:?}"
             );
             assert_eq!((a.percentage, a.guaranteed), (None, None));

@@ -79,7 +79,7 @@ impl InstantAssessor for Threshold {
         } else {
             Assessment {
                 potential: Verdict::Unknown {
-                    reason: "synthetic".into(),
+                    reason: steadfast::stability::UnknownReason::Numerical("synthetic"),
                 },
                 percentage: None,
                 guaranteed: None,
@@ -114,7 +114,9 @@ fn a_synthetic_assessor_switches_where_its_load_threshold_is_crossed() {
 #[test]
 fn unknown_is_never_classed_stable() {
     let a = Assessment {
-        potential: Verdict::Unknown { reason: "x".into() },
+        potential: Verdict::Unknown {
+            reason: steadfast::stability::UnknownReason::Numerical("x"),
+        },
         percentage: Some(100.0),
         guaranteed: Some(true),
     };

@@ -65,8 +65,15 @@ fn auto_sampling_answers_at_n_z_61_where_rejection_gives_up() {
     // (error.rs): PS comes back unknown, with the reason.
     let rej = percentage_stability(&p, &r, &monte_carlo(2_000, 5, Sampling::Rejection)).unwrap();
     assert!(rej.value.is_none() && rej.interval.is_none());
-    let why = rej.unknown.as_deref().unwrap();
-    assert!(why.contains("ran out of"), "{why}");
+    let why = rej.unknown.unwrap();
+    assert!(
+        matches!(
+            why,
+            steadfast::stability::UnknownReason::RejectionBudget { .. }
+        ),
+        "{why}"
+    );
+    assert!(why.to_string().contains("ran out of"), "{why}");
 }
 
 #[test]

@@ -18,7 +18,7 @@ use crate::contact::{ContactProblem, FrictionModel};
 use crate::loads::GroundReaction;
 use crate::numerics::vec3::{cross, dot};
 use crate::stability::potential::{Certificate, PotentialSolver, RawOutcome};
-use crate::stability::{potential_stability, Verdict};
+use crate::stability::{potential_stability, UnknownReason, Verdict};
 
 use crate::stability::evidence::{self as recheck, ModelCache};
 
@@ -132,7 +132,7 @@ impl EdgeSimplex {
         match self.check(problem, reaction) {
             FastAnswer::Stable => RawOutcome::Feasible(self.forces.clone()),
             FastAnswer::Unstable(c) => RawOutcome::Infeasible(c.direction),
-            FastAnswer::Unknown(why) => RawOutcome::Failed(why.to_string()),
+            FastAnswer::Unknown(why) => RawOutcome::Failed(UnknownReason::Numerical(why)),
         }
     }
 

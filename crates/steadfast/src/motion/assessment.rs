@@ -12,7 +12,9 @@ use crate::loads::GroundReaction;
 use std::cell::RefCell;
 
 use crate::fast::{EdgeSimplex, RepeatedChecker};
-use crate::stability::{guaranteed_stability, percentage_stability, PercentageOptions, Verdict};
+use crate::stability::{
+    guaranteed_stability, percentage_stability, PercentageOptions, UnknownReason, Verdict,
+};
 
 thread_local! {
     /// The potential checker of the problem this thread assessed last.
@@ -131,27 +133,24 @@ impl Assessment {
 /// range (|F| ≤ [`MAX_FORCE`], |M| ≤ [`MAX_MOMENT`]). An overflowing
 /// Newton–Euler recursion gives such a load, and no checker's answer on it
 /// means anything (a NaN moment fails every inequality a checker tests).
-pub fn unjudgeable_load(reaction: &GroundReaction) -> Option<String> {
+pub fn unjudgeable_load(reaction: &GroundReaction) -> Option<UnknownReason> {
     let in_range = |v: &[f64; 3], max: f64| v.iter().all(|x| x.abs() <= max);
     if in_range(&reaction.force, MAX_FORCE) && in_range(&reaction.moment, MAX_MOMENT) {
         return None;
     }
-    let [fx, fy, fz] = reaction.force;
-    let [mx, my, mz] = reaction.moment;
-    Some(format!(
-        "the ground load F_R = [{fx:e}, {fy:e}, {fz:e}] N, M_O = [{mx:e}, {my:e}, {mz:e}] N·m \
-         is not finite or outside the supported range (|F| ≤ {MAX_FORCE:e} N, \
-         |M| ≤ {MAX_MOMENT:e} N·m): the instant is not judged"
-    ))
+    Some(UnknownReason::LoadOutOfRange {
+        force: reaction.force,
+        moment: reaction.moment,
+        max_force: MAX_FORCE,
+        max_moment: MAX_MOMENT,
+    })
 }
 
 impl Assessment {
     /// An instant that could not be judged, for `reason`: class Unknown.
-    pub fn unknown(reason: impl Into<String>) -> Self {
+    pub fn unknown(reason: UnknownReason) -> Self {
         Self {
-            potential: Verdict::Unknown {
-                reason: reason.into(),
-            },
+            potential: Verdict::Unknown { reason },
             percentage: None,
             guaranteed: None,
         }
@@ -268,10 +267,9 @@ impl InstantAssessor for Complete {
         };
         let potential = if contradiction {
             Verdict::Unknown {
-                reason: format!(
-                    "the potential check ({}) and the percentage/guaranteed tests disagree",
-                    potential.label()
-                ),
+                reason: UnknownReason::Contradiction {
+                    potential: potential.label(),
+                },
             }
         } else {
             potential

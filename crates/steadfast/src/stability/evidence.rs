@@ -13,6 +13,7 @@ use crate::contact::constraints::friction_excess;
 use crate::contact::{ContactFrame, ContactProblem, FrictionModel};
 use crate::loads::GroundReaction;
 use crate::numerics::vec3::{add, cross, dot, norm, sub};
+use crate::stability::unknown::UnknownReason;
 
 /// Relative tolerance of every re-check: residuals of (4.7) may be at most
 /// `TOLERANCE` times the load's scale (forces in N, moments about the
@@ -39,7 +40,7 @@ pub enum Verdict {
     /// The solver could not decide; the reason says why.
     Unknown {
         /// What went wrong.
-        reason: String,
+        reason: UnknownReason,
     },
 }
 
@@ -85,8 +86,8 @@ pub enum RawOutcome {
     Feasible(Vec<[f64; 3]>),
     /// Candidate certificate direction (c_F; c_M), moments about C.
     Infeasible([f64; 6]),
-    /// The solver failed; the string says how.
-    Failed(String),
+    /// The solver failed; the reason says how.
+    Failed(UnknownReason),
 }
 
 /// Turns a raw solver answer into a verdict after re-checking its evidence.
@@ -108,7 +109,7 @@ pub(crate) fn verify(
                 match check_witness(problem, reaction, &forces) {
                     Ok(()) if polished => Verdict::Stable { forces },
                     _ => Verdict::Unknown {
-                        reason: format!("the solver's witness failed the re-check: {e}"),
+                        reason: UnknownReason::WitnessRejected(e.to_string()),
                     },
                 }
             }
@@ -116,7 +117,7 @@ pub(crate) fn verify(
         RawOutcome::Infeasible(dir) => match check_certificate(problem, reaction, dir) {
             Ok(certificate) => Verdict::Unstable { certificate },
             Err(e) => Verdict::Unknown {
-                reason: format!("the solver's certificate failed the re-check: {e}"),
+                reason: UnknownReason::CertificateRejected(e.to_string()),
             },
         },
         RawOutcome::Failed(reason) => Verdict::Unknown { reason },

@@ -36,6 +36,7 @@ use crate::ground::valid_normal_forces::Vertex;
 use crate::ground::GroundProblem;
 use crate::loads::GroundReaction;
 use crate::numerics::vec3::{cross, dot, norm};
+use crate::stability::unknown::UnknownReason;
 
 /// The answer of [`guaranteed_stability`].
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -64,7 +65,7 @@ pub struct Guaranteed {
     /// is then false, since a guarantee needs proof, and there is no
     /// counterexample.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub unknown: Option<String>,
+    pub unknown: Option<UnknownReason>,
 }
 
 /// The method of [`guaranteed_stability`] (see the module docs).
@@ -462,11 +463,8 @@ fn by_vertices_with(
     if let (Some(m), Some(o)) = (models.1, outer) {
         keep(g, m, o);
     }
-    let unknown = (failure.is_none() && undecided > 0).then(|| {
-        format!(
-            "{undecided} of the {checked} vertices of V_N lie between the cone's bracketing pyramids, and the tangential SOCP gave neither re-checked forces nor a re-checked separating direction there"
-        )
-    });
+    let unknown = (failure.is_none() && undecided > 0)
+        .then_some(UnknownReason::ConeVerticesUndecided { undecided, checked });
     Guaranteed {
         verdict: checked > 0 && failure.is_none() && unknown.is_none(),
         counterexample: failure,

@@ -27,6 +27,7 @@ use crate::loads::GroundReaction;
 use crate::numerics::conic::Conic;
 use crate::numerics::vec3::norm;
 use crate::stability::potential::Verdict;
+use crate::stability::unknown::UnknownReason;
 
 /// Margins are capped here (a load that can be changed by 1000 times its
 /// own size in every component is robust enough to say so).
@@ -42,7 +43,7 @@ pub enum Margin {
     /// The solver could not decide.
     Unknown {
         /// What went wrong.
-        reason: String,
+        reason: UnknownReason,
     },
 }
 
@@ -181,9 +182,11 @@ fn side_margin(problem: &ContactProblem, reaction: &GroundReaction, side: Side) 
                 Margin::Value(if side == Side::Inside { e } else { -e })
             }
             other => Margin::Unknown {
-                reason: format!("clarabel stopped with status {other:?}"),
+                reason: UnknownReason::status(other),
             },
         },
-        Err(reason) => Margin::Unknown { reason },
+        Err(e) => Margin::Unknown {
+            reason: UnknownReason::SolverSetup(e),
+        },
     }
 }

@@ -8,6 +8,7 @@ pub mod mu_min;
 pub mod percentage;
 pub mod potential;
 pub mod statical_equivalence;
+pub mod unknown;
 
 pub use guaranteed::{guaranteed_stability, Counterexample, Guaranteed, GuaranteedMethod};
 pub use margin::{measured_margin, robustness_margin, Margin};
@@ -21,3 +22,4 @@ pub use potential::{
     potential_stability, potential_stability_with, Certificate, Clarabel, PotentialSolver,
     RawOutcome, Verdict, TOLERANCE,
 };
+pub use unknown::UnknownReason;

@@ -26,6 +26,7 @@ use crate::loads::GroundReaction;
 use crate::numerics::conic::Conic;
 use crate::numerics::vec3::{cross, dot};
 use crate::stability::potential::Verdict;
+use crate::stability::unknown::UnknownReason;
 
 /// The answer of [`mu_min`].
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -41,7 +42,7 @@ pub enum MuMin {
     /// The solver could not decide.
     Unknown {
         /// What went wrong.
-        reason: String,
+        reason: UnknownReason,
     },
 }
 
@@ -207,9 +208,11 @@ fn decoupled(problem: &ContactProblem, reaction: &GroundReaction) -> MuMin {
             S::Solved | S::AlmostSolved if sol.x[sigma] > 0.0 => MuMin::Value(1.0 / sol.x[sigma]),
             S::PrimalInfeasible | S::AlmostPrimalInfeasible => MuMin::Never,
             other => MuMin::Unknown {
-                reason: format!("clarabel stopped with status {other:?}"),
+                reason: UnknownReason::status(other),
             },
         },
-        Err(reason) => MuMin::Unknown { reason },
+        Err(e) => MuMin::Unknown {
+            reason: UnknownReason::SolverSetup(e),
+        },
     }
 }

@@ -12,6 +12,7 @@ use crate::contact::generating::generating_contacts;
 use crate::contact::{ContactProblem, FrictionModel};
 use crate::loads::GroundReaction;
 use crate::numerics::conic::Conic;
+use crate::stability::unknown::UnknownReason;
 
 pub use super::evidence::{
     check_certificate, check_witness, friction_violation, load_scale, Certificate, RawOutcome,
@@ -61,7 +62,7 @@ impl PotentialSolver for Clarabel {
             return RawOutcome::Feasible(vec![[0.0; 3]; problem.contacts().len()]);
         }
         if !s.is_finite() {
-            return RawOutcome::Failed("the load is too large to be represented".into());
+            return RawOutcome::Failed(UnknownReason::LoadTooLarge);
         }
         // Coplanar contacts with one frame and one μ: the hull's vertices
         // generate the whole wrench cone, so only they enter the LP; the
@@ -100,7 +101,7 @@ impl PotentialSolver for Clarabel {
         }
         let sol = match lp.solve(false) {
             Ok(sol) => sol,
-            Err(e) => return RawOutcome::Failed(e),
+            Err(e) => return RawOutcome::Failed(UnknownReason::SolverSetup(e)),
         };
         use clarabel::solver::SolverStatus as S;
         match sol.status {
@@ -135,16 +136,11 @@ impl PotentialSolver for Clarabel {
                     .into_iter()
                     .find(|d| check_certificate(problem, reaction, *d).is_ok())
                     .map_or_else(
-                        || {
-                            RawOutcome::Failed(format!(
-                                "clarabel stopped with status {:?}",
-                                sol.status
-                            ))
-                        },
+                        || RawOutcome::Failed(UnknownReason::status(sol.status)),
                         RawOutcome::Infeasible,
                     )
             }
-            other => RawOutcome::Failed(format!("clarabel stopped with status {other:?}")),
+            other => RawOutcome::Failed(UnknownReason::status(other)),
         }
     }
 }

@@ -67,7 +67,7 @@ pub(super) fn degenerate(
     let unknown = ins
         .iter()
         .any(Option::is_none)
-        .then(|| super::UNDECIDED_CONE.to_string());
+        .then_some(crate::stability::unknown::UnknownReason::ConePointUndecided);
     let value = all.then_some(100.0);
     Percentage {
         value,

@@ -210,11 +210,11 @@ pub(super) fn grid(
         u => (
             None,
             Some([pct(stable), pct(stable + u)]),
-            Some(format!(
-                "{u} of {points} grid points stayed undecided (between the cone's bracketing pyramids, the tangential SOCP gave no re-checked witness or separating direction): PS lies in [{:.2}, {:.2}] %",
-                pct(stable),
-                pct(stable + u)
-            )),
+            Some(crate::stability::UnknownReason::GridPointsUndecided {
+                undecided: u,
+                points,
+                interval: [pct(stable), pct(stable + u)],
+            }),
         ),
     };
     Ok(Percentage {

@@ -16,6 +16,7 @@ use crate::ground::valid_normal_forces::vertices;
 use crate::ground::{Chart, GroundProblem};
 use crate::loads::GroundReaction;
 use crate::stability::potential::potential_stability;
+use crate::stability::unknown::UnknownReason;
 
 mod cone;
 mod degenerate;
@@ -210,9 +211,6 @@ pub enum Measure {
     Degenerate,
 }
 
-/// Why a cone's PS on a zero-volume V_N is unknown.
-pub(super) const UNDECIDED_CONE: &str = "a point of V_N lies between the cone's bracketing pyramids, and the tangential SOCP gave neither a re-checked witness nor a re-checked separating direction";
-
 /// A contact index as people number it, 1 … n_c.
 pub(super) fn one_based_index<S: serde::Serializer>(
     i: &usize,
@@ -265,7 +263,7 @@ pub struct Percentage {
     /// chart to sample V_N in), not bad input. `value` and `interval` are
     /// then `None`.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub unknown: Option<String>,
+    pub unknown: Option<UnknownReason>,
 }
 
 /// PS of the body on its contacts under `reaction` (thesis §4.3). Errors
@@ -394,7 +392,7 @@ pub(crate) fn percentage_stability_tuned(
         Extent::Point(p) => {
             let Some(stable) = Membership::new(&g, model).contains(&g, &p) else {
                 return Ok(Percentage {
-                    unknown: Some(UNDECIDED_CONE.into()),
+                    unknown: Some(UnknownReason::ConePointUndecided),
                     measure: Measure::Point,
                     ..base
                 });

@@ -10,6 +10,7 @@ use crate::error::{Error, Result};
 use crate::ground::membership::{Decider, MAX_TABLE_ENTRIES};
 use crate::ground::sampling::{run_lanes, HitAndRun, Rng, Sampler};
 use crate::ground::GroundProblem;
+use crate::stability::unknown::UnknownReason;
 
 /// Monte Carlo counts.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -133,9 +134,9 @@ pub(super) fn monte_carlo(
         return Ok(unknown(
             base,
             if large {
-                "no contact triangle found around the centre of pressure with all three loads positive (it is on or near the boundary of the contacts' hull, or V_N is empty): the many-contact sampler needs one".into()
+                UnknownReason::NoPositiveTriangle
             } else {
-                "V_N has no well-conditioned chart to sample it in".into()
+                UnknownReason::NoSamplingChart
             },
         ));
     };
@@ -187,9 +188,7 @@ pub(super) fn monte_carlo(
         let Some(d) = sampler.sample(&mut rng, &mut fz, budget.saturating_sub(draws)) else {
             return Ok(unknown(
                 base,
-                format!(
-                    "rejection sampling of V_N ran out of {budget} draws: V_N fills too little of its bounding box (or has zero volume)"
-                ),
+                UnknownReason::RejectionBudget { draws: budget },
             ));
         };
         draws += d;
@@ -227,11 +226,10 @@ pub(super) fn monte_carlo(
 /// some samples stayed undecided.
 fn finish(base: Percentage, interval: [f64; 2], s: Samples) -> Percentage {
     let value = 100.0 * s.stable as f64 / s.samples as f64;
-    let unknown = (s.undecided > 0).then(|| {
-        format!(
-            "{} of {} samples stayed undecided (the tangential LP gave neither a re-checked witness nor a re-checked separating direction): PS lies in [{:.2}, {:.2}] % at 95 %",
-            s.undecided, s.samples, interval[0], interval[1]
-        )
+    let unknown = (s.undecided > 0).then_some(UnknownReason::SamplesUndecided {
+        undecided: s.undecided,
+        samples: s.samples,
+        interval,
     });
     Percentage {
         value: unknown.is_none().then_some(value),
@@ -462,7 +460,7 @@ fn hit_and_run(run: &Run<'_>, base: Percentage, progress: &mut dyn FnMut(Progres
 }
 
 /// PS left unknown, with the reason: a computational outcome, not an error.
-fn unknown(base: Percentage, reason: String) -> Percentage {
+fn unknown(base: Percentage, reason: UnknownReason) -> Percentage {
     Percentage {
         unknown: Some(reason),
         ..base
