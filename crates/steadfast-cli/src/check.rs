@@ -339,43 +339,42 @@ fn percentage_line(p: &Percentage) -> String {
 }
 
 fn guaranteed_line(g: &Guaranteed) -> String {
-    if g.verdict {
-        match g.method {
-            GuaranteedMethod::Vertices => format!(
-                "yes: every one of the {} vertices of V_N is stable (PS = 100 %)",
-                g.vertices_checked
-            ),
-            GuaranteedMethod::FacetLps => format!(
-                "yes: every facet inequality of S holds on all of V_N ({} minimised by LP, the rest bounded at the centre of pressure; PS = 100 %)",
-                g.vertices_checked
-            ),
+    match g {
+        Guaranteed::Yes {
+            method: GuaranteedMethod::Vertices,
+            vertices_checked,
+        } => format!(
+            "yes: every one of the {vertices_checked} vertices of V_N is stable (PS = 100 %)"
+        ),
+        Guaranteed::Yes {
+            method: GuaranteedMethod::FacetLps,
+            vertices_checked,
+        } => format!(
+            "yes: every facet inequality of S holds on all of V_N ({vertices_checked} minimised by LP, the rest bounded at the centre of pressure; PS = 100 %)"
+        ),
+        Guaranteed::Unknown { reason, .. } => format!("unknown: {reason}"),
+        Guaranteed::Tips { .. } => "no: V_N is empty, the body tips".into(),
+        Guaranteed::No { counterexample: c, .. } => {
+            let loaded: Vec<String> = c
+                .normal_forces
+                .iter()
+                .enumerate()
+                .filter(|(_, &f)| f != 0.0)
+                .map(|(i, &f)| format!("P{}: {} N", i + 1, num(f)))
+                .collect();
+            // With no normal load at all V_N is the single point F_z = 0.
+            let vertex = if loaded.is_empty() {
+                "F_z = 0 at every contact".to_string()
+            } else {
+                format!("F_z = {} (all others 0)", loaded.join(", "))
+            };
+            format!(
+                "no: the vertex of V_N with {vertex} is not stable{}",
+                c.shortfall.map_or(String::new(), |s| format!(
+                    " (friction falls short by {} N)",
+                    num(s)
+                ))
+            )
         }
-    } else if let Some(why) = &g.unknown {
-        format!("unknown: {why}")
-    } else if g.valid_normal_forces_empty {
-        "no: V_N is empty, the body tips".into()
-    } else if let Some(c) = &g.counterexample {
-        let loaded: Vec<String> = c
-            .normal_forces
-            .iter()
-            .enumerate()
-            .filter(|(_, &f)| f != 0.0)
-            .map(|(i, &f)| format!("P{}: {} N", i + 1, num(f)))
-            .collect();
-        // With no normal load at all V_N is the single point F_z = 0.
-        let vertex = if loaded.is_empty() {
-            "F_z = 0 at every contact".to_string()
-        } else {
-            format!("F_z = {} (all others 0)", loaded.join(", "))
-        };
-        format!(
-            "no: the vertex of V_N with {vertex} is not stable{}",
-            c.shortfall.map_or(String::new(), |s| format!(
-                " (friction falls short by {} N)",
-                num(s)
-            ))
-        )
-    } else {
-        "no".into()
     }
 }

@@ -11,7 +11,7 @@ use steadfast::analysis::{PotentialReport, StaticReport};
 use steadfast::contact::ContactProblem;
 use steadfast::motion::AssessorKind;
 use steadfast::scenario::Scenario;
-use steadfast::stability::{MuMin, Verdict};
+use steadfast::stability::{Guaranteed, MuMin, Verdict};
 use steadfast::FrictionModel;
 
 use crate::analyze::{self, Motion, MotionRequest};
@@ -526,14 +526,14 @@ fn percentage_section(out: &StaticReport, region: Option<&str>) -> String {
         ],
         vec![
             "guaranteed stable (PS = 100 %)".into(),
-            match (g.verdict, &g.unknown) {
-                (true, _) => "yes".into(),
-                (false, Some(why)) => format!("unknown: {why}"),
-                (false, None) => "no".into(),
+            match g {
+                Guaranteed::Yes { .. } => "yes".into(),
+                Guaranteed::Unknown { reason, .. } => format!("unknown: {reason}"),
+                Guaranteed::No { .. } | Guaranteed::Tips { .. } => "no".into(),
             },
         ],
     ];
-    if let Some(c) = &g.counterexample {
+    if let Some(c) = g.counterexample() {
         let f: Vec<String> = c.normal_forces.iter().map(|&x| num(x)).collect();
         rows.push(vec![
             "counterexample: F_z1 … F_zn (N)".into(),

@@ -60,7 +60,7 @@ fn static_class(s: &Scenario) -> Result<InstantClass, Failure> {
         Verdict::Unknown { .. } => InstantClass::Unknown,
         Verdict::Unstable { .. } => InstantClass::Unstable,
         Verdict::Stable { .. } => match guaranteed_stability(&problem, &reaction) {
-            Ok(g) if g.verdict => InstantClass::Guaranteed,
+            Ok(g) if g.is_guaranteed() => InstantClass::Guaranteed,
             _ => InstantClass::Partial,
         },
     })

@@ -472,7 +472,7 @@ fn static_data<'a>(
     let class = match (&check.potential.verdict, check.percentage.guaranteed()) {
         (Verdict::Unstable { .. }, _) => "unstable",
         (Verdict::Unknown { .. }, _) => "unknown",
-        (Verdict::Stable { .. }, Some(g)) if g.verdict => "guaranteed",
+        (Verdict::Stable { .. }, Some(g)) if g.is_guaranteed() => "guaranteed",
         (Verdict::Stable { .. }, _) => "partial",
     };
     let (witness, certificate) = match &check.potential.verdict {

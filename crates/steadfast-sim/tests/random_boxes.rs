@@ -78,13 +78,13 @@ fn class(s: &Scenario) -> Class {
     let problem = s.problem().unwrap();
     let r = s.reaction(&problem).unwrap();
     let g = guaranteed_stability(&problem, &r).unwrap();
-    if g.valid_normal_forces_empty {
+    if g.tips() {
         return Class::Tips;
     }
     let p = potential_stability(&problem, &r);
     if p.is_unstable() {
         Class::Slides
-    } else if p.is_stable() && g.verdict {
+    } else if p.is_stable() && g.is_guaranteed() {
         Class::Holds
     } else {
         Class::Partial

@@ -74,7 +74,7 @@ fn case1_with_five_contacts_is_reported_not_judged() {
     let problem = s.problem_with("cone".parse().unwrap()).unwrap();
     let r = s.reaction(&problem).unwrap();
     assert!(potential_stability(&problem, &r).is_stable());
-    assert!(!guaranteed_stability(&problem, &r).unwrap().verdict);
+    assert!(!guaranteed_stability(&problem, &r).unwrap().is_guaranteed());
     let sim = simulate_static(&s, &SimSettings::default()).unwrap();
     let a = agreement(&[(1.0, InstantClass::Partial)], &sim, 0.0);
     assert_eq!(a.instants[0].judgement, Judgement::NotJudged);

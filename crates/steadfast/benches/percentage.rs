@@ -47,8 +47,11 @@ fn bench(c: &mut Criterion) {
     });
     let (p, r) = grid_body(8, 1e-6);
     let g = guaranteed_stability(&p, &r).unwrap();
-    assert!(g.verdict, "the benchmark instance must check every vertex");
-    eprintln!("n_c = 64: {} vertices checked", g.vertices_checked);
+    assert!(
+        g.is_guaranteed(),
+        "the benchmark instance must check every vertex"
+    );
+    eprintln!("n_c = 64: {} vertices checked", g.vertices_checked());
     c.bench_function("guaranteed, n_c = 64, pyramid:4 (all vertices)", |b| {
         b.iter(|| guaranteed_stability(black_box(&p), black_box(&r)).unwrap())
     });

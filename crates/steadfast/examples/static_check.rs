@@ -49,7 +49,7 @@ fn main() -> Result<(), steadfast::Error> {
             "PS = {:.4} % ({}), guaranteed: {}",
             percentage.value.unwrap_or(f64::NAN),
             percentage.method,
-            guaranteed.verdict
+            guaranteed.is_guaranteed()
         ),
         other => println!("PS unavailable: {:?}", other.unavailable()),
     }

@@ -179,7 +179,7 @@ fn fast_guaranteed_equals_the_all_triples_reference() {
         if margin.abs() <= 100.0 * TOL {
             near += 1;
         }
-        if fast.verdict != slow {
+        if fast.is_guaranteed() != slow {
             assert!(
                 margin.abs() <= 100.0 * TOL,
                 "fast {fast:?} vs reference {slow} (margin {margin}) at {pts:?}, s = {s}, s* = {s_star}"
@@ -187,10 +187,10 @@ fn fast_guaranteed_equals_the_all_triples_reference() {
             ambiguous += 1;
             continue;
         }
-        assert_eq!(fast.valid_normal_forces_empty, margin == f64::INFINITY);
+        assert_eq!(fast.tips(), margin == f64::INFINITY);
         if slow {
             stable += 1;
-        } else if let Some(c) = &fast.counterexample {
+        } else if let Some(c) = fast.counterexample() {
             unstable += 1;
             // The counterexample is a vertex outside S, by the reference too.
             let g = GroundProblem::new(&p, &r).unwrap();

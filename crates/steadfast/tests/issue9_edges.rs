@@ -231,8 +231,8 @@ fn the_largest_supported_mu_is_computed_right() {
     let (p, r) = problem(&sc, sc.friction);
     assert!(potential_stability(&p, &r).is_stable());
     let g = guaranteed_stability(&p, &r).unwrap();
-    assert!(!g.verdict, "{g:?}");
-    let c = g.counterexample.unwrap();
+    assert!(!g.is_guaranteed(), "{g:?}");
+    let c = g.counterexample().unwrap();
     assert_eq!(c.normal_forces, [0.0, 0.0, 0.0, 0.0, 1.0]);
     let ps = percentage_stability(&p, &r, &PercentageOptions::default())
         .unwrap()
@@ -257,9 +257,9 @@ fn zero_load_with_a_torque_has_no_mu_min_and_a_sensible_margin() {
         other => panic!("{other:?}"),
     }
     let g = guaranteed_stability(&p, &r).unwrap();
-    assert!(!g.verdict);
+    assert!(!g.is_guaranteed());
     // The counterexample is the one vertex of V_N, F_z = 0 at every contact.
-    let c = g.counterexample.expect("a counterexample");
+    let c = g.counterexample().expect("a counterexample");
     assert_eq!(c.normal_forces, vec![0.0; 5]);
 }
 

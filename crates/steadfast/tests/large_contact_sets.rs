@@ -174,12 +174,12 @@ fn weight(w: f64, at: [f64; 2], twist: f64) -> GroundReaction {
 fn guaranteed_on_a_10000_contact_grid_under_gravity_needs_no_lp() {
     let p = grid(100, FrictionModel::Pyramid { faces: 4 });
     let g = guaranteed_stability(&p, &weight(200.0, [0.41, 0.35], 0.0)).unwrap();
-    assert!(g.verdict, "{g:?}");
-    assert_eq!(g.method, GuaranteedMethod::FacetLps);
-    assert_eq!(g.vertices_checked, 0);
+    assert!(g.is_guaranteed(), "{g:?}");
+    assert_eq!(g.method(), GuaranteedMethod::FacetLps);
+    assert_eq!(g.vertices_checked(), 0);
     // Outside the grid V_N is empty: the body tips.
     let g = guaranteed_stability(&p, &weight(200.0, [1.2, 0.35], 0.0)).unwrap();
-    assert!(!g.verdict && g.valid_normal_forces_empty);
+    assert!(!g.is_guaranteed() && g.tips());
 }
 
 #[test]
@@ -190,9 +190,9 @@ fn a_twisted_grid_is_not_guaranteed_and_the_counterexample_is_a_vertex() {
         let p = grid(32, model);
         let (w, at) = (100.0, [0.1234, 0.1111]);
         let g = guaranteed_stability(&p, &weight(w, at, 0.5)).unwrap();
-        assert!(!g.verdict, "{g:?}");
-        assert_eq!(g.method, GuaranteedMethod::FacetLps);
-        let c = g.counterexample.unwrap();
+        assert!(!g.is_guaranteed(), "{g:?}");
+        assert_eq!(g.method(), GuaranteedMethod::FacetLps);
+        let c = g.counterexample().unwrap();
         let f = &c.normal_forces;
         assert!(f.iter().filter(|x| **x > 0.0).count() <= 3);
         assert!(f.iter().all(|x| *x >= 0.0));
@@ -205,7 +205,7 @@ fn a_twisted_grid_is_not_guaranteed_and_the_counterexample_is_a_vertex() {
         assert!((mx / w - at[0]).abs() <= 1e-9 && (my / w - at[1]).abs() <= 1e-9);
         // A small twist is guaranteed: the nearest contacts hold it.
         let g = guaranteed_stability(&p, &weight(w, at, 1e-4)).unwrap();
-        assert!(g.verdict, "{g:?}");
+        assert!(g.is_guaranteed(), "{g:?}");
     }
 }
 

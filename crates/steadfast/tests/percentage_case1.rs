@@ -241,8 +241,8 @@ fn exact_ps_of_case1_per_model() {
 fn case1_is_not_guaranteed_and_the_counterexample_is_a_vertex() {
     let (p, r) = case1(FrictionModel::pyramid(4).unwrap(), 0.01);
     let g = guaranteed_stability(&p, &r).unwrap();
-    assert!(!g.verdict);
-    let c = g.counterexample.unwrap();
+    assert!(!g.is_guaranteed());
+    let c = g.counterexample().unwrap();
     let loaded = c.normal_forces.iter().filter(|f| **f > 1e-12).count();
     assert!(loaded <= 3);
     assert!(c.shortfall.unwrap() > 0.0);

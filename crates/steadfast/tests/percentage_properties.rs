@@ -127,7 +127,7 @@ fn zero_measure_cases_are_stated() {
         (Measure::Empty, Some(0.0), false)
     );
     let g = guaranteed_stability(&p, &r).unwrap();
-    assert!(!g.verdict && g.valid_normal_forces_empty);
+    assert!(!g.is_guaranteed() && g.tips());
     // Centre of pressure on a corner: V_N is one point.
     let r = GroundReaction::new([0.0, 0.0, 1.0], [0.0, 0.0, 0.0]).unwrap();
     let ps = percentage_stability(&p, &r, &PercentageOptions::default()).unwrap();
@@ -145,7 +145,7 @@ fn zero_measure_cases_are_stated() {
     let r = GroundReaction::new([0.0, 0.0, 1.0], [0.5, -0.5, 0.0]).unwrap();
     let ps = percentage_stability(&p, &r, &PercentageOptions::default()).unwrap();
     assert!((ps.value.unwrap() - 100.0).abs() < 1e-9);
-    assert!(guaranteed_stability(&p, &r).unwrap().verdict);
+    assert!(guaranteed_stability(&p, &r).unwrap().is_guaranteed());
 }
 
 #[test]
@@ -349,11 +349,11 @@ proptest! {
         prop_assume!(ps.measure == Measure::Full);
         let v = ps.value.unwrap();
         let g = guaranteed_stability(&p, &r).unwrap();
-        if g.verdict {
+        if g.is_guaranteed() {
             prop_assert!(v > 100.0 - 1e-6, "guaranteed but PS = {v}");
         } else {
-            let tiny = g.unknown.is_some()
-                || g.counterexample.as_ref().and_then(|c| c.shortfall).is_some_and(|s| s < 1e-6);
+            let tiny = g.unknown().is_some()
+                || g.counterexample().as_ref().and_then(|c| c.shortfall).is_some_and(|s| s < 1e-6);
             prop_assert!(v < 100.0 - 1e-12 || tiny, "not guaranteed but PS = {v}: {g:?}");
         }
     }

@@ -128,7 +128,7 @@ fn static_verdicts_mu_min_guaranteed_and_ps_are_the_same_anywhere_and_in_any_att
             let r = sc.reaction(&p).unwrap();
             let v = label(&EdgeSimplex::new().verdict(&p, &r));
             let m = mu_min(&p, &r);
-            let gs = guaranteed_stability(&p, &r).ok().map(|x| x.verdict);
+            let gs = guaranteed_stability(&p, &r).ok().map(|x| x.is_guaranteed());
             let ps = percentage_stability(&p, &r, &PercentageOptions::default())
                 .ok()
                 .and_then(|x| x.value);
@@ -165,7 +165,7 @@ fn static_verdicts_mu_min_guaranteed_and_ps_are_the_same_anywhere_and_in_any_att
                 ),
                 (a, b) => assert_eq!(&a, b, "{} moved by {t:?}", STATIC[which]),
             }
-            let gs = guaranteed_stability(&p, &r).ok().map(|x| x.verdict);
+            let gs = guaranteed_stability(&p, &r).ok().map(|x| x.is_guaranteed());
             assert_eq!(gs, *g0, "{} moved by {t:?}: guaranteed", STATIC[which]);
         }
         if k % 50 == 0 {

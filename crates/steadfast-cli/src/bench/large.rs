@@ -189,13 +189,13 @@ fn child(spec: &str) -> LargeRow {
             "guaranteed" => match guaranteed_stability(p, r) {
                 Ok(g) => format!(
                     "{} ({:?}, {} LPs or vertices)",
-                    if g.verdict {
+                    if g.is_guaranteed() {
                         "guaranteed"
                     } else {
                         "not guaranteed"
                     },
-                    g.method,
-                    g.vertices_checked
+                    g.method(),
+                    g.vertices_checked()
                 ),
                 Err(e) => e.to_string(),
             },

@@ -255,7 +255,7 @@ impl InstantAssessor for Complete {
         // Unknown (no proof either way) counts as not computed.
         let guaranteed = guaranteed_stability(problem, reaction)
             .ok()
-            .and_then(|g| g.unknown.is_none().then_some(g.verdict));
+            .and_then(|g| g.decided());
         let (percentage, stable_set_empty) = match &pct {
             Ok(p) => (p.value, Some(!p.potentially_stable)),
             Err(_) => (None, None),

@@ -38,34 +38,147 @@ use crate::loads::GroundReaction;
 use crate::numerics::vec3::{cross, dot, norm};
 use crate::stability::unknown::UnknownReason;
 
-/// The answer of [`guaranteed_stability`].
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct Guaranteed {
-    /// True iff PS = 100 %: every valid normal-force distribution is stable.
-    /// False when V_N is empty (the body tips).
-    pub verdict: bool,
-    /// A vertex of V_N that friction cannot hold, when there is one: the
-    /// first one met (the search stops there, so `vertices_checked` then
-    /// counts the vertices examined up to it). Deterministic: the vertices
-    /// are met in angular order about the centre of pressure (lexicographic
-    /// triples i < j < k where it lies on a contact or on a line through
-    /// two), and `direction` is the first violated facet normal in the
-    /// order pairs (i, j), (i, k), (j, k), then single contacts i, j, k.
-    pub counterexample: Option<Counterexample>,
-    /// Vertices of V_N examined.
-    pub vertices_checked: usize,
-    /// V_N is empty: no normal forces ≥ 0 satisfy (4.22).
-    pub valid_normal_forces_empty: bool,
-    /// How it was decided; with [`GuaranteedMethod::FacetLps`],
-    /// `vertices_checked` counts the LPs solved (each minimum is a vertex).
-    pub method: GuaranteedMethod,
-    /// Why the answer is unknown, when no vertex failed with evidence but
-    /// some (the cone only: between the bracketing pyramids) got neither
-    /// re-checked forces nor a re-checked separating direction. `verdict`
-    /// is then false, since a guarantee needs proof, and there is no
-    /// counterexample.
+/// The answer of [`guaranteed_stability`]: one of four outcomes, each with
+/// only what belongs to it.
+///
+/// Serialised (by hand, the document `check --format json` has always
+/// printed) as `{verdict, counterexample, vertices_checked,
+/// valid_normal_forces_empty, method, unknown?}`: `verdict` true only for
+/// [`Guaranteed::Yes`].
+#[derive(Clone, Debug, PartialEq)]
+pub enum Guaranteed {
+    /// PS = 100 %: every valid normal-force distribution is stable.
+    Yes {
+        /// How it was decided.
+        method: GuaranteedMethod,
+        /// Vertices of V_N examined (with [`GuaranteedMethod::FacetLps`],
+        /// the LPs solved: each minimum is a vertex; 0 when none was
+        /// needed).
+        vertices_checked: usize,
+    },
+    /// A vertex of V_N that friction cannot hold.
+    No {
+        /// How it was decided.
+        method: GuaranteedMethod,
+        /// Vertices examined up to the counterexample (the search stops
+        /// there).
+        vertices_checked: usize,
+        /// The first failing vertex met. Deterministic: the vertices are
+        /// met in angular order about the centre of pressure (lexicographic
+        /// triples i < j < k where it lies on a contact or on a line
+        /// through two), and `direction` is the first violated facet normal
+        /// in the order pairs (i, j), (i, k), (j, k), then single contacts
+        /// i, j, k.
+        counterexample: Counterexample,
+    },
+    /// V_N is empty: no normal forces ≥ 0 satisfy (4.22); the body tips.
+    Tips {
+        /// How it was decided.
+        method: GuaranteedMethod,
+    },
+    /// No vertex failed with evidence, but some (the cone only: between
+    /// the bracketing pyramids) got neither re-checked forces nor a
+    /// re-checked separating direction; a guarantee needs proof.
+    Unknown {
+        /// How it was decided.
+        method: GuaranteedMethod,
+        /// Vertices of V_N examined.
+        vertices_checked: usize,
+        /// Why.
+        reason: UnknownReason,
+    },
+}
+
+impl Guaranteed {
+    /// True iff PS = 100 % was proved ([`Guaranteed::Yes`]).
+    pub fn is_guaranteed(&self) -> bool {
+        matches!(self, Guaranteed::Yes { .. })
+    }
+
+    /// The answer as a boolean when it is one: `Some(true)` for
+    /// [`Guaranteed::Yes`], `Some(false)` for [`Guaranteed::No`] and
+    /// [`Guaranteed::Tips`], `None` when unknown.
+    pub fn decided(&self) -> Option<bool> {
+        match self {
+            Guaranteed::Yes { .. } => Some(true),
+            Guaranteed::No { .. } | Guaranteed::Tips { .. } => Some(false),
+            Guaranteed::Unknown { .. } => None,
+        }
+    }
+
+    /// The counterexample of [`Guaranteed::No`].
+    pub fn counterexample(&self) -> Option<&Counterexample> {
+        match self {
+            Guaranteed::No { counterexample, .. } => Some(counterexample),
+            _ => None,
+        }
+    }
+
+    /// Why the answer is unknown ([`Guaranteed::Unknown`]).
+    pub fn unknown(&self) -> Option<&UnknownReason> {
+        match self {
+            Guaranteed::Unknown { reason, .. } => Some(reason),
+            _ => None,
+        }
+    }
+
+    /// V_N is empty ([`Guaranteed::Tips`]).
+    pub fn tips(&self) -> bool {
+        matches!(self, Guaranteed::Tips { .. })
+    }
+
+    /// Vertices of V_N examined (0 when the body tips).
+    pub fn vertices_checked(&self) -> usize {
+        match self {
+            Guaranteed::Yes {
+                vertices_checked, ..
+            }
+            | Guaranteed::No {
+                vertices_checked, ..
+            }
+            | Guaranteed::Unknown {
+                vertices_checked, ..
+            } => *vertices_checked,
+            Guaranteed::Tips { .. } => 0,
+        }
+    }
+
+    /// How it was decided.
+    pub fn method(&self) -> GuaranteedMethod {
+        match self {
+            Guaranteed::Yes { method, .. }
+            | Guaranteed::No { method, .. }
+            | Guaranteed::Tips { method }
+            | Guaranteed::Unknown { method, .. } => *method,
+        }
+    }
+}
+
+/// The serialised form of [`Guaranteed`], field for field the document of
+/// the earlier struct.
+#[derive(Serialize)]
+struct GuaranteedWire<'a> {
+    verdict: bool,
+    counterexample: Option<&'a Counterexample>,
+    vertices_checked: usize,
+    valid_normal_forces_empty: bool,
+    method: GuaranteedMethod,
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub unknown: Option<UnknownReason>,
+    unknown: Option<&'a UnknownReason>,
+}
+
+impl Serialize for Guaranteed {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        GuaranteedWire {
+            verdict: self.is_guaranteed(),
+            counterexample: self.counterexample(),
+            vertices_checked: self.vertices_checked(),
+            valid_normal_forces_empty: self.tips(),
+            method: self.method(),
+            unknown: self.unknown(),
+        }
+        .serialize(s)
+    }
 }
 
 /// The method of [`guaranteed_stability`] (see the module docs).
@@ -463,15 +576,23 @@ fn by_vertices_with(
     if let (Some(m), Some(o)) = (models.1, outer) {
         keep(g, m, o);
     }
-    let unknown = (failure.is_none() && undecided > 0)
-        .then_some(UnknownReason::ConeVerticesUndecided { undecided, checked });
-    Guaranteed {
-        verdict: checked > 0 && failure.is_none() && unknown.is_none(),
-        counterexample: failure,
-        vertices_checked: checked,
-        valid_normal_forces_empty: checked == 0,
-        method: GuaranteedMethod::Vertices,
-        unknown,
+    let method = GuaranteedMethod::Vertices;
+    match failure {
+        _ if checked == 0 => Guaranteed::Tips { method },
+        Some(counterexample) => Guaranteed::No {
+            method,
+            vertices_checked: checked,
+            counterexample,
+        },
+        None if undecided > 0 => Guaranteed::Unknown {
+            method,
+            vertices_checked: checked,
+            reason: UnknownReason::ConeVerticesUndecided { undecided, checked },
+        },
+        None => Guaranteed::Yes {
+            method,
+            vertices_checked: checked,
+        },
     }
 }
 
@@ -508,17 +629,14 @@ mod tests {
                 continue;
             }
             reached += 1;
-            assert!(!none.verdict);
-            match &none.counterexample {
-                Some(ce) => {
+            match &none {
+                Guaranteed::No { counterexample, .. } => {
                     // Found by the outer pyramid's table, with evidence.
-                    assert!(none.unknown.is_none() && ce.direction.is_some());
+                    assert!(counterexample.direction.is_some());
                     still_no += 1;
                 }
-                None => {
-                    assert!(none.unknown.is_some(), "{none:?}");
-                    unknown += 1;
-                }
+                Guaranteed::Unknown { .. } => unknown += 1,
+                other => panic!("{other:?}"),
             }
         }
         assert!(
@@ -540,7 +658,10 @@ mod tests {
             let Some((_, g)) = cone_instance(&mut rng, 4, 0.0) else {
                 continue;
             };
-            let Some(ce) = by_vertices(&g, FrictionModel::Cone).counterexample else {
+            let Guaranteed::No {
+                counterexample: ce, ..
+            } = by_vertices(&g, FrictionModel::Cone)
+            else {
                 continue;
             };
             let a = ce.direction.expect("a re-checked direction");

@@ -63,13 +63,15 @@ enum Outcome {
 /// (or, for the cone, the bracketing pyramids up to 256 faces disagree), so
 /// that the caller falls back to the vertex enumeration.
 pub(super) fn guaranteed(g: &GroundProblem, model: FrictionModel) -> Option<Guaranteed> {
-    let result = |verdict: bool, counterexample, checked, empty| Guaranteed {
-        verdict,
+    let method = GuaranteedMethod::FacetLps;
+    let holds = |vertices_checked| Guaranteed::Yes {
+        method,
+        vertices_checked,
+    };
+    let fails = |counterexample, vertices_checked| Guaranteed::No {
+        method,
+        vertices_checked,
         counterexample,
-        vertices_checked: checked,
-        valid_normal_forces_empty: empty,
-        method: GuaranteedMethod::FacetLps,
-        unknown: None,
     };
     let counterexample = |v: &Vertex, a: [f64; 3], shortfall: Option<f64>| {
         let mut f = vec![0.0; g.len()];
@@ -90,8 +92,8 @@ pub(super) fn guaranteed(g: &GroundProblem, model: FrictionModel) -> Option<Guar
             // Every other rung of the ladder: each try is a few LPs.
             for faces in ConeBracket::LADDER.into_iter().skip(1).step_by(2) {
                 match check(g, FrictionModel::Pyramid { faces })? {
-                    Outcome::Holds(n) => return Some(result(true, None, n, false)),
-                    Outcome::Empty => return Some(result(false, None, 0, true)),
+                    Outcome::Holds(n) => return Some(holds(n)),
+                    Outcome::Empty => return Some(Guaranteed::Tips { method }),
                     Outcome::Fails { .. } => {}
                 }
                 if let Outcome::Fails {
@@ -99,14 +101,14 @@ pub(super) fn guaranteed(g: &GroundProblem, model: FrictionModel) -> Option<Guar
                 } = check(g, FrictionModel::Outer { faces })?
                 {
                     let c = counterexample(&vertex, a, None);
-                    return Some(result(false, Some(c), checked, false));
+                    return Some(fails(c, checked));
                 }
             }
             None
         }
         m => Some(match check(g, m)? {
-            Outcome::Holds(n) => result(true, None, n, false),
-            Outcome::Empty => result(false, None, 0, true),
+            Outcome::Holds(n) => holds(n),
+            Outcome::Empty => Guaranteed::Tips { method },
             Outcome::Fails {
                 vertex,
                 a,
@@ -114,7 +116,7 @@ pub(super) fn guaranteed(g: &GroundProblem, model: FrictionModel) -> Option<Guar
                 checked,
             } => {
                 let c = counterexample(&vertex, a, Some(-m * g.scale));
-                result(false, Some(c), checked, false)
+                fails(c, checked)
             }
         }),
     }
@@ -494,23 +496,20 @@ mod tests {
                 continue;
             };
             compared += 1;
-            lps += fast.vertices_checked;
-            assert_eq!(
-                fast.valid_normal_forces_empty,
-                slow.valid_normal_forces_empty
-            );
-            if fast.verdict != slow.verdict {
+            lps += fast.vertices_checked();
+            assert_eq!(fast.tips(), slow.tips());
+            if fast.is_guaranteed() != slow.is_guaranteed() {
                 // Only where a change of 1e-6 in the tangential load flips
                 // the reference.
-                let lo = by_vertices(&at(s0 * (1.0 - 1e-6)), m).verdict;
-                let hi = by_vertices(&at(s0 * (1.0 + 1e-6)), m).verdict;
+                let lo = by_vertices(&at(s0 * (1.0 - 1e-6)), m).is_guaranteed();
+                let hi = by_vertices(&at(s0 * (1.0 + 1e-6)), m).is_guaranteed();
                 assert!(lo && !hi, "{fast:?} vs {slow:?}, n = {n}, {m}, pts {pts:?}");
                 band += 1;
                 continue;
             }
-            if fast.verdict {
+            if fast.is_guaranteed() {
                 stable += 1;
-            } else if let Some(c) = &fast.counterexample {
+            } else if let Some(c) = fast.counterexample() {
                 unstable += 1;
                 let f: Vec<f64> = c.normal_forces.iter().map(|x| x / g.scale()).collect();
                 assert!(f.iter().filter(|x| **x != 0.0).count() <= 3);
