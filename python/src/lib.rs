@@ -23,7 +23,7 @@ use steadfast::motion::{
     DEFAULT_TOLERANCE,
 };
 use steadfast::scenario::Scenario as StaticScenario;
-use steadfast::stability::{Method, PercentageOptions, Sampling, Verdict};
+use steadfast::stability::{MethodName, PercentageOptions, Sampling, Verdict};
 
 create_exception!(
     _native,
@@ -477,7 +477,9 @@ fn query_many<'py>(
     Ok(stable.into_pyarray(py))
 }
 
-/// Percentage options from the Python keywords (mirrors the CLI's).
+/// Percentage options from the Python keywords, checked by the library's
+/// builder (the CLI's flags go through the same one); `independent` holds
+/// 1-based contact numbers, as in the scenario files and the CLI.
 #[allow(clippy::too_many_arguments)]
 fn percentage_options(
     py: Python<'_>,
@@ -489,44 +491,18 @@ fn percentage_options(
     cone_width: f64,
     independent: Option<Vec<usize>>,
 ) -> PyResult<PercentageOptions> {
-    let method = match method {
-        "auto" => Method::Auto,
-        "exact" => Method::Exact,
-        "grid" => Method::Grid {
-            hs: hs.ok_or_else(|| invalid(py, "hs", "the grid method needs a spacing h_s (N)"))?,
-            independent: independent.clone(),
-        },
-        "monte-carlo" => Method::MonteCarlo { samples, seed },
-        other => {
-            return Err(invalid(
-                py,
-                "method",
-                &format!("unknown method '{other}': auto, exact, grid or monte-carlo"),
-            ))
-        }
-    };
-    let sampling = match sampler {
-        "auto" => Sampling::Auto,
-        "rejection" => Sampling::Rejection,
-        "hit-and-run" => Sampling::HitAndRun,
-        other => {
-            return Err(invalid(
-                py,
-                "sampler",
-                &format!("unknown sampler '{other}': auto, rejection or hit-and-run"),
-            ))
-        }
-    };
-    if !(cone_width.is_finite() && cone_width > 0.0) {
-        return Err(invalid(py, "cone_width", "must be a positive number"));
-    }
-    Ok(PercentageOptions {
-        method,
-        cone_width,
-        sampling,
-        independent,
-        ..PercentageOptions::default()
-    })
+    let built = (|| {
+        PercentageOptions::builder()
+            .method(method.parse::<MethodName>()?)
+            .hs(hs)
+            .samples(samples)
+            .seed(seed)
+            .sampler(sampler.parse::<Sampling>()?)
+            .cone_width(cone_width)
+            .independent(independent)
+            .build()
+    })();
+    built.map_err(|e| lib_err(py, e))
 }
 
 /// The full static analysis (`analyze_static`) of one load, as the JSON text

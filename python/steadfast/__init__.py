@@ -368,8 +368,9 @@ def check(
     `force_points`, `moments`, `gravity`). A static Scenario brings its own.
     `friction` overrides the model; `bounds` adds the inscribed pyramid, cone
     and outer pyramid. PS: `method` "auto" | "exact" | "grid" (spacing `hs`, N)
-    | "monte-carlo" (`samples`, `seed`, `sampler`); `independent`: 0-based
-    contacts of the plot chart. Returns a Report.
+    | "monte-carlo" (`samples`, `seed`, `sampler`); `independent`: the
+    chart's independent contacts as 1-based contact numbers (P1 … Pn, as in
+    the scenario files and the CLI). Returns a Report.
     """
     pct = dict(
         bounds=bounds,

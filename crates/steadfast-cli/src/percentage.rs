@@ -2,7 +2,7 @@
 //! mapping onto the library's [`PercentageOptions`].
 
 use clap::{Args, ValueEnum};
-use steadfast::stability::{Method, PercentageOptions, Sampling};
+use steadfast::stability::{MethodName, PercentageOptions, Sampling};
 
 use crate::Failure;
 
@@ -75,93 +75,71 @@ impl Default for PercentageArgs {
 
 impl PercentageArgs {
     /// Checks `--independent` against the number of contacts n_c, whatever
-    /// the method: n_z = n_c − 3 distinct contact numbers in 1..=n_c.
+    /// the method (the library's rule: n_z = n_c − 3 distinct contact
+    /// numbers in 1 … n_c).
     pub fn check_independent(&self, n_c: usize) -> Result<(), Failure> {
-        let Some(list) = &self.independent else {
-            return Ok(());
-        };
-        for (k, &i) in list.iter().enumerate() {
-            if i == 0 || i > n_c {
-                return Err(Failure::Input(format!(
-                    "--independent: contact {i} is out of range: contacts are numbered 1 … {n_c}"
-                )));
-            }
-            if list[..k].contains(&i) {
-                return Err(Failure::Input(format!(
-                    "--independent: contact {i} is named twice"
-                )));
-            }
+        PercentageOptions {
+            independent: self.independent.clone(),
+            ..PercentageOptions::default()
         }
-        let n_z = n_c.saturating_sub(3);
-        if list.len() != n_z {
-            return Err(Failure::Input(format!(
-                "--independent: must name n_z = n_c − 3 = {n_z} contacts, got {}",
-                list.len()
-            )));
-        }
-        Ok(())
+        .check_independent(n_c)
+        .map_err(flag_error)
     }
 
-    /// The library options; `scenario_hs` is the scenario's h_s, if any.
+    /// The library options, checked by the library's builder; `scenario_hs`
+    /// is the scenario's h_s, if any.
     pub fn options(&self, scenario_hs: Option<f64>) -> Result<PercentageOptions, Failure> {
-        let independent = match &self.independent {
-            None => None,
-            Some(v) => Some(
-                v.iter()
-                    .map(|&i| {
-                        i.checked_sub(1).ok_or_else(|| {
-                            Failure::Input("--independent: contact numbers start at 1".into())
-                        })
-                    })
-                    .collect::<Result<Vec<_>, _>>()?,
-            ),
-        };
-        if self.samples > steadfast::limits::MAX_SAMPLES {
-            return Err(Failure::Input(format!(
-                "--samples: at most {} samples are supported, got {}",
-                steadfast::limits::MAX_SAMPLES,
-                self.samples
-            )));
-        }
+        // A flag given is checked whatever the method; the scenario's h_s
+        // only where the grid uses it.
         if let Some(hs) = self.hs {
-            if !(hs.is_finite() && hs > 0.0) {
-                return Err(Failure::Input(format!(
-                    "--hs: must be a positive number of newtons, got {hs}"
-                )));
-            }
+            PercentageOptions::builder()
+                .hs(Some(hs))
+                .build()
+                .map_err(flag_error)?;
         }
         let method = match self.method {
-            MethodArg::Auto => Method::Auto,
-            MethodArg::Exact => Method::Exact,
-            MethodArg::Grid => Method::Grid {
-                hs: self.hs.or(scenario_hs).ok_or_else(|| {
-                    Failure::Input(
-                        "--hs: the grid method needs a spacing (or `h_s` in the scenario)".into(),
-                    )
-                })?,
-                independent: independent.clone(),
-            },
-            MethodArg::MonteCarlo => Method::MonteCarlo {
-                samples: self.samples,
-                seed: self.seed,
-            },
+            MethodArg::Auto => MethodName::Auto,
+            MethodArg::Exact => MethodName::Exact,
+            MethodArg::Grid => MethodName::Grid,
+            MethodArg::MonteCarlo => MethodName::MonteCarlo,
         };
-        if !(self.cone_width.is_finite() && self.cone_width > 0.0) {
-            return Err(Failure::Input(
-                "--cone-width: must be a positive number".into(),
-            ));
-        }
-        Ok(PercentageOptions {
-            method,
-            cone_width: self.cone_width,
-            sampling: match self.sampler {
+        let hs = match self.method {
+            MethodArg::Grid => self.hs.or(scenario_hs),
+            _ => self.hs,
+        };
+        PercentageOptions::builder()
+            .method(method)
+            .hs(hs)
+            .samples(self.samples)
+            .seed(self.seed)
+            .sampler(match self.sampler {
                 SamplerArg::Auto => Sampling::Auto,
                 SamplerArg::Rejection => Sampling::Rejection,
                 SamplerArg::HitAndRun => Sampling::HitAndRun,
-            },
-            independent,
-            ..PercentageOptions::default()
-        })
+            })
+            .cone_width(self.cone_width)
+            .independent(self.independent.clone())
+            .build()
+            .map_err(|e| match (&e, self.method) {
+                (steadfast::Error::Invalid { field, .. }, MethodArg::Grid)
+                    if field == "hs" && hs.is_none() =>
+                {
+                    Failure::Input(
+                        "--hs: the grid method needs a spacing (or `h_s` in the scenario)".into(),
+                    )
+                }
+                _ => flag_error(e),
+            })
+    }
+}
+
+/// A settings error of the library, named by its flag: the builder's
+/// setters are named as the flags (`cone_width` is `--cone-width`).
+fn flag_error(e: steadfast::Error) -> Failure {
+    match e {
+        steadfast::Error::Invalid { field, reason } => {
+            Failure::Input(format!("--{}: {reason}", field.replace('_', "-")))
+        }
     }
 }
 

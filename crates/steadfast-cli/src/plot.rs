@@ -212,7 +212,8 @@ fn grid_nodes(
         &PercentageOptions {
             method: Method::Grid {
                 hs,
-                independent: Some(independent.to_vec()),
+                // Chart indices (0-based, as in `Plot`) to contact numbers.
+                independent: Some(independent.iter().map(|i| i + 1).collect()),
             },
             ..options.clone()
         },

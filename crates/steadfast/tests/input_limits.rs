@@ -87,9 +87,9 @@ fn monte_carlo_beyond_the_sample_limit_is_refused() {
             samples: 1000,
             seed: 0,
         },
-        independent: Some(vec![0, 0]),
+        independent: Some(vec![1, 1]),
         ..PercentageOptions::default()
     };
     let e = percentage_stability(&problem, &load, &options).unwrap_err();
-    assert_eq!(e.field(), "method.independent");
+    assert_eq!(e.field(), "independent");
 }

@@ -125,9 +125,9 @@ fn exact_ps_in_five_dimensions_does_not_depend_on_the_chart() {
         let (p, r) = instance(&mut rng, 8, FrictionModel::pyramid(4).unwrap());
         let want = exact(&p, &r).value.unwrap();
         for independent in [
-            vec![0, 1, 2, 3, 4],
-            vec![3, 4, 5, 6, 7],
-            vec![0, 2, 4, 6, 7],
+            vec![1, 2, 3, 4, 5],
+            vec![4, 5, 6, 7, 8],
+            vec![1, 3, 5, 7, 8],
         ] {
             let o = PercentageOptions {
                 independent: Some(independent),

@@ -51,7 +51,7 @@ fn case1_ps_does_not_depend_on_the_independent_forces() {
         for c in charts(5) {
             let o = PercentageOptions {
                 method: Method::Exact,
-                independent: Some(c.clone()),
+                independent: Some(c.iter().map(|i| i + 1).collect()),
                 ..PercentageOptions::default()
             };
             // Charts whose solved contacts are collinear are rejected.
@@ -175,7 +175,7 @@ fn non_ground_contacts_are_a_typed_error() {
     );
     let bad = PercentageOptions::with_method(Method::Grid {
         hs: 0.1,
-        independent: Some(vec![3, 3]),
+        independent: Some(vec![4, 4]),
     });
     assert_eq!(
         percentage_stability(&p, &r, &bad).unwrap_err().field(),

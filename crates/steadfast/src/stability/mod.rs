@@ -15,8 +15,8 @@ pub use margin::{measured_margin, robustness_margin, Margin};
 pub use mu_min::{mu_min, MuMin, MuMinStatus};
 pub use percentage::{
     percentage_stability, percentage_stability_with_progress, segment as percentage_segment,
-    Method, Percentage, PercentageMethod, PercentageOptions, Progress, SamplerKind, Sampling,
-    Segment,
+    Method, MethodName, Percentage, PercentageMethod, PercentageOptions, PercentageOptionsBuilder,
+    Progress, SamplerKind, Sampling, Segment,
 };
 pub use potential::{
     potential_stability, potential_stability_with, Certificate, Clarabel, PotentialSolver,

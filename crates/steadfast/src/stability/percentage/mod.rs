@@ -24,6 +24,7 @@ mod exact;
 mod grid;
 mod monte_carlo;
 mod plot;
+mod settings;
 mod wilson;
 
 use degenerate::Extent;
@@ -32,6 +33,7 @@ pub use cone::ConeInterval;
 pub use grid::{Grid, GridPoint};
 pub use monte_carlo::Samples;
 pub use plot::{segment, Plot, Segment};
+pub use settings::{MethodName, PercentageOptionsBuilder};
 
 /// How PS is computed.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -46,8 +48,9 @@ pub enum Method {
     Grid {
         /// h_s, N (the thesis prints metres; it is a force step).
         hs: f64,
-        /// The independent contacts (0-based); `None` takes the thesis'
-        /// F_z4 … F_zn, solving F_z1, F_z2, F_z3.
+        /// The independent contacts, as 1-based contact numbers (P1 … Pn,
+        /// as everywhere); `None` takes the thesis' F_z4 … F_zn, solving
+        /// F_z1, F_z2, F_z3.
         independent: Option<Vec<usize>>,
     },
     /// The exact volume ratio (n_z ≤ 7: clipping for n_z ≤ 3, vertex
@@ -81,7 +84,10 @@ pub enum Sampling {
     HitAndRun,
 }
 
-/// Options of [`percentage_stability`].
+/// Options of [`percentage_stability`]. Build them with
+/// [`PercentageOptions::builder`], which checks every setting and names the
+/// bad one; options written as a literal are checked by
+/// [`PercentageOptions::validate`] when used.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct PercentageOptions {
     /// The method.
@@ -97,7 +103,8 @@ pub struct PercentageOptions {
     /// How Monte Carlo draws its samples of V_N.
     pub sampling: Sampling,
     /// Independent contacts of the chart used by `Exact` for its plot
-    /// coordinates (`None`: the thesis' choice); PS does not depend on it.
+    /// coordinates, as 1-based contact numbers (`None`: the thesis'
+    /// choice); PS does not depend on it.
     pub independent: Option<Vec<usize>>,
 }
 
@@ -125,7 +132,7 @@ impl PercentageOptions {
 }
 
 /// Monte Carlo samples of [`Method::Auto`].
-const AUTO_SAMPLES: u64 = 100_000;
+pub(super) const AUTO_SAMPLES: u64 = 100_000;
 
 /// How a [`Percentage`] was obtained.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -315,6 +322,9 @@ pub(crate) fn percentage_stability_tuned(
     progress: &mut dyn FnMut(Progress),
     tuning: monte_carlo::Tuning,
 ) -> Result<Percentage> {
+    options.validate()?;
+    // Contact numbers to chart indices, once; everything below is 0-based.
+    let options = &*options.zero_based();
     let g = GroundProblem::new(problem, reaction)?;
     let nc = g.len();
     if nc < 4 {
