@@ -73,7 +73,7 @@ fn case1_ps_does_not_depend_on_the_independent_forces() {
 fn grid_converges_to_exact_in_every_chart() {
     let (p, r) = case1(FrictionModel::pyramid(4).unwrap(), 0.01);
     let want = exact(&p, &r, None);
-    for c in [None, Some(vec![0, 4]), Some(vec![1, 2])] {
+    for c in [None, Some(vec![1, 5]), Some(vec![2, 3])] {
         let coarse = (grid(&p, &r, 0.05, c.clone()) - want).abs();
         let fine = (grid(&p, &r, 0.002, c.clone()) - want).abs();
         eprintln!("grid error {c:?}: h=0.05 {coarse:.4}, h=0.002 {fine:.4}");

@@ -58,6 +58,8 @@ pub fn segment(
     reaction: &GroundReaction,
     options: &PercentageOptions,
 ) -> Result<Option<Segment>> {
+    options.validate()?;
+    let options = &*options.zero_based();
     let g = GroundProblem::new(problem, reaction)?;
     if g.len() != 4 || vertices(&g).is_empty() {
         return Ok(None);
