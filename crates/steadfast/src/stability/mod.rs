@@ -8,9 +8,9 @@
 //! | all of them, one load | [`analyze_static`](crate::analysis::analyze_static) | [`analyze_static_with_progress`](crate::analysis::analyze_static_with_progress): a progress callback |
 //! | potentially stable? | [`potential_stability`] | [`potential_stability_with`]: another [`PotentialSolver`]; [`potential_stability_fast`](crate::fast::potential_stability_fast) and [`EdgeSimplex::verdict`](crate::fast::EdgeSimplex::verdict): the fast simplex (a workspace kept across calls); [`RepeatedChecker`](crate::fast::RepeatedChecker): repeated loads on fixed contacts; [`check_many`](crate::fast::check_many) / [`query_many`](crate::fast::query_many) / [`stable_many`](crate::fast::stable_many): batches; [`EdgeSimplex::check`](crate::fast::EdgeSimplex::check): the raw fast answer, no fallback |
 //! | percentage stability PS | [`percentage_stability`] | [`percentage_stability_with_progress`]: a progress callback |
-//! | guaranteed (PS = 100 %)? | [`guaranteed_stability`] | — |
+//! | guaranteed (PS = 100 %)? | [`guaranteed_stability()`] | — |
 //! | robustness margin | [`robustness_margin`] (given the verdict) | [`measured_margin`]: without a verdict, both sides measured (the boundary band) |
-//! | μ_min | [`mu_min`] | — |
+//! | μ_min | [`mu_min()`] | — |
 //! | a motion instant | [`assess_instant`](crate::motion::assess_instant) | the [`InstantAssessor`](crate::motion::InstantAssessor)s it runs |
 //!
 //! Every answer that is not known is written one way: an
