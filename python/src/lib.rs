@@ -538,6 +538,11 @@ fn check_json(
         bounds,
     };
     let inner = &problem.inner;
+    // The CLI's rule, in the library: n_c − 3 contact numbers in 1 … n_c.
+    options
+        .percentage
+        .check_independent(inner.contacts().len())
+        .map_err(|e| lib_err(py, e))?;
     let report = py
         .detach(|| analyze_static(inner, &r, &options))
         .map_err(|e| lib_err(py, e))?;

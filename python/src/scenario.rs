@@ -172,6 +172,10 @@ impl Scenario {
             )?,
             bounds,
         };
+        options
+            .percentage
+            .check_independent(s.contacts.len())
+            .map_err(|e| lib_err(py, e))?;
         let report = py
             .detach(|| s.analyze_static(model, &options))
             .map_err(|e| lib_err(py, e))?;

@@ -61,6 +61,20 @@ def test_check_option_errors_name_the_field():
     assert field_of(sf.check, p, r, method="grid") == "hs"
     assert field_of(sf.check, p, r, sampler="nope") == "sampler"
     assert field_of(sf.check, p, r, cone_width=0) == "cone_width"
+    assert field_of(sf.check, p, r, hs=-1.0) == "hs"
+    assert field_of(sf.check, p, r, samples=0) == "samples"
+
+
+def test_independent_contacts_are_numbered_from_1_as_in_the_cli():
+    p = sf.Problem(SQUARE, mu=0.3)
+    r = [0, 0, 1, 0.03, -0.03, 0]
+    # n_c = 4: one independent contact, P1 … P4.
+    assert field_of(sf.check, p, r, independent=[0]) == "independent"
+    assert field_of(sf.check, p, r, independent=[5]) == "independent"
+    assert field_of(sf.check, p, r, independent=[1, 2]) == "independent"
+    a = sf.check(p, r, independent=[4])  # the thesis' F_z4, the default
+    b = sf.check(p, r)
+    assert a.percentage == b.percentage
 
 
 def test_check_many_errors_name_the_field():
