@@ -16,7 +16,6 @@
 //! Every answer that is not known is written one way: an
 //! [`UnknownReason`].
 
-pub(crate) mod evidence;
 pub mod guaranteed;
 pub mod margin;
 pub mod mu_min;
