@@ -52,7 +52,7 @@ pub enum Sampling {
     HitAndRun,
 }
 
-/// Options of [`percentage_stability`]. Build them with
+/// Options of [`percentage_stability`](super::percentage_stability). Build them with
 /// [`PercentageOptions::builder`], which checks every setting and names the
 /// bad one; options written as a literal are checked by
 /// [`PercentageOptions::validate`] when used.
