@@ -49,7 +49,7 @@ fn case1_ps_does_not_depend_on_the_independent_forces() {
         for c in charts(5) {
             let o = PercentageOptions {
                 method: Method::Exact,
-                independent: Some(c.clone()),
+                independent: Some(c.iter().map(|i| i + 1).collect()),
                 ..PercentageOptions::default()
             };
             // Charts whose solved contacts are collinear are rejected.
@@ -71,7 +71,7 @@ fn case1_ps_does_not_depend_on_the_independent_forces() {
 fn grid_converges_to_exact_in_every_chart() {
     let (p, r) = case1(FrictionModel::pyramid(4).unwrap(), 0.01);
     let want = exact(&p, &r, None);
-    for c in [None, Some(vec![0, 4]), Some(vec![1, 2])] {
+    for c in [None, Some(vec![1, 5]), Some(vec![2, 3])] {
         let coarse = (grid(&p, &r, 0.05, c.clone()) - want).abs();
         let fine = (grid(&p, &r, 0.002, c.clone()) - want).abs();
         eprintln!("grid error {c:?}: h=0.05 {coarse:.4}, h=0.002 {fine:.4}");
@@ -125,7 +125,7 @@ fn zero_measure_cases_are_stated() {
         (Measure::Empty, Some(0.0), false)
     );
     let g = guaranteed_stability(&p, &r).unwrap();
-    assert!(!g.verdict && g.valid_normal_forces_empty);
+    assert!(!g.is_guaranteed() && g.tips());
     // Centre of pressure on a corner: V_N is one point.
     let r = GroundReaction::new([0.0, 0.0, 1.0], [0.0, 0.0, 0.0]).unwrap();
     let ps = percentage_stability(&p, &r, &PercentageOptions::default()).unwrap();
@@ -143,7 +143,7 @@ fn zero_measure_cases_are_stated() {
     let r = GroundReaction::new([0.0, 0.0, 1.0], [0.5, -0.5, 0.0]).unwrap();
     let ps = percentage_stability(&p, &r, &PercentageOptions::default()).unwrap();
     assert!((ps.value.unwrap() - 100.0).abs() < 1e-9);
-    assert!(guaranteed_stability(&p, &r).unwrap().verdict);
+    assert!(guaranteed_stability(&p, &r).unwrap().is_guaranteed());
 }
 
 #[test]
@@ -173,7 +173,7 @@ fn non_ground_contacts_are_a_typed_error() {
     );
     let bad = PercentageOptions::with_method(Method::Grid {
         hs: 0.1,
-        independent: Some(vec![3, 3]),
+        independent: Some(vec![4, 4]),
     });
     assert_eq!(
         percentage_stability(&p, &r, &bad).unwrap_err().field(),
@@ -347,11 +347,11 @@ proptest! {
         prop_assume!(ps.measure == Measure::Full);
         let v = ps.value.unwrap();
         let g = guaranteed_stability(&p, &r).unwrap();
-        if g.verdict {
+        if g.is_guaranteed() {
             prop_assert!(v > 100.0 - 1e-6, "guaranteed but PS = {v}");
         } else {
-            let tiny = g.unknown.is_some()
-                || g.counterexample.as_ref().and_then(|c| c.shortfall).is_some_and(|s| s < 1e-6);
+            let tiny = g.unknown().is_some()
+                || g.counterexample().as_ref().and_then(|c| c.shortfall).is_some_and(|s| s < 1e-6);
             prop_assert!(v < 100.0 - 1e-12 || tiny, "not guaranteed but PS = {v}: {g:?}");
         }
     }

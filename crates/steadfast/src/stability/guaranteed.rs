@@ -38,6 +38,7 @@ use crate::ground::valid_normal_forces::Vertex;
 use crate::ground::GroundProblem;
 use crate::loads::GroundReaction;
 use crate::numerics::vec3::{cross, dot, norm};
+use crate::stability::unknown::UnknownReason;
 
 /// Largest n_c decided by [`GuaranteedMethod::Vertices`].
 pub const VERTEX_METHOD_MAX: usize = 24;
@@ -396,18 +397,23 @@ fn by_vertices_with(
     if let (Some(m), Some(o)) = (models.1, outer) {
         keep(g, m, o);
     }
-    let unknown = (failure.is_none() && undecided > 0).then(|| {
-        format!(
-            "{undecided} of the {checked} vertices of V_N lie between the cone's bracketing pyramids, and the tangential SOCP gave neither re-checked forces nor a re-checked separating direction there"
-        )
-    });
-    Guaranteed {
-        verdict: checked > 0 && failure.is_none() && unknown.is_none(),
-        counterexample: failure,
-        vertices_checked: checked,
-        valid_normal_forces_empty: checked == 0,
-        method: GuaranteedMethod::Vertices,
-        unknown,
+    let method = GuaranteedMethod::Vertices;
+    match failure {
+        _ if checked == 0 => Guaranteed::Tips { method },
+        Some(counterexample) => Guaranteed::No {
+            method,
+            vertices_checked: checked,
+            counterexample,
+        },
+        None if undecided > 0 => Guaranteed::Unknown {
+            method,
+            vertices_checked: checked,
+            reason: UnknownReason::ConeVerticesUndecided { undecided, checked },
+        },
+        None => Guaranteed::Yes {
+            method,
+            vertices_checked: checked,
+        },
     }
 }
 
@@ -444,17 +450,14 @@ mod tests {
                 continue;
             }
             reached += 1;
-            assert!(!none.verdict);
-            match &none.counterexample {
-                Some(ce) => {
+            match &none {
+                Guaranteed::No { counterexample, .. } => {
                     // Found by the outer pyramid's table, with evidence.
-                    assert!(none.unknown.is_none() && ce.direction.is_some());
+                    assert!(counterexample.direction.is_some());
                     still_no += 1;
                 }
-                None => {
-                    assert!(none.unknown.is_some(), "{none:?}");
-                    unknown += 1;
-                }
+                Guaranteed::Unknown { .. } => unknown += 1,
+                other => panic!("{other:?}"),
             }
         }
         assert!(
@@ -476,7 +479,10 @@ mod tests {
             let Some((_, g)) = cone_instance(&mut rng, 4, 0.0) else {
                 continue;
             };
-            let Some(ce) = by_vertices(&g, FrictionModel::Cone).counterexample else {
+            let Guaranteed::No {
+                counterexample: ce, ..
+            } = by_vertices(&g, FrictionModel::Cone)
+            else {
                 continue;
             };
             let a = ce.direction.expect("a re-checked direction");

@@ -29,6 +29,7 @@ use crate::loads::GroundReaction;
 use crate::numerics::conic::Conic;
 use crate::numerics::vec3::norm;
 use crate::stability::potential::Verdict;
+use crate::stability::unknown::UnknownReason;
 
 /// Margins are capped here (a load that can be changed by 1000 times its
 /// own size in every component is robust enough to say so).
@@ -44,7 +45,7 @@ pub enum Margin {
     /// The solver could not decide.
     Unknown {
         /// What went wrong.
-        reason: String,
+        reason: UnknownReason,
     },
 }
 
@@ -203,10 +204,12 @@ fn side_margin_by(
                 Margin::Value(if side == Side::Inside { e } else { -e })
             }
             other => Margin::Unknown {
-                reason: format!("clarabel stopped with status {other:?}"),
+                reason: UnknownReason::status(other),
             },
         },
-        Err(reason) => Margin::Unknown { reason },
+        Err(e) => Margin::Unknown {
+            reason: UnknownReason::SolverSetup(e),
+        },
     }
 }
 

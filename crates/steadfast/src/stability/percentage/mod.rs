@@ -13,6 +13,7 @@ use crate::ground::valid_normal_forces::vertices;
 use crate::ground::volume::polytope;
 use crate::ground::{Chart, GroundProblem};
 use crate::loads::GroundReaction;
+use crate::stability::unknown::UnknownReason;
 
 mod chart;
 mod cone;
@@ -23,10 +24,10 @@ mod monte_carlo;
 mod options;
 mod outcome;
 mod plot;
+mod settings;
 mod wilson;
 
 use degenerate::Extent;
-use outcome::UNDECIDED_CONE;
 
 pub use options::{Method, PercentageOptions, Sampling};
 pub use outcome::{
@@ -34,9 +35,10 @@ pub use outcome::{
     SamplerKind, Samples,
 };
 pub use plot::{segment, Segment};
+pub use settings::{MethodName, PercentageOptionsBuilder};
 
 /// Monte Carlo samples of [`Method::Auto`].
-const AUTO_SAMPLES: u64 = 100_000;
+pub(super) const AUTO_SAMPLES: u64 = 100_000;
 
 /// PS of the body on its contacts under `reaction` (thesis §4.3). Errors
 /// name the field: `contacts` (not on one plane, fewer than 4),
@@ -77,6 +79,9 @@ pub(crate) fn percentage_stability_tuned(
     progress: &mut dyn FnMut(Progress),
     tuning: monte_carlo::Tuning,
 ) -> Result<Percentage> {
+    options.validate()?;
+    // Contact numbers to chart indices, once; everything below is 0-based.
+    let options = &*options.zero_based();
     let g = GroundProblem::new(problem, reaction)?;
     let nc = g.len();
     if nc < 4 {
@@ -152,7 +157,7 @@ pub(crate) fn percentage_stability_tuned(
         Extent::Point(p) => {
             let Some(stable) = Membership::new(&g, model).contains(&g, &p) else {
                 return Ok(Percentage {
-                    unknown: Some(UNDECIDED_CONE.into()),
+                    unknown: Some(UnknownReason::ConePointUndecided),
                     measure: Measure::Point,
                     ..base
                 });
