@@ -5,7 +5,7 @@
 
 use std::collections::{BTreeMap, BTreeSet, HashMap};
 
-use crate::parse::{parse, Parsed};
+use super::parse::{parse, Parsed};
 
 /// A crate's files (paths relative to `src`, e.g. `ground/problem.rs`) and
 /// their module paths, from the root's `mod` tree.

@@ -397,7 +397,7 @@ mod planted {
     }
 }
 
-/// Prints every crate's file graph and circles (`cargo test --test layers
+/// Prints every crate's file graph and circles (`cargo test -p steadfast --test integration layers
 /// -- --ignored --nocapture`), for redrawing docs/architecture.md.
 #[test]
 #[ignore]
