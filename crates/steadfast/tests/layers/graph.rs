@@ -38,7 +38,7 @@ impl Crate {
             let parsed = parse(text);
             // A child of `a/b.rs` or `a/b/mod.rs` lives in `a/b/`; of the root, beside it.
             let dir = match file.rsplit_once('/') {
-                Some((d, f)) if f == "mod.rs" => format!("{d}/"),
+                Some((d, "mod.rs")) => format!("{d}/"),
                 _ if module.is_empty() => String::new(),
                 _ => format!("{}/", file.trim_end_matches(".rs")),
             };

@@ -51,7 +51,7 @@ pub enum Sampling {
     HitAndRun,
 }
 
-/// Options of [`percentage_stability`].
+/// Options of [`percentage_stability`](super::percentage_stability).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct PercentageOptions {
     /// The method.
