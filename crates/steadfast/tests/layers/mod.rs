@@ -40,26 +40,18 @@ const ROOMS: &[&[&str]] = &[
     &["dynamics"],
     &["motion"],
     &["urdf"],
-    &["plan"],
     &["text"],
 ];
 
-/// Circles that work in progress is breaking: the planner's dispatcher
-/// (the planner moving to its own crate), the CLI's HTML helpers
-/// (`report.rs` ↔ `view.rs`) and the CLI's failure type ↔ its input reader.
-/// The test asserts each is still there, so it fails the day one
-/// disappears: then delete its line. Each is (crate folder, its files).
+/// Circles that work in progress elsewhere is to break: the benchmark
+/// harness's suite runner and its batch suite (`tasks.rs` runs
+/// `batch::run`, which takes `tasks`' row type); the CLI's crate root
+/// (`scenario_kind`, `wrong_kind` take an `input::Source`) and its input
+/// reader (which returns the root's `Failure`). The test asserts each is
+/// still there, so it fails the day one disappears: then delete its line.
+/// Each is (crate folder, its files).
 const KNOWN_CIRCLES: &[(&str, &[&str])] = &[
-    (
-        "steadfast",
-        &[
-            "plan/bidirectional.rs",
-            "plan/forward.rs",
-            "plan/margins.rs",
-            "plan/search.rs",
-        ],
-    ),
-    ("steadfast-cli", &["report.rs", "view.rs", "view/scene.rs"]),
+    ("steadfast-bench", &["batch.rs", "tasks.rs"]),
     ("steadfast-cli", &["input.rs", "lib.rs"]),
 ];
 
