@@ -26,6 +26,7 @@ const ROOMS: &[&[&str]] = &[
     &["contact"],
     &["icubes"],
     &["ground"],
+    &["stability::unknown"],
     &["stability::potential"],
     &[
         "stability::margin",
@@ -362,7 +363,7 @@ mod planted {
     }
 }
 
-/// Prints every crate's file graph and circles (`cargo test --test layers
+/// Prints every crate's file graph and circles (`cargo test -p steadfast --test integration layers
 /// -- --ignored --nocapture`), for redrawing docs/architecture.md.
 #[test]
 #[ignore]
