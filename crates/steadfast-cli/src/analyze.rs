@@ -6,18 +6,17 @@ use std::io::IsTerminal;
 
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget};
-use serde::Serialize;
 use steadfast::motion::{
-    AnalysisOptions, AssessorKind, Complete, InstantAssessor, InstantRecord, MotionAnalysis,
-    MotionModel, MotionScenario, PotentialOnly, RobotDynamics, DEFAULT_TOLERANCE,
+    AnalysisOptions, AssessorKind, Complete, InstantAssessor, MotionAnalysis, MotionModel,
+    MotionReport, MotionScenario, PotentialOnly, RobotDynamics, DEFAULT_TOLERANCE,
 };
-use steadfast::urdf::UrdfMotionScenario;
+use steadfast::scenario::Document;
 use steadfast::FrictionModel;
 
-use crate::input::{read_motion, read_urdf_motion, Source};
+use crate::input::Input;
 use crate::output::{csv_field, num, printable, vec, write_table};
 use crate::percentage::PercentageArgs;
-use crate::{wrong_kind, Failure, ScenarioKind};
+use crate::Failure;
 
 /// Instants above which a progress bar is worth drawing.
 const PROGRESS_FROM: usize = 2000;
@@ -59,68 +58,6 @@ pub struct AnalyzeArgs {
     format: AnalyzeFormat,
 }
 
-#[derive(Serialize)]
-#[allow(non_snake_case)]
-struct StepOut<'a> {
-    t: f64,
-    theta: &'a [f64],
-    F_R: [f64; 3],
-    M_O: [f64; 3],
-    potential: &'static str,
-    percentage: Option<f64>,
-    guaranteed: Option<bool>,
-    class: &'static str,
-}
-
-#[derive(Serialize)]
-struct IntervalOut {
-    from: f64,
-    to: f64,
-    class: &'static str,
-}
-
-#[derive(Serialize)]
-struct AnalyzeOut<'a> {
-    #[serde(skip_serializing_if = "Option::is_none")]
-    scenario: Option<&'a str>,
-    /// The moving joints' names, in the order of `theta` (URDF robots).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    joints: Option<&'a [String]>,
-    friction: String,
-    mu: f64,
-    contacts: Vec<[f64; 3]>,
-    h: f64,
-    instants: usize,
-    tolerance: f64,
-    assessor: AssessorKind,
-    steps: Steps<'a>,
-    intervals: Intervals<'a>,
-    executable: bool,
-}
-
-/// The instants of an analysis as a JSON array, each serialised when the
-/// writer reaches it: none is built ahead, so the output streams.
-struct Steps<'a>(&'a MotionAnalysis, AssessorKind);
-
-impl Serialize for Steps<'_> {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        s.collect_seq((0..self.0.steps().len()).map(|k| step_out(self.0, k, self.1)))
-    }
-}
-
-/// The class intervals as a JSON array, serialised one at a time.
-struct Intervals<'a>(&'a MotionAnalysis, AssessorKind);
-
-impl Serialize for Intervals<'_> {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        s.collect_seq(self.0.intervals().iter().map(|i| IntervalOut {
-            from: i.from,
-            to: i.to,
-            class: i.class.label_under(self.1),
-        }))
-    }
-}
-
 /// What the pages show of a scenario, I-Cubes or URDF.
 pub struct ScenarioInfo {
     pub name: Option<String>,
@@ -136,6 +73,20 @@ pub struct Motion {
     pub options: AnalysisOptions,
     /// Which assessor classed the instants.
     pub assessor: AssessorKind,
+}
+
+impl Motion {
+    /// The library's report of the analysis: what every output shows.
+    pub fn report(&self) -> MotionReport<'_> {
+        MotionReport::new(
+            self.scenario.name.as_deref(),
+            self.scenario.mu,
+            &self.model,
+            &self.analysis,
+            &self.options,
+            self.assessor,
+        )
+    }
 }
 
 /// How a motion is analyzed (the options `analyze` shares with `plot
@@ -161,37 +112,15 @@ impl MotionRequest<'_> {
     }
 }
 
-/// A motion scenario read: an I-Cubes robot, or a URDF robot with the
-/// URDF text its `[robot]` table names.
-pub enum MotionInput {
-    /// A chain of I-Cubes body systems (thesis ch. 5).
-    ICubes(Box<MotionScenario>),
-    /// A URDF robot and its URDF text.
-    Urdf(Box<UrdfMotionScenario>, String),
-}
-
-/// Reads `src` as a motion scenario (URDF when `[robot]` has `urdf`).
-pub fn read_motion_input(src: &Source) -> Result<MotionInput, Failure> {
-    wrong_kind(src, ScenarioKind::Motion)?;
-    Ok(if src.is_urdf_motion() {
-        let (sc, urdf) = read_urdf_motion(src)?;
-        MotionInput::Urdf(Box::new(sc), urdf)
-    } else {
-        MotionInput::ICubes(Box::new(read_motion(src)?))
-    })
-}
-
-/// Reads `src` as a motion scenario (I-Cubes, or URDF when `[robot]` has
-/// `urdf`) and analyses it.
-pub fn analyze(src: &Source, req: &MotionRequest) -> Result<Motion, Failure> {
-    analyze_input(read_motion_input(src)?, req)
-}
-
-/// Analyses a motion scenario already read.
-pub fn analyze_input(input: MotionInput, req: &MotionRequest) -> Result<Motion, Failure> {
-    match input {
-        MotionInput::ICubes(sc) => analyze_scenario(*sc, req),
-        MotionInput::Urdf(mut sc, urdf) => {
+/// Analyses the motion of `input`, an I-Cubes or a URDF robot (whose URDF
+/// file is read here); another kind is refused, naming `command` and the
+/// one that reads it.
+pub fn analyze(input: &Input, req: &MotionRequest, command: &str) -> Result<Motion, Failure> {
+    match &input.doc {
+        Document::Motion(sc) => analyze_scenario((**sc).clone(), req),
+        Document::UrdfMotion(sc) => {
+            let urdf = input.urdf()?;
+            let mut sc = (**sc).clone();
             if let Some(h) = req.step {
                 sc.discretisation.h = Some(h);
                 sc.discretisation.n_d = None;
@@ -207,6 +136,7 @@ pub fn analyze_input(input: MotionInput, req: &MotionRequest) -> Result<Motion, 
             };
             analyze_model(info, model, sc.h_s, req)
         }
+        _ => Err(input.refuse(command)),
     }
 }
 
@@ -277,31 +207,7 @@ pub fn json_text(m: &Motion) -> Result<String, Failure> {
 /// [`json_text`] written to `w` as it is serialised (pretty, with a
 /// trailing newline): the document is never whole in memory.
 pub fn write_json(m: &Motion, w: &mut dyn std::io::Write) -> std::io::Result<()> {
-    let (sc, model) = (&m.scenario, &m.model);
-    let doc = AnalyzeOut {
-        scenario: sc.name.as_deref(),
-        joints: match model.robot() {
-            RobotDynamics::BodySystems(_) => None,
-            _ => Some(model.joint_names()),
-        },
-        friction: model.problem().model().to_string(),
-        mu: sc.mu,
-        contacts: model
-            .problem()
-            .contacts()
-            .frames()
-            .iter()
-            .map(|f| f.position)
-            .collect(),
-        h: model.grid().step(),
-        instants: model.grid().len(),
-        tolerance: m.options.tolerance,
-        assessor: m.assessor,
-        steps: Steps(&m.analysis, m.assessor),
-        intervals: Intervals(&m.analysis, m.assessor),
-        executable: m.analysis.executable(),
-    };
-    serde_json::to_writer_pretty(&mut *w, &doc)?;
+    serde_json::to_writer_pretty(&mut *w, &m.report())?;
     w.write_all(b"\n")
 }
 
@@ -309,7 +215,7 @@ pub fn write_json(m: &Motion, w: &mut dyn std::io::Write) -> std::io::Result<()>
 /// anything is written); [`write()`] then renders it.
 pub fn run(args: &AnalyzeArgs) -> Result<Motion, Failure> {
     analyze(
-        &Source::read(&args.file)?,
+        &Input::read(&args.file)?,
         &MotionRequest {
             step: args.step,
             friction: args.friction,
@@ -317,6 +223,7 @@ pub fn run(args: &AnalyzeArgs) -> Result<Motion, Failure> {
             potential_only: args.potential_only,
             percentage: &args.percentage,
         },
+        "analyze",
     )
 }
 
@@ -325,15 +232,8 @@ pub fn run(args: &AnalyzeArgs) -> Result<Motion, Failure> {
 pub fn write(m: &Motion, args: &AnalyzeArgs, w: &mut dyn std::io::Write) -> std::io::Result<()> {
     match args.format {
         AnalyzeFormat::Json => write_json(m, w),
-        AnalyzeFormat::Csv => write_csv(&m.model, &m.analysis, m.assessor, w),
-        AnalyzeFormat::Table => write_text(
-            &m.scenario,
-            &m.model,
-            &m.analysis,
-            &m.options,
-            m.assessor,
-            w,
-        ),
+        AnalyzeFormat::Csv => write_csv(m, w),
+        AnalyzeFormat::Table => write_text(m, w),
     }
 }
 
@@ -359,31 +259,12 @@ fn analyze_with_bar(
     Ok(result?)
 }
 
-/// Instant `k` of `a` as the JSON and CSV show it.
-fn step_out(a: &MotionAnalysis, k: usize, assessor: AssessorKind) -> StepOut<'_> {
-    let s: &InstantRecord = &a.steps()[k];
-    StepOut {
-        t: s.t,
-        theta: a.theta(k),
-        F_R: s.reaction.force,
-        M_O: s.reaction.moment,
-        potential: s.assessment.potential.label(),
-        percentage: s.assessment.percentage,
-        guaranteed: s.assessment.guaranteed,
-        class: s.class().label_under(assessor),
-    }
-}
-
 fn opt<T: ToString>(x: Option<T>) -> String {
     x.map_or_else(String::new, |v| v.to_string())
 }
 
-fn write_csv(
-    model: &MotionModel,
-    a: &MotionAnalysis,
-    assessor: AssessorKind,
-    out: &mut dyn std::io::Write,
-) -> std::io::Result<()> {
+fn write_csv(m: &Motion, out: &mut dyn std::io::Write) -> std::io::Result<()> {
+    let model = &m.model;
     out.write_all(b"t")?;
     // I-Cubes: joint k + 1 is the k-th moving joint, θ_2 … as in the table
     // (θ_1 is the passive body system's fixed angle, thesis Fig. 6.1, input
@@ -396,8 +277,7 @@ fn write_csv(
         }
     }
     out.write_all(b",F_Rx,F_Ry,F_Rz,M_Ox,M_Oy,M_Oz,potential,percentage,guaranteed,class\n")?;
-    for k in 0..a.steps().len() {
-        let s = step_out(a, k, assessor);
+    for s in m.report().instant_reports() {
         write!(out, "{}", s.t)?;
         for q in s.theta {
             write!(out, ",{q}")?;
@@ -435,14 +315,10 @@ pub fn table_rows(a: &MotionAnalysis) -> BTreeSet<usize> {
     rows
 }
 
-fn write_text(
-    sc: &ScenarioInfo,
-    model: &MotionModel,
-    a: &MotionAnalysis,
-    options: &AnalysisOptions,
-    assessor: AssessorKind,
-    out: &mut dyn std::io::Write,
-) -> std::io::Result<()> {
+fn write_text(m: &Motion, out: &mut dyn std::io::Write) -> std::io::Result<()> {
+    let (sc, model, a, options, assessor) =
+        (&m.scenario, &m.model, &m.analysis, &m.options, m.assessor);
+    let report = m.report();
     if let Some(name) = &sc.name {
         writeln!(out, "{}", printable(name))?;
     }
@@ -478,7 +354,9 @@ fn write_text(
         h
     };
     let row = |k: usize| {
-        let s = step_out(a, k, assessor);
+        let Some(s) = report.instant(k) else {
+            return Vec::new();
+        };
         let mut r = vec![num(s.t)];
         r.extend(s.theta.iter().map(|&q| num(q)));
         r.push(vec(&s.F_R));

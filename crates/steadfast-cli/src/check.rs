@@ -7,24 +7,28 @@ use steadfast::analysis::{
     analyze_static_with_progress, PotentialReport, StaticOptions, StaticReport,
 };
 use steadfast::contact::ContactProblem;
-use steadfast::scenario::Scenario;
+use steadfast::scenario::{Document, Scenario};
 use steadfast::stability::{
     mu_min as compute_mu_min, Guaranteed, GuaranteedMethod, MuMin, MuMinStatus, Percentage, Verdict,
 };
 use steadfast::{FrictionModel, GroundReaction};
 
-use crate::input::Source;
+use crate::input::Input;
 use crate::output::{json, num, printable, table, vec, Format};
 use crate::percentage::PercentageArgs;
-use crate::{wrong_kind, Failure, ScenarioKind};
+use crate::Failure;
 
-/// The static scenario of `src`, its contact problem and its load.
+/// The static scenario of `input`, its contact problem and its load;
+/// another kind is refused, naming `command` and the one that reads it.
 pub fn load(
-    src: &Source,
+    input: &Input,
     friction: Option<FrictionModel>,
+    command: &str,
 ) -> Result<(Scenario, ContactProblem, GroundReaction), Failure> {
-    wrong_kind(src, ScenarioKind::Static)?;
-    let sc: Scenario = src.parse()?;
+    let Document::Static(sc) = &input.doc else {
+        return Err(input.refuse(command));
+    };
+    let sc = (**sc).clone();
     let problem = sc.problem_with(friction.unwrap_or(sc.friction))?;
     let reaction = sc.reaction(&problem)?;
     Ok((sc, problem, reaction))
@@ -38,8 +42,8 @@ pub fn check(
     percentage: &PercentageArgs,
     format: Format,
 ) -> Result<String, Failure> {
-    let src = Source::read(file)?;
-    let (_, problem, _, out) = check_out(&src, friction, bounds, percentage)?;
+    let input = Input::read(file)?;
+    let (_, problem, _, out) = check_out(&input, friction, bounds, percentage, "check")?;
     match format {
         Format::Json => json(&out),
         Format::Table => Ok(check_table(&out, &problem)),
@@ -49,12 +53,13 @@ pub fn check(
 /// The library's static analysis of a scenario file: what `check` prints
 /// and `report` renders.
 pub fn check_out(
-    src: &Source,
+    input: &Input,
     friction: Option<FrictionModel>,
     bounds: bool,
     percentage: &PercentageArgs,
+    command: &str,
 ) -> Result<(Scenario, ContactProblem, GroundReaction, StaticReport), Failure> {
-    let (sc, problem, reaction) = load(src, friction)?;
+    let (sc, problem, reaction) = load(input, friction, command)?;
     percentage.check_independent(problem.contacts().len())?;
     let options = StaticOptions {
         percentage: percentage.options(sc.h_s)?,
@@ -242,7 +247,7 @@ pub fn mu_min(
     friction: Option<FrictionModel>,
     format: Format,
 ) -> Result<String, Failure> {
-    let (_, problem, reaction) = load(&Source::read(file)?, friction)?;
+    let (_, problem, reaction) = load(&Input::read(file)?, friction, "mu-min")?;
     let m = compute_mu_min(&problem, &reaction);
     let (mu_min, mu_min_status) = (m.value(), m.status());
     let out = MuMinOut {

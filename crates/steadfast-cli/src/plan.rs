@@ -7,9 +7,10 @@ use std::path::Path;
 use clap::Args;
 use steadfast::plan::{plan, Move, PlanProblem, PlanResult};
 
-use crate::input::read;
+use crate::input::Input;
 use crate::output::{json, num, table, Format};
 use crate::Failure;
+use steadfast::scenario::Document;
 
 /// Arguments of `steadfast plan`.
 #[derive(Args)]
@@ -33,7 +34,13 @@ pub struct PlanArgs {
 
 /// Runs `steadfast plan`.
 pub fn run(args: &PlanArgs) -> Result<String, Failure> {
-    let problem: PlanProblem = read(&args.file)?;
+    let input = Input::read(&args.file)?;
+    let Document::Plan(doc) = &input.doc else {
+        return Err(input.refuse("plan"));
+    };
+    let problem: PlanProblem = doc
+        .parse()
+        .map_err(|e| Failure::Input(e.in_file(&input.name)))?;
     let result = plan(&problem).map_err(|e| Failure::Input(format!("{}: {e}", args.file)))?;
     if let Some(dir) = &args.export {
         export(&result, &args.file, dir)?;

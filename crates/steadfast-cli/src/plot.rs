@@ -15,9 +15,9 @@ use steadfast::{FrictionModel, GroundReaction};
 
 use crate::analyze::{self, Motion, MotionRequest};
 use crate::check::mu_min_text;
-use crate::input::Source;
+use crate::input::Input;
 use crate::percentage::{MethodArg, PercentageArgs};
-use crate::{wrong_kind, Failure, ScenarioKind};
+use crate::Failure;
 
 use self::svg::{
     EfficiencyRow, Interval, MotionPlot, MuMinPlot, PlotError, RegionPlot, RegionPoint,
@@ -111,12 +111,9 @@ pub fn scenario_title(sc: &Scenario, file: &str) -> String {
 
 /// `steadfast plot mu-min FILE`.
 pub fn mu_min(file: &str, faces: &[usize], out: Option<&str>) -> Result<String, Failure> {
-    let src = Source::read(file)?;
-    let file = src.name.as_str();
-    wrong_kind(&src, ScenarioKind::Static)?;
-    let sc: Scenario = src.parse()?;
-    let problem = sc.problem()?;
-    let reaction = sc.reaction(&problem)?;
+    let input = Input::read(file)?;
+    let file = input.name.as_str();
+    let (sc, problem, reaction) = crate::check::load(&input, None, "plot mu-min")?;
     let rows = mu_min_rows(&problem, &reaction, faces)?;
     let plot = mu_min_plot(&rows, scenario_title(&sc, file));
     emit(svg::mu_min_svg(&plot)?, out)
@@ -317,12 +314,9 @@ pub fn region_command(
     args: &PercentageArgs,
     out: Option<&str>,
 ) -> Result<String, Failure> {
-    let src = Source::read(file)?;
-    let file = src.name.as_str();
-    wrong_kind(&src, ScenarioKind::Static)?;
-    let sc: Scenario = src.parse()?;
-    let problem = sc.problem_with(friction.unwrap_or(sc.friction))?;
-    let reaction = sc.reaction(&problem)?;
+    let input = Input::read(file)?;
+    let file = input.name.as_str();
+    let (sc, problem, reaction) = crate::check::load(&input, friction, "plot region")?;
     let nc = problem.contacts().len();
     match region(&problem, &reaction, args, sc.h_s, &scenario_title(&sc, file))? {
         Some(r) => emit(r.svg()?, out),
@@ -388,10 +382,10 @@ pub fn motion_subtitle(m: &Motion, file: &str) -> String {
 
 /// `steadfast plot motion FILE`.
 pub fn motion(file: &str, req: &MotionRequest, out: Option<&str>) -> Result<String, Failure> {
-    let src = Source::read(file)?;
-    let m = analyze::analyze(&src, req)?;
+    let input = Input::read(file)?;
+    let m = analyze::analyze(&input, req, "plot motion")?;
     emit(
-        svg::motion_svg(&motion_plot(&m, motion_subtitle(&m, &src.name)))?,
+        svg::motion_svg(&motion_plot(&m, motion_subtitle(&m, &input.name)))?,
         out,
     )
 }
@@ -407,10 +401,10 @@ mod tests {
     #[test]
     fn case3_motion_plot_shades_unstable_until_5_90784_s() {
         let args = PercentageArgs::default();
-        let Ok(src) = Source::read(&root("scenarios/thesis/case3-2c1l.toml")) else {
+        let Ok(input) = Input::read(&root("scenarios/thesis/case3-2c1l.toml")) else {
             panic!("Case 3 cannot be read");
         };
-        let Ok(m) = analyze::analyze(&src, &MotionRequest::defaults(&args)) else {
+        let Ok(m) = analyze::analyze(&input, &MotionRequest::defaults(&args), "plot motion") else {
             panic!("Case 3 does not analyze");
         };
         let p = motion_plot(&m, String::new());

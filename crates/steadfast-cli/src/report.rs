@@ -16,29 +16,20 @@ use steadfast::FrictionModel;
 
 use crate::analyze::{self, Motion, MotionRequest};
 use crate::check::{check_out, load_scale, mu_min_text, witness_rows};
-use crate::input::Source;
+use crate::input::Input;
 use crate::output::{json, num, vec};
 use crate::percentage::PercentageArgs;
 use crate::plot::{self, svg};
-use crate::{scenario_kind, Failure, ScenarioKind};
-
-/// Adds which schema the file was read against to an input error.
-pub(crate) fn as_kind(kind: &'static str) -> impl Fn(Failure) -> Failure {
-    move |f| match f {
-        Failure::Input(m) => Failure::Input(format!("{m} (read as a {kind})")),
-        other => other,
-    }
-}
+use crate::Failure;
+use steadfast::scenario::Kind;
 
 /// Writes `DIR/report.html` and `DIR/result.json`.
 pub fn report(file: &str, friction: Option<FrictionModel>, dir: &str) -> Result<String, Failure> {
-    let src = Source::read(file)?;
-    let (page, result) = if scenario_kind(&src) == Some(ScenarioKind::Motion) {
-        motion_report(&src, friction)?
-    } else {
-        static_report(&src, friction).map_err(as_kind(
-            "static scenario; a motion scenario has a [robot] table",
-        ))?
+    let input = Input::read(file)?;
+    let (page, result) = match input.kind() {
+        Kind::Static => static_report(&input, friction)?,
+        Kind::Motion | Kind::UrdfMotion => motion_report(&input, friction)?,
+        Kind::Plan => return Err(input.refuse("report")),
     };
     let dir_path = Path::new(dir);
     std::fs::create_dir_all(dir_path)
@@ -60,12 +51,12 @@ pub fn report(file: &str, friction: Option<FrictionModel>, dir: &str) -> Result<
 
 /// The page and `check --bounds --format json` of a static scenario.
 fn static_report(
-    src: &Source,
+    input: &Input,
     friction: Option<FrictionModel>,
 ) -> Result<(String, String), Failure> {
-    let file = src.name.as_str();
+    let file = input.name.as_str();
     let args = PercentageArgs::default();
-    let (sc, problem, reaction, out) = check_out(src, friction, true, &args)?;
+    let (sc, problem, reaction, out) = check_out(input, friction, true, &args, "report")?;
     let result = json(&out)?;
     let faces: Vec<usize> = (4..=20).step_by(2).collect();
     let rows = plot::mu_min_rows(&problem, &reaction, &faces)?;
@@ -90,18 +81,16 @@ fn static_report(
 
 /// The page and `analyze --format json` of a motion scenario.
 fn motion_report(
-    src: &Source,
+    input: &Input,
     friction: Option<FrictionModel>,
 ) -> Result<(String, String), Failure> {
-    let file = src.name.as_str();
+    let file = input.name.as_str();
     let args = PercentageArgs::default();
     let req = MotionRequest {
         friction,
         ..MotionRequest::defaults(&args)
     };
-    let input = analyze::read_motion_input(src)
-        .map_err(as_kind("motion scenario, since it has a [robot] table"))?;
-    let m = analyze::analyze_input(input, &req)?;
+    let m = analyze::analyze(input, &req, "report")?;
     let result = analyze::json_text(&m)?;
     let figure = svg::motion_svg(&plot::motion_plot(&m, plot::motion_subtitle(&m, file)))?;
     let viewer = crate::view::motion_section(&m, file)?;

@@ -6,13 +6,13 @@ use std::process::ExitCode;
 
 use clap::Args;
 use serde::Serialize;
-use steadfast::motion::{AnalysisOptions, Complete, InstantClass, MotionScenario};
-use steadfast::scenario::Scenario;
+use steadfast::motion::{AnalysisOptions, Complete, InstantClass};
+use steadfast::scenario::{Document, Scenario};
 use steadfast::stability::{guaranteed_stability, potential_stability, Verdict};
 use steadfast::FrictionModel;
 use steadfast_sim::{agreement, Agreement, SimSettings, Simulation};
 
-use crate::input::{read_motion, Source};
+use crate::input::Input;
 use crate::output::{json, num, Format};
 use crate::Failure;
 
@@ -89,15 +89,20 @@ fn run(a: &SimulateArgs) -> Result<(String, bool), Failure> {
                 .replace("dt:", "--dt:"),
         )
     };
-    let src = Source::read(&a.file)?;
-    let motion = crate::scenario_kind(&src) == Some(crate::ScenarioKind::Motion);
-    if motion && src.is_urdf_motion() {
-        return Err(Failure::Input(format!(
-            "{}: simulate: URDF scenarios are not supported by the rapier cross-check yet \
-             (it builds I-Cubes body systems only); `analyze`, `report` and `view` take them",
-            src.name
-        )));
-    }
+    let input = Input::read(&a.file)?;
+    let (statics, motion) = match &input.doc {
+        Document::Static(s) => (Some(&**s), None),
+        Document::Motion(m) => (None, Some(&**m)),
+        Document::UrdfMotion(_) => {
+            return Err(Failure::Input(format!(
+                "{}: a motion scenario of a URDF robot: `simulate` does not read it (the \
+                 rapier cross-check builds I-Cubes body systems only); `analyze`, `report` \
+                 and `view` take it",
+                input.name
+            )))
+        }
+        Document::Plan(_) => return Err(input.refuse("simulate")),
+    };
     // Long runs show a bar (stderr, terminals only), as check's Monte Carlo.
     let mut bar = crate::percentage::SampleBar::after(BAR_AFTER);
     let mut progress = |done: usize, total: usize| {
@@ -106,9 +111,8 @@ fn run(a: &SimulateArgs) -> Result<(String, bool), Failure> {
             total: total as u64,
         })
     };
-    let (sim, classes) = if motion {
-        let s: MotionScenario = read_motion(&src)?;
-        let sim = steadfast_sim::simulate_motion_with_progress(&s, &settings, &mut progress)
+    let (sim, classes) = if let Some(s) = motion {
+        let sim = steadfast_sim::simulate_motion_with_progress(s, &settings, &mut progress)
             .map_err(flag)?;
         let classes = if a.agree {
             let model = s.build()?.with_friction(FrictionModel::Cone);
@@ -118,18 +122,20 @@ fn run(a: &SimulateArgs) -> Result<(String, bool), Failure> {
             Vec::new()
         };
         (sim, classes)
-    } else {
-        let s: Scenario = src.parse()?;
-        let sim = steadfast_sim::simulate_static_with_progress(&s, &settings, &mut progress)
+    } else if let Some(s) = statics {
+        let sim = steadfast_sim::simulate_static_with_progress(s, &settings, &mut progress)
             .map_err(flag)?;
         // One load over the whole run: judged at its end.
         let classes = if a.agree {
-            vec![(settings.duration, static_class(&s)?)]
+            vec![(settings.duration, static_class(s)?)]
         } else {
             Vec::new()
         };
         (sim, classes)
+    } else {
+        return Err(input.refuse("simulate"));
     };
+    let motion = motion.is_some();
     let grace = if motion { a.grace } else { 0.0 };
     let agree = a.agree.then(|| agreement(&classes, &sim, grace));
     let ok = agree.as_ref().is_none_or(|g| g.agree);

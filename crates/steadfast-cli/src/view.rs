@@ -26,9 +26,10 @@ use crate::analyze::{self, Motion, MotionRequest};
 use steadfast::analysis::StaticReport;
 
 use crate::check::check_out;
-use crate::input::Source;
+use crate::input::Input;
 use crate::percentage::PercentageArgs;
 use crate::Failure;
+use steadfast::scenario::Kind;
 
 mod scene;
 use scene::{body_box, generators, ground_z, support_polygon};
@@ -61,19 +62,24 @@ pub fn view(
     friction: Option<FrictionModel>,
 ) -> Result<String, Failure> {
     let out = out.unwrap_or("view.html");
-    let src = Source::read(file)?;
-    let file = src.name.as_str();
-    let (page, what) = if crate::scenario_kind(&src) == Some(crate::ScenarioKind::Motion) {
-        let input = analyze::read_motion_input(&src).map_err(crate::report::as_kind(
-            "motion scenario, since it has a [robot] table",
-        ))?;
+    let input = Input::read(file)?;
+    let file = input.name.as_str();
+    let kind = input.kind();
+    if kind == Kind::Plan {
+        return Err(Failure::Input(format!(
+            "{file}: a planning problem (it has {}): `view` does not read it; \
+             `steadfast plan FILE --view OUT.html` writes the viewer page of its plan",
+            kind.mark()
+        )));
+    }
+    let (page, what) = if kind != Kind::Static {
         let args = PercentageArgs::default();
         let req = MotionRequest {
             step,
             friction,
             ..MotionRequest::defaults(&args)
         };
-        let m = analyze::analyze_input(input, &req)?;
+        let m = analyze::analyze(&input, &req, "view")?;
         let data = motion_data(&m, file)?;
         let frames = data.frames.len();
         let title = data.title.clone();
@@ -88,9 +94,7 @@ pub fn view(
             ));
         }
         let args = PercentageArgs::default();
-        let (sc, problem, reaction, check) = check_out(&src, friction, true, &args).map_err(
-            crate::report::as_kind("static scenario; a motion scenario has a [robot] table"),
-        )?;
+        let (sc, problem, reaction, check) = check_out(&input, friction, true, &args, "view")?;
         let data = static_data(file, &sc, &problem, &reaction, &check)?;
         let title = data.title.clone();
         (

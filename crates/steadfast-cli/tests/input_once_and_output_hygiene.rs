@@ -344,7 +344,8 @@ fn simulate_refuses_a_urdf_scenario_in_words() {
         2,
         &[
             "reach-and-lift.toml",
-            "URDF scenarios are not supported by the rapier cross-check",
+            "a motion scenario of a URDF robot",
+            "the rapier cross-check builds I-Cubes body systems only",
         ],
     );
 }

@@ -145,7 +145,7 @@ fn joint_motions_can_come_from_a_csv_file() {
     ]);
     assert_eq!(code, 2, "{err}");
     assert!(
-        err.contains("arm-q-short.csv:4: expected 5 numbers"),
+        err.contains("arm-q-short.csv:4:1: expected 5 numbers"),
         "{err}"
     );
 }

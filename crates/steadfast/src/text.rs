@@ -1,6 +1,7 @@
-//! Scenario text (TOML or JSON) into the library's scenario types: the one
-//! reader every front end (the CLI, Python) calls, so that one file means
-//! the same everywhere. The library reads no files: this takes the text.
+//! Scenario text (TOML or JSON) into typed values: the one set of reading
+//! rules under [`crate::scenario::Document`], which every front end (the
+//! CLI, Python) reads a scenario into, so that one file means the same
+//! everywhere. The library reads no files: this takes the text.
 //!
 //! Both formats follow one set of rules: a fixed-size array such as a
 //! position takes exactly its number of elements (TOML's reader would drop
@@ -13,11 +14,7 @@ use std::fmt;
 
 use serde::de::DeserializeOwned;
 
-use crate::motion::MotionScenario;
-use crate::scenario::Scenario;
-
-/// A TOML document, for [`from_toml_table`] (the CLI edits the table of a
-/// motion scenario to put CSV samples in before it is checked).
+/// A TOML document, for [`from_toml_table`].
 pub use toml::Table as TomlTable;
 
 /// The largest scenario text accepted, bytes (16 MiB): the thesis'
@@ -34,9 +31,30 @@ pub enum Format {
 }
 
 impl Format {
-    /// JSON for a path ending in `.json`, TOML otherwise (the CLI's rule).
+    /// JSON for a path ending in `.json`, TOML otherwise.
     pub fn of_path(path: &str) -> Self {
         if path.ends_with(".json") {
+            Format::Json
+        } else {
+            Format::Toml
+        }
+    }
+
+    /// The format of the text of `name`, for every front end: by its
+    /// extension, `.json` or `.toml`, else (`-`, `/dev/stdin`, a name
+    /// without either) by its first character, since a TOML document cannot
+    /// begin with `{` and a scenario in JSON must.
+    pub fn of(name: &str, text: &str) -> Self {
+        if name.ends_with(".json") {
+            Format::Json
+        } else if name.ends_with(".toml") {
+            Format::Toml
+        } else if text
+            .strip_prefix('\u{feff}')
+            .unwrap_or(text)
+            .trim_start()
+            .starts_with('{')
+        {
             Format::Json
         } else {
             Format::Toml
@@ -49,6 +67,9 @@ impl Format {
 /// for the document itself) and why.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct TextError {
+    /// The file the error is in when it is not the scenario text itself
+    /// but a file the scenario names (a CSV file of samples), as shown.
+    pub file: Option<String>,
     /// 1-based line and column of the error, when known.
     pub location: Option<(usize, usize)>,
     /// The offending field, empty for the document as a whole.
@@ -58,8 +79,13 @@ pub struct TextError {
 }
 
 impl TextError {
-    fn new(location: Option<(usize, usize)>, field: String, reason: impl Into<String>) -> Self {
+    pub(crate) fn new(
+        location: Option<(usize, usize)>,
+        field: String,
+        reason: impl Into<String>,
+    ) -> Self {
         Self {
+            file: None,
             location,
             field,
             reason: reason.into(),
@@ -67,8 +93,10 @@ impl TextError {
     }
 
     /// The message for a file: `file:line:col: field: reason` (the parts
-    /// that are known).
+    /// that are known); `file` is the scenario's, unless the error is in a
+    /// file it names ([`TextError::file`]).
     pub fn in_file(&self, file: &str) -> String {
+        let file = self.file.as_deref().unwrap_or(file);
         match self.location {
             Some((l, c)) => format!("{file}:{l}:{c}: {}", self.message()),
             None => format!("{file}: {}", self.message()),
@@ -87,6 +115,9 @@ impl TextError {
 
 impl fmt::Display for TextError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        if let Some(file) = &self.file {
+            write!(f, "{file}:")?;
+        }
         if let Some((l, c)) = self.location {
             write!(f, "{l}:{c}: ")?;
         }
@@ -96,50 +127,86 @@ impl fmt::Display for TextError {
 
 impl std::error::Error for TextError {}
 
-/// A static scenario (contacts and loads) from its text.
-pub fn parse_static(text: &str, format: Format) -> Result<Scenario, TextError> {
-    parse(text, format)
-}
-
-/// A motion scenario (an I-Cubes `[robot]`) from its text.
-pub fn parse_motion(text: &str, format: Format) -> Result<MotionScenario, TextError> {
-    parse(text, format)
-}
-
-/// A scenario text of either kind: a motion if it has a `robot` table.
-#[derive(Clone, Debug, PartialEq)]
-pub enum AnyScenario {
-    /// Contacts and loads (no `robot`).
-    Static(Box<Scenario>),
-    /// A motion (a `robot` table).
-    Motion(Box<MotionScenario>),
-}
-
-/// A static or motion scenario from its text, told apart by a top-level
-/// `robot` key.
-pub fn parse_scenario(text: &str, format: Format) -> Result<AnyScenario, TextError> {
-    let text = prepare(text)?;
-    let is_motion = match format {
-        Format::Json => serde_json::from_str::<serde_json::Value>(text)
-            .map(|v| v.get("robot").is_some())
-            .map_err(|e| json_error(&e, String::new())),
-        Format::Toml => toml::from_str::<toml::Table>(text)
-            .map(|t| t.contains_key("robot"))
-            .map_err(|e| toml_error(text, &e, String::new())),
-    }?;
-    Ok(if is_motion {
-        AnyScenario::Motion(Box::new(parse(text, format)?))
-    } else {
-        AnyScenario::Static(Box::new(parse(text, format)?))
-    })
-}
-
 /// Any scenario type `T` from its text.
 pub fn parse<T: DeserializeOwned>(text: &str, format: Format) -> Result<T, TextError> {
     let text = prepare(text)?;
     match format {
         Format::Json => parse_json(text),
         Format::Toml => parse_toml(text),
+    }
+}
+
+/// A scenario text parsed once into a generic document, for looking at its
+/// keys before the typed read ([`typed`] then reads `T` from the same text
+/// without parsing the document a third time).
+#[derive(Clone, Debug)]
+pub(crate) enum Generic {
+    Toml(toml::Table),
+    Json(serde_json::Value),
+}
+
+impl Generic {
+    /// The text (size cap, byte-order mark dropped) as a generic document.
+    pub(crate) fn parse(text: &str, format: Format) -> Result<Self, TextError> {
+        let text = prepare(text)?;
+        match format {
+            Format::Json => {
+                let de = &mut serde_json::Deserializer::from_str(text);
+                let v = serde::Deserialize::deserialize(&mut *de)
+                    .map_err(|e| json_error(&e, String::new()))?;
+                de.end().map_err(|e| {
+                    TextError::new(
+                        Some((e.line(), e.column())),
+                        String::new(),
+                        "unexpected text after the JSON document",
+                    )
+                })?;
+                Ok(Generic::Json(v))
+            }
+            Format::Toml => toml::from_str(text)
+                .map(Generic::Toml)
+                .map_err(|e| toml_error(text, &e, String::new())),
+        }
+    }
+
+    /// Whether the document has the top-level key `key`.
+    pub(crate) fn has(&self, key: &str) -> bool {
+        match self {
+            Generic::Toml(t) => t.contains_key(key),
+            Generic::Json(v) => v.get(key).is_some(),
+        }
+    }
+
+    /// Whether the top-level table `table` has the key `key`.
+    pub(crate) fn has_in(&self, table: &str, key: &str) -> bool {
+        match self {
+            Generic::Toml(t) => t
+                .get(table)
+                .and_then(|r| r.as_table())
+                .is_some_and(|r| r.contains_key(key)),
+            Generic::Json(v) => v.get(table).and_then(|r| r.get(key)).is_some(),
+        }
+    }
+}
+
+/// `T` from `text`, already parsed into `doc` (for the length check and
+/// the messages of strict reading); errors carry line and column.
+pub(crate) fn typed<T: DeserializeOwned>(text: &str, doc: Generic) -> Result<T, TextError> {
+    let text = prepare(text)?;
+    match doc {
+        Generic::Json(v) => parse_json_with(text, Some(v)),
+        Generic::Toml(t) => parse_toml_with(text, Some(t)),
+    }
+}
+
+/// `T` from a generic document, without the length check (for a part of a
+/// document with no fixed-size array); errors have no line.
+pub(crate) fn from_generic<T: DeserializeOwned>(doc: Generic) -> Result<T, TextError> {
+    match doc {
+        Generic::Toml(t) => serde_path_to_error::deserialize(toml::Value::Table(t))
+            .map_err(|e| TextError::new(None, field(e.path()), e.inner().message())),
+        Generic::Json(v) => serde_path_to_error::deserialize(v)
+            .map_err(|e| TextError::new(None, field(e.path()), json_message(e.inner()))),
     }
 }
 
@@ -213,6 +280,13 @@ fn strict<T: DeserializeOwned>(value: serde_json::Value) -> Result<T, (String, S
 }
 
 fn parse_json<T: DeserializeOwned>(text: &str) -> Result<T, TextError> {
+    parse_json_with(text, None)
+}
+
+fn parse_json_with<T: DeserializeOwned>(
+    text: &str,
+    value: Option<serde_json::Value>,
+) -> Result<T, TextError> {
     let de = &mut serde_json::Deserializer::from_str(text);
     match serde_path_to_error::deserialize::<_, T>(&mut *de) {
         Ok(v) => {
@@ -228,22 +302,31 @@ fn parse_json<T: DeserializeOwned>(text: &str) -> Result<T, TextError> {
         Err(e) => {
             let location = Some((e.inner().line(), e.inner().column()));
             // A document that is valid JSON gets the message TOML would give.
-            let (field, reason) = match serde_json::from_str::<serde_json::Value>(text) {
-                Ok(v) => strict::<T>(v).err(),
-                Err(_) => None,
-            }
-            .unwrap_or_else(|| (field(e.path()), json_message(e.inner())));
+            let value = value.or_else(|| serde_json::from_str(text).ok());
+            let (field, reason) = value
+                .and_then(|v| strict::<T>(v).err())
+                .unwrap_or_else(|| (field(e.path()), json_message(e.inner())));
             Err(TextError::new(location, field, reason))
         }
     }
 }
 
 fn parse_toml<T: DeserializeOwned>(text: &str) -> Result<T, TextError> {
+    parse_toml_with(text, None)
+}
+
+fn parse_toml_with<T: DeserializeOwned>(
+    text: &str,
+    table: Option<toml::Table>,
+) -> Result<T, TextError> {
     let de = toml::Deserializer::parse(text).map_err(|e| toml_error(text, &e, String::new()))?;
     let typed: T = serde_path_to_error::deserialize(de)
         .map_err(|e| toml_error(text, e.inner(), field(e.path())))?;
     // The typed read above gives line and column; this one checks lengths.
-    let doc: toml::Table = toml::from_str(text).map_err(|e| toml_error(text, &e, String::new()))?;
+    let doc = match table {
+        Some(t) => t,
+        None => toml::from_str(text).map_err(|e| toml_error(text, &e, String::new()))?,
+    };
     check_lengths::<T>(doc)?;
     Ok(typed)
 }

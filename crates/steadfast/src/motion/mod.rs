@@ -6,6 +6,7 @@ pub mod analysis;
 pub mod assessment;
 pub mod intervals;
 pub mod model;
+pub mod report;
 pub mod scenario;
 
 pub use analysis::{AnalysisOptions, InstantRecord, MotionAnalysis};
@@ -15,4 +16,5 @@ pub use assessment::{
 };
 pub use intervals::{class_intervals, refine_boundary, ClassInterval, DEFAULT_TOLERANCE};
 pub use model::{MotionModel, MotionWorkspace, RobotDynamics, GROUND_ORIGIN};
+pub use report::{InstantReport, IntervalReport, MotionReport};
 pub use scenario::{ContactsSpec, DiscretisationSpec, MotionScenario};

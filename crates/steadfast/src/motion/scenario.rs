@@ -1,5 +1,5 @@
 //! The motion scenario file schema (TOML or JSON, read from text by
-//! [`crate::text`]; the library validates): the inputs I-1…I-5 of thesis Fig. 6.1. Every error
+//! [`crate::scenario::Document`]; the library validates): the inputs I-1…I-5 of thesis Fig. 6.1. Every error
 //! names its field (`motion[0].t_f`, `discretisation.h`, `robot.passive.origin[2]`).
 
 use std::fmt;
@@ -15,9 +15,6 @@ use crate::dynamics::{
 use crate::error::{finite, Error, Result};
 use crate::icubes::{contact_points_turned, BodyInertia};
 use crate::motion::model::MotionModel;
-
-/// Reading a motion scenario from its text: [`crate::text`].
-pub use crate::text::parse_motion;
 
 /// A motion scenario: the robot, its joint motions, the time grid and the
 /// contact problem.

@@ -1,5 +1,5 @@
-//! The scenario file schema (TOML or JSON, read from text by [`crate::text`]
-//! for every front end; the library validates). A static scenario holds contacts, μ, the friction model and
+//! The static scenario's schema (TOML or JSON, read from text into a
+//! [`crate::scenario::Document`] for every front end; the library validates). A static scenario holds contacts, μ, the friction model and
 //! either the loads on the body or the ground reaction directly.
 
 use serde::{Deserialize, Serialize};

@@ -1,0 +1,237 @@
+//! The result of a motion analysis (thesis Fig. 6.1) as every front end
+//! shows it: the scenario's header, the grid, every instant (t, θ, F_R,
+//! M_O, the potential verdict, PS, guaranteed stability, the class), the
+//! class intervals and whether the motion is executable. `analyze --format
+//! json` is this report serialised, `report` writes it beside its page and
+//! Python's motion result is built from its records.
+//!
+//! Serialising streams: the instants and the intervals are written as the
+//! serialiser reaches them, none built ahead, so a long motion's document
+//! is never whole in memory.
+
+use serde::{Serialize, Serializer};
+
+use crate::motion::{AnalysisOptions, AssessorKind, MotionAnalysis, MotionModel, RobotDynamics};
+
+/// One instant as reported.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[allow(non_snake_case)]
+pub struct InstantReport<'a> {
+    /// t_k, s.
+    pub t: f64,
+    /// The moving joints' positions θ(t_k), rad (or m for a prismatic joint).
+    pub theta: &'a [f64],
+    /// F_R(t_k), N.
+    pub F_R: [f64; 3],
+    /// M_O(t_k), N·m about O_0.
+    pub M_O: [f64; 3],
+    /// The potential-stability verdict's label.
+    pub potential: &'static str,
+    /// PS(t_k), %, when computed.
+    pub percentage: Option<f64>,
+    /// Guaranteed stability, when computed.
+    pub guaranteed: Option<bool>,
+    /// The instant's class under the assessor.
+    pub class: &'static str,
+}
+
+/// One class interval as reported.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct IntervalReport {
+    /// Start, s.
+    pub from: f64,
+    /// End, s.
+    pub to: f64,
+    /// The class under the assessor.
+    pub class: &'static str,
+    /// The first grid instant inside (not serialised).
+    #[serde(skip)]
+    pub first_step: usize,
+    /// The last grid instant inside (not serialised).
+    #[serde(skip)]
+    pub last_step: usize,
+}
+
+/// A motion analysis as reported (serialisable; see the module doc).
+#[derive(Clone, Copy, Debug)]
+pub struct MotionReport<'a> {
+    name: Option<&'a str>,
+    mu: f64,
+    model: &'a MotionModel,
+    analysis: &'a MotionAnalysis,
+    options: &'a AnalysisOptions,
+    assessor: AssessorKind,
+}
+
+impl<'a> MotionReport<'a> {
+    /// The report of `analysis`, run on `model` with `options` by
+    /// `assessor`, for the scenario named `name` with common μ `mu`.
+    pub fn new(
+        name: Option<&'a str>,
+        mu: f64,
+        model: &'a MotionModel,
+        analysis: &'a MotionAnalysis,
+        options: &'a AnalysisOptions,
+        assessor: AssessorKind,
+    ) -> Self {
+        Self {
+            name,
+            mu,
+            model,
+            analysis,
+            options,
+            assessor,
+        }
+    }
+
+    /// The scenario's name.
+    pub fn name(&self) -> Option<&'a str> {
+        self.name
+    }
+
+    /// μ.
+    pub fn mu(&self) -> f64 {
+        self.mu
+    }
+
+    /// The moving joints' names, in the order of θ, for a URDF robot (an
+    /// I-Cubes chain numbers its joints θ_2, θ_3, …).
+    pub fn joints(&self) -> Option<&'a [String]> {
+        match self.model.robot() {
+            RobotDynamics::BodySystems(_) => None,
+            #[allow(unreachable_patterns)]
+            _ => Some(self.model.joint_names()),
+        }
+    }
+
+    /// The friction model, as written in a scenario.
+    pub fn friction(&self) -> String {
+        self.model.problem().model().to_string()
+    }
+
+    /// The contact points r_i, m.
+    pub fn contacts(&self) -> Vec<[f64; 3]> {
+        let frames = self.model.problem().contacts().frames();
+        frames.iter().map(|f| f.position).collect()
+    }
+
+    /// h, s.
+    pub fn step(&self) -> f64 {
+        self.model.grid().step()
+    }
+
+    /// The number of grid instants.
+    pub fn instants(&self) -> usize {
+        self.model.grid().len()
+    }
+
+    /// The bisection tolerance on the class boundaries, s.
+    pub fn tolerance(&self) -> f64 {
+        self.options.tolerance
+    }
+
+    /// Which assessor classed the instants.
+    pub fn assessor(&self) -> AssessorKind {
+        self.assessor
+    }
+
+    /// Instant `k` (of [`MotionReport::instants`]).
+    pub fn instant(&self, k: usize) -> Option<InstantReport<'a>> {
+        let a = self.analysis;
+        let s = a.steps().get(k)?;
+        Some(InstantReport {
+            t: s.t,
+            theta: a.theta(k),
+            F_R: s.reaction.force,
+            M_O: s.reaction.moment,
+            potential: s.assessment.potential.label(),
+            percentage: s.assessment.percentage,
+            guaranteed: s.assessment.guaranteed,
+            class: s.class().label_under(self.assessor),
+        })
+    }
+
+    /// Every instant, in order.
+    pub fn instant_reports(&self) -> impl Iterator<Item = InstantReport<'a>> + 'a {
+        let r = *self;
+        (0..self.analysis.steps().len()).filter_map(move |k| r.instant(k))
+    }
+
+    /// The class intervals, in order.
+    pub fn intervals(&self) -> impl Iterator<Item = IntervalReport> + 'a {
+        let assessor = self.assessor;
+        self.analysis
+            .intervals()
+            .iter()
+            .map(move |i| IntervalReport {
+                from: i.from,
+                to: i.to,
+                class: i.class.label_under(assessor),
+                first_step: i.first_step,
+                last_step: i.last_step,
+            })
+    }
+
+    /// Whether the motion is executable: never unstable or unknown.
+    pub fn executable(&self) -> bool {
+        self.analysis.executable()
+    }
+}
+
+/// The instants, serialised one at a time.
+struct Instants<'a>(MotionReport<'a>);
+
+impl Serialize for Instants<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(self.0.instant_reports())
+    }
+}
+
+/// The intervals, serialised one at a time.
+struct Intervals<'a>(MotionReport<'a>);
+
+impl Serialize for Intervals<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(self.0.intervals())
+    }
+}
+
+/// The document's fields, in the order of the `analyze --format json`
+/// schema (docs: every shipped scenario's output is pinned by a test).
+#[derive(Serialize)]
+struct Fields<'a> {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    scenario: Option<&'a str>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    joints: Option<&'a [String]>,
+    friction: String,
+    mu: f64,
+    contacts: Vec<[f64; 3]>,
+    h: f64,
+    instants: usize,
+    tolerance: f64,
+    assessor: AssessorKind,
+    steps: Instants<'a>,
+    intervals: Intervals<'a>,
+    executable: bool,
+}
+
+impl Serialize for MotionReport<'_> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        Fields {
+            scenario: self.name,
+            joints: self.joints(),
+            friction: self.friction(),
+            mu: self.mu,
+            contacts: self.contacts(),
+            h: self.step(),
+            instants: self.instants(),
+            tolerance: self.tolerance(),
+            assessor: self.assessor,
+            steps: Instants(*self),
+            intervals: Intervals(*self),
+            executable: self.executable(),
+        }
+        .serialize(s)
+    }
+}
