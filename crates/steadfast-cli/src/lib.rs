@@ -5,9 +5,9 @@
 pub mod analyze;
 pub mod bench;
 pub mod check;
+pub mod html;
 pub mod input;
 pub mod output;
-pub mod peers;
 pub mod percentage;
 pub mod plan;
 mod plan_view;

@@ -16,6 +16,7 @@ use steadfast::FrictionModel;
 
 use crate::analyze::{self, Motion, MotionRequest};
 use crate::check::{check_out, load_scale, mu_min_text, witness_rows};
+use crate::html::esc;
 use crate::input::Input;
 use crate::output::{json, num, vec};
 use crate::percentage::PercentageArgs;
@@ -251,23 +252,6 @@ struct Page<'a> {
     figures: &'a [(&'a str, &'a str)],
     /// Fig. 6.3 (n_z ∈ {1, 2}), SVG text.
     region: Option<&'a str>,
-}
-
-/// HTML text with `<`, `>`, `&` and quotes escaped, and control characters
-/// made visible ([`crate::output::printable`]).
-pub(crate) fn esc(s: &str) -> String {
-    let mut o = String::with_capacity(s.len());
-    for c in crate::output::printable(s).chars() {
-        match c {
-            '<' => o.push_str("&lt;"),
-            '>' => o.push_str("&gt;"),
-            '&' => o.push_str("&amp;"),
-            '"' => o.push_str("&quot;"),
-            '\'' => o.push_str("&#39;"),
-            c => o.push(c),
-        }
-    }
-    o
 }
 
 /// A table with a header row; cells are escaped.
