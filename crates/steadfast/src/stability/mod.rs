@@ -1,5 +1,20 @@
 //! Stability of a body on its contacts: potential (§4.1–4.3), percentage
 //! and guaranteed (§4.3), μ_min (Fig. 4.11) and the robustness margin.
+//!
+//! # One entry point per question
+//!
+//! | question | call this | the others, and what they add |
+//! |---|---|---|
+//! | all of them, one load | [`analyze_static`](crate::analysis::analyze_static) | [`analyze_static_with_progress`](crate::analysis::analyze_static_with_progress): a progress callback |
+//! | potentially stable? | [`potential_stability`] | [`potential_stability_with`]: another [`PotentialSolver`]; [`potential_stability_fast`](crate::fast::potential_stability_fast) and [`EdgeSimplex::verdict`](crate::fast::EdgeSimplex::verdict): the fast simplex (a workspace kept across calls); [`RepeatedChecker`](crate::fast::RepeatedChecker): repeated loads on fixed contacts; [`check_many`](crate::fast::check_many) / [`query_many`](crate::fast::query_many) / [`stable_many`](crate::fast::stable_many): batches; [`EdgeSimplex::check`](crate::fast::EdgeSimplex::check): the raw fast answer, no fallback |
+//! | percentage stability PS | [`percentage_stability`] | [`percentage_stability_with_progress`]: a progress callback |
+//! | guaranteed (PS = 100 %)? | [`guaranteed_stability()`] | — |
+//! | robustness margin | [`robustness_margin`] (given the verdict) | [`measured_margin`]: without a verdict, both sides measured (the boundary band) |
+//! | μ_min | [`mu_min()`] | — |
+//! | a motion instant | [`assess_instant`](crate::motion::assess_instant) | the [`InstantAssessor`](crate::motion::InstantAssessor)s it runs |
+//!
+//! Every answer that is not known is written one way: an
+//! [`UnknownReason`].
 
 pub mod guaranteed;
 pub mod margin;
@@ -7,16 +22,18 @@ pub mod mu_min;
 pub mod percentage;
 pub mod potential;
 pub mod statical_equivalence;
+pub mod unknown;
 
 pub use guaranteed::{guaranteed_stability, Counterexample, Guaranteed, GuaranteedMethod};
 pub use margin::{measured_margin, robustness_margin, Margin};
 pub use mu_min::{mu_min, MuMin, MuMinStatus};
 pub use percentage::{
     percentage_stability, percentage_stability_with_progress, segment as percentage_segment,
-    Method, Percentage, PercentageMethod, PercentageOptions, Progress, SamplerKind, Sampling,
-    Segment,
+    Method, MethodName, Percentage, PercentageMethod, PercentageOptions, PercentageOptionsBuilder,
+    Progress, SamplerKind, Sampling, Segment,
 };
 pub use potential::{
     potential_stability, potential_stability_with, Certificate, Clarabel, PotentialSolver,
     RawOutcome, Verdict, TOLERANCE,
 };
+pub use unknown::UnknownReason;

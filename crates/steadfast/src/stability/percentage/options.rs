@@ -16,8 +16,9 @@ pub enum Method {
     Grid {
         /// h_s, N (the thesis prints metres; it is a force step).
         hs: f64,
-        /// The independent contacts (0-based); `None` takes the thesis'
-        /// F_z4 … F_zn, solving F_z1, F_z2, F_z3.
+        /// The independent contacts, as 1-based contact numbers (P1 … Pn,
+        /// as everywhere); `None` takes the thesis' F_z4 … F_zn, solving
+        /// F_z1, F_z2, F_z3.
         independent: Option<Vec<usize>>,
     },
     /// The exact volume ratio (n_z ≤ 7: clipping for n_z ≤ 3, vertex
@@ -51,7 +52,10 @@ pub enum Sampling {
     HitAndRun,
 }
 
-/// Options of [`percentage_stability`].
+/// Options of [`percentage_stability`](super::percentage_stability). Build them with
+/// [`PercentageOptions::builder`], which checks every setting and names the
+/// bad one; options written as a literal are checked by
+/// [`PercentageOptions::validate`] when used.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct PercentageOptions {
     /// The method.
@@ -67,7 +71,8 @@ pub struct PercentageOptions {
     /// How Monte Carlo draws its samples of V_N.
     pub sampling: Sampling,
     /// Independent contacts of the chart used by `Exact` for its plot
-    /// coordinates (`None`: the thesis' choice); PS does not depend on it.
+    /// coordinates, as 1-based contact numbers (`None`: the thesis'
+    /// choice); PS does not depend on it.
     pub independent: Option<Vec<usize>>,
 }
 

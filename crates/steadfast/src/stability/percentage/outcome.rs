@@ -6,6 +6,7 @@
 use serde::Serialize;
 
 use crate::contact::FrictionModel;
+use crate::stability::unknown::UnknownReason;
 
 /// How a [`Percentage`] was obtained.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -91,9 +92,6 @@ pub enum Measure {
     Degenerate,
 }
 
-/// Why a cone's PS on a zero-volume V_N is unknown.
-pub(super) const UNDECIDED_CONE: &str = "a point of V_N lies between the cone's bracketing pyramids, and the tangential SOCP gave neither a re-checked witness nor a re-checked separating direction";
-
 /// A contact index as people number it, 1 … n_c.
 pub(super) fn one_based_index<S: serde::Serializer>(
     i: &usize,
@@ -146,7 +144,7 @@ pub struct Percentage {
     /// chart to sample V_N in), not bad input. `value` and `interval` are
     /// then `None`.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub unknown: Option<String>,
+    pub unknown: Option<UnknownReason>,
 }
 
 /// How far a Monte Carlo run has got: `done` of `total` samples. The other
