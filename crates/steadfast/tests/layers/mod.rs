@@ -26,6 +26,7 @@ const ROOMS: &[&[&str]] = &[
     &["contact"],
     &["icubes"],
     &["ground"],
+    &["stability::unknown"],
     &["stability::potential"],
     &[
         "stability::margin",
@@ -340,8 +341,8 @@ mod planted {
 
     #[test]
     fn an_import_up_or_sideways_is_caught() {
-        // In ROOMS, `ground` is below `stability`; `scenario` and
-        // `bench_instance` are siblings.
+        // In ROOMS, `ground` is below `stability`; `scenario::statics`
+        // and `bench_instance` are siblings.
         let c = krate(&[
             (
                 "lib.rs",
@@ -349,6 +350,7 @@ mod planted {
             ),
             ("ground.rs", "use crate::stability::S;"),
             ("stability.rs", "pub struct S; use crate::ground::G;"),
+            ("scenario/mod.rs", "pub mod statics;"),
             ("scenario/statics.rs", "use crate::bench_instance::B;"),
             ("bench_instance.rs", "pub struct B;"),
         ]);
@@ -364,7 +366,7 @@ mod planted {
     }
 }
 
-/// Prints every crate's file graph and circles (`cargo test --test layers
+/// Prints every crate's file graph and circles (`cargo test -p steadfast --test integration layers
 /// -- --ignored --nocapture`), for redrawing docs/architecture.md.
 #[test]
 #[ignore]
