@@ -4,7 +4,8 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use steadfast::motion::{AnalysisOptions, Complete, MotionScenario, PotentialOnly};
+use steadfast::motion::{AnalysisOptions, Complete, PotentialOnly};
+use steadfast::scenario::Document;
 use steadfast::stability::{Method, PercentageOptions};
 use steadfast_fuzz::alloc_limit::{report_at_exit, LimitedAlloc};
 use steadfast_fuzz::{input, split, MAX_FACES, MAX_INSTANTS};
@@ -17,7 +18,7 @@ fuzz_target!(init: report_at_exit(), |data: &[u8]| {
     let Some((name, text)) = split(data) else {
         return;
     };
-    let Ok(sc) = input::parse::<MotionScenario>(name, text) else {
+    let Ok(Document::Motion(sc)) = input::document(name, text) else {
         return;
     };
     if sc.friction.faces().is_some_and(|n| n > MAX_FACES) {

@@ -4,7 +4,7 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use steadfast::scenario::Scenario;
+use steadfast::scenario::Document;
 use steadfast::stability::{
     guaranteed_stability, mu_min, percentage_stability, potential_stability, robustness_margin,
     Method, PercentageOptions,
@@ -20,7 +20,7 @@ fuzz_target!(init: report_at_exit(), |data: &[u8]| {
     let Some((name, text)) = split(data) else {
         return;
     };
-    let Ok(sc) = input::parse::<Scenario>(name, text) else {
+    let Ok(Document::Static(sc)) = input::document(name, text) else {
         return;
     };
     if sc.contacts.len() > MAX_CONTACTS || sc.friction.faces().is_some_and(|n| n > MAX_FACES) {

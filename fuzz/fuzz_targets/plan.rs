@@ -6,9 +6,10 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use steadfast_plan::{plan, PlanProblem};
+use steadfast::scenario::Document;
 use steadfast_fuzz::alloc_limit::{report_at_exit, LimitedAlloc};
 use steadfast_fuzz::{input, split, PLAN_MAX_NODES, PLAN_MAX_OPEN, PLAN_MAX_STEPS};
+use steadfast_plan::{plan, PlanProblem};
 
 /// Any single allocation over 1 GiB aborts (a crash to libFuzzer).
 #[global_allocator]
@@ -18,7 +19,10 @@ fuzz_target!(init: report_at_exit(), |data: &[u8]| {
     let Some((name, text)) = split(data) else {
         return;
     };
-    let Ok(mut problem) = input::parse::<PlanProblem>(name, text) else {
+    let Ok(Document::Plan(doc)) = input::document(name, text) else {
+        return;
+    };
+    let Ok(mut problem) = doc.parse::<PlanProblem>() else {
         return;
     };
     if problem.steps_per_turn > PLAN_MAX_STEPS {

@@ -1,12 +1,12 @@
-//! Scenario parsing (TOML and JSON): the static and the motion schema, then
-//! their validation. Any input must give a value or an error, never a panic.
+//! Scenario parsing (TOML and JSON) into the CLI's one document (static,
+//! motion, URDF motion or plan, by its keys), then each kind's validation. Any input must give a value or an error, never a panic.
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use steadfast::motion::MotionScenario;
-use steadfast::scenario::Scenario;
+use steadfast::scenario::Document;
 use steadfast_fuzz::alloc_limit::{report_at_exit, LimitedAlloc};
 use steadfast_fuzz::{input, split};
+use steadfast_plan::PlanProblem;
 
 /// Any single allocation over 1 GiB aborts (a crash to libFuzzer).
 #[global_allocator]
@@ -16,14 +16,26 @@ fuzz_target!(init: report_at_exit(), |data: &[u8]| {
     let Some((name, text)) = split(data) else {
         return;
     };
-    if let Ok(sc) = input::parse::<Scenario>(name, text) {
-        if let Ok(problem) = sc.problem() {
-            let _ = sc.reaction(&problem);
+    let Ok(doc) = input::document(name, text) else {
+        return;
+    };
+    let _ = doc.header();
+    match doc {
+        Document::Static(sc) => {
+            if let Ok(problem) = sc.problem() {
+                let _ = sc.reaction(&problem);
+            }
         }
-    }
-    if let Ok(sc) = input::parse::<MotionScenario>(name, text) {
-        let _ = sc.trajectories();
-        let _ = sc.grid();
-        let _ = sc.contact_set();
+        Document::Motion(sc) => {
+            let _ = sc.trajectories();
+            let _ = sc.grid();
+            let _ = sc.contact_set();
+        }
+        Document::UrdfMotion(sc) => {
+            let _ = sc.grid();
+        }
+        Document::Plan(doc) => {
+            let _ = doc.parse::<PlanProblem>();
+        }
     }
 });

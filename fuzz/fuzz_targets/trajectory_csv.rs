@@ -4,8 +4,8 @@
 
 use libfuzzer_sys::fuzz_target;
 use steadfast::dynamics::{Interpolation, SampledTrajectory};
+use steadfast::scenario::csv;
 use steadfast_fuzz::alloc_limit::{report_at_exit, LimitedAlloc};
-use steadfast_fuzz::input;
 
 /// Any single allocation over 1 GiB aborts (a crash to libFuzzer).
 #[global_allocator]
@@ -18,16 +18,10 @@ fuzz_target!(init: report_at_exit(), |data: &[u8]| {
     let Ok(text) = std::str::from_utf8(rest) else {
         return;
     };
-    let Ok(rows) = input::parse_csv("fuzz.csv", text) else {
+    let Ok(rows) = csv::samples("fuzz.csv", text) else {
         return;
     };
-    let samples: Vec<(f64, f64)> = rows
-        .iter()
-        .map(|r| {
-            let a = r.as_array().expect("a row is an array");
-            (a[0].as_float().unwrap(), a[1].as_float().unwrap())
-        })
-        .collect();
+    let samples: Vec<(f64, f64)> = rows.iter().map(|&[t, q]| (t, q)).collect();
     let interpolation = if first & 1 == 1 {
         Interpolation::Cubic
     } else {
