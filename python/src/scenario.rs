@@ -2,7 +2,9 @@
 //! (static or motion), with the helpers of the crate root.
 
 use super::*;
-use steadfast::text::{AnyScenario, Format};
+use steadfast::motion::MotionReport;
+use steadfast::scenario::{Document, NamedText};
+use steadfast::text::Format;
 
 enum ScenarioKind {
     Static(Box<StaticScenario>),
@@ -18,10 +20,12 @@ pub struct Scenario {
 }
 
 /// The text of `path`, read with the library's cap on scenario text (so a
-/// huge file is refused after 16 MiB, not read whole).
-fn read_text(py: Python<'_>, path: &str) -> PyResult<String> {
+/// huge file is refused after 16 MiB, not read whole), a leading byte-order
+/// mark dropped (as the CLI reads it); the error is the message.
+fn read_text(path: &std::path::Path) -> Result<String, String> {
     use std::io::Read;
-    let cannot = |e: std::io::Error| invalid(py, "path", &format!("{path}: cannot read: {e}"));
+    let shown = path.display();
+    let cannot = |e: std::io::Error| format!("{shown}: cannot read: {e}");
     let max = steadfast::text::MAX_TEXT_BYTES;
     let mut bytes = Vec::new();
     std::fs::File::open(path)
@@ -30,42 +34,61 @@ fn read_text(py: Python<'_>, path: &str) -> PyResult<String> {
         .read_to_end(&mut bytes)
         .map_err(cannot)?;
     if bytes.len() > max {
-        return Err(invalid(
-            py,
-            "path",
-            &format!(
-                "{path}: larger than the {} MiB limit on scenario text",
-                max >> 20
-            ),
+        return Err(format!(
+            "{shown}: larger than the {} MiB limit on scenario text",
+            max >> 20
         ));
     }
-    String::from_utf8(bytes).map_err(|e| {
+    let mut text = String::from_utf8(bytes).map_err(|e| {
         let at = e.utf8_error().valid_up_to();
-        invalid(
-            py,
-            "path",
-            &format!("{path}: not UTF-8 text (invalid byte at offset {at})"),
-        )
-    })
+        format!("{shown}: not UTF-8 text (invalid byte at offset {at})")
+    })?;
+    if text.starts_with('\u{feff}') {
+        text.drain(..'\u{feff}'.len_utf8());
+    }
+    Ok(text)
 }
 
-/// Reads a scenario file (TOML, or JSON by extension) by the library's one
-/// reader, the CLI's ([`steadfast::text`]); a file with a `robot` table is a
-/// motion scenario.
+/// Reads a scenario file (TOML, or JSON by extension) into the library's
+/// one [`Document`], as the CLI does (the same size cap, strict lengths and
+/// CSV files of samples taken relative to the scenario file); a file with a
+/// `robot` table is a motion scenario. A planning problem is refused.
 #[pyfunction]
 pub(crate) fn load_scenario(py: Python<'_>, path: &str) -> PyResult<Scenario> {
-    let text = read_text(py, path)?;
-    let kind = match steadfast::text::parse_scenario(&text, Format::of_path(path)) {
-        Ok(AnyScenario::Static(s)) => ScenarioKind::Static(s),
-        Ok(AnyScenario::Motion(m)) => ScenarioKind::Motion(m),
-        Err(e) => {
-            // The document itself (a syntax error) is named by its file.
-            let field = if e.field.is_empty() { path } else { &e.field };
-            let reason = match e.location {
-                Some((l, c)) => format!("{} (line {l}, column {c})", e.reason),
-                None => e.reason,
-            };
-            return Err(invalid(py, field, &reason));
+    let text = read_text(std::path::Path::new(path)).map_err(|m| invalid(py, "path", &m))?;
+    let dir = std::path::Path::new(path)
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(std::path::Path::new("."))
+        .to_path_buf();
+    let mut files = |p: &str| {
+        let path = dir.join(p);
+        read_text(&path).map(|text| NamedText {
+            shown: path.display().to_string(),
+            text,
+        })
+    };
+    let doc = Document::parse_with(&text, Format::of_path(path), &mut files).map_err(|e| {
+        // The document itself (a syntax error) is named by its file, a
+        // CSV file's row by that file.
+        let file = e.file.as_deref().unwrap_or(path);
+        let field = if e.field.is_empty() { file } else { &e.field };
+        let reason = match e.location {
+            Some((l, c)) => format!("{} (line {l}, column {c})", e.reason),
+            None => e.reason.clone(),
+        };
+        invalid(py, field, &reason)
+    })?;
+    let kind = match doc {
+        Document::Static(s) => ScenarioKind::Static(s),
+        Document::Motion(m) => ScenarioKind::Motion(m),
+        Document::Plan(_) => {
+            return Err(invalid(
+                py,
+                "start",
+                "a planning problem (it has `start` and `goal`): load_scenario reads \
+                 static and motion scenarios; plan it with `steadfast plan`",
+            ))
         }
     };
     Ok(Scenario {
@@ -237,78 +260,73 @@ impl Scenario {
         let analysis = py
             .detach(|| model.analyze(assessor, &options))
             .map_err(|e| lib_err(py, e))?;
-        let steps = analysis.steps();
+        let report =
+            MotionReport::new(sc.name.as_deref(), sc.mu, &model, &analysis, &options, kind);
+        let steps: Vec<_> = report.instant_reports().collect();
         let k = steps.len();
         let j = model.joint_count();
         let d = PyDict::new(py);
-        d.set_item("scenario", sc.name.clone())?;
-        d.set_item("friction", model.problem().model().to_string())?;
-        d.set_item("mu", sc.mu)?;
-        let contacts: Vec<f64> = model
-            .problem()
-            .contacts()
-            .frames()
-            .iter()
-            .flat_map(|f| f.position)
-            .collect();
-        let nc = model.problem().contacts().len();
+        d.set_item("scenario", report.name())?;
+        d.set_item("friction", report.friction())?;
+        d.set_item("mu", report.mu())?;
+        let contacts: Vec<f64> = report.contacts().into_iter().flatten().collect();
+        let nc = contacts.len() / 3;
         d.set_item(
             "contacts",
             Array2::from_shape_vec((nc, 3), contacts)
                 .expect("n×3")
                 .into_pyarray(py),
         )?;
-        d.set_item("h", model.grid().step())?;
-        d.set_item("instants", model.grid().len())?;
-        d.set_item("tolerance", tolerance)?;
-        d.set_item("assessor", kind.label())?;
+        d.set_item("h", report.step())?;
+        d.set_item("instants", report.instants())?;
+        d.set_item("tolerance", report.tolerance())?;
+        d.set_item("assessor", report.assessor().label())?;
         let t: Vec<f64> = steps.iter().map(|s| s.t).collect();
         d.set_item("t", t.into_pyarray(py))?;
-        let theta: Vec<f64> = (0..k).flat_map(|i| analysis.theta(i).to_vec()).collect();
+        let theta: Vec<f64> = steps.iter().flat_map(|s| s.theta.to_vec()).collect();
         d.set_item(
             "theta",
             Array2::from_shape_vec((k, j), theta)
                 .expect("k×j")
                 .into_pyarray(py),
         )?;
-        let f: Vec<f64> = steps.iter().flat_map(|s| s.reaction.force).collect();
+        let f: Vec<f64> = steps.iter().flat_map(|s| s.F_R).collect();
         d.set_item(
             "F_R",
             Array2::from_shape_vec((k, 3), f)
                 .expect("k×3")
                 .into_pyarray(py),
         )?;
-        let mo: Vec<f64> = steps.iter().flat_map(|s| s.reaction.moment).collect();
+        let mo: Vec<f64> = steps.iter().flat_map(|s| s.M_O).collect();
         d.set_item(
             "M_O",
             Array2::from_shape_vec((k, 3), mo)
                 .expect("k×3")
                 .into_pyarray(py),
         )?;
-        let labels = |f: &dyn Fn(&steadfast::motion::InstantRecord) -> &'static str| {
-            steps.iter().map(f).collect::<Vec<_>>()
-        };
-        d.set_item("potential", labels(&|s| s.assessment.potential.label()))?;
-        d.set_item("class", labels(&|s| s.class().label_under(kind)))?;
+        let potential: Vec<&str> = steps.iter().map(|s| s.potential).collect();
+        d.set_item("potential", potential)?;
+        let class: Vec<&str> = steps.iter().map(|s| s.class).collect();
+        d.set_item("class", class)?;
         let pct: Vec<f64> = steps
             .iter()
-            .map(|s| s.assessment.percentage.unwrap_or(f64::NAN))
+            .map(|s| s.percentage.unwrap_or(f64::NAN))
             .collect();
         d.set_item("percentage", pct.into_pyarray(py))?;
-        let guaranteed: Vec<Option<bool>> = steps.iter().map(|s| s.assessment.guaranteed).collect();
+        let guaranteed: Vec<Option<bool>> = steps.iter().map(|s| s.guaranteed).collect();
         d.set_item("guaranteed", guaranteed)?;
         let intervals = PyList::empty(py);
-        for i in analysis.intervals() {
+        for i in report.intervals() {
             let iv = PyDict::new(py);
             iv.set_item("from", i.from)?;
             iv.set_item("to", i.to)?;
-            iv.set_item("class", i.class.label_under(kind))?;
+            iv.set_item("class", i.class)?;
             iv.set_item("first_step", i.first_step)?;
             iv.set_item("last_step", i.last_step)?;
             intervals.append(iv)?;
         }
         d.set_item("intervals", intervals)?;
-        d.set_item("executable", analysis.executable())?;
+        d.set_item("executable", report.executable())?;
         Ok(d)
     }
 }
