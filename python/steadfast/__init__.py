@@ -433,7 +433,8 @@ def query_many(problem: _native.Problem, loads: ArrayLike):
 def load_scenario(path: str) -> _native.Scenario:
     """Reads a scenario file (TOML, or JSON by its .json extension): static
     (contacts and loads, use `check`) or a motion (a `[robot]` table, use
-    `analyze`). CSV joint samples (`csv = ...`) are read by the CLI only."""
+    `analyze`), read as the CLI reads it; CSV joint samples (`csv = ...`) are
+    read relative to the scenario file. A planning problem is refused."""
     return _native.load_scenario(str(path))
 
 

@@ -172,3 +172,25 @@ def test_point_and_line_supports_are_problems_too():
     # defined there (the moment about the line or the point must vanish).
     for pts in (SQUARE[:2], [[0, 0, 0], [1, 0, 0], [2, 0, 0]], np.zeros((4, 3))):
         sf.Problem(pts)
+
+
+def test_load_scenario_reads_csv_samples_beside_the_file_and_refuses_a_plan(tmp_path, root):
+    """The CLI's one document: a motion's `csv = "…"` is read relative to the
+    scenario file (a bad row named by the CSV file), and a planning problem
+    is refused by what marks it."""
+    motion = (root / "scenarios/thesis/case2-1c1l.toml").read_text()
+    block = 'kind = "quintic"\nq0 = 0.0\nqf = -1.5707963267948966\nt_f = 10.0\n'
+    assert block in motion
+    (tmp_path / "sub").mkdir()
+    sampled = tmp_path / "sub" / "motion.toml"
+    sampled.write_text(motion.replace(block, 'csv = "theta.csv"\ninterpolation = "linear"\n', 1))
+    (tmp_path / "sub" / "theta.csv").write_text("t,q\n0,0\n5,-0.8\n10,-1.5707963267948966\n")
+    got = sf.analyze(str(sampled), step=2.5, potential_only=True)
+    np.testing.assert_allclose(got.t, [0.0, 2.5, 5.0, 7.5, 10.0])
+    assert got.theta[2][0] == pytest.approx(-0.8)
+    (tmp_path / "sub" / "theta.csv").write_text("t,q\n0,0\n5,oops\n")
+    with pytest.raises(sf.InvalidInput) as e:
+        sf.load_scenario(str(sampled))
+    assert e.value.field.endswith("theta.csv") and "line 3" in e.value.reason
+    plan = root / "scenarios/planning/3l3c-translate.toml"
+    assert field_of(sf.load_scenario, str(plan)) == "start"

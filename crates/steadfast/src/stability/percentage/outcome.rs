@@ -114,7 +114,7 @@ pub struct Percentage {
     pub value: Option<f64>,
     /// Exact, exact bracket (cone), grid or Monte Carlo.
     pub method: PercentageMethod,
-    /// Cone: the certified interval (see [`Method::Exact`]); Monte Carlo: the
+    /// Cone: the certified interval (see [`Method::Exact`](super::Method::Exact)); Monte Carlo: the
     /// 95 % Wilson interval; exact pyramids: [PS, PS]; grid: none.
     pub interval: Option<[f64; 2]>,
     /// S ≠ ∅ (the body can stand; PS may still be 0).

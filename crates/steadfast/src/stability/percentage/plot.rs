@@ -15,11 +15,11 @@ use crate::ground::{GroundProblem, StableSet};
 use crate::loads::GroundReaction;
 
 /// For plotting Fig. 6.3 when n_z = 1: V_N and S as intervals of the one
-/// independent normal force, N (the companion of [`Plot`] for n_z = 2).
+/// independent normal force, N (the companion of [`Plot`](super::Plot) for n_z = 2).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Segment {
     /// The independent contact (the axis), 0-based (serialised 1-based, as
-    /// contacts are numbered for people: P1 … Pn, like [`Plot`]'s).
+    /// contacts are numbered for people: P1 … Pn, like [`Plot`](super::Plot)'s).
     #[serde(serialize_with = "one_based_index")]
     pub independent: usize,
     /// V_N = [lo, hi] of its normal force, N.
