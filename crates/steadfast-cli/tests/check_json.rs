@@ -119,6 +119,7 @@ fn the_documented_check_fields_are_present() {
     for key in ["friction", "verdict", "forces", "solver", "tolerance"] {
         assert!(v["potential"].get(key).is_some(), "potential.{key} missing");
     }
-    assert_eq!(v["potential"]["solver"], "clarabel");
+    // The fast path decides Case 1 (the general solver is its fallback).
+    assert_eq!(v["potential"]["solver"], "edge_simplex");
     assert_eq!(v["mu_min_status"], "value");
 }
