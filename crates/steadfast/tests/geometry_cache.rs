@@ -89,7 +89,8 @@ fn a_cached_table_gives_the_answer_of_a_rebuilt_one() {
         let (p, r) = (problem.clone(), *reaction);
         let cold = std::thread::spawn(move || answers(&p, &r)).join().unwrap();
         assert_eq!(warm, cold, "{problem:?} {reaction:?}");
-        guaranteed += usize::from(warm.starts_with("Ok(Guaranteed { verdict: true"));
+        let yes = guaranteed_stability(problem, reaction).is_ok_and(|g| g.is_guaranteed());
+        guaranteed += usize::from(yes);
     }
     // Both verdicts occur, so the rows decide something.
     assert!(
