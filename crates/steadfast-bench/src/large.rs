@@ -21,7 +21,7 @@ use steadfast::stability::{
     guaranteed_stability, mu_min, percentage_stability, potential_stability, robustness_margin,
     PercentageOptions,
 };
-use steadfast::text::{parse_static, Format};
+use steadfast::text::{parse, Format};
 use steadfast::{analyze_static, GroundReaction, StaticOptions};
 
 use crate::timing::duration;
@@ -169,7 +169,8 @@ fn child(spec: &str) -> LargeRow {
         std::fs::File::open(Path::new(&file))
             .and_then(|mut f| f.read_to_string(&mut text))
             .map_err(|e| format!("{file}: {e}"))?;
-        let sc: Scenario = parse_static(&text, Format::Toml).map_err(|e| format!("{file}: {e}"))?;
+        let sc: Scenario =
+            parse::<Scenario>(&text, Format::Toml).map_err(|e| format!("{file}: {e}"))?;
         let p = sc.problem().map_err(|e| e.to_string())?;
         let mut r = sc.reaction(&p).map_err(|e| e.to_string())?;
         r.moment[2] += twist * r.force[2];

@@ -7,7 +7,7 @@ use steadfast::bench_instance::standard;
 use steadfast::contact::FrictionModel;
 use steadfast::motion::{AnalysisOptions, Complete};
 use steadfast::stability::{guaranteed_stability, percentage_stability, Method, PercentageOptions};
-use steadfast::text::{parse_motion, parse_static, Format};
+use steadfast::text::{parse, Format};
 use steadfast::GroundReaction;
 
 use crate::options::Suite;
@@ -41,7 +41,8 @@ pub fn run_suite(suite: Suite, samples: usize) -> Result<Vec<TaskRow>, String> {
 /// and Monte Carlo at n_c = 8.
 fn percentage(samples: usize) -> Result<Vec<TaskRow>, String> {
     let mut rows = Vec::new();
-    let sc = parse_static(CASE1, Format::Toml).map_err(|e| e.to_string())?;
+    let sc =
+        parse::<steadfast::scenario::Scenario>(CASE1, Format::Toml).map_err(|e| e.to_string())?;
     let p = sc.problem().map_err(err)?;
     let r = sc.reaction(&p).map_err(err)?;
     let exact = PercentageOptions::with_method(Method::Exact);
@@ -100,7 +101,8 @@ fn percentage(samples: usize) -> Result<Vec<TaskRow>, String> {
 /// Thesis Case 3 at h = 1 ms, every analysis at every instant.
 fn motion(samples: usize) -> Result<Vec<TaskRow>, String> {
     let mut rows = Vec::new();
-    let mut sc = parse_motion(CASE3, Format::Toml).map_err(|e| e.to_string())?;
+    let mut sc = parse::<steadfast::motion::MotionScenario>(CASE3, Format::Toml)
+        .map_err(|e| e.to_string())?;
     sc.discretisation.h = Some(0.001);
     sc.discretisation.n_d = None;
     let model = sc.build().map_err(err)?;

@@ -36,12 +36,14 @@ const ROOMS: &[&[&str]] = &[
         "stability::statical_equivalence",
     ],
     &["stability"],
-    &["scenario", "bench_instance"],
+    &["scenario::statics", "bench_instance"],
     &["analysis"],
     &["dynamics"],
     &["motion"],
     &["urdf"],
     &["text"],
+    // The document reads text into every kind of scenario.
+    &["scenario"],
 ];
 
 fn sources(dir: &Path, base: &Path, out: &mut BTreeMap<String, String>) {
@@ -339,8 +341,8 @@ mod planted {
 
     #[test]
     fn an_import_up_or_sideways_is_caught() {
-        // In ROOMS, `ground` is below `stability`; `scenario` and
-        // `bench_instance` are siblings.
+        // In ROOMS, `ground` is below `stability`; `scenario::statics`
+        // and `bench_instance` are siblings.
         let c = krate(&[
             (
                 "lib.rs",
@@ -348,7 +350,8 @@ mod planted {
             ),
             ("ground.rs", "use crate::stability::S;"),
             ("stability.rs", "pub struct S; use crate::ground::G;"),
-            ("scenario.rs", "use crate::bench_instance::B;"),
+            ("scenario/mod.rs", "pub mod statics;"),
+            ("scenario/statics.rs", "use crate::bench_instance::B;"),
             ("bench_instance.rs", "pub struct B;"),
         ]);
         let mut up = upward(&c);
@@ -357,7 +360,7 @@ mod planted {
             up,
             [
                 "ground.rs (ground) → stability.rs (stability)",
-                "scenario.rs (scenario) → bench_instance.rs (bench_instance)"
+                "scenario/statics.rs (scenario::statics) → bench_instance.rs (bench_instance)"
             ]
         );
     }

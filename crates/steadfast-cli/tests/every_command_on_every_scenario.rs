@@ -1,0 +1,163 @@
+//! Every scenario-reading command on every shipped scenario: each either
+//! succeeds or refuses with exit 2 and a message that names the kind and
+//! the command that reads it. The table here is the documented one
+//! (README, "Which command reads which file"); long runs are kept short
+//! (`simulate --duration`, a coarse `--step`), and the 10 000-contact grid
+//! (scenarios/large) takes only the commands that skip percentage stability.
+
+use std::path::{Path, PathBuf};
+
+use assert_cmd::Command;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// Every shipped scenario file (`.toml`) under scenarios/.
+fn shipped() -> Vec<PathBuf> {
+    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
+        for e in std::fs::read_dir(dir).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                walk(&p, out);
+            } else if p.extension().is_some_and(|x| x == "toml") {
+                out.push(p);
+            }
+        }
+    }
+    let mut out = Vec::new();
+    walk(&root().join("scenarios"), &mut out);
+    out.sort();
+    out
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Kind {
+    Static,
+    Motion,
+    Urdf,
+    Plan,
+}
+
+fn kind(p: &Path) -> Kind {
+    let s = p.to_string_lossy();
+    if s.contains("/planning/") {
+        Kind::Plan
+    } else if s.contains("/urdf/") {
+        Kind::Urdf
+    } else if std::fs::read_to_string(p).unwrap().contains("[robot") {
+        Kind::Motion
+    } else {
+        Kind::Static
+    }
+}
+
+/// The command (as `steadfast` arguments) and whether it reads the kind;
+/// a refusal names this reader.
+fn reader(k: Kind) -> &'static str {
+    match k {
+        Kind::Static => "use `steadfast check`",
+        Kind::Motion | Kind::Urdf => "use `steadfast analyze`",
+        Kind::Plan => "use `steadfast plan`",
+    }
+}
+
+fn run(args: &[&str], dir: &Path) -> (i32, String) {
+    let out = Command::cargo_bin("steadfast")
+        .unwrap()
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn each_command_reads_each_shipped_scenario_or_names_the_one_that_does() {
+    let tmp = Path::new(env!("CARGO_TARGET_TMPDIR")).join("every-command");
+    std::fs::create_dir_all(&tmp).unwrap();
+    let files = shipped();
+    assert!(files.len() >= 15, "{files:?}");
+    let mut ran = 0;
+    for f in &files {
+        let k = kind(f);
+        let file = f.to_str().unwrap();
+        let large = file.contains("/large/");
+        let stem = f.file_stem().unwrap().to_str().unwrap().to_string();
+        let out = tmp.join(&stem);
+        let out = out.to_str().unwrap();
+        let html = format!("{out}.html");
+        // (arguments, accepted kinds)
+        let mut commands: Vec<(Vec<&str>, &[Kind])> = vec![
+            (vec!["mu-min", file], &[Kind::Static]),
+            (
+                vec!["plot", "mu-min", file, "--faces", "4,8"],
+                &[Kind::Static],
+            ),
+            (
+                vec!["analyze", file, "--potential-only", "--step", "0.5"],
+                &[Kind::Motion, Kind::Urdf],
+            ),
+            (
+                vec!["plot", "motion", file, "--potential-only", "--step", "0.5"],
+                &[Kind::Motion, Kind::Urdf],
+            ),
+            (
+                vec!["view", file, "-o", &html, "--step", "0.5"],
+                &[Kind::Motion, Kind::Urdf],
+            ),
+            (vec!["plan", file], &[Kind::Plan]),
+        ];
+        if !large {
+            commands.push((vec!["check", file], &[Kind::Static]));
+            commands.push((
+                vec!["report", file, "-o", out],
+                &[Kind::Static, Kind::Motion, Kind::Urdf],
+            ));
+            commands.push((vec!["view", file, "-o", &html], &[Kind::Static]));
+            commands.push((
+                vec!["simulate", file, "--duration", "0.05"],
+                &[Kind::Static],
+            ));
+        }
+        for (args, takes) in &commands {
+            // A motion's rapier run lasts its whole t_f: simulate_cli covers it.
+            if args[0] == "simulate" && k == Kind::Motion {
+                continue;
+            }
+            let (code, err) = run(args, &root());
+            ran += 1;
+            // The documented limit of the rapier scene (docs/simulate.md).
+            if args[0] == "simulate" && err.contains("simulate needs") {
+                assert_eq!(code, 2, "{args:?}: {err}");
+                continue;
+            }
+            if takes.contains(&k) {
+                assert_eq!(code, 0, "{args:?} on a {k:?}: {err}");
+                continue;
+            }
+            // view --step on a static scenario: the flag is refused.
+            if args[0] == "view" && k == Kind::Static {
+                assert_eq!(code, 2, "{args:?}: {err}");
+                assert!(err.contains("--step"), "{args:?}: {err}");
+                continue;
+            }
+            if args[0] == "view" && (k == Kind::Motion || k == Kind::Urdf) {
+                continue;
+            }
+            assert_eq!(code, 2, "{args:?} on a {k:?}: {err}");
+            if args[0] == "simulate" && k == Kind::Urdf {
+                assert!(err.contains("rapier cross-check"), "{args:?}: {err}");
+                assert!(err.contains("`analyze`, `report`"), "{args:?}: {err}");
+            } else if args[0] == "view" && k == Kind::Plan {
+                assert!(err.contains("plan FILE --view"), "{args:?}: {err}");
+            } else {
+                assert!(err.contains(reader(k)), "{args:?} on a {k:?}: {err}");
+            }
+        }
+    }
+    assert!(ran > 150, "{ran}");
+}
