@@ -6,6 +6,7 @@ use steadfast::contact::FrictionModel;
 
 /// Which benchmarks: the potential check (the default) or another suite.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 pub enum Suite {
     /// The potential check on the standard instance (the default).
     Potential,
@@ -34,6 +35,7 @@ pub enum Suite {
 
 /// What is timed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Mode {
     /// New contacts and load every call: the edge simplex loads the contacts
