@@ -116,3 +116,44 @@ fn mu_min_matches_bisection_with_microlp() {
     );
     assert!(compared > 50, "{compared}");
 }
+
+/// The dense simplex behind μ_min on contacts on one plane, against the
+/// same decoupled LP posed to clarabel, on thousands of random instances
+/// (inscribed and outer pyramids, per-contact μ, repeated points, μ = 0
+/// contacts).
+#[test]
+fn mu_min_by_the_dense_simplex_matches_clarabel_on_random_instances() {
+    use steadfast::stability::mu_min_general;
+    let mut g = rng(11);
+    let (mut compared, mut never, mut planar) = (0, 0, 0);
+    for k in 0..4000 {
+        let faces = [4, 6, 8, 10, 12][k % 5];
+        let model = if k % 7 == 3 {
+            FrictionModel::Outer { faces }
+        } else {
+            FrictionModel::Pyramid { faces }
+        };
+        let (p, r) = random_instance(&mut g, model);
+        if !p.contacts().is_planar_ground() {
+            continue;
+        }
+        planar += 1;
+        match (mu_min(&p, &r), mu_min_general(&p, &r)) {
+            (MuMin::Value(a), MuMin::Value(b)) => {
+                assert!(
+                    (a - b).abs() <= 1e-6 * b.max(1e-9),
+                    "instance {k} ({model}): dense simplex {a}, clarabel {b}"
+                );
+                compared += 1;
+            }
+            (MuMin::Never, MuMin::Never) => never += 1,
+            // clarabel's own trouble is not a disagreement.
+            (_, MuMin::Unknown { .. }) => {}
+            (a, b) => panic!("instance {k} ({model}): dense simplex {a:?}, clarabel {b:?}"),
+        }
+    }
+    assert!(
+        compared + never >= planar * 99 / 100 && compared > 1000 && never > 1000,
+        "{compared} values and {never} nevers compared of {planar} planar instances"
+    );
+}

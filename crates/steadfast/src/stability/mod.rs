@@ -10,7 +10,7 @@
 //! | percentage stability PS | [`percentage_stability`] | [`percentage_stability_with_progress`]: a progress callback |
 //! | guaranteed (PS = 100 %)? | [`guaranteed_stability()`] | — |
 //! | robustness margin | [`robustness_margin`] (given the verdict) | [`measured_margin`]: without a verdict, both sides measured (the boundary band) |
-//! | μ_min | [`mu_min()`] | — |
+//! | μ_min | [`mu_min()`] | [`mu_min_general`]: the decoupled LP by clarabel, the reference |
 //! | a motion instant | [`assess_instant`](crate::motion::assess_instant) | the [`InstantAssessor`](crate::motion::InstantAssessor)s it runs |
 //!
 //! Every answer that is not known is written one way: an
@@ -26,7 +26,7 @@ pub mod unknown;
 
 pub use guaranteed::{guaranteed_stability, Counterexample, Guaranteed, GuaranteedMethod};
 pub use margin::{measured_margin, robustness_margin, Margin};
-pub use mu_min::{mu_min, MuMin, MuMinStatus};
+pub use mu_min::{mu_min, mu_min_general, MuMin, MuMinStatus};
 pub use percentage::{
     percentage_stability, percentage_stability_with_progress, segment as percentage_segment,
     Method, MethodName, Percentage, PercentageMethod, PercentageOptions, PercentageOptionsBuilder,

@@ -15,8 +15,8 @@ use crate::loads::GroundReaction;
 use crate::numerics::vec3::norm;
 use crate::stability::potential::TOLERANCE;
 
-use super::simplex::invert;
 use crate::contact::generating::generating_contacts;
+use crate::numerics::dense_lp::invert;
 
 /// Largest number of faces (and intermediate rays) the set-up builds before
 /// it gives up: beyond it the mat-vec would not beat the simplex anyway.

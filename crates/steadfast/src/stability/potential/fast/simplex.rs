@@ -16,6 +16,7 @@
 use crate::contact::friction::{edge_force, wrench};
 use crate::contact::{ContactProblem, FrictionModel};
 use crate::loads::GroundReaction;
+use crate::numerics::dense_lp::invert;
 use crate::numerics::vec3::{cross, dot};
 use crate::stability::potential::{Certificate, PotentialSolver, RawOutcome};
 use crate::stability::{potential_stability, UnknownReason, Verdict};
@@ -550,38 +551,6 @@ impl EdgeSimplex {
 
 fn mat_vec(a: &[[f64; ROWS]; ROWS], v: &[f64; ROWS]) -> [f64; ROWS] {
     a.map(|row| row.iter().zip(v).map(|(x, y)| x * y).sum())
-}
-
-/// Gauss–Jordan inverse with partial pivoting; `None` when singular.
-pub(crate) fn invert(mut a: [[f64; ROWS]; ROWS]) -> Option<[[f64; ROWS]; ROWS]> {
-    let mut inv = [[0.0; ROWS]; ROWS];
-    for (i, row) in inv.iter_mut().enumerate() {
-        row[i] = 1.0;
-    }
-    let scale = a.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
-    for c in 0..ROWS {
-        let p = (c..ROWS).max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()))?;
-        if a[p][c].abs() <= 1e-14 * scale {
-            return None;
-        }
-        a.swap(c, p);
-        inv.swap(c, p);
-        let k = 1.0 / a[c][c];
-        a[c] = a[c].map(|x| x * k);
-        inv[c] = inv[c].map(|x| x * k);
-        for r in 0..ROWS {
-            if r != c {
-                let f = a[r][c];
-                if f != 0.0 {
-                    for j in 0..ROWS {
-                        a[r][j] -= f * a[c][j];
-                        inv[r][j] -= f * inv[c][j];
-                    }
-                }
-            }
-        }
-    }
-    Some(inv)
 }
 
 /// The one-shot fast path as a [`PotentialSolver`], so that
