@@ -90,138 +90,169 @@ fn rank(rows: &mut [f64], d: usize, tol: f64) -> usize {
     r
 }
 
-/// The vertices of [0, side]^d ∩ {g·f ≤ h}, with the normalised constraint
-/// rows (box first) and the incidence.
-fn enumerate(d: usize, side: f64, hs: &[Halfspace]) -> Result<(Vertices, Vec<f64>), VolumeFailure> {
-    let m = 2 * d + hs.len();
-    let words = m.div_ceil(64);
-    let eps = 1e-10 * side.max(f64::MIN_POSITIVE);
-    let mut normals = Vec::with_capacity(m * d);
-    let mut v = Vertices {
-        d,
-        words,
-        coords: Vec::with_capacity((1 << d) * d),
-        incidence: Vec::with_capacity((1 << d) * words),
-    };
-    // Box rows: −f_j ≤ 0 (row 2j) and f_j ≤ side (row 2j + 1).
-    for j in 0..d {
-        for s in [-1.0, 1.0] {
-            let mut a = vec![0.0; d];
-            a[j] = s;
-            normals.extend_from_slice(&a);
-        }
-    }
-    for corner in 0..1usize << d {
-        let mut inc = vec![0u64; words];
-        for j in 0..d {
-            let up = corner >> j & 1 == 1;
-            v.coords.push(if up { side } else { 0.0 });
-            let row = 2 * j + usize::from(up);
-            inc[row / 64] |= 1 << (row % 64);
-        }
-        v.incidence.extend_from_slice(&inc);
-    }
-    let mut s = Vec::new();
-    let mut common = vec![0u64; words];
-    let mut rows = Vec::new();
-    for (c, (g, h)) in hs.iter().enumerate() {
-        let row = 2 * d + c;
-        let n = g.iter().map(|x| x * x).sum::<f64>().sqrt();
-        let a: Vec<f64> = if n > 0.0 {
-            g.iter().map(|x| x / n).collect()
-        } else {
-            vec![0.0; d]
+/// The double-description state: the vertices of [0, side]^d cut so far,
+/// the normalised constraint rows (box first) and scratch buffers.
+struct Cutter {
+    v: Vertices,
+    normals: Vec<f64>,
+    eps: f64,
+    /// Constraints cut so far (box rows included).
+    rows: usize,
+    s: Vec<f64>,
+    common: Vec<u64>,
+    tight_rows: Vec<f64>,
+}
+
+impl Cutter {
+    /// The box [0, side]^d, with room in the incidence for `m` more rows.
+    fn cube(d: usize, side: f64, m: usize) -> Self {
+        let total = 2 * d + m;
+        let words = total.div_ceil(64);
+        let mut v = Vertices {
+            d,
+            words,
+            coords: Vec::with_capacity((1 << d) * d),
+            incidence: Vec::with_capacity((1 << d) * words),
         };
-        let b = if n > 0.0 { h / n } else { *h };
-        normals.extend_from_slice(&a);
+        let mut normals = Vec::with_capacity(total * d);
+        // Box rows: −f_j ≤ 0 (row 2j) and f_j ≤ side (row 2j + 1).
+        for j in 0..d {
+            for s in [-1.0, 1.0] {
+                normals.extend((0..d).map(|k| if k == j { s } else { 0.0 }));
+            }
+        }
+        for corner in 0..1usize << d {
+            let at = v.incidence.len();
+            v.incidence.resize(at + words, 0);
+            for j in 0..d {
+                let up = corner >> j & 1 == 1;
+                v.coords.push(if up { side } else { 0.0 });
+                let row = 2 * j + usize::from(up);
+                v.incidence[at + row / 64] |= 1 << (row % 64);
+            }
+        }
+        Self {
+            v,
+            normals,
+            eps: 1e-10 * side.max(f64::MIN_POSITIVE),
+            rows: 2 * d,
+            s: Vec::new(),
+            common: vec![0; words],
+            tight_rows: Vec::new(),
+        }
+    }
+
+    /// Cuts by every halfspace in turn.
+    fn cut_all(&mut self, hs: &[Halfspace]) -> Result<(), VolumeFailure> {
+        for h in hs {
+            self.cut(h)?;
+            if self.v.len() == 0 {
+                break;
+            }
+        }
+        Ok(())
+    }
+
+    /// Cuts by g·f ≤ h: a vertex is born on every edge whose ends the cut
+    /// separates.
+    fn cut(&mut self, (g, h): &Halfspace) -> Result<(), VolumeFailure> {
+        let (d, words, eps) = (self.v.d, self.v.words, self.eps);
+        let row = self.rows;
+        self.rows += 1;
+        let n = g.iter().map(|x| x * x).sum::<f64>().sqrt();
         if n <= 1e-14 {
+            self.normals.extend(std::iter::repeat_n(0.0, d));
             // 0 ≤ h: all or nothing.
             if *h < -eps {
-                v.coords.clear();
-                v.incidence.clear();
-                return Ok((v, normals));
+                self.v.coords.clear();
+                self.v.incidence.clear();
             }
-            continue;
+            return Ok(());
         }
-        s.clear();
-        s.extend((0..v.len()).map(|k| {
+        let b = h / n;
+        self.normals.extend(g.iter().map(|x| x / n));
+        let a = &self.normals[row * d..(row + 1) * d];
+        let v = &mut self.v;
+        self.s.clear();
+        self.s.extend((0..v.len()).map(|k| {
             let p = v.point(k);
-            p.iter().zip(&a).map(|(x, y)| x * y).sum::<f64>() - b
+            p.iter().zip(a).map(|(x, y)| x * y).sum::<f64>() - b
         }));
-        let (plus, minus): (Vec<usize>, Vec<usize>) = (
-            (0..s.len()).filter(|&k| s[k] > eps).collect(),
-            (0..s.len()).filter(|&k| s[k] < -eps).collect(),
-        );
+        let s = &self.s;
         let bit = (row / 64, 1u64 << (row % 64));
-        if plus.is_empty() {
-            for (k, sk) in s.iter().enumerate() {
-                if sk.abs() <= eps {
-                    v.incidence[k * words + bit.0] |= bit.1;
-                }
+        for (k, sk) in s.iter().enumerate() {
+            if sk.abs() <= eps {
+                v.incidence[k * words + bit.0] |= bit.1;
             }
-            continue;
+        }
+        if s.iter().all(|&x| x <= eps) {
+            return Ok(());
         }
         let mut new_coords = Vec::new();
         let mut new_inc = Vec::new();
-        for &p in &plus {
-            for &q in &minus {
+        for p in (0..s.len()).filter(|&k| s[k] > eps) {
+            for q in (0..s.len()).filter(|&k| s[k] < -eps) {
                 let mut count = 0;
                 let (tp, tq) = (v.tight(p), v.tight(q));
-                for (w, c) in common.iter_mut().enumerate() {
+                for (w, c) in self.common.iter_mut().enumerate() {
                     *c = tp[w] & tq[w];
                     count += c.count_ones() as usize;
                 }
                 if count + 1 < d {
                     continue;
                 }
-                rows.clear();
-                for (w, word) in common.iter().enumerate() {
+                // Combinatorial test first (Fukuda–Prodon): a third vertex
+                // tight wherever both are lies on their face, so they span
+                // no edge; the rank test decides the rest.
+                let common = &self.common;
+                let third = (0..v.len()).any(|r| {
+                    r != p && r != q && v.tight(r).iter().zip(common).all(|(t, c)| c & !t == 0)
+                });
+                if third {
+                    continue;
+                }
+                self.tight_rows.clear();
+                for (w, word) in self.common.iter().enumerate() {
                     let mut x = *word;
                     while x != 0 {
                         let r = w * 64 + x.trailing_zeros() as usize;
                         x &= x - 1;
-                        rows.extend_from_slice(&normals[r * d..(r + 1) * d]);
+                        self.tight_rows
+                            .extend_from_slice(&self.normals[r * d..(r + 1) * d]);
                     }
                 }
-                if rank(&mut rows, d, 1e-9) + 1 != d {
+                if rank(&mut self.tight_rows, d, 1e-9) + 1 != d {
                     continue;
                 }
                 let t = s[p] / (s[p] - s[q]);
                 let (vp, vq) = (v.point(p), v.point(q));
                 new_coords.extend(vp.iter().zip(vq).map(|(x, y)| x + t * (y - x)));
-                common[bit.0] |= bit.1;
-                new_inc.extend_from_slice(&common);
+                self.common[bit.0] |= bit.1;
+                new_inc.extend_from_slice(&self.common);
             }
         }
-        for (k, sk) in s.iter().enumerate() {
-            if sk.abs() <= eps {
-                v.incidence[k * words + bit.0] |= bit.1;
+        // Keep the vertices on the feasible side (in place), then add the
+        // new ones.
+        let mut kept = 0;
+        for k in 0..s.len() {
+            if s[k] <= eps {
+                if kept != k {
+                    v.coords.copy_within(k * d..(k + 1) * d, kept * d);
+                    v.incidence
+                        .copy_within(k * words..(k + 1) * words, kept * words);
+                }
+                kept += 1;
             }
         }
-        // Keep the vertices on the feasible side, then add the new ones.
-        let mut kept = Vertices {
-            d,
-            words,
-            coords: Vec::with_capacity(v.coords.len()),
-            incidence: Vec::with_capacity(v.incidence.len()),
-        };
-        for (k, sk) in s.iter().enumerate() {
-            if *sk <= eps {
-                kept.coords.extend_from_slice(v.point(k));
-                kept.incidence.extend_from_slice(v.tight(k));
-            }
-        }
-        kept.coords.extend_from_slice(&new_coords);
-        kept.incidence.extend_from_slice(&new_inc);
-        v = kept;
+        v.coords.truncate(kept * d);
+        v.incidence.truncate(kept * words);
+        v.coords.extend_from_slice(&new_coords);
+        v.incidence.extend_from_slice(&new_inc);
         if v.len() > MAX_VERTICES {
             return Err(VolumeFailure::TooManyVertices);
         }
-        if v.len() == 0 {
-            break;
-        }
+        Ok(())
     }
-    Ok((v, normals))
 }
 
 /// |det| of the d × d matrix (row-major) by Gaussian elimination.
@@ -252,13 +283,25 @@ fn abs_det(m: &mut [f64], d: usize) -> f64 {
 }
 
 /// Pulling triangulation over the face lattice given by the incidence.
+/// Vertex sets are bitsets of `words` words, stored flat.
 struct Triangulation<'a> {
     v: &'a Vertices,
+    words: usize,
     /// Vertex sets of the constraints tight at ≥ d vertices (facet rows).
-    columns: Vec<Vec<u64>>,
+    columns: Vec<u64>,
+    /// Per face dimension: the facets of the face being split and the
+    /// columns that cut it (reused, so the recursion allocates only while
+    /// its buffers grow).
+    pools: Vec<Vec<u64>>,
+    cutting: Vec<Vec<u32>>,
     chain: Vec<usize>,
     scratch: Vec<f64>,
     sum: f64,
+}
+
+/// a ⊆ b.
+fn subset(a: &[u64], b: &[u64]) -> bool {
+    a.iter().zip(b).all(|(x, y)| x & !y == 0)
 }
 
 impl Triangulation<'_> {
@@ -270,7 +313,9 @@ impl Triangulation<'_> {
     }
 
     /// Adds the simplices of face `f` (dimension k) coned from the chain.
-    fn face(&mut self, f: &[u64], k: usize) {
+    /// `cols` are the columns that may still cut f: a column holding all of
+    /// a face holds all of its sub-faces, and one missing it misses them.
+    fn face(&mut self, f: &[u64], k: usize, cols: &[u32]) {
         let Some(v) = self.first(f) else { return };
         self.chain.push(v);
         if k == 0 {
@@ -287,27 +332,48 @@ impl Triangulation<'_> {
         } else {
             // The facets of f: maximal proper non-empty f ∩ column sets with
             // at least k vertices; keep those that miss v.
-            let mut facets: Vec<Vec<u64>> = Vec::new();
-            let n_f: u32 = f.iter().map(|w| w.count_ones()).sum();
-            for col in &self.columns {
-                let g: Vec<u64> = f.iter().zip(col).map(|(a, b)| a & b).collect();
-                let n_g: u32 = g.iter().map(|w| w.count_ones()).sum();
-                if n_g == n_f || (n_g as usize) < k {
+            let w = self.words;
+            let mut facets = std::mem::take(&mut self.pools[k]);
+            let mut cutting = std::mem::take(&mut self.cutting[k]);
+            facets.clear();
+            cutting.clear();
+            let n_f: u32 = f.iter().map(|x| x.count_ones()).sum();
+            for &c in cols {
+                let col = &self.columns[c as usize * w..(c as usize + 1) * w];
+                let start = facets.len();
+                let mut n_g = 0;
+                for (a, b) in f.iter().zip(col) {
+                    facets.push(a & b);
+                    n_g += (a & b).count_ones();
+                }
+                if n_g > 0 && n_g < n_f {
+                    cutting.push(c);
+                }
+                let (old, g) = facets.split_at(start);
+                if n_g == n_f || (n_g as usize) < k || old.chunks_exact(w).any(|h| subset(g, h)) {
+                    facets.truncate(start);
                     continue;
                 }
-                let sub = |a: &[u64], b: &[u64]| a.iter().zip(b).all(|(x, y)| x & !y == 0);
-                if facets.iter().any(|h| sub(&g, h)) {
-                    continue;
+                // Drop the earlier sets inside the new one, keep it last.
+                let mut kept = 0;
+                for i in 0..start / w {
+                    let (old, g) = facets.split_at(start);
+                    if !subset(&old[i * w..(i + 1) * w], g) {
+                        facets.copy_within(i * w..(i + 1) * w, kept * w);
+                        kept += 1;
+                    }
                 }
-                facets.retain(|h| !sub(h, &g));
-                facets.push(g);
+                facets.copy_within(start..start + w, kept * w);
+                facets.truncate((kept + 1) * w);
             }
-            let (w, bit) = (v / 64, 1u64 << (v % 64));
-            for g in facets {
-                if g[w] & bit == 0 {
-                    self.face(&g, k - 1);
+            let (word, bit) = (v / 64, 1u64 << (v % 64));
+            for g in facets.chunks_exact(w) {
+                if g[word] & bit == 0 {
+                    self.face(g, k - 1, &cutting);
                 }
             }
+            self.pools[k] = facets;
+            self.cutting[k] = cutting;
         }
         self.chain.pop();
     }
@@ -315,38 +381,58 @@ impl Triangulation<'_> {
 
 /// The d-volume of [0, side]^d ∩ {g·f ≤ h} (1 ≤ d ≤ 7), exactly up to
 /// rounding; 0 when empty or flat.
+#[cfg(test)]
 pub(crate) fn volume(d: usize, side: f64, hs: &[Halfspace]) -> Result<f64, VolumeFailure> {
+    Ok(volumes(d, side, hs, &[])?.0)
+}
+
+/// The volumes of P = [0, side]^d ∩ `first` and of P ∩ `more` (1 ≤ d ≤ 7),
+/// exactly up to rounding; 0 when empty or flat. The second polytope is cut
+/// from the first one's vertices, not from the box again.
+pub(crate) fn volumes(
+    d: usize,
+    side: f64,
+    first: &[Halfspace],
+    more: &[Halfspace],
+) -> Result<(f64, f64), VolumeFailure> {
     if d == 0 || d > MAX_DIM {
         return Err(VolumeFailure::Dimension);
     }
     if side.is_nan() || side <= 0.0 {
-        return Ok(0.0);
+        return Ok((0.0, 0.0));
     }
-    let (v, _) = enumerate(d, side, hs)?;
-    let n = v.len();
+    let mut cut = Cutter::cube(d, side, first.len() + more.len());
+    cut.cut_all(first)?;
+    let a = measure(&cut.v, side);
+    if more.is_empty() || a == 0.0 {
+        return Ok((a, 0.0));
+    }
+    cut.cut_all(more)?;
+    Ok((a, measure(&cut.v, side)))
+}
+
+/// The volume of a polytope given by its vertices and their incidence.
+fn measure(v: &Vertices, side: f64) -> f64 {
+    let (d, n) = (v.d, v.len());
     if n <= d {
-        return Ok(0.0);
+        return 0.0;
     }
     // Flat: the vertices span less than d dimensions.
-    let o = v.point(0).to_vec();
-    let mut diffs: Vec<f64> = (1..n)
-        .flat_map(|k| {
-            v.point(k)
-                .iter()
-                .zip(&o)
-                .map(|(x, y)| x - y)
-                .collect::<Vec<_>>()
-        })
-        .collect();
+    let o = v.point(0);
+    let mut diffs: Vec<f64> = Vec::with_capacity((n - 1) * d);
+    for k in 1..n {
+        diffs.extend(v.point(k).iter().zip(o).map(|(x, y)| x - y));
+    }
     if rank(&mut diffs, d, 1e-9 * side) < d {
-        return Ok(0.0);
+        return 0.0;
     }
     let vwords = n.div_ceil(64);
     let m = v.words * 64;
-    let mut columns = Vec::new();
+    let mut columns: Vec<u64> = Vec::new();
+    let mut col = vec![0u64; vwords];
     for r in 0..m {
         let (w, bit) = (r / 64, 1u64 << (r % 64));
-        let mut col = vec![0u64; vwords];
+        col.iter_mut().for_each(|c| *c = 0);
         let mut count = 0;
         for k in 0..n {
             if v.tight(k)[w] & bit != 0 {
@@ -354,8 +440,8 @@ pub(crate) fn volume(d: usize, side: f64, hs: &[Halfspace]) -> Result<f64, Volum
                 count += 1;
             }
         }
-        if count >= d && !columns.contains(&col) {
-            columns.push(col);
+        if count >= d && !columns.chunks_exact(vwords).any(|c| c == col.as_slice()) {
+            columns.extend_from_slice(&col);
         }
     }
     let mut all = vec![u64::MAX; vwords];
@@ -363,15 +449,19 @@ pub(crate) fn volume(d: usize, side: f64, hs: &[Halfspace]) -> Result<f64, Volum
         all[vwords - 1] = (1u64 << (n % 64)) - 1;
     }
     let mut t = Triangulation {
-        v: &v,
+        v,
+        words: vwords,
         columns,
+        pools: vec![Vec::new(); d + 1],
+        cutting: vec![Vec::new(); d + 1],
         chain: Vec::with_capacity(d + 1),
         scratch: Vec::with_capacity(d * d),
         sum: 0.0,
     };
-    t.face(&all, d);
+    let every: Vec<u32> = (0..t.columns.len() / vwords).map(|c| c as u32).collect();
+    t.face(&all, d, &every);
     let fact: f64 = (1..=d).map(|k| k as f64).product();
-    Ok(t.sum / fact)
+    t.sum / fact
 }
 
 #[cfg(test)]

@@ -23,11 +23,12 @@ fn polytope_volumes(
     s: &StableSet,
 ) -> std::result::Result<(f64, f64), VolumeFailure> {
     let side = g.b[0].max(0.0);
-    let mut hs = chart.vn_halfspaces();
-    let vn = polytope::volume(chart.dim(), side, &hs)?;
-    hs.extend(s_halfspaces(chart, s));
-    let vs = polytope::volume(chart.dim(), side, &hs)?;
-    Ok((vn, vs))
+    polytope::volumes(
+        chart.dim(),
+        side,
+        &chart.vn_halfspaces(),
+        &s_halfspaces(chart, s),
+    )
 }
 
 /// The result of one model's exact ratio (or the cone's bracket).
