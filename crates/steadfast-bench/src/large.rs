@@ -58,6 +58,7 @@ const ITEMS: [&str; 7] = [
 
 /// One item on one scenario.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct LargeRow {
     /// The scenario file.
     pub scenario: String,

@@ -23,6 +23,7 @@ pub const GRAVITY: f64 = 9.81;
 
 /// One n_c of the comparison.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct PeerRow {
     /// n_c.
     pub n_c: usize,

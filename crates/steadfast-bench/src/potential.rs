@@ -14,6 +14,7 @@ use crate::timing::{duration, median_us};
 
 /// One timed configuration.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct BenchRow {
     /// n_c.
     pub contacts: usize,

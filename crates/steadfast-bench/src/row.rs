@@ -5,6 +5,7 @@ use serde::Serialize;
 
 /// One timed task of the percentage, motion and batch suites.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct TaskRow {
     /// `percentage`, `motion`, `static` or `batch`.
     pub suite: &'static str,

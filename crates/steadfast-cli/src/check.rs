@@ -234,10 +234,15 @@ fn check_table(out: &StaticReport, problem: &ContactProblem) -> String {
     s
 }
 
-#[derive(Serialize)]
-struct MuMinOut {
+/// μ_min of a scenario under its friction model.
+#[derive(Serialize, schemars::JsonSchema)]
+pub struct MuMinOut {
+    /// The friction model, as written in a scenario (`pyramid:4`, `cone`, …).
     friction: String,
+    /// μ_min, the smallest friction coefficient that keeps the body still;
+    /// null when there is none (`never`) or it is unknown.
     mu_min: Option<f64>,
+    /// Whether μ_min is a value, does not exist, or is unknown.
     mu_min_status: MuMinStatus,
 }
 
@@ -265,10 +270,15 @@ pub fn mu_min(
     }
 }
 
-#[derive(Serialize)]
-struct EfficiencyRow {
+/// The linearisation efficiency η(N) of the pyramids with N faces (thesis
+/// Fig. 4.6).
+#[derive(Serialize, schemars::JsonSchema)]
+pub struct EfficiencyRow {
+    /// N, the number of faces.
     faces: usize,
+    /// η of the inscribed pyramid (`pyramid:N`).
     inscribed: f64,
+    /// η of the outer, circumscribed pyramid (`outer:N`).
     outer: f64,
 }
 

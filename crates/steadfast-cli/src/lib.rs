@@ -14,6 +14,7 @@ pub mod plan;
 mod plan_view;
 pub mod plot;
 pub mod report;
+pub mod schema;
 pub mod simulate;
 pub mod view;
 

@@ -7,7 +7,8 @@ use clap::{Parser, Subcommand};
 use steadfast::FrictionModel;
 use steadfast_cli::output::{self, Format};
 use steadfast_cli::{
-    analyze, bench, check, parse_model, percentage, plan, plot, report, simulate, view, Failure,
+    analyze, bench, check, parse_model, percentage, plan, plot, report, schema, simulate, view,
+    Failure,
 };
 
 /// Does a modular robot stay put on the ground, and how sure is that?
@@ -101,6 +102,16 @@ enum Command {
     /// The scenario in the rapier physics engine: does the body move?
     /// With --agree, the analysis against it (exit 3 on disagreement).
     Simulate(simulate::SimulateArgs),
+    /// JSON Schemas of every JSON output and of the scenario formats (the
+    /// files of docs/schema/): without arguments, their names.
+    Schema {
+        /// Which schema (e.g. check, analyze, scenario-static); every one
+        /// with -o.
+        name: Option<String>,
+        /// Write NAME.schema.json into this directory instead of printing.
+        #[arg(short, long, value_name = "DIR")]
+        out: Option<String>,
+    },
 }
 
 #[derive(Subcommand)]
@@ -269,6 +280,7 @@ fn main() -> ExitCode {
             friction,
         } => view::view(&file, Some(&out), step, friction),
         Command::Simulate(args) => return simulate::main(&args),
+        Command::Schema { name, out } => schema::run(name.as_deref(), out.as_deref()),
     };
     // A failing stderr cannot be reported anywhere; the exit code still is.
     let report = |msg: String| {

@@ -42,11 +42,17 @@ pub struct SimulateArgs {
     format: Format,
 }
 
-#[derive(Serialize)]
-struct Out<'a> {
+/// A run in the rapier physics engine, and with `--agree` the analysis
+/// against it.
+#[derive(Serialize, schemars::JsonSchema)]
+pub struct Out<'a> {
+    /// The scenario's kind: a static scenario (one load over the run) or a
+    /// motion.
+    #[schemars(extend("enum" = ["static", "motion"]))]
     kind: &'static str,
     #[serde(flatten)]
     simulation: &'a Simulation,
+    /// With `--agree`: the analysis, instant by instant, against the run.
     #[serde(skip_serializing_if = "Option::is_none")]
     agreement: Option<&'a Agreement>,
 }

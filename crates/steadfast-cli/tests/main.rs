@@ -15,6 +15,7 @@ mod json_golden;
 mod plan_cli;
 mod plot_cli;
 mod plot_svg;
+mod schema;
 mod simulate_cli;
 mod trust_io;
 mod urdf;

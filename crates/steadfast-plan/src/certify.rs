@@ -220,6 +220,7 @@ pub fn scenario_parts(c: &Configuration, r: &Rotation) -> [Vec<usize>; 2] {
 
 /// What the motion analysis found for one move.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct StabilitySummary {
     /// Never unstable, never unknown.
     pub executable: bool,

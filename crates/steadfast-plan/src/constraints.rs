@@ -26,6 +26,7 @@ pub enum Part {
 
 /// The joints of a link (§3.1): J1 at end a, J2 in the middle, J3 at end b.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub enum Joint {
     /// The end joint at end a.
     J1,

@@ -72,6 +72,7 @@ pub(crate) fn turn_about(p: Cell, centre: Cell, u: Cell, turns: i32) -> Cell {
 /// of end a is in cell a + na); each end attached (twist-and-lock, §3.3)
 /// or free. Sub-link 1 spans J1–J2, sub-link 2 spans J2–J3 (Fig. 5.2).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Link {
     /// Lattice point of J1 (end a).
@@ -168,6 +169,7 @@ impl Link {
 /// A fixed step of the terrain: every cell with x ≥ `x` and z < `height` is
 /// solid (the ground is z < 0 everywhere).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Step {
     /// First cell column of the step.
@@ -178,6 +180,7 @@ pub struct Step {
 
 /// The terrain: flat ground at z = 0, and an optional step.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Terrain {
     /// The step, if any.
@@ -215,6 +218,7 @@ impl Terrain {
 /// configurations that differ by a relabelling are the same state
 /// ([`Configuration::canonical`]). Cube orientations are not tracked.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Configuration {
     /// Cube cells (x, y, z); z = 0 rests on the ground.

@@ -26,6 +26,7 @@ const STEPS: usize = 24;
 
 /// The margins of a plan.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Margins {
     /// The smallest μ (at the plan's T) at which every move is executable,
     /// to within `mu_tolerance` above it.

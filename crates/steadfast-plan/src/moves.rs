@@ -10,6 +10,7 @@ use crate::lattice::{turn, turn_about, Cell, Configuration, Terrain};
 
 /// One move of a plan.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Move {
     /// Joint `joint` of link `link` turns by `turns` right-handed quarter

@@ -20,6 +20,7 @@ pub const MAX_OPEN_CAP: usize = 20_000_000;
 
 /// What the plan must reach.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum Goal {
     /// The start configuration moved by `cells`·d along x and `rise`·d up
@@ -45,6 +46,7 @@ pub enum Goal {
 
 /// What the search minimises.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum Objective {
     /// Fewest 90° rotations (attach and detach are free).
@@ -59,6 +61,7 @@ pub enum Objective {
 
 /// Search limits, each checked before the storage it bounds grows.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Limits {
     /// Most configurations expanded.
@@ -101,6 +104,7 @@ fn default_turns() -> i32 {
 
 /// A planning problem.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct PlanProblem {
     /// Short title.

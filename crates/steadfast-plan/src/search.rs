@@ -24,6 +24,7 @@ use crate::problem::{Goal, Objective, PlanProblem};
 
 /// One move of the plan found, with its evidence.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct PlannedMove {
     /// The move.
     #[serde(flatten)]
@@ -48,6 +49,7 @@ pub struct PlannedMove {
 
 /// Why the search stopped.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum Outcome {
     /// A goal was reached; the plan is optimal for the objective.
@@ -69,6 +71,7 @@ pub enum Outcome {
 
 /// Search statistics.
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct SearchStats {
     /// Configurations expanded.
     pub nodes_expanded: usize,
@@ -96,6 +99,7 @@ pub struct SearchStats {
 
 /// The result of a search.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct PlanResult {
     /// Why the search stopped.
     pub outcome: Outcome,

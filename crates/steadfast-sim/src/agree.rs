@@ -10,6 +10,7 @@ use crate::Simulation;
 
 /// The verdict on one instant.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum Judgement {
     /// The simulation did what the analysis says.
@@ -24,6 +25,7 @@ pub enum Judgement {
 
 /// One instant of the comparison.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct InstantAgreement {
     /// t, s.
     pub t: f64,
@@ -38,6 +40,7 @@ pub struct InstantAgreement {
 
 /// The comparison of a run.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Agreement {
     /// Every instant.
     pub instants: Vec<InstantAgreement>,

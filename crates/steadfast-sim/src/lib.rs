@@ -23,6 +23,7 @@ use serde::Serialize;
 
 /// Engine settings and outcome thresholds.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct SimSettings {
     /// Simulated time, s (static scenarios; a motion runs over its t_f).
     pub duration: f64,
@@ -44,6 +45,7 @@ pub struct SimSettings {
 /// rapier's two friction models (`FrictionModel` of its integration
 /// parameters; docs/simulate.md).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum EngineFriction {
     /// One isotropic cone per contact point: |f_t| ≤ μ f_n (the thesis'
@@ -58,6 +60,7 @@ pub enum EngineFriction {
 
 /// When a body counts as moved.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Thresholds {
     /// Horizontal displacement of the mass centre, m.
     pub displacement_m: f64,
@@ -194,6 +197,7 @@ impl SimSettings {
 
 /// Moved or stayed, by the [`Thresholds`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum Outcome {
     /// Some threshold was exceeded.
@@ -214,6 +218,7 @@ impl Outcome {
 
 /// The passive body at one instant, relative to its start pose.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Sample {
     /// t, s.
     pub t: f64,
@@ -233,6 +238,7 @@ pub struct Sample {
 
 /// The result of one run.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Simulation {
     /// "moved" or "stayed".
     pub outcome: Outcome,

@@ -36,6 +36,7 @@ pub struct StaticOptions {
 
 /// The solver behind a potential-stability verdict.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum Solver {
     /// The fast path ([`EdgeSimplex`]): a dense revised simplex on the
@@ -65,6 +66,7 @@ impl fmt::Display for Solver {
 
 /// Potential stability under one friction model, with its evidence.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct PotentialReport {
     /// The friction model.
     pub friction: FrictionModel,
@@ -124,6 +126,7 @@ impl PotentialReport {
 /// ‖M_C‖/L)), so the answer is "on the boundary", whatever the evidence
 /// found: the verdict's evidence then holds only to that tolerance.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Boundary {
     /// The signed margin: the verdict's own margin, or, for an unknown
     /// verdict, the one measured by both margin LPs
@@ -177,6 +180,7 @@ impl Boundary {
 
 /// Why percentage and guaranteed stability do not apply to a contact set.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum NotApplicable {
     /// The contacts are not all on one plane with a common normal.
@@ -461,37 +465,66 @@ impl Scenario {
     }
 }
 
-/// The `loads` object of the JSON document.
+/// The ground load F_R, M_O (thesis eqs. 4.21) and the point O it is
+/// taken about.
 #[derive(Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 struct LoadsWire<'a> {
     #[serde(flatten)]
     reaction: &'a GroundReaction,
+    /// O, m: the point the moment M_O is taken about.
     reference_point: [f64; 3],
 }
 
-/// The JSON document of `check`, borrowed from a [`StaticReport`]: its field
-/// names are the documented ones (README, "JSON output of check").
+/// The static analysis of one scenario: potential stability with its
+/// evidence, the robustness margin, μ_min, percentage and guaranteed
+/// stability (thesis ch. 4). Borrowed from a [`StaticReport`].
 #[derive(Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 struct Wire<'a> {
+    /// The scenario's `name`, when it has one.
     #[serde(skip_serializing_if = "Option::is_none")]
     scenario: Option<&'a str>,
+    /// n_c, the number of contact points.
     contacts: usize,
+    /// The load the contacts must balance.
     loads: LoadsWire<'a>,
+    /// Potential stability under the scenario's (or --friction's) model.
     potential: &'a PotentialReport,
+    /// The robustness margin: how far the load can be pushed, in the norm of
+    /// `margin_norm`, before the verdict changes; positive when stable,
+    /// negative when not, null when unknown.
     margin: Option<f64>,
+    /// Why the margin is unknown, when it is.
     #[serde(skip_serializing_if = "Option::is_none")]
     margin_reason: Option<&'a UnknownReason>,
+    /// The norm the margin is measured in.
+    #[cfg_attr(feature = "schema", schemars(extend("enum" = [MARGIN_NORM, MARGIN_NORM_MOMENT])))]
     margin_norm: &'static str,
+    /// Present when the verdict is unknown: the margin measured and whether
+    /// the load lies within the re-check's tolerance band of the stability
+    /// boundary.
     #[serde(skip_serializing_if = "Option::is_none")]
     boundary: Option<&'a Boundary>,
+    /// μ_min, the smallest friction coefficient that keeps the body still;
+    /// null when there is none or it is unknown (`mu_min_status`).
     mu_min: Option<f64>,
+    /// Whether μ_min is a value, does not exist, or is unknown.
     mu_min_status: MuMinStatus,
+    /// Why μ_min is unknown, when it is.
     #[serde(skip_serializing_if = "Option::is_none")]
     mu_min_reason: Option<&'a UnknownReason>,
+    /// Percentage stability PS (thesis §4.3); null when it does not apply
+    /// (`percentage_unavailable` says why).
     percentage: Option<&'a Percentage>,
+    /// Guaranteed stability (thesis §4.3: PS = 100 %); null when PS does not
+    /// apply.
     guaranteed: Option<&'a Guaranteed>,
+    /// Why percentage and guaranteed stability are not reported, when not.
     #[serde(skip_serializing_if = "Option::is_none")]
     percentage_unavailable: Option<String>,
+    /// With --bounds: potential stability under the inscribed pyramid, the
+    /// cone and the outer pyramid, in that order.
     #[serde(skip_serializing_if = "Option::is_none")]
     bounds: Option<&'a [PotentialReport]>,
 }
@@ -525,5 +558,16 @@ impl Serialize for StaticReport {
             bounds: self.bounds.as_deref(),
         }
         .serialize(s)
+    }
+}
+
+/// Its schema: that of the document it serialises as.
+#[cfg(feature = "schema")]
+impl schemars::JsonSchema for StaticReport {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "StaticReport".into()
+    }
+    fn json_schema(g: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        Wire::json_schema(g)
     }
 }

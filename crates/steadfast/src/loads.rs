@@ -17,6 +17,7 @@ pub const STANDARD_GRAVITY: f64 = 9.80665;
 /// (about O) that the ground must apply to the body. Serialised with the
 /// thesis' names, `F_R` and `M_O`, as every JSON document of the CLI.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct GroundReaction {
     /// F_R, N, in the ground frame.
     #[serde(rename = "F_R")]
@@ -72,6 +73,7 @@ impl GroundReaction {
 
 /// An external force F_ex applied at a point O_1.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct PointForce {
     /// Force, N.
     pub force: [f64; 3],
@@ -82,6 +84,7 @@ pub struct PointForce {
 /// Everything acting on the body except the ground: its weight and the
 /// external forces and moments (the left side of eq. 4.1).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Loads {
     /// m_b, kg (≥ 0).
     pub mass: f64,

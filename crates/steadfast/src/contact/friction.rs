@@ -20,6 +20,7 @@ use crate::limits::MAX_FACES;
 
 /// How the friction cone of every contact is modelled.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(try_from = "String", into = "String")]
 pub enum FrictionModel {
     /// The pyramid inscribed in the cone with `faces` faces (eqs. 4.16–4.20):

@@ -17,6 +17,7 @@ pub use problem::ContactProblem;
 
 /// One contact point as given by the user.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Contact {
     /// P_i, m, in the ground frame.
@@ -58,6 +59,7 @@ impl Contact {
 
 /// A validated contact: unit normal, orthonormal tangent frame, μ ≥ 0.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct ContactFrame {
     /// P_i, m.
     pub position: [f64; 3],
@@ -91,6 +93,7 @@ impl ContactFrame {
 /// resist at all. Forces at points of a line L produce no moment about L;
 /// forces at one point produce no moment about it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum Support {
     /// Every contact at one point (n_c = 1, or coincident contacts): the
@@ -106,6 +109,7 @@ pub enum Support {
 /// The contact region: 1 ≤ n_c ≤ `MAX_CONTACTS` validated contacts, on a
 /// point, a line or spanning a plane ([`Support`]).
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct ContactSet {
     frames: Vec<ContactFrame>,
     length: f64,

@@ -17,6 +17,7 @@ use crate::loads::GroundReaction;
 
 /// An immutable contact problem; the load comes with each query.
 #[derive(Clone, Debug, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct ContactProblem {
     contacts: ContactSet,
     model: FrictionModel,

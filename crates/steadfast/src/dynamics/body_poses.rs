@@ -14,6 +14,7 @@ use crate::dynamics::body_system_chain::{BodyShape, BodySystemChain, NewtonEuler
 
 /// Which body system a body belongs to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum BodySystemId {
     /// The passive body system (thesis body system 1, fixed to the ground).
@@ -27,6 +28,7 @@ pub enum BodySystemId {
 
 /// The pose of one body in F_0.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct BodyPose {
     /// The body system it belongs to.
     pub system: BodySystemId,

@@ -33,6 +33,7 @@ fn thesis_gravity() -> f64 {
 /// and the frame F_1(O_1) fixed to it: O_1 = P_01 and Ĉ^(0,1) from the D-H
 /// angles θ_1, α_1 (eq. 5.10).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct PassiveBodySystem {
     /// The passive bodies (G_pi in F_0).
@@ -49,6 +50,7 @@ pub struct PassiveBodySystem {
 /// An active body system k (thesis §5.1): the joint J_k that moves it
 /// relative to body system k−1 and its bodies with Ḡ_ai^(k) in F_k.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct ActiveBodySystem {
     /// J_k: α_k, the constant part of θ_k, and optional a_k, s_k.
@@ -59,6 +61,7 @@ pub struct ActiveBodySystem {
 
 /// Input of a [`BodySystemChain`]: the thesis inputs I-1 and I-4.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct BodySystemChainSpec {
     /// Body system 1, fixed to the ground.

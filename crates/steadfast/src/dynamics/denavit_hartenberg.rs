@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 /// The thesis uses revolute joints with s_k = a_k = 0 (all body-system
 /// origins at P_01, eq. 5.16); `a` and `s` generalise to offset axes.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct DhJoint {
     /// α_k, rad: from u_3^(k−1) to u_3^(k) about u_1^(k).

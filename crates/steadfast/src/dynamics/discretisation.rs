@@ -8,6 +8,7 @@ use crate::limits::MAX_INTERVALS;
 
 /// How the interval [0, t_f] is divided (§5.5).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum Discretisation {
     /// Step size h, s. When t_f/h is not an integer the last interval is

@@ -51,6 +51,7 @@ fn derived_out_of_range(field: &str, what: &str, x: f64, max: f64, unit: &str) -
 
 /// A joint's angle q = θ_k(t), rate q̇ and acceleration q̈ at one instant.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct JointState {
     /// θ_k, rad.
@@ -65,6 +66,7 @@ pub struct JointState {
 /// conditions (5.33): θ(0) = q_0, θ(t_f) = q_f, zero rate and acceleration at
 /// both ends. Before 0 and after t_f the joint rests at q_0 and q_f.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Quintic {
     /// q_0, rad.
@@ -153,6 +155,7 @@ impl Quintic {
 
 /// How a sampled trajectory is interpolated between its samples.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum Interpolation {
     /// Piecewise linear: constant rate on each interval, zero acceleration
@@ -399,6 +402,7 @@ impl From<SampledTrajectory> for Trajectory {
 /// A joint motion as it appears in a scenario file: the quintic of
 /// eq. (5.32), or (t, q) samples with their interpolation.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum TrajectorySpec {
     /// Eq. (5.32) with q_0, q_f, t_f.

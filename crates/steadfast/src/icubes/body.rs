@@ -17,6 +17,7 @@ fn identity() -> [[f64; 3]; 3] {
 
 /// Ĵ^(ai), the centroidal inertia of a body in its own frame F_ai(G_ai).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum BodyInertia {
     /// A homogeneous box with edges `dims` along the body axes (eqs. 5.3, 5.4).
@@ -37,6 +38,7 @@ pub enum BodyInertia {
 /// (or G_ai^(k), in the frame of its body system), orientation Γ^(ai) =
 /// Ĉ^(k, ai) of its own frame, and centroidal inertia Ĵ^(ai).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Body {
     /// m_pi or m_ai, kg (> 0).

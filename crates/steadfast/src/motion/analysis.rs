@@ -28,6 +28,7 @@ impl Default for AnalysisOptions {
 
 /// One instant t_k of the grid.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct InstantRecord {
     /// t_k, s.
     pub t: f64,

@@ -61,6 +61,7 @@ fn potential(problem: &ContactProblem, reaction: &GroundReaction) -> Verdict {
 
 /// What an [`InstantAssessor`] found at one instant.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Assessment {
     /// Potential stability (§4.1) with its re-checked evidence.
     pub potential: Verdict,
@@ -72,6 +73,7 @@ pub struct Assessment {
 
 /// The class of an instant, from which the intervals of a motion are built.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum InstantClass {
     /// Not potentially stable (PS = 0): the robot tips or slides.
@@ -183,6 +185,7 @@ pub trait InstantAssessor {
 
 /// Which of the library's assessors analyzed a motion.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum AssessorKind {
     /// [`Complete`]: potential, percentage and guaranteed stability.

@@ -12,6 +12,7 @@ pub const DEFAULT_TOLERANCE: f64 = 1e-6;
 
 /// A maximal interval [from, to] on which the sampled class is constant.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct ClassInterval {
     /// Start, s: 0 or a refined boundary.
     pub from: f64,

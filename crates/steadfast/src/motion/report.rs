@@ -13,8 +13,13 @@ use serde::{Serialize, Serializer};
 
 use crate::motion::{AnalysisOptions, AssessorKind, MotionAnalysis, MotionModel, RobotDynamics};
 
+/// The labels of an instant's or an interval's class, for the schema.
+#[cfg(feature = "schema")]
+const CLASSES: [&str; 5] = ["unstable", "partial", "guaranteed", "unknown", "stable"];
+
 /// One instant as reported.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[allow(non_snake_case)]
 pub struct InstantReport<'a> {
     /// t_k, s.
@@ -26,23 +31,29 @@ pub struct InstantReport<'a> {
     /// M_O(t_k), N·m about O_0.
     pub M_O: [f64; 3],
     /// The potential-stability verdict's label.
+    #[cfg_attr(feature = "schema", schemars(extend("enum" = ["stable", "unstable", "unknown"])))]
     pub potential: &'static str,
     /// PS(t_k), %, when computed.
     pub percentage: Option<f64>,
     /// Guaranteed stability, when computed.
     pub guaranteed: Option<bool>,
-    /// The instant's class under the assessor.
+    /// The instant's class under the assessor: unstable (PS = 0), partial
+    /// (0 < PS < 100 %), guaranteed (PS = 100 %), unknown; `stable` under
+    /// the potential-only assessor.
+    #[cfg_attr(feature = "schema", schemars(extend("enum" = CLASSES)))]
     pub class: &'static str,
 }
 
 /// One class interval as reported.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct IntervalReport {
     /// Start, s.
     pub from: f64,
     /// End, s.
     pub to: f64,
-    /// The class under the assessor.
+    /// The class under the assessor (as an instant's `class`).
+    #[cfg_attr(feature = "schema", schemars(extend("enum" = CLASSES)))]
     pub class: &'static str,
     /// The first grid instant inside (not serialised).
     #[serde(skip)]
@@ -187,6 +198,19 @@ impl Serialize for Instants<'_> {
     }
 }
 
+#[cfg(feature = "schema")]
+impl schemars::JsonSchema for Instants<'_> {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "Instants".into()
+    }
+    fn inline_schema() -> bool {
+        true
+    }
+    fn json_schema(g: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        Vec::<InstantReport<'static>>::json_schema(g)
+    }
+}
+
 /// The intervals, serialised one at a time.
 struct Intervals<'a>(MotionReport<'a>);
 
@@ -196,23 +220,52 @@ impl Serialize for Intervals<'_> {
     }
 }
 
+#[cfg(feature = "schema")]
+impl schemars::JsonSchema for Intervals<'_> {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "Intervals".into()
+    }
+    fn inline_schema() -> bool {
+        true
+    }
+    fn json_schema(g: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        Vec::<IntervalReport>::json_schema(g)
+    }
+}
+
 /// The document's fields, in the order of the `analyze --format json`
 /// schema (docs: every shipped scenario's output is pinned by a test).
 #[derive(Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 struct Fields<'a> {
+    /// The scenario's `name`, when it has one.
     #[serde(skip_serializing_if = "Option::is_none")]
     scenario: Option<&'a str>,
+    /// A URDF robot's moving joints, by name, in the order of each
+    /// instant's `theta` (absent for I-Cubes, whose θ are θ_2, θ_3, …).
     #[serde(skip_serializing_if = "Option::is_none")]
     joints: Option<&'a [String]>,
+    /// The friction model, as written in a scenario (`pyramid:4`, `cone`, …).
     friction: String,
+    /// μ, the common coefficient of static friction.
     mu: f64,
+    /// The contact points r_i, m, in the base frame (P1 … Pn).
     contacts: Vec<[f64; 3]>,
+    /// h, s: the step of the grid of instants (§5.5).
     h: f64,
+    /// The number of grid instants (the length of `steps`).
     instants: usize,
+    /// The bisection tolerance on each class boundary, s.
     tolerance: f64,
+    /// Which assessor classed the instants: complete (potential, percentage
+    /// and guaranteed) or potential (--potential-only).
     assessor: AssessorKind,
+    /// Every grid instant, in order.
     steps: Instants<'a>,
+    /// The intervals of each class, in order, boundaries refined to
+    /// `tolerance`.
     intervals: Intervals<'a>,
+    /// Whether the motion is executable: never unstable or unknown.
     executable: bool,
 }
 
@@ -233,5 +286,16 @@ impl Serialize for MotionReport<'_> {
             executable: self.executable(),
         }
         .serialize(s)
+    }
+}
+
+/// Its schema: that of the document it serialises as.
+#[cfg(feature = "schema")]
+impl schemars::JsonSchema for MotionReport<'_> {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "MotionReport".into()
+    }
+    fn json_schema(g: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        Fields::json_schema(g)
     }
 }

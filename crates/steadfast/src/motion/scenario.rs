@@ -19,6 +19,7 @@ use crate::motion::model::MotionModel;
 /// A motion scenario: the robot, its joint motions, the time grid and the
 /// contact problem.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct MotionScenario {
     /// Short title.
@@ -49,6 +50,7 @@ pub struct MotionScenario {
 /// The discretisation of §5.5: exactly one of the step h and the number of
 /// intervals N_d; t_f defaults to the end of the longest joint motion.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct DiscretisationSpec {
     /// h, s (> 0).
@@ -98,6 +100,24 @@ impl<'de> Deserialize<'de> for ContactsSpec {
         Ok(match keyword_or_contacts(d, "hull")? {
             None => ContactsSpec::Hull,
             Some(list) => ContactsSpec::List(list),
+        })
+    }
+}
+
+/// Its schema: the keyword `hull` or a list of contacts.
+#[cfg(feature = "schema")]
+impl schemars::JsonSchema for ContactsSpec {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "ContactsSpec".into()
+    }
+    fn json_schema(g: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        let list = g.subschema_for::<Vec<Contact>>();
+        schemars::json_schema!({
+            "description": "The contact points r_i (I-5): the keyword \"hull\" or a list of contacts, as in the static scenario.",
+            "anyOf": [
+                { "const": "hull", "description": "The convex hull of the bottom corners of the passive cubes that rest on the ground (thesis §5.6)." },
+                list
+            ]
         })
     }
 }

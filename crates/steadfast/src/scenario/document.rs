@@ -92,6 +92,7 @@ pub struct Header<'a> {
 
 /// The header fields a planning problem shares with the other kinds.
 #[derive(Clone, Debug, PartialEq, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 struct PlanHeader {
     #[serde(default)]
     name: Option<String>,

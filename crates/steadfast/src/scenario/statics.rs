@@ -11,6 +11,7 @@ use crate::loads::{GroundReaction, Loads, PointForce, STANDARD_GRAVITY};
 
 /// A static contact-stability scenario (thesis §4, Cases 1 and 6).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct Scenario {
     /// Short title.
@@ -44,6 +45,7 @@ pub struct Scenario {
 /// The loads section: the body's weight (by `mass` or by `weight`) at its
 /// centre of mass, external forces at points and free moments.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct LoadsSpec {
     /// m_b, kg (exclusive with `weight`).
@@ -67,6 +69,7 @@ pub struct LoadsSpec {
 
 /// F_R and M_O given directly.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct ReactionSpec {
     /// F_R, N.

@@ -37,6 +37,7 @@ pub const MARGIN_CAP: f64 = 1e3;
 
 /// The answer of [`robustness_margin`].
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(tag = "kind", content = "value", rename_all = "lowercase")]
 pub enum Margin {
     /// Signed margin ε in the norm of the module docs (capped at

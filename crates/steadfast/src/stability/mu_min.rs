@@ -30,6 +30,7 @@ use crate::stability::unknown::UnknownReason;
 
 /// The answer of [`mu_min`].
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(tag = "kind", content = "value", rename_all = "lowercase")]
 pub enum MuMin {
     /// The smallest μ (to about 1e-9 of itself) for which the body is
@@ -48,6 +49,7 @@ pub enum MuMin {
 
 /// Which [`MuMin`] answer it is (`mu_min_status` in the JSON of `check`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "lowercase")]
 pub enum MuMinStatus {
     /// A value was found.

@@ -170,6 +170,23 @@ impl Serialize for UnknownReason {
     }
 }
 
+/// Its schema: the sentence it serialises as.
+#[cfg(feature = "schema")]
+impl schemars::JsonSchema for UnknownReason {
+    fn inline_schema() -> bool {
+        true
+    }
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "UnknownReason".into()
+    }
+    fn json_schema(_: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        schemars::json_schema!({
+            "type": "string",
+            "description": "Why the answer is unknown, as a sentence (the solver stopped, evidence failed its re-check, a limit was met); never bad input."
+        })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

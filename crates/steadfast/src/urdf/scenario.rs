@@ -33,6 +33,7 @@ fn default_tolerance() -> f64 {
 
 /// `[robot]` of a URDF motion scenario.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct UrdfRobotSpec {
     /// The URDF file, relative to the scenario file (read by the CLI).
@@ -76,8 +77,27 @@ impl<'de> Deserialize<'de> for UrdfContactsSpec {
     }
 }
 
+/// Its schema: the keyword `geometry` or a list of contacts.
+#[cfg(feature = "schema")]
+impl schemars::JsonSchema for UrdfContactsSpec {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "UrdfContactsSpec".into()
+    }
+    fn json_schema(g: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        let list = g.subschema_for::<Vec<Contact>>();
+        schemars::json_schema!({
+            "description": "The contacts: the keyword \"geometry\" or a list of contacts, as in the static scenario.",
+            "anyOf": [
+                { "const": "geometry", "description": "The base link's collision shapes' lowest points within contact_tolerance of the ground." },
+                list
+            ]
+        })
+    }
+}
+
 /// A motion scenario of a URDF robot.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
 pub struct UrdfMotionScenario {
     /// Short title.

@@ -122,15 +122,22 @@ impl Guaranteed {
     }
 }
 
-/// The serialised form of [`Guaranteed`], field for field the document of
-/// the earlier struct.
+/// Guaranteed stability (thesis §4.3): whether every valid normal-force
+/// distribution (all of V_N) is stable. Serialised form of [`Guaranteed`].
 #[derive(Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 struct GuaranteedWire<'a> {
+    /// True when guaranteed stable: every vertex of V_N lies in S.
     verdict: bool,
+    /// When not guaranteed: a vertex of V_N outside S.
     counterexample: Option<&'a Counterexample>,
+    /// How many vertices of V_N were tested (or facets minimised).
     vertices_checked: usize,
+    /// True when V_N is empty: no valid normal forces, the body tips.
     valid_normal_forces_empty: bool,
+    /// How it was decided.
     method: GuaranteedMethod,
+    /// Why it is unknown, when it is.
     #[serde(skip_serializing_if = "Option::is_none")]
     unknown: Option<&'a UnknownReason>,
 }
@@ -149,9 +156,21 @@ impl Serialize for Guaranteed {
     }
 }
 
+/// Its schema: that of the document it serialises as.
+#[cfg(feature = "schema")]
+impl schemars::JsonSchema for Guaranteed {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "Guaranteed".into()
+    }
+    fn json_schema(g: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        GuaranteedWire::json_schema(g)
+    }
+}
+
 /// The method of [`guaranteed_stability`](super::guaranteed_stability) (see
 /// the [module docs](super)).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum GuaranteedMethod {
     /// Every vertex of V_N tested against its zonotope.
@@ -170,12 +189,17 @@ fn one_based_support<S: serde::Serializer>(
 
 /// A valid normal-force distribution (a vertex of V_N) outside S.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Counterexample {
     /// F_z1 … F_zn, N (zero off the three basis contacts).
     pub normal_forces: Vec<f64>,
     /// The basis contacts (0-based; serialised 1-based, as contacts are
     /// numbered for people: P1 … Pn, like `percentage.plot.independent`).
     #[serde(serialize_with = "one_based_support")]
+    #[cfg_attr(feature = "schema", schemars(
+        description = "The three basis contacts of the vertex, numbered 1 … n_c (P1 … Pn), like `percentage.plot.independent`.",
+        extend("items" = { "type": "integer", "minimum": 1 })
+    ))]
     pub support: [usize; 3],
     /// A unit direction a in (F_x, F_y, M_z/L) with |a·w_t| > Σ_i F_zi h_i(a),
     /// h_i the support of contact i's friction polygon (the disc for the

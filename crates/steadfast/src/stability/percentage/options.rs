@@ -5,6 +5,7 @@ use serde::Serialize;
 
 /// How PS is computed.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum Method {
     /// [`Method::Exact`] when n_z ≤ 3, and for the pyramid models when
@@ -39,6 +40,7 @@ pub enum Method {
 
 /// The sampler of [`Method::MonteCarlo`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "kebab-case")]
 pub enum Sampling {
     /// Rejection where a pilot keeps at least one box draw in 1000 (exactly
@@ -57,6 +59,7 @@ pub enum Sampling {
 /// bad one; options written as a literal are checked by
 /// [`PercentageOptions::validate`] when used.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct PercentageOptions {
     /// The method.
     pub method: Method,

@@ -10,6 +10,7 @@ use crate::stability::unknown::UnknownReason;
 
 /// How a [`Percentage`] was obtained.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum PercentageMethod {
     /// The exact volume ratio (pyramids, n_z ≤ 7).
@@ -50,6 +51,7 @@ impl std::fmt::Display for PercentageMethod {
 
 /// The sampler a Monte Carlo [`Samples`] used.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "kebab-case")]
 pub enum SamplerKind {
     /// Rejection from a bounding box: exactly uniform, independent samples.
@@ -76,6 +78,7 @@ impl std::fmt::Display for SamplerKind {
 
 /// Whether V_N has positive n_z-volume.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "snake_case")]
 pub enum Measure {
     /// V_N is full-dimensional: PS is a ratio of volumes.
@@ -109,6 +112,7 @@ pub(super) fn one_based<S: serde::Serializer>(
 }
 /// Percentage stability, eq. (4.23).
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Percentage {
     /// PS in percent; `None` only for a degenerate V_N part stable, part not.
     pub value: Option<f64>,
@@ -163,6 +167,7 @@ pub struct Progress {
 /// upper end that of V_N cut by halfspaces h_F(a) ≥ |a·w_t|, each valid for
 /// S by the cone's support function.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct ConeInterval {
     /// Width of the interval reached, PS points (≤ `cone_width` unless
     /// `cone_max_solves` ran out).
@@ -179,6 +184,7 @@ pub struct ConeInterval {
 
 /// One grid point of the thesis' search (a row of Table 6.1).
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct GridPoint {
     /// The independent F_z's, N.
     pub coordinates: Vec<f64>,
@@ -194,6 +200,7 @@ pub struct GridPoint {
 
 /// The thesis' grid search.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Grid {
     /// h_s, N.
     pub hs: f64,
@@ -216,6 +223,7 @@ fn is_zero_count(n: &usize) -> bool {
 
 /// Monte Carlo counts.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Samples {
     /// Samples of V_N.
     pub samples: u64,
@@ -237,6 +245,7 @@ pub struct Samples {
     /// The independent contacts of the sampling chart (0-based; serialised
     /// 1-based, as contacts are numbered for people: P1 … Pn).
     #[serde(serialize_with = "one_based")]
+    #[cfg_attr(feature = "schema", schemars(extend("items" = { "type": "integer", "minimum": 1 })))]
     pub independent: Vec<usize>,
     /// Samples whose membership in S stayed undecided (many contacts only:
     /// the tangential LP found no re-checked witness and no row of S ruled
@@ -252,10 +261,12 @@ fn is_zero_samples(n: &u64) -> bool {
 
 /// For plotting Fig. 6.3 (n_z = 2): V_N and S in the chart's coordinates, N.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Plot {
     /// The independent contacts (axes), 0-based (serialised 1-based, as
     /// contacts are numbered for people: P1 … Pn).
     #[serde(serialize_with = "one_based")]
+    #[cfg_attr(feature = "schema", schemars(extend("items" = { "type": "integer", "minimum": 1 })))]
     pub independent: Vec<usize>,
     /// Vertices of V_N, counter-clockwise.
     pub valid_normal_forces: Vec<[f64; 2]>,

@@ -17,10 +17,18 @@ use crate::loads::GroundReaction;
 /// For plotting Fig. 6.3 when n_z = 1: V_N and S as intervals of the one
 /// independent normal force, N (the companion of [`Plot`](super::Plot) for n_z = 2).
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Segment {
     /// The independent contact (the axis), 0-based (serialised 1-based, as
     /// contacts are numbered for people: P1 … Pn, like [`Plot`](super::Plot)'s).
     #[serde(serialize_with = "one_based_index")]
+    #[cfg_attr(
+        feature = "schema",
+        schemars(
+            description = "The independent contact (the axis), numbered 1 … n_c (P1 … Pn).",
+            range(min = 1)
+        )
+    )]
     pub independent: usize,
     /// V_N = [lo, hi] of its normal force, N.
     pub valid_normal_forces: [f64; 2],

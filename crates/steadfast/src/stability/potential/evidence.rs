@@ -23,6 +23,7 @@ pub const TOLERANCE: f64 = 1e-7;
 
 /// The outcome of a potential-stability check.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(tag = "verdict", rename_all = "lowercase")]
 pub enum Verdict {
     /// Potentially stable: these contact forces (world [F_x, F_y, F_z] per
@@ -71,6 +72,7 @@ impl Verdict {
 /// reaction w = (F_R, M_C). Moments are about C, not O, so that the
 /// certificate does not depend on where O lies.
 #[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Certificate {
     /// (c_F; c_M) about C, scaled so that max(‖c_F‖, L·‖c_M‖) = 1 with L
     /// the contact radius.

@@ -45,6 +45,7 @@ pub struct RepeatedChecker<'p> {
 
 /// The method a [`RepeatedChecker`] answers queries with.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(rename_all = "kebab-case")]
 pub enum CheckPath {
     /// The precomputed face matrix: one mat-vec per query.
