@@ -213,6 +213,19 @@ fn a_wrong_type_an_unknown_or_a_missing_field_fails_validation() {
     missing.as_object_mut().unwrap().remove("contacts");
     assert!(!errors(&v, &missing).is_empty(), "no contacts passed");
 
+    // A motion's samples may come from a CSV file, a form the reader turns
+    // into samples before the typed read: the schema takes it, exactly.
+    let text = std::fs::read_to_string(root().join("scenarios/thesis/case2-1c1l.toml")).unwrap();
+    let mut motion: Value = toml::from_str(&text).unwrap();
+    let v = validator("scenario-motion");
+    motion["motion"][0] = serde_json::json!({ "csv": "theta.csv", "interpolation": "cubic" });
+    assert!(errors(&v, &motion).is_empty(), "{:?}", errors(&v, &motion));
+    motion["motion"][0]["extra"] = 1.into();
+    assert!(
+        !errors(&v, &motion).is_empty(),
+        "a CSV motion with an extra field passed"
+    );
+
     let out: Value = serde_json::from_str(
         &std::fs::read_to_string(
             root().join("crates/steadfast-cli/tests/golden/check-case1-torque.json"),

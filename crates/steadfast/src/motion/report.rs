@@ -233,8 +233,10 @@ impl schemars::JsonSchema for Intervals<'_> {
     }
 }
 
-/// The document's fields, in the order of the `analyze --format json`
-/// schema (docs: every shipped scenario's output is pinned by a test).
+/// A motion analysed instant by instant (thesis Fig. 6.1): the grid, every
+/// instant's load and stability, the class intervals and whether the
+/// motion is executable. (Field order is the document's; every shipped
+/// scenario's output is pinned by a golden test.)
 #[derive(Serialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 struct Fields<'a> {
