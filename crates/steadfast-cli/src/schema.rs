@@ -34,10 +34,6 @@ impl Entry {
     pub fn schema(&self) -> Value {
         let mut s = (self.generate)();
         let obj = s.ensure_object();
-        obj.insert(
-            "$id".into(),
-            format!("https://steadfast.invalid/schema/{}.schema.json", self.name).into(),
-        );
         obj.insert("title".into(), self.title().into());
         let described = obj
             .get("description")
