@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The project's one test command (README "Two commands"): the Rust tests, then
+# The project's one test command (docs/getting-started.md, "Two commands"): the Rust tests, then
 # every extra suite in scripts/test.d/ (each installs what it needs itself:
 # a Python venv, npm packages, Debian's chromium, …).
 set -euo pipefail

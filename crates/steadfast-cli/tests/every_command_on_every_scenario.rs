@@ -1,7 +1,7 @@
 //! Every scenario-reading command on every shipped scenario: each either
 //! succeeds or refuses with exit 2 and a message that names the kind and
 //! the command that reads it. The table here is the documented one
-//! (README, "Which command reads which file"); long runs are kept short
+//! (docs/scenarios.md, "Which command reads which file"); long runs are kept short
 //! (`simulate --duration`, a coarse `--step`), and the 10 000-contact grid
 //! (scenarios/large) takes only the commands that skip percentage stability.
 

@@ -325,7 +325,7 @@ fn mu_min_is_printed_one_way_by_check_mu_min_and_report() {
     let line = check.lines().find(|l| l.starts_with("mu_min")).unwrap();
     let value = line.split_whitespace().nth(1).unwrap().to_string();
     // μ_min is found to about 1e-9: Case 1's exact value is √2/6 (the
-    // twist about P5 binds, README "Percentage stability, worked").
+    // twist about P5 binds, docs/percentage.md).
     let exact = 2f64.sqrt() / 6.0;
     assert!(
         (value.parse::<f64>().unwrap() - exact).abs() < 1.5e-9,

@@ -1,7 +1,6 @@
-//! The library snippets of README.md (section "The library") and of its
-//! fragment docs/readme/api.md are doctests: each `rust` block there must
-//! appear, line for line, in the crate documentation of src/lib.rs, where
-//! `cargo test --doc` compiles and runs it.
+//! The snippets of the guide's library page (docs/library.md) are doctests:
+//! each `rust` block there must appear, line for line, in the crate
+//! documentation of src/lib.rs, where `cargo test --doc` compiles and runs it.
 
 use std::path::Path;
 
@@ -52,32 +51,16 @@ fn crate_doc_blocks() -> Vec<String> {
     blocks
 }
 
-fn library_section(readme: &str) -> &str {
-    let start = readme
-        .find("## The library")
-        .expect("README has a library section");
-    let rest = &readme[start + 3..];
-    let end = rest.find("\n## ").map_or(rest.len(), |i| i + 1);
-    &rest[..end]
-}
-
 #[test]
-fn every_readme_library_snippet_is_a_crate_doctest() {
+fn every_library_page_snippet_is_a_crate_doctest() {
     let docs = crate_doc_blocks();
-    let readme = std::fs::read_to_string(root().join("README.md")).unwrap();
-    let fragment = std::fs::read_to_string(root().join("docs/readme/api.md")).unwrap();
-    let mut seen = 0;
-    for (name, text) in [
-        ("README.md", library_section(&readme)),
-        ("docs/readme/api.md", fragment.as_str()),
-    ] {
-        for block in rust_blocks(text) {
-            seen += 1;
-            assert!(
-                docs.contains(&block),
-                "{name}: this snippet is not a doctest of src/lib.rs:\n{block}"
-            );
-        }
+    let page = std::fs::read_to_string(root().join("docs/library.md")).unwrap();
+    let blocks = rust_blocks(&page);
+    for block in &blocks {
+        assert!(
+            docs.contains(block),
+            "docs/library.md: this snippet is not a doctest of src/lib.rs:\n{block}"
+        );
     }
-    assert!(seen >= 2, "no snippets found");
+    assert!(blocks.len() >= 2, "no snippets found");
 }
