@@ -10,6 +10,7 @@ mod urdf_support;
 mod body_poses;
 mod boundary_band;
 mod computational_outcomes;
+mod doc_links;
 mod dynamics_cases;
 mod dynamics_errors;
 mod dynamics_momentum_balance;
