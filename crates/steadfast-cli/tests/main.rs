@@ -9,6 +9,7 @@ mod bench_peers;
 mod boundary_cli;
 mod check_json;
 mod cli;
+mod documented_examples;
 mod every_command_on_every_scenario;
 mod input_once_and_output_hygiene;
 mod json_golden;
