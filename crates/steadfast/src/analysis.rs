@@ -470,7 +470,7 @@ struct LoadsWire<'a> {
 }
 
 /// The JSON document of `check`, borrowed from a [`StaticReport`]: its field
-/// names are the documented ones (README, "JSON output of check").
+/// names are the documented ones (docs/commands.md, "JSON output of `check`").
 #[derive(Serialize)]
 struct Wire<'a> {
     #[serde(skip_serializing_if = "Option::is_none")]

@@ -45,7 +45,7 @@
 //! # Ok::<(), steadfast::Error>(())
 //! ```
 //!
-//! Potential stability alone (README, "The library"):
+//! Potential stability alone (docs/library.md):
 //!
 //! ```
 //! use steadfast::{ContactProblem, ContactSet, GroundReaction};
