@@ -48,11 +48,10 @@ pub(crate) fn solve(cols: &[[f64; ROWS]], c: &[f64], b: [f64; ROWS]) -> LpOutcom
         iterations: 0,
         limit: 100 + 20 * n,
     };
-    for r in 0..ROWS {
-        let s = if b[r] < 0.0 { -1.0 } else { 1.0 };
+    for (r, &br) in b.iter().enumerate() {
         lp.basis[r] = n + r;
-        lp.binv[r][r] = s;
-        lp.x[r] = b[r].abs();
+        lp.binv[r][r] = if br < 0.0 { -1.0 } else { 1.0 };
+        lp.x[r] = br.abs();
     }
     let scale = 1.0 + b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let phase1 = |j: usize| if j >= n { 1.0 } else { 0.0 };

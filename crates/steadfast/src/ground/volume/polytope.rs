@@ -234,8 +234,8 @@ impl Cutter {
         // Keep the vertices on the feasible side (in place), then add the
         // new ones.
         let mut kept = 0;
-        for k in 0..s.len() {
-            if s[k] <= eps {
+        for (k, &sk) in s.iter().enumerate() {
+            if sk <= eps {
                 if kept != k {
                     v.coords.copy_within(k * d..(k + 1) * d, kept * d);
                     v.incidence
