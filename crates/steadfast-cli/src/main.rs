@@ -20,8 +20,16 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Potential stability of a static scenario: loads, verdict with its
-    /// evidence, robustness margin and μ_min.
+    /// Stability of a static scenario: the loads, potential stability (the
+    /// verdict with its evidence), the robustness margin, μ_min, percentage
+    /// stability (PS, %) and guaranteed stability.
+    ///
+    /// Potential stability: some contact forces inside the friction model
+    /// balance the load (eqs. 4.4-4.6); percentage stability: the share of
+    /// the normal-force distributions balancing the load under which
+    /// friction holds the body (eq. 4.23); guaranteed: it holds under all
+    /// of them. --bounds adds the verdicts under the inscribed pyramid, the
+    /// cone and the outer pyramid.
     Check {
         /// Scenario file (.toml, or .json; - reads standard input).
         file: String,
@@ -37,7 +45,8 @@ enum Command {
         #[arg(long, value_enum, default_value_t = Format::Table)]
         format: Format,
     },
-    /// μ_min: the smallest friction coefficient that keeps the body still.
+    /// μ_min: the smallest friction coefficient that keeps the body still
+    /// (potentially stable), or `never` when no friction does.
     MuMin {
         /// Scenario file (.toml, or .json; - reads standard input).
         file: String,
@@ -58,9 +67,14 @@ enum Command {
         #[arg(long, value_enum, default_value_t = Format::Table)]
         format: Format,
     },
-    /// Stability of a motion: every instant, the intervals of each class.
+    /// Stability of a motion: at every instant the ground reaction,
+    /// potential, percentage and guaranteed stability and its class
+    /// (unstable, partial, guaranteed); the intervals of each class with
+    /// their boundaries refined, and whether the motion is executable.
     Analyze(analyze::AnalyzeArgs),
-    /// A reconfiguration plan whose every move is certified executable.
+    /// A reconfiguration plan whose every move is certified executable: the
+    /// moves, each rotation's stability, the totals, the proved lower bound
+    /// on rotations and the search figures (or why no plan exists).
     Plan(plan::PlanArgs),
     /// In-process timings (medians): the potential check on the standard
     /// instance, or another suite.
@@ -98,8 +112,23 @@ enum Command {
         #[arg(long, value_parser = parse_model)]
         friction: Option<FrictionModel>,
     },
-    /// The scenario in the rapier physics engine: does the body move?
-    /// With --agree, the analysis against it (exit 3 on disagreement).
+    /// The scenario in the rapier physics engine: displacement, rotation
+    /// and tilt over time, and whether the body moved; with --agree, the
+    /// analysis instant by instant against it (exit 3 on disagreement).
+    #[cfg_attr(
+        not(feature = "simulate"),
+        command(
+            about = "The scenario in the rapier physics engine (not in this build: see --help)",
+            long_about = format!(
+                "The scenario in the rapier physics engine: displacement, rotation and \
+                 tilt over time, and whether the body moved; with --agree, the analysis \
+                 instant by instant against it (exit 3 on disagreement).\n\n\
+                 This build has no simulate command (rapier is left out to keep the \
+                 build short); rebuild with `{}`.",
+                simulate::REBUILD
+            )
+        )
+    )]
     Simulate(simulate::SimulateArgs),
 }
 

@@ -130,6 +130,13 @@ fn each_command_reads_each_shipped_scenario_or_names_the_one_that_does() {
             }
             let (code, err) = run(args, &root());
             ran += 1;
+            // A build without the `simulate` feature refuses the command
+            // whatever the file, naming the build that has it.
+            if args[0] == "simulate" && !cfg!(feature = "simulate") {
+                assert_eq!(code, 2, "{args:?}: {err}");
+                assert!(err.contains("--features simulate"), "{args:?}: {err}");
+                continue;
+            }
             // The documented limit of the rapier scene (docs/simulate.md).
             if args[0] == "simulate" && err.contains("simulate needs") {
                 assert_eq!(code, 2, "{args:?}: {err}");

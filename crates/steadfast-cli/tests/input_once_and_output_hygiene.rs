@@ -134,12 +134,17 @@ fn a_dash_reads_standard_input_for_every_command() {
         (vec!["plot", "region", "-"], &case1),
         (vec!["view", "-", "-o", o], &case1),
         (vec!["report", "-", "-o", r], &case1),
-        (vec!["simulate", "-", "--duration", "0.05"], &case1),
         (vec!["analyze", "-"], &case3),
         (vec!["plot", "motion", "-"], &case3),
         (vec!["view", "-", "-o", o], &case3),
         (vec!["report", "-", "-o", r], &case3),
-    ] {
+    ]
+    .into_iter()
+    // Only a build with the engine reads its input
+    // (simulate_refused_without_the_feature checks one without).
+    .chain(
+        cfg!(feature = "simulate").then_some((vec!["simulate", "-", "--duration", "0.05"], &case1)),
+    ) {
         let got = piped(&args, input, None);
         assert!(
             got.status.success(),
@@ -336,6 +341,7 @@ fn report_of_a_urdf_motion_embeds_the_viewer() {
     assert!(!data["bodies"].as_array().unwrap().is_empty());
 }
 
+#[cfg(feature = "simulate")]
 #[test]
 fn simulate_refuses_a_urdf_scenario_in_words() {
     let out = run(&["simulate", &scenario("urdf/arm/reach-and-lift.toml")]);

@@ -15,7 +15,12 @@ mod json_golden;
 mod plan_cli;
 mod plot_cli;
 mod plot_svg;
+// The rapier cross-check needs the `simulate` feature; without it the
+// command is refused, and that is what is checked.
+#[cfg(feature = "simulate")]
 mod simulate_cli;
+#[cfg(not(feature = "simulate"))]
+mod simulate_refused_without_the_feature;
 mod trust_io;
 mod urdf;
 mod user_facing;
