@@ -331,14 +331,13 @@ fn percentage_line(p: &Percentage) -> String {
     if let Some([lo, hi]) = p.interval {
         line += &format!(", interval [{}, {}] %", num(lo), num(hi));
     }
-    line += &format!("; n_z = {}, V_N {:?})", p.dimension, p.measure);
+    line += &format!("; n_z = {}, V_N {})", p.dimension, p.measure.label());
     if p.zero_volume_stable_set {
         line += " — potentially stable on a set of zero volume";
     } else if p.potentially_stable && p.value == Some(0.0) {
         line += " — no sample fell in S, which is small but not empty (potentially stable)";
     }
-    line.replace("Full", "full")
-        .replace("Empty", "empty")
+    line.replace("Empty", "empty")
         .replace("Point", "a point")
         .replace("Degenerate", "degenerate")
 }

@@ -264,12 +264,13 @@ fn render(problem: &PlanProblem, r: &PlanResult) -> String {
         Some(limit) => {
             let _ = writeln!(
                 out,
-                "outcome: {:?} (optimality proof stopped by {limit:?})",
-                r.outcome
+                "outcome: {} (optimality proof stopped by {})",
+                r.outcome.label(),
+                limit.label()
             );
         }
         None => {
-            let _ = writeln!(out, "outcome: {:?}", r.outcome);
+            let _ = writeln!(out, "outcome: {}", r.outcome.label());
         }
     }
     let _ = writeln!(

@@ -204,10 +204,32 @@ fn the_table_names_the_outcome_and_the_search_figures() {
         .unwrap();
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
-    assert!(text.contains("outcome: Solved"), "{text}");
+    assert!(text.contains("outcome: solved"), "{text}");
     assert!(text.contains("total rotations: 4"), "{text}");
     assert!(text.contains("stability checks"), "{text}");
     assert!(text.contains("smallest μ"), "{text}");
+}
+
+#[test]
+fn the_table_prints_the_outcome_in_the_words_of_the_json() {
+    for file in [
+        "scenarios/planning/3l3c-detour.toml",
+        "scenarios/planning/4l4c-step.toml",
+    ] {
+        let json = steadfast()
+            .args(["plan", file, "--format", "json"])
+            .output()
+            .unwrap();
+        let v: serde_json::Value = serde_json::from_slice(&json.stdout).unwrap();
+        let word = v["outcome"].as_str().unwrap();
+        let table = steadfast().args(["plan", file]).output().unwrap();
+        let text = String::from_utf8(table.stdout).unwrap();
+        let line = text
+            .lines()
+            .find(|l| l.starts_with("outcome: "))
+            .unwrap_or_else(|| panic!("{text}"));
+        assert_eq!(line, format!("outcome: {word}"), "{file}");
+    }
 }
 
 #[test]

@@ -320,6 +320,59 @@ fn efficiency_help_names_both_pyramids() {
 }
 
 #[test]
+fn each_command_summary_names_what_it_computes() {
+    // The one-line summaries of `steadfast --help` (and of `-h`): each
+    // names every quantity its command's output carries.
+    let top = stdout(&["--help"]);
+    let summary = |cmd: &str| -> String {
+        top.lines()
+            .find(|l| l.trim_start().starts_with(&format!("{cmd} ")))
+            .unwrap_or_else(|| panic!("{cmd}: {top}"))
+            .to_string()
+    };
+    for (cmd, words) in [
+        (
+            "check",
+            &[
+                "loads",
+                "potential stability",
+                "evidence",
+                "robustness margin",
+                "μ_min",
+                "percentage stability",
+                "guaranteed stability",
+            ][..],
+        ),
+        ("mu-min", &["μ_min", "never"][..]),
+        (
+            "analyze",
+            &[
+                "ground reaction",
+                "potential",
+                "percentage",
+                "guaranteed",
+                "intervals",
+                "executable",
+            ][..],
+        ),
+        (
+            "plan",
+            &["moves", "stability", "lower bound", "search", "no plan"][..],
+        ),
+        ("efficiency", &["inscribed", "outer"][..]),
+    ] {
+        let line = summary(cmd);
+        for w in words {
+            assert!(line.contains(w), "{cmd}: {w:?} missing from {line:?}");
+        }
+    }
+    // The long help repeats the summary and says what each quantity is.
+    let check = stdout(&["check", "--help"]);
+    assert!(check.contains("eq. 4.23"), "{check}");
+    assert!(check.contains("guaranteed stability"), "{check}");
+}
+
+#[test]
 fn mu_min_is_printed_one_way_by_check_mu_min_and_report() {
     let check = stdout(&["check", CASE1]);
     let line = check.lines().find(|l| l.starts_with("mu_min")).unwrap();

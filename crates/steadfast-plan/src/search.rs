@@ -67,6 +67,21 @@ pub enum Outcome {
     Found,
 }
 
+impl Outcome {
+    /// "solved", "no_plan", "node_limit", "open_limit", "time_limit" or
+    /// "found", as in JSON.
+    pub fn label(&self) -> &'static str {
+        match self {
+            Outcome::Solved => "solved",
+            Outcome::NoPlan => "no_plan",
+            Outcome::NodeLimit => "node_limit",
+            Outcome::OpenLimit => "open_limit",
+            Outcome::TimeLimit => "time_limit",
+            Outcome::Found => "found",
+        }
+    }
+}
+
 /// Search statistics.
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct SearchStats {

@@ -92,6 +92,18 @@ pub enum Measure {
     Degenerate,
 }
 
+impl Measure {
+    /// "full", "empty", "point" or "degenerate", as in JSON.
+    pub fn label(&self) -> &'static str {
+        match self {
+            Measure::Full => "full",
+            Measure::Empty => "empty",
+            Measure::Point => "point",
+            Measure::Degenerate => "degenerate",
+        }
+    }
+}
+
 /// A contact index as people number it, 1 … n_c.
 pub(super) fn one_based_index<S: serde::Serializer>(
     i: &usize,
