@@ -21,19 +21,20 @@ targets=(scenario check analyze trajectory_csv urdf plan)
 
 if ! command -v c++ >/dev/null 2>&1; then
   # libfuzzer-sys compiles libFuzzer (C++).
-  apt-get update -qq && apt-get install -y -qq g++ >/dev/null
+  scripts/apt-install.sh g++
 fi
 
-(cd fuzz && CARGO_TARGET_DIR=../target cargo build --locked --bins)
+target=${CARGO_TARGET_DIR:-$PWD/target}
+(cd fuzz && CARGO_TARGET_DIR="$target" cargo build --locked --bins)
 # The targets' allocator (fuzz/src/alloc_limit.rs): an allocation over 1 GiB
 # aborts, one at the limit does not.
-(cd fuzz && CARGO_TARGET_DIR=../target cargo test --locked --lib)
+(cd fuzz && CARGO_TARGET_DIR="$target" cargo test --locked --lib)
 for t in "${targets[@]}"; do
   inputs=(fuzz/seeds/"$t"/*)
   if [ -d fuzz/regressions/"$t" ]; then
     inputs+=(fuzz/regressions/"$t"/*)
   fi
-  log=$(./target/debug/"$t" -timeout=1 -rss_limit_mb=1024 "${inputs[@]}" 2>&1) || {
+  log=$("$target"/debug/"$t" -timeout=1 -rss_limit_mb=1024 "${inputs[@]}" 2>&1) || {
     echo "$log"
     echo "fuzz regression: $t failed" >&2
     exit 1

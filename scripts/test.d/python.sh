@@ -6,11 +6,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 ROOT=$PWD
-VENV=$ROOT/target/py-venv
+TARGET=${CARGO_TARGET_DIR:-$ROOT/target}
+VENV=$TARGET/py-venv
 PY=${PYTHON:-python3}
 
 if ! command -v "$PY" >/dev/null || ! "$PY" -c 'import ensurepip, venv' 2>/dev/null; then
-  apt-get update -qq && apt-get install -y -qq python3 python3-venv python3-dev >/dev/null
+  scripts/apt-install.sh python3 python3-venv python3-dev
   PY=python3
 fi
 [ -x "$VENV/bin/python" ] || "$PY" -m venv "$VENV"
@@ -20,18 +21,18 @@ fi
 export PYO3_PYTHON="$VENV/bin/python"
 # The workspace's target folder: the library and most dependencies are
 # already built there (by clippy, and in release by the examples step).
-export CARGO_TARGET_DIR="$ROOT/target"
+export CARGO_TARGET_DIR="$TARGET"
 cargo fmt --manifest-path python/Cargo.toml --check
 cargo clippy --manifest-path python/Cargo.toml --locked --all-targets -- -D warnings
 
 # The abi3 wheel (one file for every CPython >= 3.9), installed into the venv.
-rm -rf target/py-wheels
-"$VENV/bin/maturin" build --release --locked -m python/Cargo.toml -o target/py-wheels -q
-ls target/py-wheels/steadfast-*-cp39-abi3-*.whl >/dev/null
-"$VENV/bin/python" -m pip install -q --force-reinstall --no-deps target/py-wheels/steadfast-*.whl
+rm -rf "$TARGET"/py-wheels
+"$VENV/bin/maturin" build --release --locked -m python/Cargo.toml -o "$TARGET"/py-wheels -q
+ls "$TARGET"/py-wheels/steadfast-*-cp39-abi3-*.whl >/dev/null
+"$VENV/bin/python" -m pip install -q --force-reinstall --no-deps "$TARGET"/py-wheels/steadfast-*.whl
 
 # The CLI the figures are compared with (cargo test --workspace built it).
-export STEADFAST_BIN=${STEADFAST_BIN:-$ROOT/target/debug/steadfast}
+export STEADFAST_BIN=${STEADFAST_BIN:-$TARGET/debug/steadfast}
 [ -x "$STEADFAST_BIN" ] || cargo build -p steadfast-cli --locked
 
 # The installed wheel is tested, not the source tree: the pytest script

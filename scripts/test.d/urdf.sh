@@ -4,8 +4,9 @@
 # debug binary `cargo test` already built (about ten seconds).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-[ -x target/debug/steadfast ] || cargo build --locked -p steadfast-cli --quiet
-bin=$PWD/target/debug/steadfast
+target=${CARGO_TARGET_DIR:-$PWD/target}
+[ -x "$target"/debug/steadfast ] || cargo build --locked -p steadfast-cli --quiet
+bin=$target/debug/steadfast
 check() {
   local file=$1 want=$2
   local got

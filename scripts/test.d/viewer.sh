@@ -4,24 +4,20 @@
 # Installs chromium (apt) and the npm packages itself; idempotent.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-if ! command -v chromium >/dev/null 2>&1; then
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq
-  apt-get install -y -qq chromium >/dev/null
-fi
-if ! command -v npm >/dev/null 2>&1; then
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq
-  apt-get install -y -qq nodejs npm >/dev/null
-fi
+need=()
+command -v chromium >/dev/null 2>&1 || need+=(chromium)
+command -v npm >/dev/null 2>&1 || need+=(nodejs npm)
+[ "${#need[@]}" -eq 0 ] || scripts/apt-install.sh "${need[@]}"
 (cd viewer-tests && npm ci --no-audit --no-fund --loglevel=error)
 # The debug binary: `cargo test --workspace` has just built it (with the
 # test profile; a `cargo build` here would rebuild everything in dev).
-[ -x target/debug/steadfast ] || cargo build --locked -p steadfast-cli
-out="$PWD/target/viewer-tests"
+target=${CARGO_TARGET_DIR:-$PWD/target}
+[ -x "$target"/debug/steadfast ] || cargo build --locked -p steadfast-cli
+bin=$target/debug/steadfast
+out="$target/viewer-tests"
 mkdir -p "$out"
-target/debug/steadfast view scenarios/thesis/case3-2c1l.toml --step 0.001 -o "$out/case3.html"
-target/debug/steadfast view scenarios/thesis/case1-torque.toml -o "$out/case1.html"
-target/debug/steadfast report scenarios/thesis/case3-2c1l.toml -o "$out/report-case3" >/dev/null
+"$bin" view scenarios/thesis/case3-2c1l.toml --step 0.001 -o "$out/case3.html"
+"$bin" view scenarios/thesis/case1-torque.toml -o "$out/case1.html"
+"$bin" report scenarios/thesis/case3-2c1l.toml -o "$out/report-case3" >/dev/null
 cd viewer-tests
 SFV_CASE3="$out/case3.html" SFV_CASE1="$out/case1.html" SFV_REPORT="$out/report-case3/report.html" node --test
