@@ -1,10 +1,18 @@
 #!/usr/bin/env bash
 # The project's one test command (README "Two commands"): the Rust tests, then
 # every extra suite in scripts/test.d/ (each installs what it needs itself:
-# a Python venv, npm packages, Debian's chromium, …).
+# a Python venv, npm packages, Debian's chromium, …; apt packages through
+# scripts/apt-install.sh, with sudo when not root).
+# docs/build-and-test-times.md says how long it takes and what it installs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cargo test --workspace --locked
+# One from-scratch build per run: incremental caches would double target/
+# (3 GB of 7 in a measured run) and save nothing here.
+export CARGO_INCREMENTAL="${CARGO_INCREMENTAL:-0}"
+# Every test, the CLI with its `simulate` command (rapier) included …
+cargo test --workspace --locked --features steadfast-cli/simulate
+# … and the default CLI, built without it, refusing that command in words.
+cargo test --locked -p steadfast-cli --test integration -- simulate_refused_without_the_feature
 shopt -s nullglob
 for step in scripts/test.d/*.sh; do
   echo "== $step"
