@@ -12,7 +12,10 @@ export CARGO_INCREMENTAL="${CARGO_INCREMENTAL:-0}"
 # Every test, the CLI with its `simulate` command (rapier) included …
 cargo test --workspace --locked --features steadfast-cli/simulate
 # … and the default CLI, built without it, refusing that command in words.
-cargo test --locked -p steadfast-cli --test integration -- simulate_refused_without_the_feature
+# --workspace keeps the dependencies' features as above (steadfast-sim's
+# rapier asks nalgebra for more), so only steadfast-cli is rebuilt; the
+# other integration binaries are fresh and the filter selects none of theirs.
+cargo test --locked --workspace --test integration -- simulate_refused_without_the_feature
 shopt -s nullglob
 for step in scripts/test.d/*.sh; do
   echo "== $step"

@@ -75,6 +75,26 @@ fn run(args: &[&str], dir: &Path) -> (i32, String) {
     )
 }
 
+/// A copy of planning problem `p` whose search stops after at most 2 s:
+/// this test checks that `plan` reads every shipped problem, not how far
+/// its search gets (plan_cli does), and 4l4c-step-2d.toml's own limit of
+/// 60 s was most of the test's time.
+fn with_short_search(p: &Path, tmp: &Path) -> PathBuf {
+    let mut doc: toml::Table = std::fs::read_to_string(p).unwrap().parse().unwrap();
+    if let Some(limits) = doc.get_mut("limits").and_then(|l| l.as_table_mut()) {
+        if let Some(s) = limits.get("max_seconds") {
+            let s = s.as_float().or(s.as_integer().map(|i| i as f64)).unwrap();
+            limits.insert("max_seconds".into(), s.min(2.0).into());
+        }
+    }
+    let out = tmp.join(format!(
+        "short-{}",
+        p.file_name().unwrap().to_str().unwrap()
+    ));
+    std::fs::write(&out, toml::to_string(&doc).unwrap()).unwrap();
+    out
+}
+
 #[test]
 fn each_command_reads_each_shipped_scenario_or_names_the_one_that_does() {
     let tmp = Path::new(env!("CARGO_TARGET_TMPDIR")).join("every-command");
@@ -90,6 +110,11 @@ fn each_command_reads_each_shipped_scenario_or_names_the_one_that_does() {
         let out = tmp.join(&stem);
         let out = out.to_str().unwrap();
         let html = format!("{out}.html");
+        let plan_file = if k == Kind::Plan {
+            with_short_search(f, &tmp).to_str().unwrap().to_string()
+        } else {
+            file.to_string()
+        };
         // (arguments, accepted kinds)
         let mut commands: Vec<(Vec<&str>, &[Kind])> = vec![
             (vec!["mu-min", file], &[Kind::Static]),
@@ -109,7 +134,7 @@ fn each_command_reads_each_shipped_scenario_or_names_the_one_that_does() {
                 vec!["view", file, "-o", &html, "--step", "0.5"],
                 &[Kind::Motion, Kind::Urdf],
             ),
-            (vec!["plan", file], &[Kind::Plan]),
+            (vec!["plan", &plan_file], &[Kind::Plan]),
         ];
         if !large {
             commands.push((vec!["check", file], &[Kind::Static]));
