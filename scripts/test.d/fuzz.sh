@@ -3,7 +3,8 @@
 #
 # CI (default): the targets are built as plain regression runners (libFuzzer
 # linked, no coverage instrumentation, no cargo-fuzz needed) in the
-# workspace's target folder, reusing what `cargo test` built, and each one
+# workspace's target folder (cargo builds the dependencies again for this
+# separate workspace: docs/build-and-test-times.md), and each one
 # runs every input of its seed corpus (fuzz/seeds/TARGET, the thesis
 # scenarios, the shipped URDF robots and planning problems) and of the
 # regression inputs (fuzz/regressions/TARGET): any panic, timeout (> 1 s),
