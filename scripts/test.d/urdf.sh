@@ -5,8 +5,9 @@
 # (about ten seconds).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-[ -x target/debug/steadfast ] || cargo build --locked -p steadfast-cli --quiet
-bin=$PWD/target/debug/steadfast
+target=${CARGO_TARGET_DIR:-$PWD/target}
+[ -x "$target"/debug/steadfast ] || cargo build --locked -p steadfast-cli --quiet
+bin=$target/debug/steadfast
 page=docs/urdf.md
 check() {
   local file=$1 want got

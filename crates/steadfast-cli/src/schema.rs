@@ -153,9 +153,12 @@ fn bench() -> Schema {
     s
 }
 
-/// Every schema, in the order `steadfast schema` lists them.
+/// Every schema, in the order `steadfast schema` lists them (`simulate`'s
+/// only in a build with the `simulate` feature: its types are rapier's
+/// side of the CLI).
 pub fn entries() -> Vec<Entry> {
-    vec![
+    #[cfg_attr(not(feature = "simulate"), allow(unused_mut))]
+    let mut all = vec![
         Entry {
             name: "check",
             describes: "The output of `steadfast check --format json` (and `report`'s result.json for a static scenario)",
@@ -175,11 +178,6 @@ pub fn entries() -> Vec<Entry> {
             name: "analyze",
             describes: "The output of `steadfast analyze --format json` (and `report`'s result.json for a motion), I-Cubes or URDF",
             generate: output::<steadfast::motion::MotionReport<'static>>,
-        },
-        Entry {
-            name: "simulate",
-            describes: "The output of `steadfast simulate --format json`",
-            generate: output::<crate::simulate::Out<'static>>,
         },
         Entry {
             name: "plan",
@@ -211,7 +209,17 @@ pub fn entries() -> Vec<Entry> {
             describes: "A planning problem file of `steadfast plan` (TOML or JSON; `start` and `goal`)",
             generate: input::<steadfast_plan::PlanProblem>,
         },
-    ]
+    ];
+    #[cfg(feature = "simulate")]
+    all.insert(
+        4,
+        Entry {
+            name: "simulate",
+            describes: "The output of `steadfast simulate --format json`",
+            generate: output::<crate::simulate::Out<'static>>,
+        },
+    );
+    all
 }
 
 /// The file form of an I-Cubes `[[motion]]` entry that the reader turns
