@@ -6,47 +6,18 @@
 
 use std::process::ExitCode;
 
-use clap::Args;
-
-use crate::output::Format;
 #[cfg(feature = "simulate")]
 use crate::Failure;
 
+mod args;
 #[cfg(feature = "simulate")]
 mod engine;
+pub use args::SimulateArgs;
 #[cfg(feature = "simulate")]
 pub use engine::Out;
 
 /// How to get a build that simulates, as `simulate` and its help say it.
 pub const REBUILD: &str = "cargo install --locked --path crates/steadfast-cli --features simulate";
-
-/// Arguments of `steadfast simulate`.
-#[derive(Args)]
-// Parsed (the flags stay in every build's help) but unread without the engine.
-#[cfg_attr(not(feature = "simulate"), allow(dead_code))]
-pub struct SimulateArgs {
-    /// Scenario file (.toml, or .json; - reads standard input): static, or a motion (one with `[robot]`).
-    file: String,
-    /// Simulated time of a static scenario, s (a motion runs over its t_f).
-    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
-    duration: f64,
-    /// Time step, s: 1e-6 … 0.1, and below the simulated time (--duration,
-    /// or a motion's t_f).
-    #[arg(long, default_value_t = 1.0 / 480.0, allow_negative_numbers = true)]
-    dt: f64,
-    /// Also run the analysis (under the friction cone, the engine's model)
-    /// and compare instant by instant: exit 0 on agreement, 3 on
-    /// disagreement.
-    #[arg(long)]
-    agree: bool,
-    /// With --agree: how long after an unstable instant the body may take to
-    /// pass the thresholds, s.
-    #[arg(long, default_value_t = 0.5, allow_negative_numbers = true)]
-    grace: f64,
-    /// Output format.
-    #[arg(long, value_enum, default_value_t = Format::Table)]
-    format: Format,
-}
 
 /// Runs the command, prints, and gives the exit code: 0, 3 on disagreement,
 /// 2 on bad input, 1 on an internal failure.

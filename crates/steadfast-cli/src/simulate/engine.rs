@@ -11,7 +11,7 @@ use steadfast::stability::{guaranteed_stability, potential_stability, Verdict};
 use steadfast::FrictionModel;
 use steadfast_sim::{agreement, Agreement, SimSettings, Simulation};
 
-use super::SimulateArgs;
+use super::args::SimulateArgs;
 use crate::input::Input;
 use crate::output::{json, num, Format};
 use crate::Failure;
