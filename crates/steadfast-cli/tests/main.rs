@@ -23,6 +23,7 @@ mod schema;
 mod simulate_cli;
 #[cfg(not(feature = "simulate"))]
 mod simulate_refused_without_the_feature;
+mod support;
 mod trust_io;
 mod urdf;
 mod user_facing;

@@ -6,16 +6,14 @@
 //! valid against its output schema (the output schemas are closed: a field
 //! the schema does not name fails).
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use assert_cmd::Command;
+
+use crate::support::{root, shipped};
 use serde_json::Value;
 use steadfast::scenario::{Document, Kind};
 use steadfast_cli::schema::entries;
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
 
 fn schema_dir() -> PathBuf {
     root().join("docs/schema")
@@ -150,24 +148,6 @@ fn an_undescribed_field_is_found() {
     let mut missing = Vec::new();
     undescribed(&s, &serde_json::Map::new(), "doc", &mut missing);
     assert_eq!(missing, ["doc.b"]);
-}
-
-/// Every shipped scenario file (`.toml`) under scenarios/.
-fn shipped() -> Vec<PathBuf> {
-    fn walk(dir: &Path, out: &mut Vec<PathBuf>) {
-        for e in std::fs::read_dir(dir).unwrap() {
-            let p = e.unwrap().path();
-            if p.is_dir() {
-                walk(&p, out);
-            } else if p.extension().is_some_and(|x| x == "toml") {
-                out.push(p);
-            }
-        }
-    }
-    let mut out = Vec::new();
-    walk(&root().join("scenarios"), &mut out);
-    out.sort();
-    out
 }
 
 fn scenario_schema(kind: Kind) -> &'static str {
