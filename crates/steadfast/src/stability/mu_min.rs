@@ -229,7 +229,6 @@ const TANGENTIAL_ROWS: [(bool, usize); 3] = [(false, 0), (false, 1), (true, 2)];
 /// The decoupled problem's data: each generating contact's wrench block
 /// (moments about the centroid over L) and the load in the same units.
 struct Decoupled {
-    frames: Vec<crate::contact::ContactFrame>,
     blocks: Vec<[[f64; 3]; 6]>,
     axes: [[f64; 3]; 3],
     force: [f64; 3],
@@ -255,7 +254,6 @@ impl Decoupled {
         let blocks = frames.iter().map(|f| wrench_block(f, c, l)).collect();
         let f0 = frames[0];
         Self {
-            frames,
             blocks,
             axes: [f0.t1, f0.t2, f0.normal],
             force: w.force,
@@ -288,7 +286,7 @@ impl Decoupled {
 
     /// The same LP with the exact cone, as an SOCP over clarabel.
     fn socp(&self, model: crate::contact::FrictionModel) -> MuMin {
-        let nv = 3 * self.frames.len() + 1;
+        let nv = 3 * self.blocks.len() + 1;
         let sigma = nv - 1;
         let mut lp = Conic::new(nv);
         lp.q[sigma] = -1.0;
@@ -310,7 +308,7 @@ impl Decoupled {
             lp.zero.push((a, 0.0));
         }
         lp.nonneg.push((vec![(sigma, -1.0)], 0.0));
-        for i in 0..self.frames.len() {
+        for i in 0..self.blocks.len() {
             lp.push_friction(model, 1.0, 3 * i);
         }
         use clarabel::solver::SolverStatus as S;

@@ -289,11 +289,9 @@ struct Triangulation<'a> {
     words: usize,
     /// Vertex sets of the constraints tight at ≥ d vertices (facet rows).
     columns: Vec<u64>,
-    /// Per face dimension: the facets of the face being split and the
-    /// columns that cut it (reused, so the recursion allocates only while
-    /// its buffers grow).
+    /// Per face dimension: the facets of the face being split (reused, so
+    /// the recursion allocates only while its buffers grow).
     pools: Vec<Vec<u64>>,
-    cutting: Vec<Vec<u32>>,
     chain: Vec<usize>,
     scratch: Vec<f64>,
     sum: f64,
@@ -313,9 +311,7 @@ impl Triangulation<'_> {
     }
 
     /// Adds the simplices of face `f` (dimension k) coned from the chain.
-    /// `cols` are the columns that may still cut f: a column holding all of
-    /// a face holds all of its sub-faces, and one missing it misses them.
-    fn face(&mut self, f: &[u64], k: usize, cols: &[u32]) {
+    fn face(&mut self, f: &[u64], k: usize) {
         let Some(v) = self.first(f) else { return };
         self.chain.push(v);
         if k == 0 {
@@ -334,20 +330,14 @@ impl Triangulation<'_> {
             // at least k vertices; keep those that miss v.
             let w = self.words;
             let mut facets = std::mem::take(&mut self.pools[k]);
-            let mut cutting = std::mem::take(&mut self.cutting[k]);
             facets.clear();
-            cutting.clear();
             let n_f: u32 = f.iter().map(|x| x.count_ones()).sum();
-            for &c in cols {
-                let col = &self.columns[c as usize * w..(c as usize + 1) * w];
+            for col in self.columns.chunks_exact(w) {
                 let start = facets.len();
                 let mut n_g = 0;
                 for (a, b) in f.iter().zip(col) {
                     facets.push(a & b);
                     n_g += (a & b).count_ones();
-                }
-                if n_g > 0 && n_g < n_f {
-                    cutting.push(c);
                 }
                 let (old, g) = facets.split_at(start);
                 if n_g == n_f || (n_g as usize) < k || old.chunks_exact(w).any(|h| subset(g, h)) {
@@ -369,11 +359,10 @@ impl Triangulation<'_> {
             let (word, bit) = (v / 64, 1u64 << (v % 64));
             for g in facets.chunks_exact(w) {
                 if g[word] & bit == 0 {
-                    self.face(g, k - 1, &cutting);
+                    self.face(g, k - 1);
                 }
             }
             self.pools[k] = facets;
-            self.cutting[k] = cutting;
         }
         self.chain.pop();
     }
@@ -453,13 +442,11 @@ fn measure(v: &Vertices, side: f64) -> f64 {
         words: vwords,
         columns,
         pools: vec![Vec::new(); d + 1],
-        cutting: vec![Vec::new(); d + 1],
         chain: Vec::with_capacity(d + 1),
         scratch: Vec::with_capacity(d * d),
         sum: 0.0,
     };
-    let every: Vec<u32> = (0..t.columns.len() / vwords).map(|c| c as u32).collect();
-    t.face(&all, d, &every);
+    t.face(&all, d);
     let fact: f64 = (1..=d).map(|k| k as f64).product();
     t.sum / fact
 }
