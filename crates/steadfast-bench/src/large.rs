@@ -208,7 +208,7 @@ fn child(spec: &str) -> LargeRow {
                 Err(e) => e.to_string(),
             },
             "percentage" => match percentage_stability(p, r, &PercentageOptions::default()) {
-                Ok(ps) => format!("PS {:?} % ({})", ps.value, ps.method),
+                Ok(ps) => format!("PS {:?} % ({})", ps.value, ps.method()),
                 Err(e) => e.to_string(),
             },
             "check" => match analyze_static(p, r, &StaticOptions::default()) {

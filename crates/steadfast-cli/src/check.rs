@@ -222,7 +222,11 @@ fn check_table(out: &StaticReport, problem: &ContactProblem) -> String {
             let _ = writeln!(s, "guaranteed {}", guaranteed_line(g));
         }
         _ => {
-            let why = out.percentage.unavailable().unwrap_or_default();
+            let why = out
+                .percentage
+                .not_applicable()
+                .map(|n| n.label())
+                .unwrap_or_default();
             let _ = writeln!(s, "percentage {why}");
         }
     }
@@ -315,8 +319,9 @@ pub fn efficiency(faces: &[usize], format: Format) -> Result<String, Failure> {
 fn percentage_line(p: &Percentage) -> String {
     // An unconverged bracket is shown as the interval it is: its midpoint
     // says nothing more than its ends.
-    let unconverged = p.cone.as_ref().is_some_and(|c| !c.converged);
+    let unconverged = p.cone().is_some_and(|c| !c.converged);
     let value = match (p.interval, unconverged) {
+        _ if p.unknown.is_some() => format!("unknown: {}", p.unknown.as_ref().expect("checked")),
         (Some([lo, hi]), true) => format!(
             "between {} % and {} % (the cone's bracket did not converge)",
             num(lo),
@@ -326,8 +331,8 @@ fn percentage_line(p: &Percentage) -> String {
             .value
             .map_or("undefined".into(), |v| format!("{} %", num(v))),
     };
-    let mut line = format!("{value} ({}", p.method);
-    if let Some(g) = &p.grid {
+    let mut line = format!("{value} ({}", p.method());
+    if let Some(g) = p.grid() {
         line += &format!(
             ", h_s = {} N: {} of {} grid points stable",
             num(g.hs),
@@ -335,7 +340,7 @@ fn percentage_line(p: &Percentage) -> String {
             g.points
         );
     }
-    if let Some(s) = &p.samples {
+    if let Some(s) = p.samples() {
         line += &format!(", {} samples, seed {}", s.samples, s.seed);
     }
     if let Some([lo, hi]) = p.interval {

@@ -207,21 +207,19 @@ fn grid_nodes(
         problem,
         reaction,
         &PercentageOptions {
-            method: Method::Grid {
-                hs,
-                // Chart indices (0-based, as in `Plot`) to contact numbers.
-                independent: Some(independent.iter().map(|i| i + 1).collect()),
-            },
+            method: Method::Grid { hs },
+            // Chart indices (0-based, as in `Plot`) to contact numbers.
+            independent: Some(independent.iter().map(|i| i + 1).collect()),
             ..options.clone()
         },
     )
     .map_err(|e| Failure::Input(format!("--hs: {e}")))?;
     Ok(grid
-        .grid
+        .grid()
         .map(|g| {
             g.nodes
-                .into_iter()
-                .map(|n| (n.coordinates, n.stable))
+                .iter()
+                .map(|n| (n.coordinates.clone(), n.stable))
                 .collect()
         })
         .unwrap_or_default())
@@ -257,11 +255,11 @@ pub fn region(
         subtitle.push_str(&format!("; grid h_s = {hs} N"));
     }
     if args.method != MethodArg::Auto {
-        subtitle.push_str(&format!("; PS by {}", shown.method));
+        subtitle.push_str(&format!("; PS by {}", shown.method()));
     }
     if nc == 5 {
         let p = percentage_stability(problem, reaction, &exact)?;
-        let Some(plot) = p.plot else {
+        let Some(plot) = p.plot().cloned() else {
             // V_N empty or degenerate: nothing to draw as a polygon.
             return Ok(None);
         };

@@ -474,8 +474,12 @@ fn html(p: &Page) -> String {
 fn percentage_section(out: &StaticReport, region: Option<&str>) -> String {
     let mut s = String::from("<h2>Percentage and guaranteed stability</h2>\n");
     let (Some(ps), Some(g)) = (out.percentage.percentage(), out.percentage.guaranteed()) else {
-        let why = out.percentage.unavailable().unwrap_or_default();
-        let _ = writeln!(s, "<p>Unavailable: {}.</p>", esc(&why));
+        let why = out
+            .percentage
+            .not_applicable()
+            .map(|n| n.label())
+            .unwrap_or_default();
+        let _ = writeln!(s, "<p>Unavailable: {}.</p>", esc(why));
         return s;
     };
     let interval = ps.interval.map_or_else(
@@ -485,9 +489,12 @@ fn percentage_section(out: &StaticReport, region: Option<&str>) -> String {
     let mut rows = vec![
         vec![
             "percentage stability PS (%)".into(),
-            ps.value.map_or_else(|| "undefined".into(), num),
+            match (&ps.unknown, ps.value) {
+                (Some(why), _) => format!("unknown: {why}"),
+                (None, v) => v.map_or_else(|| "undefined".into(), num),
+            },
         ],
-        vec!["method".into(), ps.method.to_string()],
+        vec!["method".into(), ps.method().to_string()],
         vec!["interval (%)".into(), interval],
         vec!["n_z = n_c − 3".into(), ps.dimension.to_string()],
         vec![

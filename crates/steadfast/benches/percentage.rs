@@ -78,7 +78,7 @@ fn bench(c: &mut Criterion) {
         "n_c = 8 Monte Carlo: PS = {:?} {:?}, draws {}",
         ps.value,
         ps.interval,
-        ps.samples.as_ref().unwrap().draws
+        ps.samples().unwrap().draws
     );
     let mut group = c.benchmark_group("monte carlo");
     group.sample_size(10);

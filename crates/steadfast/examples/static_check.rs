@@ -42,16 +42,19 @@ fn main() -> Result<(), steadfast::Error> {
         println!("mu_min = {mu:.6}");
     }
     match &report.percentage {
-        PercentageReport::Computed {
+        PercentageReport::Applies {
             percentage,
             guaranteed,
-        } => println!(
-            "PS = {:.4} % ({}), guaranteed: {}",
-            percentage.value.unwrap_or(f64::NAN),
-            percentage.method,
-            guaranteed.is_guaranteed()
-        ),
-        other => println!("PS unavailable: {:?}", other.unavailable()),
+        } => match (&percentage.unknown, percentage.value) {
+            (Some(why), _) => println!("PS unknown: {why}"),
+            (None, v) => println!(
+                "PS = {:.4} % ({}), guaranteed: {}",
+                v.unwrap_or(f64::NAN),
+                percentage.method(),
+                guaranteed.is_guaranteed()
+            ),
+        },
+        PercentageReport::NotApplicable(why) => println!("PS does not apply: {why}"),
     }
     let json = serde_json::to_string_pretty(&report).expect("a report serialises");
     println!(

@@ -21,8 +21,8 @@ use crate::scenario::Scenario;
 use crate::stability::potential::load_scale;
 use crate::stability::{
     guaranteed_stability, measured_margin, mu_min, percentage_stability_with_progress,
-    potential_stability, robustness_margin, Guaranteed, Margin, Method, MuMin, MuMinStatus,
-    Percentage, PercentageOptions, Progress, UnknownReason, Verdict, TOLERANCE,
+    potential_stability, robustness_margin, Guaranteed, Margin, MuMin, MuMinStatus, Percentage,
+    PercentageOptions, Progress, UnknownReason, Verdict, TOLERANCE,
 };
 
 /// Options of [`analyze_static`].
@@ -233,19 +233,12 @@ pub fn percentage_applies(contacts: &ContactSet) -> std::result::Result<(), NotA
 /// Percentage and guaranteed stability of a static load.
 #[derive(Clone, Debug, PartialEq)]
 pub enum PercentageReport {
-    /// Both computed.
-    Computed {
+    /// Both apply and ran. PS may still be unknown (e.g. Monte Carlo whose
+    /// sampler gave up): [`Percentage::unknown`] says why; the guaranteed
+    /// test, exact, ran anyway.
+    Applies {
         /// PS, eq. (4.23).
         percentage: Box<Percentage>,
-        /// PS = 100 % exactly, checked on the vertices of V_N.
-        guaranteed: Guaranteed,
-    },
-    /// PS could not be computed (e.g. Monte Carlo whose sampler gave up,
-    /// whichever method was asked for); the guaranteed test, exact, still
-    /// ran.
-    Unknown {
-        /// Why PS is unknown.
-        reason: UnknownReason,
         /// PS = 100 % exactly, checked on the vertices of V_N.
         guaranteed: Guaranteed,
     },
@@ -254,31 +247,38 @@ pub enum PercentageReport {
 }
 
 impl PercentageReport {
-    /// PS, when computed.
+    /// PS, when it applies (its value may be unknown).
     pub fn percentage(&self) -> Option<&Percentage> {
         match self {
-            PercentageReport::Computed { percentage, .. } => Some(percentage),
-            _ => None,
+            PercentageReport::Applies { percentage, .. } => Some(percentage),
+            PercentageReport::NotApplicable(_) => None,
         }
     }
 
     /// The guaranteed-stability test, when it applies.
     pub fn guaranteed(&self) -> Option<&Guaranteed> {
         match self {
-            PercentageReport::Computed { guaranteed, .. }
-            | PercentageReport::Unknown { guaranteed, .. } => Some(guaranteed),
+            PercentageReport::Applies { guaranteed, .. } => Some(guaranteed),
             PercentageReport::NotApplicable(_) => None,
         }
     }
 
-    /// Why PS is missing, when it is.
-    pub fn unavailable(&self) -> Option<String> {
+    /// Why percentage stability does not apply, when it does not.
+    pub fn not_applicable(&self) -> Option<NotApplicable> {
         match self {
-            PercentageReport::Computed { .. } => None,
-            PercentageReport::Unknown { reason, .. } => {
-                Some(format!("percentage stability: {reason}"))
-            }
-            PercentageReport::NotApplicable(why) => Some(why.label().to_string()),
+            PercentageReport::Applies { .. } => None,
+            PercentageReport::NotApplicable(why) => Some(*why),
+        }
+    }
+
+    /// Whether S is empty, as far as PS decided it: `None` when PS does not
+    /// apply, or is unknown without a proven point of S.
+    fn stable_set_empty(&self) -> Option<bool> {
+        let p = self.percentage()?;
+        if p.potentially_stable {
+            Some(false)
+        } else {
+            p.unknown.is_none().then_some(true)
         }
     }
 }
@@ -342,7 +342,7 @@ impl StaticReport {
 /// `problem`. Errors are for bad input only: options the problem cannot
 /// meet (a method named explicitly that cannot run on these contacts, a
 /// grid spacing ≤ 0, …), named by field. A PS that the default method
-/// cannot compute is [`PercentageReport::Unknown`], not an error.
+/// cannot compute is an unknown PS ([`Percentage::unknown`]), not an error.
 pub fn analyze_static(
     problem: &ContactProblem,
     reaction: &GroundReaction,
@@ -362,36 +362,17 @@ pub fn analyze_static_with_progress(
     let popts = &options.percentage;
     let percentage = match percentage_applies(problem.contacts()) {
         Err(why) => PercentageReport::NotApplicable(why),
-        Ok(()) => {
-            let pct = percentage_stability_with_progress(problem, reaction, popts, progress);
-            let guaranteed = guaranteed_stability(problem, reaction)?;
-            match pct {
-                // A computational outcome (out of draws, no chart to
-                // sample in) is an unknown PS whatever the method.
-                Ok(Percentage {
-                    unknown: Some(reason),
-                    ..
-                }) => PercentageReport::Unknown { reason, guaranteed },
-                Ok(percentage) => PercentageReport::Computed {
-                    percentage: Box::new(percentage),
-                    guaranteed,
-                },
-                // A method or chart the caller asked for that cannot run
-                // is an error; the default one that cannot is an unknown PS.
-                Err(e) if popts.method == Method::Auto && popts.independent.is_none() => {
-                    PercentageReport::Unknown {
-                        reason: UnknownReason::MethodLimit(e),
-                        guaranteed,
-                    }
-                }
-                Err(e) => return Err(e),
-            }
-        }
+        Ok(()) => PercentageReport::Applies {
+            percentage: Box::new(percentage_stability_with_progress(
+                problem, reaction, popts, progress,
+            )?),
+            guaranteed: guaranteed_stability(problem, reaction)?,
+        },
     };
     let mut potential = PotentialReport::new(problem, reaction);
     potential.verdict = reconcile(
         potential.verdict,
-        percentage.percentage().map(|p| !p.potentially_stable),
+        percentage.stable_set_empty(),
         percentage.guaranteed().and_then(|g| g.decided()),
     );
     let margin = robustness_margin(problem, reaction, &potential.verdict);
@@ -451,7 +432,7 @@ pub fn reconcile(
 impl Scenario {
     /// [`analyze_static`] of the scenario under its own friction model, or
     /// under `friction` when given; `h_s` of the scenario is not applied
-    /// (it belongs to [`Method::Grid`] in the options).
+    /// (it belongs to [`Method::Grid`](crate::stability::Method::Grid) in the options).
     pub fn analyze_static(
         &self,
         friction: Option<FrictionModel>,
@@ -522,7 +503,7 @@ struct Wire<'a> {
     guaranteed: Option<&'a Guaranteed>,
     /// Why percentage and guaranteed stability are not reported, when not.
     #[serde(skip_serializing_if = "Option::is_none")]
-    percentage_unavailable: Option<String>,
+    percentage_unavailable: Option<&'static str>,
     /// With --bounds: potential stability under the inscribed pyramid, the
     /// cone and the outer pyramid, in that order.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -554,7 +535,7 @@ impl Serialize for StaticReport {
             },
             percentage: self.percentage.percentage(),
             guaranteed: self.percentage.guaranteed(),
-            percentage_unavailable: self.percentage.unavailable(),
+            percentage_unavailable: self.percentage.not_applicable().map(|n| n.label()),
             bounds: self.bounds.as_deref(),
         }
         .serialize(s)

@@ -2,7 +2,7 @@
 //! sampler that runs out of draws leaves PS unknown in the static report,
 //! with its reason, even when the method was asked for explicitly.
 
-use steadfast::analysis::{analyze_static, PercentageReport, StaticOptions};
+use steadfast::analysis::{analyze_static, StaticOptions};
 use steadfast::bench_instance::standard;
 use steadfast::stability::{Method, PercentageOptions, Sampling};
 use steadfast::{FrictionModel, GroundReaction};
@@ -23,11 +23,12 @@ fn rejection_out_of_draws_is_an_unknown_ps_in_the_static_report() {
         bounds: false,
     };
     let report = analyze_static(&p, &r, &options).unwrap();
-    match &report.percentage {
-        PercentageReport::Unknown { reason, .. } => {
-            assert!(reason.to_string().contains("ran out of"), "{reason}")
-        }
-        other => panic!("expected an unknown PS, got {other:?}"),
+    let ps = report.percentage.percentage().expect("PS applies");
+    match &ps.unknown {
+        Some(reason) => assert!(reason.to_string().contains("ran out of"), "{reason}"),
+        None => panic!("expected an unknown PS, got {ps:?}"),
     }
-    assert!(report.percentage.percentage().is_none());
+    assert_eq!(ps.value, None);
+    // The guaranteed test, exact, still ran.
+    assert!(report.percentage.guaranteed().is_some());
 }

@@ -206,7 +206,7 @@ fn case1_on_a_tilted_plane_at_map_coordinates_keeps_its_percentage() {
     let mut sc: Scenario = toml::from_str(&motion_support::text("case1-torque.toml")).unwrap();
     let base = sc.analyze_static(None, &StaticOptions::default()).unwrap();
     let ps = |r: &steadfast::analysis::StaticReport| match &r.percentage {
-        steadfast::analysis::PercentageReport::Computed { percentage, .. } => {
+        steadfast::analysis::PercentageReport::Applies { percentage, .. } => {
             percentage.value.unwrap()
         }
         other => panic!("{other:?}"),

@@ -9,10 +9,7 @@ use steadfast::stability::{
 };
 
 fn grid(hs: f64) -> PercentageOptions {
-    PercentageOptions::with_method(Method::Grid {
-        hs,
-        independent: None,
-    })
+    PercentageOptions::with_method(Method::Grid { hs })
 }
 
 /// Table 6.1's stable points (F_z4, F_z5), N.
@@ -39,7 +36,7 @@ const STABLE: [(f64, f64); 16] = [
 fn grid_reproduces_table_6_1() {
     let (p, r) = case1(FrictionModel::pyramid(4).unwrap(), 0.01);
     let ps = percentage_stability(&p, &r, &grid(0.1)).unwrap();
-    let g = ps.grid.as_ref().unwrap();
+    let g = ps.grid().unwrap();
     assert_eq!((g.points, g.stable), (36, 16));
     assert!((ps.value.unwrap() - 100.0 * 16.0 / 36.0).abs() < 1e-12);
     assert!(ps.potentially_stable);
@@ -198,16 +195,16 @@ fn exact_ps_of_case1_per_model() {
     let v = cone.value.unwrap();
     eprintln!(
         "Case 1 exact PS under cone: {v:.8} % in [{lo:.8}, {hi:.8}] (N = {:?})",
-        cone.faces
+        cone.faces()
     );
-    assert_eq!(cone.method, PercentageMethod::ExactBracket);
+    assert_eq!(cone.method(), PercentageMethod::ExactBracket);
     assert!(lo <= v && v <= hi);
     for m in models() {
         let (p, r) = case1(m, 0.01);
         let ps = percentage_stability(&p, &r, &PercentageOptions::default()).unwrap();
         let v = ps.value.unwrap();
         eprintln!("Case 1 exact PS under {m}: {v:.10} %");
-        assert_eq!(ps.method, PercentageMethod::Exact);
+        assert_eq!(ps.method(), PercentageMethod::Exact);
         assert_eq!(ps.measure, Measure::Full);
         assert!(ps.potentially_stable);
         let outer = percentage_stability(
@@ -227,7 +224,7 @@ fn exact_ps_of_case1_per_model() {
             v <= hi + 1e-9 && outer >= lo - 1e-9,
             "{m}: {v} {outer} vs [{lo}, {hi}]"
         );
-        let plot = ps.plot.as_ref().unwrap();
+        let plot = ps.plot().unwrap();
         assert_eq!(plot.independent, vec![3, 4]);
         // V_N is the triangle (0,0), (0.5,0), (0,1) in (F_z4, F_z5).
         assert_eq!(plot.valid_normal_forces.len(), 3);

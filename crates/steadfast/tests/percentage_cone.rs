@@ -14,14 +14,14 @@ fn case1_cone_interval_is_certified_and_narrow() {
     let opts = PercentageOptions::default();
     let ps = percentage_stability(&p, &r, &opts).unwrap();
     let [lo, hi] = ps.interval.unwrap();
-    let c = ps.cone.as_ref().unwrap();
+    let c = ps.cone().unwrap();
     eprintln!(
         "Case 1 cone: PS ∈ [{lo:.10}, {hi:.10}] %, width {:.2e}, {} solves, {} cuts",
         hi - lo,
         c.solves,
         c.cuts,
     );
-    assert_eq!(ps.method, PercentageMethod::ExactBracket);
+    assert_eq!(ps.method(), PercentageMethod::ExactBracket);
     assert!(c.converged && hi - lo <= opts.cone_width);
     assert!(lo <= ps.value.unwrap() && ps.value.unwrap() <= hi);
     // pyramid:4 ⊂ cone, so PS(cone) ≥ PS(pyramid:4) = 31/81.

@@ -66,7 +66,7 @@ fn exact_volume_lies_in_the_monte_carlo_interval_for_n_z_4_to_7() {
         ][case % 3];
         let (p, r) = instance(&mut rng, nc, model);
         let e = exact(&p, &r);
-        assert_eq!(e.method, PercentageMethod::Exact);
+        assert_eq!(e.method(), PercentageMethod::Exact);
         assert_eq!(e.dimension, nc - 3);
         // A V_N of zero volume (the centre of pressure on the contacts'
         // hull) has its own tests; Monte Carlo cannot sample it.
@@ -148,11 +148,11 @@ fn auto_is_exact_for_pyramids_up_to_n_z_7_and_samples_beyond() {
     for (nc, want) in [(8, PercentageMethod::Exact), (10, PercentageMethod::Exact)] {
         let p = standard(nc, FrictionModel::pyramid(4).unwrap()).unwrap();
         let ps = percentage_stability(&p, &r, &PercentageOptions::default()).unwrap();
-        assert_eq!(ps.method, want, "n_c = {nc}");
+        assert_eq!(ps.method(), want, "n_c = {nc}");
     }
     let p = standard(11, FrictionModel::pyramid(4).unwrap()).unwrap();
     let ps = percentage_stability(&p, &r, &PercentageOptions::default()).unwrap();
-    assert_eq!(ps.method, PercentageMethod::MonteCarlo);
+    assert_eq!(ps.method(), PercentageMethod::MonteCarlo);
     let err = percentage_stability(&p, &r, &PercentageOptions::with_method(Method::Exact));
     assert!(err.unwrap_err().to_string().contains("n_z ≤ 7"));
 }
@@ -162,7 +162,7 @@ fn cone_bracket_for_n_z_4_contains_the_monte_carlo_estimate() {
     let mut rng = StdRng::seed_from_u64(3);
     let (p, r) = instance(&mut rng, 7, FrictionModel::Cone);
     let e = exact(&p, &r);
-    assert_eq!(e.method, PercentageMethod::ExactBracket);
+    assert_eq!(e.method(), PercentageMethod::ExactBracket);
     let [lo, hi] = e.interval.unwrap();
     assert!(lo <= hi && hi - lo < 5.0, "[{lo}, {hi}]");
     let mc = percentage_stability(

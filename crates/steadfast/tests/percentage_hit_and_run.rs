@@ -24,7 +24,7 @@ fn hit_and_run_converges_to_the_exact_value_of_case1() {
     let a = percentage_stability(&p, &r, &monte_carlo(100_000, 3, Sampling::HitAndRun)).unwrap();
     let [lo, hi] = a.interval.unwrap();
     let v = a.value.unwrap();
-    assert_eq!(a.samples.as_ref().unwrap().sampler, SamplerKind::HitAndRun);
+    assert_eq!(a.samples().unwrap().sampler, SamplerKind::HitAndRun);
     assert!(lo <= exact && exact <= hi, "{exact} not in [{lo}, {hi}]");
     assert!((v - exact).abs() < 1.0, "{v}");
     let b = percentage_stability(&p, &r, &monte_carlo(100_000, 3, Sampling::HitAndRun)).unwrap();
@@ -53,10 +53,7 @@ fn auto_sampling_answers_at_n_z_61_where_rejection_gives_up() {
     let p = standard(64, FrictionModel::pyramid(4).unwrap()).unwrap();
     let r = GroundReaction::new([0.0, 0.0, 5.0], [0.0, 0.0, 0.02]).unwrap();
     let auto = percentage_stability(&p, &r, &monte_carlo(2_000, 5, Sampling::Auto)).unwrap();
-    assert_eq!(
-        auto.samples.as_ref().unwrap().sampler,
-        SamplerKind::HitAndRun
-    );
+    assert_eq!(auto.samples().unwrap().sampler, SamplerKind::HitAndRun);
     let [lo, hi] = auto.interval.unwrap();
     assert!(lo <= auto.value.unwrap() && auto.value.unwrap() <= hi);
     // Running out of draws is a computational outcome, not bad input
@@ -93,7 +90,7 @@ fn parallel_chains_give_the_same_result_on_one_and_two_threads() {
                 .install(|| percentage_stability(&p, &r, &options).unwrap())
         };
         let one = on(1);
-        assert_eq!(one.samples.as_ref().unwrap().chains, chains);
+        assert_eq!(one.samples().unwrap().chains, chains);
         let v = one.value.unwrap();
         assert!(v > 1.0 && v < 99.0, "n_c = {n}: PS {v}");
         assert_eq!(one, on(2), "n_c = {n}");

@@ -22,7 +22,10 @@ fn exact(p: &ContactProblem, r: &GroundReaction, independent: Option<Vec<usize>>
 }
 
 fn grid(p: &ContactProblem, r: &GroundReaction, hs: f64, independent: Option<Vec<usize>>) -> f64 {
-    let o = PercentageOptions::with_method(Method::Grid { hs, independent });
+    let o = PercentageOptions {
+        independent,
+        ..PercentageOptions::with_method(Method::Grid { hs })
+    };
     percentage_stability(p, r, &o).unwrap().value.unwrap()
 }
 
@@ -163,21 +166,18 @@ fn non_ground_contacts_are_a_typed_error() {
         "contacts"
     );
     let (p, r) = case1(FrictionModel::pyramid(4).unwrap(), 0.01);
-    let bad = PercentageOptions::with_method(Method::Grid {
-        hs: -1.0,
-        independent: None,
-    });
+    let bad = PercentageOptions::with_method(Method::Grid { hs: -1.0 });
     assert_eq!(
         percentage_stability(&p, &r, &bad).unwrap_err().field(),
         "method.hs"
     );
-    let bad = PercentageOptions::with_method(Method::Grid {
-        hs: 0.1,
+    let bad = PercentageOptions {
         independent: Some(vec![4, 4]),
-    });
+        ..PercentageOptions::with_method(Method::Grid { hs: 0.1 })
+    };
     assert_eq!(
         percentage_stability(&p, &r, &bad).unwrap_err().field(),
-        "method.independent"
+        "independent"
     );
 }
 

@@ -48,14 +48,10 @@ fn grid_points_are_stable_exactly_inside_the_segment() {
     let grid = percentage_stability(
         &p,
         &r,
-        &PercentageOptions::with_method(Method::Grid {
-            hs: 0.05,
-            independent: None,
-        }),
+        &PercentageOptions::with_method(Method::Grid { hs: 0.05 }),
     )
-    .unwrap()
-    .grid
     .unwrap();
+    let grid = grid.grid().unwrap();
     assert!(grid.points > 10);
     for n in &grid.nodes {
         let x = n.coordinates[0];

@@ -464,7 +464,7 @@ fn ps_moved(sc: &Scenario, shift: [f64; 3], phi: f64) -> f64 {
     let r = sc.reaction(&p).unwrap();
     let (q, rr) = moved(&p, &r, &rot, shift);
     let ps = percentage_stability(&q, &rr, &PercentageOptions::default()).unwrap();
-    assert_eq!(ps.method.label(), "exact");
+    assert_eq!(ps.method().label(), "exact");
     ps.value.unwrap()
 }
 

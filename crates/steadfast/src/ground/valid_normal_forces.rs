@@ -34,7 +34,7 @@ impl Chart {
     /// Errors name `independent`.
     pub fn new(g: &GroundProblem, independent: Option<&[usize]>) -> Result<Self> {
         let nc = g.len();
-        let field = "method.independent";
+        let field = "independent";
         let indep: Vec<usize> = match independent {
             Some(j) => j.to_vec(),
             None => (3..nc).collect(),

@@ -6,7 +6,7 @@
 use super::chart::{plot_vertices, volumes};
 use super::degenerate::degenerate;
 use super::options::PercentageOptions;
-use super::outcome::{ConeInterval, Percentage, Plot};
+use super::outcome::{ConeBracketing, ConeInterval, Percentage, Plot};
 use crate::contact::friction::ConeBracket;
 use crate::contact::FrictionModel;
 use crate::ground::cone_stable_set::cone_bracket;
@@ -52,13 +52,16 @@ pub(super) fn cone_exact(
         let lo = volumes(g, chart, &s_in).s;
         let hi = volumes(g, chart, &s_out).s;
         let (lo, hi) = (100.0 * lo / vv, (100.0 * hi / vv).min(100.0));
-        return Percentage {
+        let mut out = Percentage {
             value: Some((lo + hi) / 2.0),
             interval: Some([lo, hi]),
             potentially_stable: lo > 0.0,
-            faces: Some(ConeBracket::FINEST),
             ..base
         };
+        out.set_bracket(ConeBracketing::Pyramids {
+            faces: ConeBracket::FINEST,
+        });
+        return out;
     };
     let (mut lo, mut hi) = (
         (100.0 * b.inner / vv).min(100.0),
@@ -94,18 +97,19 @@ pub(super) fn cone_exact(
             },
         }
     });
-    Percentage {
+    let mut out = Percentage {
         value: Some((lo + hi) / 2.0),
         interval: Some([lo, hi]),
         potentially_stable: !b.inner_points.is_empty() || lo > 0.0,
-        cone: Some(ConeInterval {
-            width: hi - lo,
-            converged: hi - lo <= width,
-            inner_points: b.inner_points.len(),
-            cuts: b.cuts,
-            solves: b.solves,
-        }),
-        plot,
         ..base
-    }
+    };
+    out.set_bracket(ConeBracketing::Socp(ConeInterval {
+        width: hi - lo,
+        converged: hi - lo <= width,
+        inner_points: b.inner_points.len(),
+        cuts: b.cuts,
+        solves: b.solves,
+    }));
+    out.set_plot(plot);
+    out
 }

@@ -8,7 +8,7 @@ use super::chart::{chart, plot_vertices, s_halfspaces, volumes};
 use super::cone::cone_exact;
 use super::degenerate::degenerate;
 use super::options::PercentageOptions;
-use super::outcome::{Percentage, Plot};
+use super::outcome::{ConeBracketing, Percentage, Plot};
 use crate::contact::{ContactProblem, FrictionModel};
 use crate::error::{Error, Result};
 use crate::ground::valid_normal_forces::Vertex;
@@ -187,12 +187,15 @@ pub(super) fn exact(
         }
         _ => None,
     };
-    Ok(Percentage {
+    let mut out = Percentage {
         value: Some(r.value),
         interval: Some(r.interval),
         potentially_stable,
-        faces: r.faces,
-        plot,
         ..base
-    })
+    };
+    out.set_plot(plot);
+    if let Some(faces) = r.faces {
+        out.set_bracket(ConeBracketing::Pyramids { faces });
+    }
+    Ok(out)
 }

@@ -1,7 +1,7 @@
 //! The thesis' grid search (§4.3, Case 1; Table 6.1): grid points k·h_s in
 //! the independent F_z's of a chart, counted in V_N and in S.
 
-use super::outcome::{Grid, GridPoint, Percentage};
+use super::outcome::{Grid, GridPoint, Percentage, PercentageDetail};
 use crate::error::{Error, Result};
 use crate::ground::membership::Membership;
 use crate::ground::tangential::tangential_witness;
@@ -183,13 +183,13 @@ pub(super) fn grid(
         interval,
         unknown,
         potentially_stable: stable > 0,
-        grid: Some(Grid {
+        detail: PercentageDetail::Grid(Some(Grid {
             hs,
             points,
             stable,
             undecided,
             nodes,
-        }),
+        })),
         ..base
     })
 }

@@ -31,8 +31,8 @@ use degenerate::Extent;
 
 pub use options::{Method, PercentageOptions, Sampling};
 pub use outcome::{
-    ConeInterval, Grid, GridPoint, Measure, Percentage, PercentageMethod, Plot, Progress,
-    SamplerKind, Samples,
+    ConeBracketing, ConeInterval, Grid, GridPoint, Measure, Percentage, PercentageDetail,
+    PercentageMethod, Plot, Progress, SamplerKind, Samples,
 };
 pub use plot::{segment, Segment};
 pub use settings::{MethodName, PercentageOptionsBuilder};
@@ -42,7 +42,7 @@ pub(super) const AUTO_SAMPLES: u64 = 100_000;
 
 /// PS of the body on its contacts under `reaction` (thesis §4.3). Errors
 /// name the field: `contacts` (not on one plane, fewer than 4),
-/// `method.hs`, `method.independent`, `method.samples`, `method` (exact
+/// `method.hs`, `method.samples`, `independent`, `method` (exact
 /// volume beyond n_z = 7, or past its vertex limit).
 pub fn percentage_stability(
     problem: &ContactProblem,
@@ -94,15 +94,8 @@ pub(crate) fn percentage_stability_tuned(
     // A given choice of independent contacts is checked whatever the method
     // (Monte Carlo and the exact volume do not depend on it, but a wrong
     // one is still wrong input).
-    let given = match &options.method {
-        Method::Grid {
-            independent: Some(i),
-            ..
-        } => Some(i.as_slice()),
-        _ => options.independent.as_deref(),
-    };
-    if given.is_some() {
-        Chart::new(&g, given)?;
+    if let Some(given) = options.independent.as_deref() {
+        Chart::new(&g, Some(given))?;
     }
     let model = problem.model();
     let method = match &options.method {
@@ -117,11 +110,14 @@ pub(crate) fn percentage_stability_tuned(
     };
     let base = Percentage {
         value: None,
-        method: match method {
-            Method::Exact if model == FrictionModel::Cone => PercentageMethod::ExactBracket,
-            Method::Exact => PercentageMethod::Exact,
-            Method::Grid { .. } => PercentageMethod::Grid,
-            _ => PercentageMethod::MonteCarlo,
+        detail: match method {
+            Method::Exact if model == FrictionModel::Cone => PercentageDetail::ExactBracket {
+                bracket: None,
+                plot: None,
+            },
+            Method::Exact => PercentageDetail::Exact { plot: None },
+            Method::Grid { .. } => PercentageDetail::Grid(None),
+            _ => PercentageDetail::MonteCarlo(None),
         },
         interval: None,
         potentially_stable: false,
@@ -129,11 +125,6 @@ pub(crate) fn percentage_stability_tuned(
         measure: Measure::Full,
         dimension: nz,
         model,
-        faces: None,
-        cone: None,
-        grid: None,
-        samples: None,
-        plot: None,
         unknown: None,
     };
     // Many contacts under Monte Carlo: the sampler's O(n_c) set-up finds a
@@ -173,7 +164,7 @@ pub(crate) fn percentage_stability_tuned(
         }
         Extent::Spread => {}
     }
-    let mut out = match method {
+    let run = match method {
         Method::Exact => match exact::exact(problem, &g, &vertices(&g), options, base.clone()) {
             // Auto's exact volume gave up (too many vertices): sample.
             Err(_) if options.method == Method::Auto => {
@@ -184,19 +175,14 @@ pub(crate) fn percentage_stability_tuned(
                     tuning,
                 };
                 let base = Percentage {
-                    method: PercentageMethod::MonteCarlo,
-                    ..base
+                    detail: PercentageDetail::MonteCarlo(None),
+                    ..base.clone()
                 };
                 monte_carlo::monte_carlo(&g, request, base, progress)
             }
             r => r,
         },
-        Method::Grid { hs, independent } => grid::grid(
-            &g,
-            hs,
-            independent.as_deref().or(options.independent.as_deref()),
-            base,
-        ),
+        Method::Grid { hs } => grid::grid(&g, hs, options.independent.as_deref(), base.clone()),
         Method::MonteCarlo { samples, seed } => {
             let request = monte_carlo::Request {
                 samples,
@@ -204,10 +190,20 @@ pub(crate) fn percentage_stability_tuned(
                 sampling: options.sampling,
                 tuning,
             };
-            monte_carlo::monte_carlo(&g, request, base, progress)
+            monte_carlo::monte_carlo(&g, request, base.clone(), progress)
         }
         Method::Auto => unreachable!("resolved above"),
-    }?;
+    };
+    let mut out = match run {
+        Ok(out) => out,
+        // A method or chart the caller named that cannot run is an input
+        // error; the default one that cannot is an unknown PS.
+        Err(e) if options.method == Method::Auto && options.independent.is_none() => Percentage {
+            unknown: Some(UnknownReason::MethodLimit(e)),
+            ..base
+        },
+        Err(e) => return Err(e),
+    };
     // S may be non-empty with zero volume (or missed by every sample): the
     // general solver, with re-checked evidence, settles potential stability.
     if !out.potentially_stable {
@@ -220,7 +216,7 @@ pub(crate) fn percentage_stability_tuned(
     }
     out.zero_volume_stable_set = out.potentially_stable
         && out.measure == Measure::Full
-        && out.method.is_exact()
+        && out.method().is_exact()
         && out.interval.is_some_and(|[_, hi]| hi <= 1e-9);
     Ok(out)
 }

@@ -3,7 +3,7 @@
 //! little; 95 % intervals by Wilson's score or by batch means.
 
 use super::options::Sampling;
-use super::outcome::{Percentage, Progress, SamplerKind, Samples};
+use super::outcome::{Percentage, PercentageDetail, Progress, SamplerKind, Samples};
 use super::wilson::{batch_means, wilson};
 use crate::error::{Error, Result};
 use crate::ground::membership::{Decider, MAX_TABLE_ENTRIES};
@@ -199,7 +199,7 @@ fn finish(base: Percentage, interval: [f64; 2], s: Samples) -> Percentage {
         interval: Some(interval),
         potentially_stable: s.stable > 0,
         unknown,
-        samples: Some(s),
+        detail: PercentageDetail::MonteCarlo(Some(s)),
         ..base
     }
 }
@@ -580,7 +580,7 @@ mod tests {
                 };
                 let m = percentage_stability_tuned(&p, &r, &options, &mut |_| {}, tuning).unwrap();
                 // Unknown: no positive triangle around p (many-contact set-up).
-                let Some(samples) = m.samples.as_ref().filter(|_| m.unknown.is_none()) else {
+                let Some(samples) = m.samples().filter(|_| m.unknown.is_none()) else {
                     continue;
                 };
                 assert!(samples.chains >= 2);
@@ -632,7 +632,7 @@ mod tests {
             if one.unknown.is_some() {
                 continue;
             }
-            assert_eq!(one.samples.as_ref().unwrap().chains, 8);
+            assert_eq!(one.samples().unwrap().chains, 8);
             assert_eq!(one, on(2));
             compared += 1;
         }

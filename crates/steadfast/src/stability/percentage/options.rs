@@ -15,12 +15,9 @@ pub enum Method {
     /// The thesis' search (§4.3, Case 1): grid points k·h_s in the
     /// independent F_z's, counted in V_N and in S.
     Grid {
-        /// h_s, N (the thesis prints metres; it is a force step).
+        /// h_s, N (the thesis prints metres; it is a force step). The
+        /// grid's axes are [`PercentageOptions::independent`].
         hs: f64,
-        /// The independent contacts, as 1-based contact numbers (P1 … Pn,
-        /// as everywhere); `None` takes the thesis' F_z4 … F_zn, solving
-        /// F_z1, F_z2, F_z3.
-        independent: Option<Vec<usize>>,
     },
     /// The exact volume ratio (n_z ≤ 7: clipping for n_z ≤ 3, vertex
     /// enumeration and triangulation beyond). For the cone a certified interval:
@@ -73,9 +70,11 @@ pub struct PercentageOptions {
     pub cone_max_solves: usize,
     /// How Monte Carlo draws its samples of V_N.
     pub sampling: Sampling,
-    /// Independent contacts of the chart used by `Exact` for its plot
-    /// coordinates, as 1-based contact numbers (`None`: the thesis'
-    /// choice); PS does not depend on it.
+    /// The independent contacts of the chart, as 1-based contact numbers
+    /// (P1 … Pn, as everywhere): the grid's axes, and the plot's
+    /// coordinates of the exact methods. `None` takes the thesis' F_z4 …
+    /// F_zn, solving F_z1, F_z2, F_z3. PS itself does not depend on it
+    /// (except through the grid's points).
     pub independent: Option<Vec<usize>>,
 }
 

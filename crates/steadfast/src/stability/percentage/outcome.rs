@@ -123,13 +123,11 @@ pub(super) fn one_based<S: serde::Serializer>(
     s.collect_seq(v.iter().map(|i| i + 1))
 }
 /// Percentage stability, eq. (4.23).
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Percentage {
-    /// PS in percent; `None` only for a degenerate V_N part stable, part not.
+    /// PS in percent; `None` when [`Self::unknown`] says why, or for a
+    /// degenerate V_N part stable, part not.
     pub value: Option<f64>,
-    /// Exact, exact bracket (cone), grid or Monte Carlo.
-    pub method: PercentageMethod,
     /// Cone: the certified interval (see [`Method::Exact`](super::Method::Exact)); Monte Carlo: the
     /// 95 % Wilson interval; exact pyramids: [PS, PS]; grid: none.
     pub interval: Option<[f64; 2]>,
@@ -145,22 +143,208 @@ pub struct Percentage {
     pub dimension: usize,
     /// The friction model.
     pub model: FrictionModel,
-    /// Cone with n_z = 3: the N of the bracketing pyramids.
-    pub faces: Option<usize>,
-    /// Cone with n_z ≤ 2: how its certified interval was obtained.
-    pub cone: Option<ConeInterval>,
-    /// Grid results.
-    pub grid: Option<Grid>,
-    /// Monte Carlo counts.
-    pub samples: Option<Samples>,
-    /// V_N and S for plotting when n_z = 2 (exact method).
-    pub plot: Option<Plot>,
-    /// Why PS could not be computed, when it could not: a computational
-    /// outcome (rejection sampling ran out of draws, no well-conditioned
-    /// chart to sample V_N in), not bad input. `value` and `interval` are
-    /// then `None`.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    /// The method, with what only it reports.
+    pub detail: PercentageDetail,
+    /// Why PS could not be computed, when it could not: the one place an
+    /// unknown PS is written. A computational outcome (rejection sampling
+    /// ran out of draws, undecided samples, no well-conditioned chart to
+    /// sample V_N in, the default method's limits), not bad input. `value`
+    /// is then `None`; what the method did find (its counts, an interval
+    /// with the undecided cases on either side) stays in `detail`.
     pub unknown: Option<UnknownReason>,
+}
+
+/// The method that computed a [`Percentage`], with what only it reports.
+/// Each part is `None` where V_N left nothing to report (empty, a point,
+/// zero volume).
+#[derive(Clone, Debug, PartialEq)]
+pub enum PercentageDetail {
+    /// The exact volume ratio (pyramids, n_z ≤ 7).
+    Exact {
+        /// V_N and S for plotting when n_z = 2.
+        plot: Option<Plot>,
+    },
+    /// The cone's certified interval.
+    ExactBracket {
+        /// How the interval was certified.
+        bracket: Option<ConeBracketing>,
+        /// V_N and S for plotting when n_z = 2.
+        plot: Option<Plot>,
+    },
+    /// The thesis' grid search.
+    Grid(Option<Grid>),
+    /// Monte Carlo samples of V_N.
+    MonteCarlo(Option<Samples>),
+}
+
+/// How the cone's PS interval was certified.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ConeBracketing {
+    /// Between the volumes of S under pyramid:N and outer:N (eq. 4.18),
+    /// which contain the cone's S between them (n_z ≥ 3, or when the SOCP
+    /// bracket could not start).
+    Pyramids {
+        /// N.
+        faces: usize,
+    },
+    /// The SOCP bracket of inner points and outer cuts (n_z ≤ 2).
+    Socp(ConeInterval),
+}
+
+impl PercentageDetail {
+    /// The method, as [`PercentageMethod`].
+    pub fn method(&self) -> PercentageMethod {
+        match self {
+            PercentageDetail::Exact { .. } => PercentageMethod::Exact,
+            PercentageDetail::ExactBracket { .. } => PercentageMethod::ExactBracket,
+            PercentageDetail::Grid(_) => PercentageMethod::Grid,
+            PercentageDetail::MonteCarlo(_) => PercentageMethod::MonteCarlo,
+        }
+    }
+}
+
+impl Percentage {
+    /// Exact, exact bracket (cone), grid or Monte Carlo.
+    pub fn method(&self) -> PercentageMethod {
+        self.detail.method()
+    }
+
+    /// The grid's results, for the grid method.
+    pub fn grid(&self) -> Option<&Grid> {
+        match &self.detail {
+            PercentageDetail::Grid(g) => g.as_ref(),
+            _ => None,
+        }
+    }
+
+    /// The Monte Carlo counts, for that method.
+    pub fn samples(&self) -> Option<&Samples> {
+        match &self.detail {
+            PercentageDetail::MonteCarlo(s) => s.as_ref(),
+            _ => None,
+        }
+    }
+
+    /// V_N and S for plotting (exact methods, n_z = 2).
+    pub fn plot(&self) -> Option<&Plot> {
+        match &self.detail {
+            PercentageDetail::Exact { plot } | PercentageDetail::ExactBracket { plot, .. } => {
+                plot.as_ref()
+            }
+            _ => None,
+        }
+    }
+
+    /// The cone's SOCP bracket (n_z ≤ 2).
+    pub fn cone(&self) -> Option<&ConeInterval> {
+        match &self.detail {
+            PercentageDetail::ExactBracket {
+                bracket: Some(ConeBracketing::Socp(c)),
+                ..
+            } => Some(c),
+            _ => None,
+        }
+    }
+
+    /// The N of the cone's bracketing pyramids.
+    pub fn faces(&self) -> Option<usize> {
+        match &self.detail {
+            PercentageDetail::ExactBracket {
+                bracket: Some(ConeBracketing::Pyramids { faces }),
+                ..
+            } => Some(*faces),
+            _ => None,
+        }
+    }
+
+    /// The detail's plot slot, for the exact methods that fill it.
+    pub(super) fn set_plot(&mut self, p: Option<Plot>) {
+        if let PercentageDetail::Exact { plot } | PercentageDetail::ExactBracket { plot, .. } =
+            &mut self.detail
+        {
+            *plot = p;
+        }
+    }
+
+    /// The detail's bracket slot (the cone).
+    pub(super) fn set_bracket(&mut self, b: ConeBracketing) {
+        if let PercentageDetail::ExactBracket { bracket, .. } = &mut self.detail {
+            *bracket = Some(b);
+        }
+    }
+}
+
+/// Percentage stability, eq. (4.23), as JSON: every method's part named,
+/// null where another method ran.
+#[derive(Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+struct PercentageWire<'a> {
+    /// PS in percent; null when `unknown` says why, or for a degenerate V_N
+    /// part stable, part not.
+    value: Option<f64>,
+    /// Exact, exact bracket (cone), grid or Monte Carlo.
+    method: PercentageMethod,
+    /// Cone: the certified interval; Monte Carlo: the 95 % Wilson interval;
+    /// exact pyramids: [PS, PS]; grid: none.
+    interval: Option<[f64; 2]>,
+    /// S ≠ ∅ (the body can stand; PS may still be 0).
+    potentially_stable: bool,
+    /// S ≠ ∅ with zero volume (exact methods): PS = 0 although the body can
+    /// stand.
+    zero_volume_stable_set: bool,
+    /// Whether V_N is full-dimensional.
+    measure: Measure,
+    /// n_z = n_c − 3.
+    dimension: usize,
+    /// The friction model.
+    model: FrictionModel,
+    /// Cone: the N of the bracketing pyramids, when they certified the
+    /// interval.
+    faces: Option<usize>,
+    /// Cone with n_z ≤ 2: how its SOCP bracket was obtained.
+    cone: Option<&'a ConeInterval>,
+    /// Grid results.
+    grid: Option<&'a Grid>,
+    /// Monte Carlo counts.
+    samples: Option<&'a Samples>,
+    /// V_N and S for plotting when n_z = 2 (exact methods).
+    plot: Option<&'a Plot>,
+    /// Why PS could not be computed, when it could not.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    unknown: Option<&'a UnknownReason>,
+}
+
+impl Serialize for Percentage {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        PercentageWire {
+            value: self.value,
+            method: self.method(),
+            interval: self.interval,
+            potentially_stable: self.potentially_stable,
+            zero_volume_stable_set: self.zero_volume_stable_set,
+            measure: self.measure,
+            dimension: self.dimension,
+            model: self.model,
+            faces: self.faces(),
+            cone: self.cone(),
+            grid: self.grid(),
+            samples: self.samples(),
+            plot: self.plot(),
+            unknown: self.unknown.as_ref(),
+        }
+        .serialize(s)
+    }
+}
+
+/// Its schema: that of the document it serialises as.
+#[cfg(feature = "schema")]
+impl schemars::JsonSchema for Percentage {
+    fn schema_name() -> std::borrow::Cow<'static, str> {
+        "Percentage".into()
+    }
+    fn json_schema(g: &mut schemars::SchemaGenerator) -> schemars::Schema {
+        PercentageWire::json_schema(g)
+    }
 }
 
 /// How far a Monte Carlo run has got: `done` of `total` samples. The other

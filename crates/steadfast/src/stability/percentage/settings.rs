@@ -208,7 +208,6 @@ impl PercentageOptionsBuilder {
                 hs: self
                     .hs
                     .ok_or_else(|| Error::invalid("hs", "the grid method needs a spacing h_s"))?,
-                independent: self.independent.clone(),
             },
             MethodName::MonteCarlo => Method::MonteCarlo {
                 samples: self.samples,
@@ -281,18 +280,13 @@ impl PercentageOptions {
     }
 
     /// Checks every setting that does not depend on the contacts; errors
-    /// name the field (`method.hs`, `method.samples`, `method.independent`,
+    /// name the field (`method.hs`, `method.samples`,
     /// `cone_width`, `max_faces`, `cone_max_solves`, `independent`).
     /// [`percentage_stability`](super::percentage_stability) calls it, so
     /// options written as a struct literal are checked too.
     pub fn validate(&self) -> Result<()> {
         match &self.method {
-            Method::Grid { hs, independent } => {
-                check_hs(Some(*hs), "method.hs")?;
-                if let Some(i) = independent {
-                    check_numbers(i, "method.independent")?;
-                }
-            }
+            Method::Grid { hs } => check_hs(Some(*hs), "method.hs")?,
             Method::MonteCarlo { samples, .. } => check_samples(*samples, "method.samples")?,
             Method::Auto | Method::Exact => {}
         }
@@ -329,15 +323,8 @@ impl PercentageOptions {
     /// contact numbers in 1 … n_c (errors name `independent`). Whether the
     /// solved three are collinear is left to the chart.
     pub fn check_independent(&self, n_c: usize) -> Result<()> {
-        let list = match &self.method {
-            Method::Grid {
-                independent: Some(i),
-                ..
-            } => i,
-            _ => match &self.independent {
-                Some(i) => i,
-                None => return Ok(()),
-            },
+        let Some(list) = &self.independent else {
+            return Ok(());
         };
         let field = "independent";
         for (k, &i) in list.iter().enumerate() {
@@ -367,29 +354,13 @@ impl PercentageOptions {
     /// The options with the independent contacts 0-based, as the charts
     /// index them (borrowed when there are none).
     pub(super) fn zero_based(&self) -> Cow<'_, PercentageOptions> {
-        let given = matches!(
-            self.method,
-            Method::Grid {
-                independent: Some(_),
-                ..
-            }
-        ) || self.independent.is_some();
-        if !given {
-            return Cow::Borrowed(self);
+        match &self.independent {
+            None => Cow::Borrowed(self),
+            Some(i) => Cow::Owned(PercentageOptions {
+                independent: Some(i.iter().map(|i| i - 1).collect()),
+                ..self.clone()
+            }),
         }
-        let down = |v: &Vec<usize>| v.iter().map(|i| i - 1).collect::<Vec<_>>();
-        let mut o = self.clone();
-        if let Method::Grid {
-            independent: Some(i),
-            ..
-        } = &mut o.method
-        {
-            *i = down(i);
-        }
-        if let Some(i) = &mut o.independent {
-            *i = down(i);
-        }
-        Cow::Owned(o)
     }
 }
 
@@ -422,13 +393,8 @@ mod tests {
             .independent(Some(vec![4, 5]))
             .build()
             .unwrap();
-        assert_eq!(
-            ok.method,
-            Method::Grid {
-                hs: 0.1,
-                independent: Some(vec![4, 5])
-            }
-        );
+        assert_eq!(ok.method, Method::Grid { hs: 0.1 });
+        assert_eq!(ok.independent, Some(vec![4, 5]));
         assert_eq!(ok.check_independent(5), Ok(()));
         for (n, why) in [(4, "out of range"), (6, "n_z = n_c − 3 = 3")] {
             let e = ok.check_independent(n).unwrap_err().to_string();
