@@ -24,6 +24,7 @@ impl InstantAssessor for EdgeOnly {
             potential,
             percentage: None,
             guaranteed: None,
+            unknown: None,
         }
     }
 }

@@ -271,15 +271,11 @@ impl PercentageReport {
         }
     }
 
-    /// Whether S is empty, as far as PS decided it: `None` when PS does not
-    /// apply, or is unknown without a proven point of S.
+    /// Whether S is empty, as far as PS decided it
+    /// ([`Percentage::stable_set_empty`]); `None` also when PS does not
+    /// apply.
     fn stable_set_empty(&self) -> Option<bool> {
-        let p = self.percentage()?;
-        if p.potentially_stable {
-            Some(false)
-        } else {
-            p.unknown.is_none().then_some(true)
-        }
+        self.percentage()?.stable_set_empty()
     }
 }
 

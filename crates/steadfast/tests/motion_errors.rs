@@ -234,6 +234,7 @@ impl steadfast::motion::InstantAssessor for Credulous {
             potential: steadfast::Verdict::Stable { forces: vec![] },
             percentage: Some(100.0),
             guaranteed: Some(true),
+            unknown: None,
         }
     }
 }
@@ -380,4 +381,56 @@ fn a_grid_set_after_building_is_checked_by_the_analysis_too() {
         .analyze(&PotentialOnly, &AnalysisOptions::default())
         .expect_err("25 × 10⁶ joint angles");
     assert_eq!(e.field(), "grid × joints");
+}
+
+#[test]
+fn percentage_settings_that_cannot_run_on_the_contacts_are_errors_before_the_first_instant() {
+    use steadfast::motion::{AnalysisOptions, Complete};
+    use steadfast::stability::{Method, PercentageOptions};
+    // Case 3 stands on four contacts: n_z = 1.
+    let model = scenario("case3-2c1l.toml").build().unwrap();
+    let analyze = |options: PercentageOptions| {
+        model
+            .analyze(&Complete { options }, &AnalysisOptions::default())
+            .expect_err("refused")
+            .field()
+            .to_string()
+    };
+    let two = PercentageOptions {
+        independent: Some(vec![3, 4]),
+        ..PercentageOptions::default()
+    };
+    assert_eq!(analyze(two), "independent");
+    assert_eq!(
+        analyze(PercentageOptions::with_method(Method::Grid { hs: -1.0 })),
+        "method.hs"
+    );
+}
+
+#[test]
+fn a_percentage_method_stopped_by_its_limit_on_one_load_leaves_a_typed_unknown() {
+    use steadfast::motion::{Complete, InstantAssessor, InstantClass};
+    use steadfast::stability::{Method, PercentageOptions};
+    use steadfast::GroundReaction;
+    let model = scenario("case3-2c1l.toml").build().unwrap();
+    let at_rest = GroundReaction {
+        force: [0.0, 0.0, 5.0],
+        moment: [0.1, -0.1, 0.0],
+    };
+    // A grid so fine that its points exceed the limit on this load.
+    let fine = Complete {
+        options: PercentageOptions::with_method(Method::Grid { hs: 1e-12 }),
+    };
+    let a = fine.assess(model.problem(), &at_rest);
+    let why = a.unknown.as_ref().expect("an unknown PS").to_string();
+    assert!(why.contains("grid"), "{why}");
+    assert_eq!(a.percentage, None);
+    // Potential and guaranteed stability were still decided.
+    assert_eq!(a.class(), InstantClass::Guaranteed);
+    assert_eq!(
+        Complete::default()
+            .assess(model.problem(), &at_rest)
+            .unknown,
+        None
+    );
 }

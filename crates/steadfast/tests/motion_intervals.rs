@@ -73,6 +73,7 @@ impl InstantAssessor for Threshold {
                 potential: Verdict::Stable { forces: vec![] },
                 percentage: Some(100.0),
                 guaranteed: Some(true),
+                unknown: None,
             }
         } else {
             Assessment {
@@ -81,6 +82,7 @@ impl InstantAssessor for Threshold {
                 },
                 percentage: None,
                 guaranteed: None,
+                unknown: None,
             }
         }
     }
@@ -117,6 +119,7 @@ fn unknown_is_never_classed_stable() {
         },
         percentage: Some(100.0),
         guaranteed: Some(true),
+        unknown: None,
     };
     assert_eq!(a.class(), Unknown);
     assert!(!Unknown.is_executable());
@@ -124,6 +127,7 @@ fn unknown_is_never_classed_stable() {
         potential: Verdict::Stable { forces: vec![] },
         percentage: Some(100.0),
         guaranteed: None,
+        unknown: None,
     };
     assert_eq!(b.class(), Partial);
 }

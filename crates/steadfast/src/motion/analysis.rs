@@ -102,6 +102,7 @@ impl MotionModel {
         if tolerance <= 0.0 {
             return Err(Error::invalid("tolerance", "must be positive"));
         }
+        assessor.check(self.problem())?;
         let grid = self.grid();
         let n = grid.len();
         let joints = self.joint_count();

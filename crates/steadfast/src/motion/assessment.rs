@@ -11,9 +11,12 @@ use crate::error::{MAX_FORCE, MAX_MOMENT};
 use crate::loads::GroundReaction;
 use std::cell::RefCell;
 
+use crate::error::Result;
+use crate::stability::percentage::exact_method_fits;
 use crate::stability::potential::fast::{EdgeSimplex, RepeatedChecker};
 use crate::stability::{
-    guaranteed_stability, percentage_stability, PercentageOptions, UnknownReason, Verdict,
+    guaranteed_stability, percentage_stability, Percentage, PercentageOptions, UnknownReason,
+    Verdict,
 };
 
 thread_local! {
@@ -69,6 +72,13 @@ pub struct Assessment {
     pub percentage: Option<f64>,
     /// Guaranteed stability (PS = 100 %); `None` when not computed.
     pub guaranteed: Option<bool>,
+    /// Why PS or the guaranteed test, which apply here, were left
+    /// undecided: the PS's own reason ([`Percentage::unknown`]), or the
+    /// guaranteed test's. Absent when both were decided or do not apply.
+    ///
+    /// [`Percentage::unknown`]: crate::stability::Percentage::unknown
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub unknown: Option<UnknownReason>,
 }
 
 /// The class of an instant, from which the intervals of a motion are built.
@@ -155,6 +165,7 @@ impl Assessment {
             potential: Verdict::Unknown { reason },
             percentage: None,
             guaranteed: None,
+            unknown: None,
         }
     }
 }
@@ -181,6 +192,15 @@ pub trait InstantAssessor {
     /// The assessment of `reaction` (about the problem's origin O_0) on
     /// `problem`.
     fn assess(&self, problem: &ContactProblem, reaction: &GroundReaction) -> Assessment;
+
+    /// Whether the assessor's settings can run on `problem` at all: bad
+    /// input is an error before the first instant, named by field, so that
+    /// no instant has to turn it into an unknown. The motion analysis calls
+    /// it once.
+    fn check(&self, problem: &ContactProblem) -> Result<()> {
+        let _ = problem;
+        Ok(())
+    }
 }
 
 /// Which of the library's assessors analyzed a motion.
@@ -225,6 +245,7 @@ impl InstantAssessor for PotentialOnly {
             potential: potential(problem, reaction),
             percentage: None,
             guaranteed: None,
+            unknown: None,
         }
     }
 }
@@ -242,6 +263,18 @@ pub struct Complete {
 }
 
 impl InstantAssessor for Complete {
+    /// The options' own checks, the independent contacts against n_c, and
+    /// an exact method named for more than the exact volume's n_z.
+    fn check(&self, problem: &ContactProblem) -> Result<()> {
+        self.options.validate()?;
+        if percentage_applies(problem.contacts()).is_err() {
+            return Ok(());
+        }
+        let nc = problem.contacts().len();
+        self.options.check_independent(nc)?;
+        exact_method_fits(&self.options.method, nc - 3)
+    }
+
     fn assess(&self, problem: &ContactProblem, reaction: &GroundReaction) -> Assessment {
         if let Some(reason) = unjudgeable_load(reaction) {
             return Assessment::unknown(reason);
@@ -252,22 +285,25 @@ impl InstantAssessor for Complete {
                 potential,
                 percentage: None,
                 guaranteed: None,
+                unknown: None,
             };
         }
-        let pct = percentage_stability(problem, reaction, &self.options);
-        // Unknown (no proof either way) counts as not computed.
-        let guaranteed = guaranteed_stability(problem, reaction)
-            .ok()
-            .and_then(|g| g.decided());
-        let (percentage, stable_set_empty) = match &pct {
-            Ok(p) => (p.value, Some(!p.potentially_stable)),
-            Err(_) => (None, None),
+        // `check` has refused what cannot run on these contacts, so an error
+        // left here is the method's limit on this load: an unknown, typed,
+        // as `analyze_static` would report it.
+        let pct = percentage_stability(problem, reaction, &self.options).unwrap_or_else(|e| {
+            Percentage::unknown_for(problem, &self.options, UnknownReason::MethodLimit(e))
+        });
+        let (guaranteed, guaranteed_unknown) = match guaranteed_stability(problem, reaction) {
+            Ok(g) => (g.decided(), g.unknown().cloned()),
+            Err(e) => (None, Some(UnknownReason::MethodLimit(e))),
         };
-        let potential = reconcile(potential, stable_set_empty, guaranteed);
+        let potential = reconcile(potential, pct.stable_set_empty(), guaranteed);
         Assessment {
             potential,
-            percentage,
+            percentage: pct.value,
             guaranteed,
+            unknown: pct.unknown.or(guaranteed_unknown),
         }
     }
 }

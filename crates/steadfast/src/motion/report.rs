@@ -12,6 +12,7 @@
 use serde::{Serialize, Serializer};
 
 use crate::motion::{AnalysisOptions, AssessorKind, MotionAnalysis, MotionModel, RobotDynamics};
+use crate::stability::{UnknownReason, Verdict};
 
 /// The labels of an instant's or an interval's class, for the schema.
 #[cfg(feature = "schema")]
@@ -42,6 +43,10 @@ pub struct InstantReport<'a> {
     /// the potential-only assessor.
     #[cfg_attr(feature = "schema", schemars(extend("enum" = CLASSES)))]
     pub class: &'static str,
+    /// Why something at this instant is unknown, when it is: the potential
+    /// verdict's reason, else that of PS or of the guaranteed test.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub unknown: Option<&'a UnknownReason>,
 }
 
 /// One class interval as reported.
@@ -159,6 +164,10 @@ impl<'a> MotionReport<'a> {
             percentage: s.assessment.percentage,
             guaranteed: s.assessment.guaranteed,
             class: s.class().label_under(self.assessor),
+            unknown: match &s.assessment.potential {
+                Verdict::Unknown { reason } => Some(reason),
+                _ => s.assessment.unknown.as_ref(),
+            },
         })
     }
 

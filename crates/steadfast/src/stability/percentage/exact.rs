@@ -49,6 +49,11 @@ struct Ratio {
 /// as the square of the generators, n_c·N/2).
 const HIGH_DIM_CONE_FACES: usize = crate::contact::friction::ConeBracket::HIGH_DIM_VOLUME;
 
+/// The error of an exact volume asked for beyond n_z = [`MAX_DIM`].
+pub(super) fn too_many_dimensions(nz: usize) -> Error {
+    failure(nz, VolumeFailure::Dimension)
+}
+
 fn failure(nz: usize, e: VolumeFailure) -> Error {
     Error::invalid(
         "method",
@@ -139,7 +144,7 @@ pub(super) fn exact(
 ) -> Result<Percentage> {
     let nz = base.dimension;
     if nz > MAX_DIM {
-        return Err(failure(nz, VolumeFailure::Dimension));
+        return Err(too_many_dimensions(nz));
     }
     let chart = chart(g, options.independent.as_deref())?;
     let model = problem.model();

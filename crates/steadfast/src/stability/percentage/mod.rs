@@ -37,6 +37,82 @@ pub use outcome::{
 pub use plot::{segment, Segment};
 pub use settings::{MethodName, PercentageOptionsBuilder};
 
+/// The method `method` stands for on n_z independent forces under `model`:
+/// [`Method::Auto`] resolved.
+fn resolve(method: &Method, nz: usize, model: FrictionModel) -> Method {
+    match method {
+        Method::Auto if nz <= 3 || (model != FrictionModel::Cone && nz <= polytope::MAX_DIM) => {
+            Method::Exact
+        }
+        Method::Auto => Method::MonteCarlo {
+            samples: AUTO_SAMPLES,
+            seed: 0,
+        },
+        m => m.clone(),
+    }
+}
+
+impl Percentage {
+    /// Nothing computed yet by `method` (resolved), on n_z under `model`.
+    fn empty(method: &Method, nz: usize, model: FrictionModel) -> Percentage {
+        Percentage {
+            value: None,
+            detail: match method {
+                Method::Exact if model == FrictionModel::Cone => PercentageDetail::ExactBracket {
+                    bracket: None,
+                    plot: None,
+                },
+                Method::Exact => PercentageDetail::Exact { plot: None },
+                Method::Grid { .. } => PercentageDetail::Grid(None),
+                Method::MonteCarlo { .. } | Method::Auto => PercentageDetail::MonteCarlo(None),
+            },
+            interval: None,
+            potentially_stable: false,
+            zero_volume_stable_set: false,
+            measure: Measure::Full,
+            dimension: nz,
+            model,
+            unknown: None,
+        }
+    }
+
+    /// PS left unknown for `reason` before `options`' method could report
+    /// anything (it stopped with an error on this load).
+    pub(crate) fn unknown_for(
+        problem: &ContactProblem,
+        options: &PercentageOptions,
+        reason: UnknownReason,
+    ) -> Percentage {
+        let nz = problem.contacts().len().saturating_sub(3);
+        let model = problem.model();
+        Percentage {
+            unknown: Some(reason),
+            ..Percentage::empty(&resolve(&options.method, nz, model), nz, model)
+        }
+    }
+
+    /// Whether S is empty, as far as this PS decided it: `Some(false)` with
+    /// a proven point of S, `Some(true)` when decided without one, `None`
+    /// when unknown without one.
+    pub fn stable_set_empty(&self) -> Option<bool> {
+        if self.potentially_stable {
+            Some(false)
+        } else {
+            self.unknown.is_none().then_some(true)
+        }
+    }
+}
+
+/// An exact method named for more independent forces than the exact
+/// volume handles is an error, known before any load (errors name
+/// `method`).
+pub(crate) fn exact_method_fits(method: &Method, nz: usize) -> Result<()> {
+    if *method == Method::Exact && nz > polytope::MAX_DIM {
+        return Err(exact::too_many_dimensions(nz));
+    }
+    Ok(())
+}
+
 /// Monte Carlo samples of [`Method::Auto`].
 pub(super) const AUTO_SAMPLES: u64 = 100_000;
 
@@ -98,35 +174,8 @@ pub(crate) fn percentage_stability_tuned(
         Chart::new(&g, Some(given))?;
     }
     let model = problem.model();
-    let method = match &options.method {
-        Method::Auto if nz <= 3 || (model != FrictionModel::Cone && nz <= polytope::MAX_DIM) => {
-            Method::Exact
-        }
-        Method::Auto => Method::MonteCarlo {
-            samples: AUTO_SAMPLES,
-            seed: 0,
-        },
-        m => m.clone(),
-    };
-    let base = Percentage {
-        value: None,
-        detail: match method {
-            Method::Exact if model == FrictionModel::Cone => PercentageDetail::ExactBracket {
-                bracket: None,
-                plot: None,
-            },
-            Method::Exact => PercentageDetail::Exact { plot: None },
-            Method::Grid { .. } => PercentageDetail::Grid(None),
-            _ => PercentageDetail::MonteCarlo(None),
-        },
-        interval: None,
-        potentially_stable: false,
-        zero_volume_stable_set: false,
-        measure: Measure::Full,
-        dimension: nz,
-        model,
-        unknown: None,
-    };
+    let method = resolve(&options.method, nz, model);
+    let base = Percentage::empty(&method, nz, model);
     // Many contacts under Monte Carlo: the sampler's O(n_c) set-up finds a
     // triangle with positive loads, which makes V_N full-dimensional (or
     // leaves PS unknown); the O(n_c³) stream of vertices is skipped.
