@@ -16,6 +16,7 @@ mod dynamics_errors;
 mod dynamics_momentum_balance;
 mod dynamics_table_6_2;
 mod dynamics_trajectory;
+mod equilibrium_region;
 mod extreme_inputs;
 mod fast_agreement;
 mod fast_batch_screen;

@@ -10,12 +10,14 @@
 //! | percentage stability PS | [`percentage_stability`] | [`percentage_stability_with_progress`]: a progress callback |
 //! | guaranteed (PS = 100 %)? | [`guaranteed_stability()`] | — |
 //! | robustness margin | [`robustness_margin`] (given the verdict) | [`measured_margin`]: without a verdict, both sides measured (the boundary band) |
+//! | where may the CoM go? | [`equilibrium_region()`] | — |
 //! | μ_min | [`mu_min()`] | [`mu_min_general`]: the decoupled LP by clarabel, the reference |
 //! | a motion instant | [`assess_instant`](crate::motion::assess_instant) | the [`InstantAssessor`](crate::motion::InstantAssessor)s it runs |
 //!
 //! Every answer that is not known is written one way: an
 //! [`UnknownReason`].
 
+pub mod equilibrium_region;
 pub mod guaranteed;
 pub mod margin;
 pub mod mu_min;
@@ -24,6 +26,7 @@ pub mod potential;
 pub mod statical_equivalence;
 pub mod unknown;
 
+pub use equilibrium_region::{equilibrium_region, EquilibriumRegion, Region};
 pub use guaranteed::{guaranteed_stability, Counterexample, Guaranteed, GuaranteedMethod};
 pub use margin::{measured_margin, robustness_margin, Margin};
 pub use mu_min::{mu_min, mu_min_general, MuMin, MuMinStatus};

@@ -1,0 +1,177 @@
+//! The equilibrium region of the CoM: exact on the support polygon of a
+//! flat square, and on random contact sets (flat, tilted, non-coplanar,
+//! lateral loads) every CoM well inside is potentially stable and every CoM
+//! well outside is not, by the general solver.
+
+use rand::Rng;
+use steadfast::contact::{Contact, ContactProblem, ContactSet, FrictionModel};
+use steadfast::loads::{Loads, PointForce};
+use steadfast::stability::{equilibrium_region, potential_stability, Region};
+
+use crate::common::rng;
+
+fn polygon(r: Region) -> steadfast::stability::EquilibriumRegion {
+    match r {
+        Region::Polygon(p) => p,
+        other => panic!("expected a polygon, got {other:?}"),
+    }
+}
+
+#[test]
+fn a_square_under_its_weight_alone_has_the_square_as_its_region() {
+    let d = 0.06;
+    let corners = [[0.0, 0.0, 0.0], [d, 0.0, 0.0], [d, d, 0.0], [0.0, d, 0.0]];
+    let set = ContactSet::on_ground(&corners, 0.5).unwrap();
+    for model in ["pyramid:4", "pyramid:8", "outer:6"] {
+        let problem = ContactProblem::new(set.clone(), model.parse().unwrap());
+        let loads = Loads::weight(1.0, [0.02, 0.03, 0.04]);
+        let r = polygon(equilibrium_region(&problem, &loads).unwrap());
+        assert_eq!(r.vertices.len(), 4, "{model}: {:?}", r.vertices);
+        for c in &corners {
+            assert!(
+                r.vertices
+                    .iter()
+                    .any(|v| (v.com[0] - c[0]).abs() < 1e-9 && (v.com[1] - c[1]).abs() < 1e-9),
+                "{model}: corner {c:?} missing from {:?}",
+                r.vertices
+            );
+        }
+        // The CoM keeps its height; each vertex holds with its own forces.
+        for v in &r.vertices {
+            assert!((v.com[2] - 0.04).abs() < 1e-12);
+            assert_eq!(v.forces.len(), 4);
+        }
+        assert_eq!(r.edges.len(), 4);
+    }
+}
+
+/// Whether p (plane coordinates, m, relative to the given CoM) lies inside
+/// the polygon by more than `margin` (> 0), outside by more (< 0), or near
+/// an edge (0).
+fn side(
+    r: &steadfast::stability::EquilibriumRegion,
+    com0: [f64; 3],
+    q: [f64; 3],
+    margin: f64,
+) -> i32 {
+    let [u, v] = r.axes;
+    let proj = |x: [f64; 3]| {
+        let d = [x[0] - com0[0], x[1] - com0[1], x[2] - com0[2]];
+        [
+            d[0] * u[0] + d[1] * u[1] + d[2] * u[2],
+            d[0] * v[0] + d[1] * v[1] + d[2] * v[2],
+        ]
+    };
+    let p = proj(q);
+    let n = r.vertices.len();
+    let mut inside = true;
+    for (k, e) in r.edges.iter().enumerate() {
+        let a = proj(r.vertices[k % n].com);
+        let s = e.normal[0] * (p[0] - a[0]) + e.normal[1] * (p[1] - a[1]);
+        if s > margin {
+            return -1;
+        }
+        if s > -margin {
+            inside = false;
+        }
+    }
+    i32::from(inside)
+}
+
+#[test]
+fn random_contact_sets_classify_the_com_as_the_general_solver_does() {
+    let mut rng = rng(26);
+    let (mut polygons, mut compared) = (0, 0);
+    for _ in 0..200 {
+        let n = rng.random_range(3..=7);
+        let general = rng.random_bool(0.4);
+        let contacts: Vec<Contact> = (0..n)
+            .map(|_| {
+                let mut c =
+                    Contact::ground([rng.random_range(0.0..0.1), rng.random_range(0.0..0.1), 0.0]);
+                if general {
+                    c.position[2] = rng.random_range(-0.03..0.03);
+                    c.normal = [
+                        rng.random_range(-0.5..0.5),
+                        rng.random_range(-0.5..0.5),
+                        1.0,
+                    ];
+                }
+                c
+            })
+            .collect();
+        let Ok(set) = ContactSet::new(&contacts, rng.random_range(0.2..0.9)) else {
+            continue;
+        };
+        let model: FrictionModel = ["pyramid:4", "pyramid:8", "outer:4"][rng.random_range(0..3)]
+            .parse()
+            .unwrap();
+        let problem = ContactProblem::new(set, model);
+        let c = problem.contacts().centroid();
+        let com0 = [c[0], c[1], c[2] + rng.random_range(0.01..0.08)];
+        let mut loads = Loads::weight(rng.random_range(0.1..3.0), com0);
+        if rng.random_bool(0.5) {
+            let w = loads.mass * 9.80665;
+            loads.forces.push(PointForce {
+                force: [
+                    rng.random_range(-0.2..0.2) * w,
+                    rng.random_range(-0.2..0.2) * w,
+                    0.0,
+                ],
+                point: [c[0], c[1], c[2] + 0.05],
+            });
+        }
+        let r = match equilibrium_region(&problem, &loads).unwrap() {
+            Region::Polygon(r) => r,
+            // Nothing to compare the grid with; the empty answer is checked
+            // at the given CoM below.
+            Region::Empty => {
+                let re = loads.ground_reaction(problem.origin()).unwrap();
+                assert!(!potential_stability(&problem, &problem.denoised(re)).is_stable());
+                continue;
+            }
+            other => panic!("{other:?}"),
+        };
+        polygons += 1;
+        // A grid over the footprint and around it.
+        let margin = 1e-6 * 0.1;
+        for i in 0..9 {
+            for j in 0..9 {
+                let q = [
+                    -0.02 + 0.14 * i as f64 / 8.0,
+                    -0.02 + 0.14 * j as f64 / 8.0,
+                    com0[2],
+                ];
+                let s = side(&r, com0, q, margin);
+                if s == 0 {
+                    continue;
+                }
+                let moved = Loads {
+                    center_of_mass: q,
+                    ..loads.clone()
+                };
+                let re = problem.denoised(moved.ground_reaction(problem.origin()).unwrap());
+                let v = potential_stability(&problem, &re);
+                if v.is_stable() || v.is_unstable() {
+                    compared += 1;
+                    assert_eq!(v.is_stable(), s > 0, "CoM {q:?} side {s}, region {r:?}");
+                }
+            }
+        }
+    }
+    assert!(
+        polygons >= 100 && compared >= 5000,
+        "{polygons} polygons, {compared} points"
+    );
+}
+
+#[test]
+fn the_cone_and_a_weightless_body_are_refused_by_field() {
+    let set = ContactSet::on_ground(&[[0.0; 3], [0.1, 0.0, 0.0], [0.0, 0.1, 0.0]], 0.5).unwrap();
+    let cone = ContactProblem::new(set.clone(), FrictionModel::Cone);
+    let e = equilibrium_region(&cone, &Loads::weight(1.0, [0.02, 0.02, 0.05])).unwrap_err();
+    assert_eq!(e.field(), "friction");
+    let p = ContactProblem::new(set, "pyramid:4".parse().unwrap());
+    let e = equilibrium_region(&p, &Loads::weight(0.0, [0.02, 0.02, 0.05])).unwrap_err();
+    assert_eq!(e.field(), "loads.mass");
+}
