@@ -1,42 +1,79 @@
 """Type stubs of the steadfast package (see help(steadfast))."""
 
+import inspect
+from dataclasses import dataclass
 from typing import Any, Literal, Optional, Sequence, Union, overload
 
 import numpy as np
 import numpy.typing as npt
+from typing_extensions import TypeAlias
 
 from ._native import InvalidInput as InvalidInput
 from ._native import Scenario as Scenario
 from ._native import Problem as _NativeProblem
+from ._native import Checker as _NativeChecker
 
+__all__ = [
+    "__version__",
+    "InvalidInput",
+    "Problem",
+    "Scenario",
+    "Checker",
+    "Report",
+    "Verdict",
+    "Motion",
+    "ground_reaction",
+    "loads_from_com",
+    "check",
+    "potential",
+    "check_many",
+    "query_many",
+    "load_scenario",
+    "analyze",
+    "standard_instance",
+    "standard_load",
+    "STANDARD_GRAVITY",
+    "MAX_CONTACTS",
+    "MAX_LOADS",
+]
+
+__version__: str
 MAX_CONTACTS: int
 MAX_LOADS: int
+STANDARD_GRAVITY: float
 
-ArrayLike = npt.ArrayLike
-Friction = str  # "pyramid:N" | "outer:N" | "cone"
-PercentageMethod = Literal["auto", "exact", "grid", "monte-carlo"]
-Sampler = Literal["auto", "rejection", "hit-and-run"]
+ArrayLike: TypeAlias = Any  # anything numpy.asarray reads as real numbers
+# Type-checking names only (not at runtime):
+_Friction: TypeAlias = str  # "pyramid:N" | "outer:N" | "cone"
+_PercentageMethod: TypeAlias = Literal["auto", "exact", "grid", "monte-carlo"]
+_Sampler: TypeAlias = Literal["auto", "rejection", "hit-and-run"]
+_OnInvalid: TypeAlias = Literal["raise", "unknown"]
 
 class Problem(_NativeProblem):
-    def __init__(
-        self,
+    __signature__: inspect.Signature
+    def __new__(
+        cls,
         points: ArrayLike,
         normals: Optional[ArrayLike] = None,
         mu: Union[float, ArrayLike] = 0.3,
-        friction: Friction = "pyramid:4",
+        friction: _Friction = "pyramid:4",
         reference_point: Optional[ArrayLike] = None,
         tangents: Optional[ArrayLike] = None,
-    ) -> None: ...
+    ) -> Problem: ...
+
+class Checker(_NativeChecker):
+    def verdict(self, wrench: ArrayLike) -> Verdict: ...
+    def many(self, loads: ArrayLike) -> npt.NDArray[np.bool_]: ...
 
 def make_problem(
     points: ArrayLike,
     normals: Optional[ArrayLike] = None,
     mu: Union[float, ArrayLike] = 0.3,
-    friction: Friction = "pyramid:4",
+    friction: _Friction = "pyramid:4",
     reference_point: Optional[ArrayLike] = None,
     tangents: Optional[ArrayLike] = None,
 ) -> Problem: ...
-def standard_instance(contacts: int, friction: Friction = "pyramid:4") -> Problem: ...
+def standard_instance(contacts: int, friction: _Friction = "pyramid:4") -> Problem: ...
 def standard_load() -> npt.NDArray[np.float64]: ...
 def ground_reaction(
     problem: Problem,
@@ -48,16 +85,30 @@ def ground_reaction(
     gravity: Optional[ArrayLike] = None,
 ) -> npt.NDArray[np.float64]: ...
 
+def loads_from_com(
+    mass: float,
+    com: ArrayLike,
+    com_acc: ArrayLike = 0.0,
+    dL: ArrayLike = 0.0,
+    gravity: Optional[ArrayLike] = None,
+    *,
+    reference_point: Union[_NativeProblem, ArrayLike],
+) -> npt.NDArray[np.float64]: ...
+
+@dataclass
 class Verdict:
     verdict: Literal["stable", "unstable", "unknown"]
-    forces: Optional[npt.NDArray[np.float64]]
-    certificate: Optional[dict[str, Any]]
-    reason: Optional[str]
+    forces: Optional[npt.NDArray[np.float64]] = None
+    certificate: Optional[dict[str, Any]] = None
+    reason: Optional[str] = None
     @property
     def stable(self) -> bool: ...
+    def to_dict(self) -> dict[str, Any]: ...
 
+@dataclass
 class Report:
     data: dict[str, Any]
+    def to_dict(self) -> dict[str, Any]: ...
     @property
     def verdict(self) -> Literal["stable", "unstable", "unknown"]: ...
     @property
@@ -80,21 +131,46 @@ class Report:
     def reference_point(self) -> npt.NDArray[np.float64]: ...
     def __getitem__(self, key: str) -> Any: ...
 
+@dataclass
 class Motion:
     data: dict[str, Any]
-    t: npt.NDArray[np.float64]
-    theta: npt.NDArray[np.float64]
-    F_R: npt.NDArray[np.float64]
-    M_O: npt.NDArray[np.float64]
-    percentage: npt.NDArray[np.float64]
-    potential: list[str]
-    klass: list[str]
-    guaranteed: list[Optional[bool]]
-    intervals: list[dict[str, Any]]
-    executable: bool
-    contacts: npt.NDArray[np.float64]
-    instants: int
-    h: float
+    def to_dict(self) -> dict[str, Any]: ...
+    @property
+    def t(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def theta(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def F_R(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def M_O(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def percentage(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def potential(self) -> list[str]: ...
+    @property
+    def klass(self) -> list[str]: ...
+    @property
+    def guaranteed(self) -> list[Optional[bool]]: ...
+    @property
+    def intervals(self) -> list[dict[str, Any]]: ...
+    @property
+    def executable(self) -> bool: ...
+    @property
+    def contacts(self) -> npt.NDArray[np.float64]: ...
+    @property
+    def instants(self) -> int: ...
+    @property
+    def h(self) -> float: ...
+    @property
+    def scenario(self) -> Optional[str]: ...
+    @property
+    def friction(self) -> str: ...
+    @property
+    def mu(self) -> float: ...
+    @property
+    def tolerance(self) -> float: ...
+    @property
+    def assessor(self) -> str: ...
 
 def check(
     problem: Union[Problem, Scenario],
@@ -108,13 +184,13 @@ def check(
     force_points: Optional[ArrayLike] = None,
     moments: Optional[ArrayLike] = None,
     gravity: Optional[ArrayLike] = None,
-    friction: Optional[Friction] = None,
+    friction: Optional[_Friction] = None,
     bounds: bool = False,
-    method: PercentageMethod = "auto",
+    method: _PercentageMethod = "auto",
     hs: Optional[float] = None,
     samples: int = 100000,
     seed: int = 0,
-    sampler: Sampler = "auto",
+    sampler: _Sampler = "auto",
     cone_width: float = 1e-6,
     independent: Optional[Sequence[int]] = None,
 ) -> Report: ...
@@ -131,13 +207,13 @@ def analyze(
     scenario: Union[str, Scenario],
     *,
     step: Optional[float] = None,
-    friction: Optional[Friction] = None,
+    friction: Optional[_Friction] = None,
     tolerance: float = 1e-6,
     potential_only: bool = False,
-    method: PercentageMethod = "auto",
+    method: _PercentageMethod = "auto",
     hs: Optional[float] = None,
     samples: int = 100000,
     seed: int = 0,
-    sampler: Sampler = "auto",
+    sampler: _Sampler = "auto",
     cone_width: float = 1e-6,
 ) -> Motion: ...
