@@ -96,9 +96,79 @@ fn parse_model(py: Python<'_>, s: &str) -> PyResult<FrictionModel> {
 
 /// A contact problem: validated contacts, a friction model and the
 /// reference point O of the moments (the library's `ContactProblem`).
-#[pyclass(module = "steadfast._native", frozen)]
+// `subclass`: the typed façade `steadfast.Problem` is declared as one.
+#[pyclass(module = "steadfast._native", frozen, subclass)]
 pub struct Problem {
     inner: ContactProblem,
+    /// What `inner` was built from: pickling stores these inputs (serde
+    /// JSON of the library's `Contact` and `FrictionModel`), so that the
+    /// problem is rebuilt bit for bit (normalising a stored normal again
+    /// could move its last bit).
+    source: Source,
+}
+
+/// The inputs of a [`ContactProblem`]: contacts as given, the common μ, the
+/// model and O.
+#[derive(serde::Serialize, serde::Deserialize)]
+struct Source {
+    contacts: Vec<Contact>,
+    mu: f64,
+    friction: FrictionModel,
+    reference_point: [f64; 3],
+}
+
+impl Source {
+    fn build(self) -> steadfast::Result<Problem> {
+        let set = ContactSet::new(&self.contacts, self.mu)?;
+        let inner = ContactProblem::new(set, self.friction).with_origin(self.reference_point)?;
+        Ok(Problem {
+            inner,
+            source: self,
+        })
+    }
+
+    /// The inputs that rebuild `p` (a problem made by the library from a
+    /// scenario's robot or the standard instance): its frames, with μ and
+    /// t₁ per contact.
+    fn of(p: &ContactProblem) -> Self {
+        let contacts = p
+            .contacts()
+            .frames()
+            .iter()
+            .map(|f| Contact {
+                position: f.position,
+                normal: f.normal,
+                mu: Some(f.mu),
+                tangent: Some(f.t1),
+            })
+            .collect();
+        Source {
+            contacts,
+            mu: 0.0,
+            friction: p.model(),
+            reference_point: p.origin(),
+        }
+    }
+}
+
+impl Problem {
+    /// A problem the library built (not from Python's arrays).
+    pub(crate) fn wrap(inner: ContactProblem) -> Self {
+        let source = Source::of(&inner);
+        Problem { inner, source }
+    }
+
+    fn state(&self) -> String {
+        serde_json::to_string(&self.source).expect("plain numbers and strings")
+    }
+}
+
+/// Rebuilds a pickled [`Problem`] from its state (the JSON of its inputs).
+#[pyfunction]
+fn _problem_from_state(py: Python<'_>, state: &str) -> PyResult<Problem> {
+    let source: Source = serde_json::from_str(state)
+        .map_err(|e| invalid(py, "state", &format!("not a Problem's state: {e}")))?;
+    source.build().map_err(|e| lib_err(py, e))
 }
 
 #[pymethods]
@@ -161,14 +231,40 @@ impl Problem {
                 c.mu = Some(m);
             }
         }
+        let model = parse_model(py, friction)?;
         let set = ContactSet::new(&contacts, mu_common).map_err(|e| lib_err(py, e))?;
-        let mut problem = ContactProblem::new(set, parse_model(py, friction)?);
+        let mut problem = ContactProblem::new(set, model);
         if let Some(o) = reference_point {
             problem = problem
                 .with_origin(vec3(py, "reference_point", &o)?)
                 .map_err(|e| lib_err(py, e))?;
         }
-        Ok(Problem { inner: problem })
+        let source = Source {
+            contacts,
+            mu: mu_common,
+            friction: model,
+            reference_point: problem.origin(),
+        };
+        Ok(Problem {
+            inner: problem,
+            source,
+        })
+    }
+
+    /// Pickle and copy: the problem is rebuilt from the JSON of its inputs.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        let f = py
+            .import("steadfast._native")?
+            .getattr("_problem_from_state")?;
+        Ok((f, (self.state(),)))
+    }
+
+    /// Equal contacts (points, normals, tangents, μ), friction model and O.
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        match other.cast::<Problem>() {
+            Ok(o) => self.inner == o.get().inner,
+            Err(_) => false,
+        }
     }
 
     /// n_c, the number of contacts.
@@ -230,8 +326,15 @@ impl Problem {
 
     /// The same contacts under another friction model.
     fn with_friction(&self, py: Python<'_>, friction: &str) -> PyResult<Problem> {
+        let model = parse_model(py, friction)?;
         Ok(Problem {
-            inner: self.inner.with_model(parse_model(py, friction)?),
+            inner: self.inner.with_model(model),
+            source: Source {
+                contacts: self.source.contacts.clone(),
+                mu: self.source.mu,
+                friction: model,
+                reference_point: self.source.reference_point,
+            },
         })
     }
 }
@@ -259,9 +362,9 @@ fn standard_instance(py: Python<'_>, contacts: usize, friction: &str) -> PyResul
         return Err(invalid(py, "contacts", &format!("at most {MAX_CONTACTS}")));
     }
     let model = parse_model(py, friction)?;
-    Ok(Problem {
-        inner: steadfast::bench_instance::standard(contacts, model).map_err(|e| lib_err(py, e))?,
-    })
+    Ok(Problem::wrap(
+        steadfast::bench_instance::standard(contacts, model).map_err(|e| lib_err(py, e))?,
+    ))
 }
 
 /// The load of eq. (4.21) used by the standard instance, as (F_R, M_O).
@@ -549,8 +652,10 @@ fn check_json(
     serde_json::to_string(&report).map_err(|e| PyValueError::new_err(e.to_string()))
 }
 
+mod checker;
 mod scenario;
-use scenario::{load_scenario, Scenario};
+use checker::Checker;
+use scenario::{_scenario_from_state, load_scenario, Scenario};
 
 /// The native module; `steadfast/__init__.py` is the documented API.
 #[pymodule]
@@ -558,8 +663,14 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("InvalidInput", m.py().get_type::<InvalidInput>())?;
     m.add("MAX_CONTACTS", MAX_CONTACTS)?;
     m.add("MAX_LOADS", MAX_LOADS)?;
+    m.add("STANDARD_GRAVITY", steadfast::loads::STANDARD_GRAVITY)?;
     m.add_class::<Problem>()?;
     m.add_class::<Scenario>()?;
+    m.add_class::<Checker>()?;
+    // One version for the crate, the wheel (pyproject: dynamic) and Python.
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add_function(wrap_pyfunction!(_problem_from_state, m)?)?;
+    m.add_function(wrap_pyfunction!(_scenario_from_state, m)?)?;
     m.add_function(wrap_pyfunction!(standard_instance, m)?)?;
     m.add_function(wrap_pyfunction!(standard_load, m)?)?;
     m.add_function(wrap_pyfunction!(ground_reaction, m)?)?;

@@ -97,6 +97,22 @@ pub(crate) fn load_scenario(py: Python<'_>, path: &str) -> PyResult<Scenario> {
     })
 }
 
+/// Rebuilds a pickled [`Scenario`]: its document's JSON, read by the
+/// library's one reader (so it is validated as a file would be).
+#[pyfunction]
+pub(crate) fn _scenario_from_state(py: Python<'_>, state: &str, path: &str) -> PyResult<Scenario> {
+    let doc = Document::parse(state, Format::Json).map_err(|e| invalid(py, "state", &e.reason))?;
+    let kind = match doc {
+        Document::Static(s) => ScenarioKind::Static(s),
+        Document::Motion(m) => ScenarioKind::Motion(m),
+        Document::Plan(_) => return Err(invalid(py, "state", "not a Scenario's state")),
+    };
+    Ok(Scenario {
+        kind,
+        path: path.to_string(),
+    })
+}
+
 #[pymethods]
 impl Scenario {
     /// The scenario's name, if it has one.
@@ -120,31 +136,61 @@ impl Scenario {
         self.path.clone()
     }
 
-    fn __repr__(&self) -> String {
-        format!(
-            "Scenario(path='{}', name={:?}, motion={})",
-            self.path,
-            self.name(),
-            self.is_motion()
-        )
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        // Python's spelling: the repr of a str, or None.
+        let repr = |s: &str| -> PyResult<String> {
+            Ok(pyo3::types::PyString::new(py, s).repr()?.to_string())
+        };
+        let name = match self.name() {
+            Some(n) => repr(&n)?,
+            None => "None".to_string(),
+        };
+        Ok(format!(
+            "Scenario(path={}, name={name}, motion={})",
+            repr(&self.path)?,
+            if self.is_motion() { "True" } else { "False" }
+        ))
     }
 
     /// The contact problem, under the scenario's friction model or `friction`.
     #[pyo3(signature = (friction=None))]
     fn problem(&self, py: Python<'_>, friction: Option<&str>) -> PyResult<Problem> {
         let model = friction.map(|f| parse_model(py, f)).transpose()?;
-        let inner = match &self.kind {
-            ScenarioKind::Static(s) => s.problem_with(model.unwrap_or(s.friction)),
+        match &self.kind {
+            ScenarioKind::Static(s) => {
+                let friction = model.unwrap_or(s.friction);
+                let inner = s.problem_with(friction).map_err(|e| lib_err(py, e))?;
+                let source = Source {
+                    contacts: s.contacts.clone(),
+                    mu: s.mu,
+                    friction,
+                    reference_point: inner.origin(),
+                };
+                Ok(Problem { inner, source })
+            }
             ScenarioKind::Motion(m) => {
                 let mut m = m.clone();
                 if let Some(f) = model {
                     m.friction = f;
                 }
-                m.build().map(|b| b.problem().clone())
+                let built = m.build().map_err(|e| lib_err(py, e))?;
+                Ok(Problem::wrap(built.problem().clone()))
             }
         }
-        .map_err(|e| lib_err(py, e))?;
-        Ok(Problem { inner })
+    }
+
+    /// Pickle and copy: the scenario's document as JSON (the library's
+    /// serde types) and the path it was read from.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (String, String))> {
+        let json = match &self.kind {
+            ScenarioKind::Static(s) => serde_json::to_string(s),
+            ScenarioKind::Motion(m) => serde_json::to_string(m),
+        }
+        .map_err(|e| PyValueError::new_err(e.to_string()))?;
+        let f = py
+            .import("steadfast._native")?
+            .getattr("_scenario_from_state")?;
+        Ok((f, (json, self.path.clone())))
     }
 
     /// The ground reaction (F_R, M_O) of a static scenario about its O.

@@ -38,23 +38,30 @@ Outputs are fresh numpy arrays that own the library's results (no copy).
 
 from __future__ import annotations
 
+import inspect
 import json
+import numbers
 from dataclasses import dataclass, field as _field
 from typing import Any, Optional, Sequence, Union
 
 import numpy as np
 
 from . import _native
-from ._native import InvalidInput, Problem, Scenario, MAX_CONTACTS, MAX_LOADS
+from ._native import InvalidInput, Problem, Scenario, MAX_CONTACTS, MAX_LOADS, STANDARD_GRAVITY
+
+__version__: str = _native.__version__
 
 __all__ = [
+    "__version__",
     "InvalidInput",
     "Problem",
     "Scenario",
+    "Checker",
     "Report",
     "Verdict",
     "Motion",
     "ground_reaction",
+    "loads_from_com",
     "check",
     "potential",
     "check_many",
@@ -63,6 +70,7 @@ __all__ = [
     "analyze",
     "standard_instance",
     "standard_load",
+    "STANDARD_GRAVITY",
     "MAX_CONTACTS",
     "MAX_LOADS",
 ]
@@ -75,6 +83,22 @@ def _invalid(field: str, reason: str) -> InvalidInput:
     e.field = field
     e.reason = reason
     return e
+
+
+def _plain(x: Any) -> Any:
+    """`x` with numpy arrays and scalars as lists and floats, NaN as None
+    (strict JSON has no NaN), recursively through dicts, lists and tuples."""
+    if isinstance(x, dict):
+        return {k: _plain(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_plain(v) for v in x]
+    if isinstance(x, np.ndarray):
+        return _plain(x.tolist())
+    if isinstance(x, np.generic):
+        return _plain(x.item())
+    if isinstance(x, float) and x != x:
+        return None
+    return x
 
 
 def _f64(x: ArrayLike, field: str, ndim: int) -> np.ndarray:
@@ -107,11 +131,11 @@ def _problem_init(
     tangents: Optional[ArrayLike] = None,
 ) -> Problem:
     if np.ndim(mu) == 0:
-        try:
-            m = float(mu)  # type: ignore[arg-type]
-        except (TypeError, ValueError):
-            raise _invalid("mu", f"must be a number or one number per point, got {mu!r}") from None
-        mu_arr, mu_common = None, m
+        # A number, not text that parses as one (mu="0.5" is a mistake) nor a bool.
+        m = mu.item() if isinstance(mu, np.ndarray) else mu
+        if isinstance(m, (bool, np.bool_)) or not isinstance(m, numbers.Real):
+            raise _invalid("mu", f"must be a number or one number per point, got {mu!r}")
+        mu_arr, mu_common = None, float(m)
     else:
         mu_arr, mu_common = _f64(mu, "mu", 1), 0.0
     return _native.Problem(
@@ -158,6 +182,9 @@ class _ProblemMeta(type):
 
 class Problem(metaclass=_ProblemMeta):  # type: ignore[no-redef]
     __doc__ = make_problem.__doc__
+    # What inspect.signature (and Jupyter's `Problem?`) shows, instead of
+    # the metaclass' (*args, **kwargs).
+    __signature__ = inspect.signature(make_problem)
 
 
 def standard_instance(contacts: int, friction: str = "pyramid:4") -> _native.Problem:
@@ -208,6 +235,81 @@ def ground_reaction(
     )
 
 
+def loads_from_com(
+    mass: float,
+    com: ArrayLike,
+    com_acc: ArrayLike = 0.0,
+    dL: ArrayLike = 0.0,
+    gravity: Optional[ArrayLike] = None,
+    *,
+    reference_point: Union[_native.Problem, ArrayLike],
+) -> np.ndarray:
+    """The ground reaction (F_R, M_O) that moves a body as its centroidal
+    quantities say (Newton-Euler about the centre of mass), for the loads of
+    a dynamic motion from a whole-body stack (pinocchio, hpp, a planner).
+
+    F_R = m (c̈ − g) and M_O = (c − O) × F_R + L̇_G: what the contacts must
+    supply, in the form `check`, `check_many`, `query_many` and `Checker`
+    take. With c̈ = 0 and L̇_G = 0 this is thesis eq. (4.1) with only the
+    weight (`ground_reaction`).
+
+    Parameters
+    ----------
+    mass : float
+        m, kg (> 0).
+    com : array_like, (3,) or (k, 3)
+        c, the centre of mass, m, in the problem's world frame.
+    com_acc : array_like, (3,) or (k, 3), default 0
+        c̈, the centre of mass' acceleration, m/s².
+    dL : array_like, (3,) or (k, 3), default 0
+        L̇_G, the rate of the angular momentum about the centre of mass
+        (pinocchio's ``dhg.angular``, hpp's L̇), N·m.
+    gravity : array_like, (3,), optional
+        g, m/s²; default (0, 0, −STANDARD_GRAVITY), 9.80665 m/s² (hpp and
+        pinocchio use 9.81: pass ``[0, 0, -9.81]`` to match them).
+    reference_point : Problem or array_like (3,), keyword-only, required
+        O, the point M_O is taken about: a Problem's own O (the first
+        contact unless it was set; hpp takes the world origin, pinocchio's
+        centroidal quantities the CoM), or a point, m.
+
+    Returns
+    -------
+    numpy.ndarray, (6,) or (k, 6)
+        Rows (F_R in N, M_O in N·m about O).
+    """
+    try:
+        m = float(mass)
+    except (TypeError, ValueError):
+        raise _invalid("mass", f"must be a number, got {mass!r}") from None
+    if not (m > 0 and np.isfinite(m)):
+        raise _invalid("mass", f"must be a positive number of kg, got {mass!r}")
+    if isinstance(reference_point, _native.Problem):
+        o = np.array(reference_point.reference_point)
+    else:
+        o = np.array(_vec(reference_point, "reference_point", 3))
+    g = np.array([0.0, 0.0, -STANDARD_GRAVITY]) if gravity is None else np.array(_vec(gravity, "gravity", 3))
+
+    def rows(x: ArrayLike, name: str) -> np.ndarray:
+        a = np.asarray(x)
+        if a.ndim == 0:
+            a = np.full(3, a)
+        a = _f64(a, name, a.ndim)
+        if a.shape[-1:] != (3,) or a.ndim > 2:
+            raise _invalid(name, f"must have shape (3,) or (k, 3), got {a.shape}")
+        if not np.all(np.isfinite(a)):
+            raise _invalid(name, "must be finite")
+        return a
+
+    c, a, dl = rows(com, "com"), rows(com_acc, "com_acc"), rows(dL, "dL")
+    try:
+        c, a, dl = np.broadcast_arrays(c, a, dl)
+    except ValueError:
+        raise _invalid("com_acc", f"shapes {c.shape}, {a.shape}, {dL!r} do not match") from None
+    f = m * (a - g)
+    out = np.concatenate([f, np.cross(c - o, f) + dl], axis=-1)
+    return out
+
+
 @dataclass
 class Verdict:
     """Potential stability with its evidence (re-checked in plain arithmetic).
@@ -231,6 +333,13 @@ class Verdict:
     @classmethod
     def _from(cls, d: dict) -> "Verdict":
         return cls(d["verdict"], d.get("forces"), d.get("certificate"), d.get("reason"))
+
+    def to_dict(self) -> dict:
+        """The verdict as plain JSON values (lists, floats, str), the form of
+        `steadfast check --format json`'s "potential" entry (without its
+        model and tolerance): ``json.dumps(v.to_dict())`` works."""
+        return _plain({"verdict": self.verdict, "forces": self.forces,
+                       "certificate": self.certificate, "reason": self.reason})
 
 
 @dataclass
@@ -295,6 +404,11 @@ class Report:
 
     def __getitem__(self, key: str) -> Any:
         return self.data[key]
+
+    def to_dict(self) -> dict:
+        """The JSON document of `steadfast check --format json` (a copy):
+        ``json.dumps(report.to_dict())`` works."""
+        return json.loads(json.dumps(self.data))
 
     def __repr__(self) -> str:
         return (
@@ -402,6 +516,54 @@ def potential(problem: _native.Problem, reaction: ArrayLike) -> Verdict:
     return Verdict._from(_native.potential(problem, _vec(reaction, "reaction", 6)))
 
 
+class Checker(_native.Checker):
+    """Potential stability of single loads on fixed contacts (the library's
+    repeated checker): the face matrix of the contact wrench cone is built
+    once, then each query is one mat-vec.
+
+    Parameters
+    ----------
+    problem : Problem
+        The contacts, friction model and reference point O the checker is
+        bound to.
+
+    Examples
+    --------
+    >>> checker = Checker(standard_instance(4))
+    >>> bool(checker(standard_load()))
+    True
+
+    Calling the checker, ``checker(wrench)``, answers whether the wrench
+    (F_R in N, M_O in N·m about the problem's O; a float64 array or any
+    sequence of 6 numbers) is potentially stable: the face test of
+    `query_many`, no evidence. `verdict` gives the re-checked verdict with
+    its evidence, `many` the answers for the rows of an (m, 6) array.
+    Checkers pickle (as their problem) and are safe to share between
+    threads.
+    """
+
+    def verdict(self, wrench: ArrayLike) -> "Verdict":
+        """The verdict on `wrench` = (F_R, M_O), (6,), with re-checked evidence.
+
+        Returns
+        -------
+        Verdict
+            "stable" with witness forces (n, 3) in N, "unstable" with a
+            Farkas certificate, or "unknown" (a solver failure).
+        """
+        return Verdict._from(super().verdict(wrench))
+
+    def many(self, loads: ArrayLike) -> np.ndarray:
+        """The checker's answer for every row (F_R, M_O) of `loads`, (m, 6).
+
+        Returns
+        -------
+        numpy.ndarray of bool, shape (m,)
+            True where potentially stable. The GIL is released.
+        """
+        return super().many(_f64(loads, "loads", 2))
+
+
 def check_many(problem: _native.Problem, loads: ArrayLike, *, detail: bool = False):
     """Potential stability of every row (F_R, M_O) of `loads`, (m, 6).
 
@@ -452,12 +614,33 @@ class Motion:
 
     data: dict = _field(repr=False)
 
-    def __getattr__(self, name: str) -> Any:
-        d = self.__dict__.get("data", {})
-        key = "class" if name == "klass" else name
-        if key in d:
-            return d[key]
-        raise AttributeError(name)
+    def _key(key: str) -> property:  # type: ignore[misc]  # class-body helper
+        return property(lambda self: self.data[key], doc=f'data["{key}"]')
+
+    scenario = _key("scenario")
+    friction = _key("friction")
+    mu = _key("mu")
+    contacts = _key("contacts")
+    h = _key("h")
+    instants = _key("instants")
+    tolerance = _key("tolerance")
+    assessor = _key("assessor")
+    t = _key("t")
+    theta = _key("theta")
+    F_R = _key("F_R")
+    M_O = _key("M_O")
+    potential = _key("potential")
+    klass = _key("class")
+    percentage = _key("percentage")
+    guaranteed = _key("guaranteed")
+    intervals = _key("intervals")
+    executable = _key("executable")
+    del _key
+
+    def to_dict(self) -> dict:
+        """Everything as plain JSON values: arrays as lists, NaN (no PS
+        computed) as None; ``json.dumps(motion.to_dict())`` works."""
+        return _plain(self.data)
 
     def __repr__(self) -> str:
         return (
