@@ -140,36 +140,35 @@ impl Checker {
     }
 
     /// The answer of `__call__` for every row (F_R, M_O) of `loads` (m×6
-    /// float64), GIL released; errors name `loads[i]`.
+    /// float64), GIL released; errors name `loads[i]`, or, with
+    /// `on_invalid="unknown"`, such rows are answered not stable and marked
+    /// in the returned mask.
+    /// (`steadfast.Checker.many` converts the dtype and masks.)
+    #[pyo3(name = "_many", signature = (loads, on_invalid="raise"))]
     fn many<'py>(
         &self,
         py: Python<'py>,
         loads: PyReadonlyArray2<'py, f64>,
-    ) -> PyResult<Bound<'py, PyArray1<bool>>> {
+        on_invalid: &str,
+    ) -> PyResult<Flags<'py>> {
+        let mode = super::on_invalid(py, on_invalid)?;
         let a = load_rows(py, &loads)?;
-        let rows: Vec<[f64; 6]> = a
-            .rows()
-            .into_iter()
-            .map(|r| [r[0], r[1], r[2], r[3], r[4], r[5]])
-            .collect();
-        let mut reactions = Vec::with_capacity(rows.len());
-        for (i, r) in rows.iter().enumerate() {
-            reactions.push(load_row(py, i, *r)?);
-        }
-        let mut stable = vec![false; rows.len()];
+        let rows = checked_rows(py, &a, mode)?;
+        let mut stable = vec![false; rows.rows.len()];
         let problem = &self.problem.get().inner;
         py.detach(|| {
-            if rows.len() >= BATCH_FROM {
-                BatchQuery::new(problem).stable_into(&rows, &mut stable)
+            if rows.rows.len() >= BATCH_FROM {
+                BatchQuery::new(problem).stable_into(&rows.rows, &mut stable)
             } else {
-                for (s, r) in stable.iter_mut().zip(&reactions) {
+                for (s, r) in stable.iter_mut().zip(&rows.reactions) {
                     *s = self.query(r);
                 }
                 Ok(())
             }
         })
         .map_err(|e| lib_err(py, e))?;
-        Ok(stable.into_pyarray(py))
+        let mask = rows.finish(py, &mut stable, mode);
+        Ok((stable.into_pyarray(py), mask))
     }
 
     /// Pickle and copy: a new checker on the (pickled) problem.

@@ -30,7 +30,8 @@ create_exception!(
     InvalidInput,
     PyValueError,
     "Bad input: `.field` names the offending field (a dotted path such as \
-     `points[2]` or `contacts[1].mu`), `.reason` says why it was rejected."
+     `points[2]` or `contacts[1].mu`), `.reason` says why it was rejected; \
+     `.line` and `.column` (1-based) locate it in a scenario file, else None."
 );
 
 /// Most contacts a problem may have (checked before anything is allocated).
@@ -45,6 +46,9 @@ fn invalid(py: Python<'_>, field: &str, reason: &str) -> PyErr {
     // Setting attributes on a fresh exception instance cannot fail.
     let _ = value.setattr("field", field);
     let _ = value.setattr("reason", reason);
+    // Where in a scenario file, when the error is about one (1-based).
+    let _ = value.setattr("line", py.None());
+    let _ = value.setattr("column", py.None());
     err
 }
 
@@ -475,8 +479,20 @@ fn potential<'py>(
     verdict_dict(py, v)
 }
 
-/// What `check_many` returns: the flags and, on demand, the verdict dicts.
-type Batch<'py> = (Bound<'py, PyArray1<bool>>, Option<Bound<'py, PyList>>);
+/// What `query_many` and `Checker.many` return: the flags and the mask of
+/// invalid rows (with `on_invalid="unknown"`).
+type Flags<'py> = (
+    Bound<'py, PyArray1<bool>>,
+    Option<Bound<'py, PyArray1<bool>>>,
+);
+
+/// What `check_many` returns: the flags, the mask of invalid rows (with
+/// `on_invalid="unknown"`) and, on demand, the verdict dicts.
+type Batch<'py> = (
+    Bound<'py, PyArray1<bool>>,
+    Option<Bound<'py, PyArray1<bool>>>,
+    Option<Bound<'py, PyList>>,
+);
 
 /// `loads` as an m×6 view, its shape and size checked (field `loads`).
 fn load_rows<'a>(
@@ -509,75 +525,148 @@ fn load_rows<'a>(
 }
 
 /// Row `i` of `loads` as a ground reaction, validated as a single load is
-/// (finite, within range); errors name `loads[i]`.
-fn load_row(py: Python<'_>, i: usize, r: [f64; 6]) -> PyResult<GroundReaction> {
+/// (finite, within range); the error names `loads[i]`: (field, reason).
+fn row_reaction(i: usize, r: [f64; 6]) -> Result<GroundReaction, (String, String)> {
     GroundReaction::new([r[0], r[1], r[2]], [r[3], r[4], r[5]]).map_err(|e| match e {
-        steadfast::Error::Invalid { field, reason } => invalid(
-            py,
-            &field.replace("reaction", &format!("loads[{i}]")),
-            &reason,
-        ),
+        steadfast::Error::Invalid { field, reason } => {
+            (field.replace("reaction", &format!("loads[{i}]")), reason)
+        }
     })
+}
+
+/// What a batch does with a row that fails validation.
+#[derive(Clone, Copy, PartialEq)]
+enum OnInvalid {
+    /// Raise InvalidInput naming the first such row.
+    Raise,
+    /// Answer it "unknown" (not stable) and mark it in the mask.
+    Unknown,
+}
+
+fn on_invalid(py: Python<'_>, s: &str) -> PyResult<OnInvalid> {
+    match s {
+        "raise" => Ok(OnInvalid::Raise),
+        "unknown" => Ok(OnInvalid::Unknown),
+        _ => Err(invalid(
+            py,
+            "on_invalid",
+            &format!("must be \"raise\" or \"unknown\", got {s:?}"),
+        )),
+    }
+}
+
+/// The validated rows of a batch: every row as given, its reaction (a zero
+/// wrench stands in for an invalid one, whose answer is then overwritten)
+/// and, per invalid row, its error message "field: reason".
+struct Rows {
+    rows: Vec<[f64; 6]>,
+    reactions: Vec<GroundReaction>,
+    bad: Vec<(usize, String)>,
+}
+
+fn checked_rows(py: Python<'_>, a: &ArrayView2<'_, f64>, mode: OnInvalid) -> PyResult<Rows> {
+    let mut rows: Vec<[f64; 6]> = Vec::with_capacity(a.nrows());
+    let mut reactions = Vec::with_capacity(a.nrows());
+    let mut bad = Vec::new();
+    for (i, r) in a.rows().into_iter().enumerate() {
+        let mut w = [r[0], r[1], r[2], r[3], r[4], r[5]];
+        match row_reaction(i, w) {
+            Ok(g) => reactions.push(g),
+            Err((field, reason)) => {
+                if mode == OnInvalid::Raise {
+                    return Err(invalid(py, &field, &reason));
+                }
+                bad.push((i, format!("{field}: {reason}")));
+                w = [0.0; 6];
+                reactions.push(GroundReaction::new([0.0; 3], [0.0; 3]).expect("zero is valid"));
+            }
+        }
+        rows.push(w);
+    }
+    Ok(Rows {
+        rows,
+        reactions,
+        bad,
+    })
+}
+
+impl Rows {
+    /// Marks the invalid rows not stable; the mask when they are reported.
+    fn finish<'py>(
+        &self,
+        py: Python<'py>,
+        stable: &mut [bool],
+        mode: OnInvalid,
+    ) -> Option<Bound<'py, PyArray1<bool>>> {
+        let mut mask = vec![false; stable.len()];
+        for (i, _) in &self.bad {
+            stable[*i] = false;
+            mask[*i] = true;
+        }
+        (mode == OnInvalid::Unknown).then(|| mask.into_pyarray(py))
+    }
 }
 
 /// Potential stability of every row (F_R, M_O) of `loads` (m×6, borrowed),
 /// in parallel on rayon's pool with the GIL released. Returns the bool array
-/// (unknown counts as not stable) and, with `detail`, the verdict dicts.
+/// (unknown counts as not stable), the mask of invalid rows (with
+/// `on_invalid="unknown"`) and, with `detail`, the verdict dicts.
 #[pyfunction]
-#[pyo3(signature = (problem, loads, detail=false))]
+#[pyo3(signature = (problem, loads, detail=false, on_invalid="raise"))]
 fn check_many<'py>(
     py: Python<'py>,
     problem: &Problem,
     loads: PyReadonlyArray2<'py, f64>,
     detail: bool,
+    on_invalid: &str,
 ) -> PyResult<Batch<'py>> {
+    let mode = self::on_invalid(py, on_invalid)?;
     let a = load_rows(py, &loads)?;
-    let mut reactions = Vec::with_capacity(a.nrows());
-    for (i, r) in a.rows().into_iter().enumerate() {
-        reactions.push(load_row(py, i, [r[0], r[1], r[2], r[3], r[4], r[5]])?);
-    }
+    let rows = checked_rows(py, &a, mode)?;
     let inner = &problem.inner;
-    let verdicts = py.detach(|| batch_check(inner, &reactions));
-    let stable: Vec<bool> = verdicts.iter().map(Verdict::is_stable).collect();
+    let verdicts = py.detach(|| batch_check(inner, &rows.reactions));
+    let mut stable: Vec<bool> = verdicts.iter().map(Verdict::is_stable).collect();
+    let mask = rows.finish(py, &mut stable, mode);
     let details = if detail {
         let list = PyList::empty(py);
         for v in verdicts {
             list.append(verdict_dict(py, v)?)?;
         }
+        for (i, reason) in &rows.bad {
+            let d = PyDict::new(py);
+            d.set_item("verdict", "unknown")?;
+            d.set_item("reason", format!("invalid input: {reason}"))?;
+            list.set_item(*i, d)?;
+        }
         Some(list)
     } else {
         None
     };
-    Ok((stable.into_pyarray(py), details))
+    Ok((stable.into_pyarray(py), mask, details))
 }
 
 /// The fast yes/no of every row (F_R, M_O) of `loads` (m×6) by
 /// [`BatchQuery::stable_into`]: the face-matrix answer without evidence,
-/// GIL released.
+/// GIL released; with `on_invalid="unknown"` also the mask of invalid rows.
 #[pyfunction]
+#[pyo3(signature = (problem, loads, on_invalid="raise"))]
 fn query_many<'py>(
     py: Python<'py>,
     problem: &Problem,
     loads: PyReadonlyArray2<'py, f64>,
-) -> PyResult<Bound<'py, PyArray1<bool>>> {
+    on_invalid: &str,
+) -> PyResult<Flags<'py>> {
+    let mode = self::on_invalid(py, on_invalid)?;
     let a = load_rows(py, &loads)?;
-    // One copy into the library's row type (48 bytes a load, next to the
-    // validation pass it shares).
-    let rows: Vec<[f64; 6]> = a
-        .rows()
-        .into_iter()
-        .map(|r| [r[0], r[1], r[2], r[3], r[4], r[5]])
-        .collect();
-    for (i, r) in rows.iter().enumerate() {
-        load_row(py, i, *r)?;
-    }
+    let rows = checked_rows(py, &a, mode)?;
     let inner = &problem.inner;
-    let mut stable = vec![false; rows.len()];
-    py.detach(|| BatchQuery::new(inner).stable_into(&rows, &mut stable))
+    let mut stable = vec![false; rows.rows.len()];
+    py.detach(|| BatchQuery::new(inner).stable_into(&rows.rows, &mut stable))
         .map_err(|e| match e {
             steadfast::Error::Invalid { field, reason } => invalid(py, &field, &reason),
         })?;
-    Ok(stable.into_pyarray(py))
+    let mask = rows.finish(py, &mut stable, mode);
+    Ok((stable.into_pyarray(py), mask))
 }
 
 /// Percentage options from the Python keywords, checked by the library's

@@ -77,7 +77,13 @@ pub(crate) fn load_scenario(py: Python<'_>, path: &str) -> PyResult<Scenario> {
             Some((l, c)) => format!("{} (line {l}, column {c})", e.reason),
             None => e.reason.clone(),
         };
-        invalid(py, field, &reason)
+        let err = invalid(py, field, &reason);
+        if let Some((l, c)) = e.location {
+            let value = err.value(py);
+            let _ = value.setattr("line", l);
+            let _ = value.setattr("column", c);
+        }
+        err
     })?;
     let kind = match doc {
         Document::Static(s) => ScenarioKind::Static(s),

@@ -82,6 +82,7 @@ def _invalid(field: str, reason: str) -> InvalidInput:
     e = InvalidInput(f"{field}: {reason}")
     e.field = field
     e.reason = reason
+    e.line = e.column = None
     return e
 
 
@@ -99,6 +100,14 @@ def _plain(x: Any) -> Any:
     if isinstance(x, float) and x != x:
         return None
     return x
+
+
+def _number(x: Any, field: str) -> float:
+    """`x` as a float when it is a real number (not text, not a bool)."""
+    v = x.item() if isinstance(x, np.ndarray) and x.ndim == 0 else x
+    if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real):
+        raise _invalid(field, f"must be a number, got {x!r}")
+    return float(v)
 
 
 def _f64(x: ArrayLike, field: str, ndim: int) -> np.ndarray:
@@ -157,15 +166,36 @@ def make_problem(
     reference_point: Optional[ArrayLike] = None,
     tangents: Optional[ArrayLike] = None,
 ) -> Problem:
-    """A contact problem (thesis §4, Fig. 4.2).
+    """A contact problem (thesis §4, Fig. 4.2): contacts, a friction model
+    and the reference point O of the moments.
 
-    points: (n, 3) contact points P_i, m (n >= 3, not all on one line).
-    normals: (n, 3) inward normals (default +z, the ground); normalised.
-    mu: the common friction coefficient, or one per contact, (n,).
-    friction: "pyramid:N" (inscribed, N even >= 4), "outer:N" or "cone".
-    reference_point: O, the point M_O is taken about (default: the first contact).
-    tangents: (n, 3) first tangent t1 orienting each pyramid (default: world x
-      projected on the tangent plane).
+    Parameters
+    ----------
+    points : array_like, (n, 3)
+        The contact points P_i, m (n >= 1; a point or a line support is
+        allowed, the moment about it must then vanish).
+    normals : array_like, (n, 3), optional
+        Inward normals (default +z, the ground); normalised.
+    mu : float or array_like (n,), default 0.3
+        The common friction coefficient, or one per contact (a number, not
+        text).
+    friction : str, default "pyramid:4"
+        "pyramid:N" (inscribed, N even >= 4), "outer:N" or "cone".
+    reference_point : array_like (3,), optional
+        O, the point M_O is taken about, m (default: the first contact, as
+        the thesis; hpp takes the world origin, see `loads_from_com`).
+    tangents : array_like, (n, 3), optional
+        The first tangent t1 orienting each pyramid (default: world x
+        projected on the tangent plane).
+
+    Returns
+    -------
+    Problem
+
+    Raises
+    ------
+    InvalidInput
+        Naming the field (``points``, ``mu``, ``contacts[2].normal``, ...).
     """
     return _problem_init(points, normals, mu, friction, reference_point, tangents)
 
@@ -188,13 +218,30 @@ class Problem(metaclass=_ProblemMeta):  # type: ignore[no-redef]
 
 
 def standard_instance(contacts: int, friction: str = "pyramid:4") -> _native.Problem:
-    """The library's standard benchmark instance: the 4 corners of a 0.06 m
-    square centred on O, then grid-cell centres until n_c = `contacts`; μ = 0.3."""
+    """The library's standard benchmark instance.
+
+    Parameters
+    ----------
+    contacts : int
+        n_c >= 4: the 4 corners of a 0.06 m square centred on O = the world
+        origin, then grid-cell centres; normals +z, μ = 0.3.
+    friction : str, default "pyramid:4"
+
+    Returns
+    -------
+    Problem
+    """
     return _native.standard_instance(int(contacts), friction)
 
 
 def standard_load() -> np.ndarray:
-    """The load of thesis eq. (4.21): F_R = (0.2, 0.1, 5) N, M_O = (0.01, 0.01, 0.05) N·m."""
+    """The load of thesis eq. (4.21).
+
+    Returns
+    -------
+    numpy.ndarray, (6,)
+        F_R = (0.2, 0.1, 5) N, M_O = (0.01, 0.01, 0.05) N·m.
+    """
     return np.array(_native.standard_load())
 
 
@@ -207,10 +254,30 @@ def ground_reaction(
     moments: Optional[ArrayLike] = None,
     gravity: Optional[ArrayLike] = None,
 ) -> np.ndarray:
-    """Eq. (4.1): the ground reaction (F_R, M_O about the problem's O), shape (6,),
-    that balances a body of `mass` kg at `center_of_mass` under `gravity`
-    (default 9.80665 m/s² along -z), external `forces` (k, 3) applied at
-    `force_points` (k, 3) and free `moments` (j, 3)."""
+    """Thesis eq. (4.1): the ground reaction that balances a static body.
+
+    Parameters
+    ----------
+    problem : Problem
+        Its O is the point M_O is taken about.
+    mass : float
+        m_b, kg.
+    center_of_mass : array_like (3,)
+        C_m, m.
+    forces : array_like (k, 3), optional
+        External forces F_ex, N, applied at `force_points`.
+    force_points : array_like (k, 3), optional
+        Their points of application, m.
+    moments : array_like (j, 3), optional
+        Free external moments, N·m.
+    gravity : array_like (3,), optional
+        g, m/s² (default 9.80665 m/s² along -z).
+
+    Returns
+    -------
+    numpy.ndarray, (6,)
+        (F_R in N, M_O in N·m about O), rounding noise removed.
+    """
 
     def rows(x: Optional[ArrayLike], name: str) -> Optional[np.ndarray]:
         if x is None:
@@ -218,10 +285,7 @@ def ground_reaction(
         a = _f64(x, name, 2) if np.ndim(x) == 2 else _f64(np.atleast_2d(x), name, 2)
         return a
 
-    try:
-        m = float(mass)
-    except (TypeError, ValueError):
-        raise _invalid("mass", f"must be a number, got {mass!r}") from None
+    m = _number(mass, "mass")
     return np.array(
         _native.ground_reaction(
             problem,
@@ -277,10 +341,7 @@ def loads_from_com(
     numpy.ndarray, (6,) or (k, 6)
         Rows (F_R in N, M_O in N·m about O).
     """
-    try:
-        m = float(mass)
-    except (TypeError, ValueError):
-        raise _invalid("mass", f"must be a number, got {mass!r}") from None
+    m = _number(mass, "mass")
     if not (m > 0 and np.isfinite(m)):
         raise _invalid("mass", f"must be a positive number of kg, got {mass!r}")
     if isinstance(reference_point, _native.Problem):
@@ -473,18 +534,42 @@ def check(
     cone_width: float = 1e-6,
     independent: Optional[Sequence[int]] = None,
 ) -> Report:
-    """The static analysis of one load (the library's `analyze_static`):
-    potential stability with its evidence, robustness margin, μ_min,
+    """The static analysis of one load (the library's `analyze_static`).
+
+    Potential stability with its evidence (§4.1), robustness margin, μ_min,
     percentage stability PS (eq. 4.23) and guaranteed stability (§4.3).
 
-    The load is `reaction` = (F_R, M_O) about the problem's O, or `F_R` and
-    `M_O`, or the loads of eq. (4.1): `mass`, `center_of_mass` (+ `forces` at
-    `force_points`, `moments`, `gravity`). A static Scenario brings its own.
-    `friction` overrides the model; `bounds` adds the inscribed pyramid, cone
-    and outer pyramid. PS: `method` "auto" | "exact" | "grid" (spacing `hs`, N)
-    | "monte-carlo" (`samples`, `seed`, `sampler`); `independent`: the
-    chart's independent contacts as 1-based contact numbers (P1 … Pn, as in
-    the scenario files and the CLI). Returns a Report.
+    Parameters
+    ----------
+    problem : Problem or Scenario
+        A static Scenario brings its own loads.
+    reaction : array_like (6,), optional
+        (F_R in N, M_O in N·m about the problem's O).
+    F_R, M_O : array_like (3,), optional
+        The same in two parts.
+    mass, center_of_mass, forces, force_points, moments, gravity : optional
+        The loads of eq. (4.1) instead (see `ground_reaction`; kg, m, N,
+        N·m, m/s²).
+    friction : str, optional
+        Overrides the model ("pyramid:N", "outer:N", "cone").
+    bounds : bool, default False
+        Also the inscribed pyramid, cone and outer pyramid.
+    method : {"auto", "exact", "grid", "monte-carlo"}, default "auto"
+        How PS is computed.
+    hs : float, optional
+        Grid spacing of "grid", N.
+    samples, seed, sampler : optional
+        Monte Carlo settings (sampler "auto", "rejection", "hit-and-run").
+    cone_width : float, default 1e-6
+        Relative width of the band PS treats as the cone's boundary.
+    independent : sequence of int, optional
+        The chart's independent contacts as 1-based numbers (P1 … Pn, as in
+        the scenario files and the CLI).
+
+    Returns
+    -------
+    Report
+        The fields of ``steadfast check --format json`` (`Report.data`).
     """
     pct = dict(
         bounds=bounds,
@@ -511,8 +596,20 @@ def check(
 
 
 def potential(problem: _native.Problem, reaction: ArrayLike) -> Verdict:
-    """Potential stability (§4.1) of one load (F_R, M_O), (6,), by the fast
-    path (edge simplex; its evidence re-checked, Clarabel where it cannot)."""
+    """Potential stability (§4.1) of one load by the fast path (edge
+    simplex; its evidence re-checked, Clarabel where it cannot).
+
+    Parameters
+    ----------
+    problem : Problem
+    reaction : array_like (6,)
+        (F_R in N, M_O in N·m about the problem's O).
+
+    Returns
+    -------
+    Verdict
+        Use a `Checker` for many single loads on the same contacts.
+    """
     return Verdict._from(_native.potential(problem, _vec(reaction, "reaction", 6)))
 
 
@@ -553,50 +650,113 @@ class Checker(_native.Checker):
         """
         return Verdict._from(super().verdict(wrench))
 
-    def many(self, loads: ArrayLike) -> np.ndarray:
+    def many(self, loads: ArrayLike, *, on_invalid: str = "raise") -> np.ndarray:
         """The checker's answer for every row (F_R, M_O) of `loads`, (m, 6).
+
+        Parameters
+        ----------
+        loads : array_like, (m, 6)
+            Rows (F_R in N, M_O in N·m about the problem's O).
+        on_invalid : {"raise", "unknown"}, default "raise"
+            As for check_many.
 
         Returns
         -------
-        numpy.ndarray of bool, shape (m,)
+        numpy.ndarray of bool, (m,), or numpy.ma.MaskedArray with on_invalid="unknown"
             True where potentially stable. The GIL is released.
         """
-        return super().many(_f64(loads, "loads", 2))
+        stable, mask = self._many(_f64(loads, "loads", 2), on_invalid)
+        return _masked(stable, mask)
 
 
-def check_many(problem: _native.Problem, loads: ArrayLike, *, detail: bool = False):
-    """Potential stability of every row (F_R, M_O) of `loads`, (m, 6).
+def _masked(stable: np.ndarray, mask: Optional[np.ndarray]) -> np.ndarray:
+    """`stable`, or with a mask of invalid rows a numpy masked array."""
+    return stable if mask is None else np.ma.MaskedArray(stable, mask=mask)
 
-    Returns a bool array (m,): True = potentially stable with a re-checked
-    witness; unstable and unknown are False. With detail=True returns
-    (stable, [Verdict, ...]). The GIL is released while the library's rayon
-    batch checker runs, so several Python threads may call it at once.
-    A float64 array (any strides) is borrowed without a copy.
-    At most MAX_LOADS rows per call: chunk larger sweeps.
+
+def check_many(
+    problem: _native.Problem, loads: ArrayLike, *, detail: bool = False, on_invalid: str = "raise"
+):
+    """Potential stability (thesis §4.1) of every row of `loads`.
+
+    Parameters
+    ----------
+    problem : Problem
+    loads : array_like, (m, 6)
+        Rows (F_R in N, M_O in N·m about the problem's O). A float64 array
+        (any strides) is borrowed without a copy. At most MAX_LOADS rows
+        per call: chunk larger sweeps.
+    detail : bool, default False
+        Also return the Verdict of every row (witness forces or certificate).
+    on_invalid : {"raise", "unknown"}, default "raise"
+        A row with a NaN, an infinity or a value out of range: "raise"
+        raises InvalidInput naming it (``loads[5].F_R[0]``); "unknown"
+        answers it not stable and returns a masked array whose mask marks
+        the invalid rows (their Verdict is "unknown" with the reason).
+
+    Returns
+    -------
+    numpy.ndarray of bool, (m,), or numpy.ma.MaskedArray with on_invalid="unknown"
+        True = potentially stable with a re-checked witness; unstable and
+        unknown are False. With ``detail=True``: (stable, [Verdict, ...]).
+
+    The GIL is released while the library's rayon batch checker runs, so
+    several Python threads may call it at once.
     """
     a = _f64(loads, "loads", 2)
-    stable, details = _native.check_many(problem, a, detail)
+    stable, mask, details = _native.check_many(problem, a, detail, on_invalid)
+    out = _masked(stable, mask)
     if detail:
-        return stable, [Verdict._from(d) for d in details]
-    return stable
+        return out, [Verdict._from(d) for d in details]
+    return out
 
 
-def query_many(problem: _native.Problem, loads: ArrayLike):
-    """The fast yes/no of every row (F_R, M_O) of `loads`, (m, 6): the
-    library's BatchQuery (face matrix, an f32 screen with a proven error
+def query_many(problem: _native.Problem, loads: ArrayLike, *, on_invalid: str = "raise"):
+    """The fast yes/no of every row (F_R, M_O) of `loads`, (m, 6).
+
+    The library's BatchQuery (face matrix, an f32 screen with a proven error
     bound, the f64 face test near a face), with no evidence built, so many
     times faster per load than check_many. Unknown counts as not stable;
     use check_many (or potential) for the verdict with its evidence.
-    At most MAX_LOADS rows per call.
+
+    Parameters
+    ----------
+    problem : Problem
+    loads : array_like, (m, 6)
+        Rows (F_R in N, M_O in N·m about the problem's O); at most
+        MAX_LOADS rows per call.
+    on_invalid : {"raise", "unknown"}, default "raise"
+        As for check_many: "unknown" answers an invalid row not stable and
+        returns a masked array marking it.
+
+    Returns
+    -------
+    numpy.ndarray of bool, (m,), or numpy.ma.MaskedArray with on_invalid="unknown"
     """
-    return _native.query_many(problem, _f64(loads, "loads", 2))
+    stable, mask = _native.query_many(problem, _f64(loads, "loads", 2), on_invalid)
+    return _masked(stable, mask)
 
 
 def load_scenario(path: str) -> _native.Scenario:
-    """Reads a scenario file (TOML, or JSON by its .json extension): static
-    (contacts and loads, use `check`) or a motion (a `[robot]` table, use
-    `analyze`), read as the CLI reads it; CSV joint samples (`csv = ...`) are
-    read relative to the scenario file. A planning problem is refused."""
+    """Reads a scenario file as the CLI reads it.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        TOML, or JSON by its .json extension: static (contacts and loads,
+        use `check`) or a motion (a ``[robot]`` table, use `analyze`); CSV
+        joint samples (``csv = ...``) are read relative to the file. A
+        planning problem is refused.
+
+    Returns
+    -------
+    Scenario
+
+    Raises
+    ------
+    InvalidInput
+        Naming the field, with ``.line`` and ``.column`` for text errors.
+    """
     return _native.load_scenario(str(path))
 
 
@@ -663,10 +823,29 @@ def analyze(
     sampler: str = "auto",
     cone_width: float = 1e-6,
 ) -> Motion:
-    """Stability of a motion scenario (a path or a loaded Scenario): the ground
-    reaction, potential, percentage and guaranteed stability at every instant
-    of the grid (step `step` overrides the scenario's h), and the intervals of
-    each class with boundaries refined to `tolerance` s (`steadfast analyze`)."""
+    """Stability of a motion scenario (thesis Fig. 6.1, ``steadfast analyze``).
+
+    Parameters
+    ----------
+    scenario : str or Scenario
+        A motion scenario's path, or one loaded.
+    step : float, optional
+        The grid step h, s (overrides the scenario's).
+    friction : str, optional
+        Overrides the friction model.
+    tolerance : float, default 1e-6
+        Interval boundaries are refined to this, s.
+    potential_only : bool, default False
+        Potential stability only (no PS).
+    method, hs, samples, seed, sampler, cone_width : optional
+        PS settings, as for `check`.
+
+    Returns
+    -------
+    Motion
+        The ground reaction, potential, percentage and guaranteed stability
+        at every instant of the grid, and the intervals of each class.
+    """
     if not isinstance(scenario, _native.Scenario):
         scenario = load_scenario(scenario)
     return Motion(

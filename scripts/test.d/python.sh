@@ -112,7 +112,7 @@ export STEADFAST_BIN=${STEADFAST_BIN:-$TARGET/debug/steadfast}
 # STEADFAST_TEST_INSTALLED, checks where the package came from).
 cd "$TARGET"
 set +e
-STEADFAST_TEST_INSTALLED=1 "$TEST_VENV/bin/python" -m pytest -q -p no:cacheprovider \
+STEADFAST_TEST_INSTALLED=1 STEADFAST_REQUIRE_PEERS=1 "$TEST_VENV/bin/python" -m pytest -q -p no:cacheprovider \
   -c "$ROOT/python/pytest.ini" --rootdir "$ROOT/python" "$ROOT/python/tests"
 rc=$?
 set -e
