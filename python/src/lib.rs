@@ -741,6 +741,7 @@ fn check_json(
     serde_json::to_string(&report).map_err(|e| PyValueError::new_err(e.to_string()))
 }
 
+mod batch;
 mod checker;
 mod scenario;
 use checker::Checker;
@@ -767,6 +768,9 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(check_many, m)?)?;
     m.add_function(wrap_pyfunction!(query_many, m)?)?;
     m.add_function(wrap_pyfunction!(check_json, m)?)?;
+    m.add_function(wrap_pyfunction!(batch::margin_many, m)?)?;
+    m.add_function(wrap_pyfunction!(batch::mu_min_many, m)?)?;
+    m.add_function(wrap_pyfunction!(batch::percentage_many, m)?)?;
     m.add_function(wrap_pyfunction!(load_scenario, m)?)?;
     Ok(())
 }

@@ -66,6 +66,9 @@ __all__ = [
     "potential",
     "check_many",
     "query_many",
+    "margin_many",
+    "mu_min_many",
+    "percentage_many",
     "load_scenario",
     "analyze",
     "standard_instance",
@@ -735,6 +738,93 @@ def query_many(problem: _native.Problem, loads: ArrayLike, *, on_invalid: str = 
     """
     stable, mask = _native.query_many(problem, _f64(loads, "loads", 2), on_invalid)
     return _masked(stable, mask)
+
+
+def margin_many(problem: _native.Problem, loads: ArrayLike, *, on_invalid: str = "raise") -> np.ndarray:
+    """The robustness margin of every row of `loads`, as `check` reports it.
+
+    Parameters
+    ----------
+    problem : Problem
+    loads : array_like, (m, 6)
+        Rows (F_R in N, M_O in N·m about the problem's O).
+    on_invalid : {"raise", "unknown"}, default "raise"
+        As for check_many ("unknown": NaN and a masked array).
+
+    Returns
+    -------
+    numpy.ndarray of float, (m,)
+        The signed margin ε (≥ 0: a box of that radius around the load is
+        stable; < 0: minus the distance to the stable set) per unit
+        ‖F_R‖ (``Report.data["margin_norm"]`` says the norm); NaN where the
+        verdict is unknown. Rows run in parallel with the GIL released.
+    """
+    values, mask = _native.margin_many(problem, _f64(loads, "loads", 2), on_invalid)
+    return values if mask is None else np.ma.MaskedArray(values, mask=mask)
+
+
+def mu_min_many(problem: _native.Problem, loads: ArrayLike, *, on_invalid: str = "raise") -> np.ndarray:
+    """μ_min (thesis Fig. 4.11) of every row of `loads`, as `check` reports it.
+
+    Parameters
+    ----------
+    problem : Problem
+        Its per-contact μ are replaced by the common μ sought.
+    loads : array_like, (m, 6)
+        Rows (F_R in N, M_O in N·m about the problem's O).
+    on_invalid : {"raise", "unknown"}, default "raise"
+        As for check_many.
+
+    Returns
+    -------
+    numpy.ndarray of float, (m,)
+        The smallest common friction coefficient that holds the load
+        (dimensionless); +inf where no μ suffices, NaN where the solver
+        could not decide. Rows run in parallel with the GIL released.
+    """
+    values, mask = _native.mu_min_many(problem, _f64(loads, "loads", 2), on_invalid)
+    return values if mask is None else np.ma.MaskedArray(values, mask=mask)
+
+
+def percentage_many(
+    problem: _native.Problem,
+    loads: ArrayLike,
+    *,
+    method: str = "auto",
+    hs: Optional[float] = None,
+    samples: int = 100_000,
+    seed: int = 0,
+    sampler: str = "auto",
+    cone_width: float = 1e-6,
+    independent: Optional[Sequence[int]] = None,
+    on_invalid: str = "raise",
+) -> np.ndarray:
+    """Percentage stability PS (thesis eq. 4.23) of every row of `loads`.
+
+    Parameters
+    ----------
+    problem : Problem
+        Contacts on one plane, n_c >= 4 (else InvalidInput naming
+        ``contacts``).
+    loads : array_like, (m, 6)
+        Rows (F_R in N, M_O in N·m about the problem's O).
+    method, hs, samples, seed, sampler, cone_width, independent
+        As for `check` (every row uses the same seed).
+    on_invalid : {"raise", "unknown"}, default "raise"
+        As for check_many.
+
+    Returns
+    -------
+    numpy.ndarray of float, (m,)
+        PS in % (the value `check` reports with the same options); NaN
+        where it is unknown or the default method cannot compute it. Rows
+        run in parallel with the GIL released.
+    """
+    values, mask = _native.percentage_many(
+        problem, _f64(loads, "loads", 2), method, hs, int(samples), int(seed), sampler, float(cone_width),
+        None if independent is None else [int(i) for i in independent], on_invalid,
+    )
+    return values if mask is None else np.ma.MaskedArray(values, mask=mask)
 
 
 def load_scenario(path: str) -> _native.Scenario:

@@ -28,6 +28,9 @@ __all__ = [
     "potential",
     "check_many",
     "query_many",
+    "margin_many",
+    "mu_min_many",
+    "percentage_many",
     "load_scenario",
     "analyze",
     "standard_instance",
@@ -204,6 +207,21 @@ def check_many(
     problem: Problem, loads: ArrayLike, *, detail: Literal[True], on_invalid: _OnInvalid = "raise"
 ) -> tuple[npt.NDArray[np.bool_], list[Verdict]]: ...
 def query_many(problem: Problem, loads: ArrayLike, *, on_invalid: _OnInvalid = "raise") -> npt.NDArray[np.bool_]: ...
+def margin_many(problem: Problem, loads: ArrayLike, *, on_invalid: _OnInvalid = "raise") -> npt.NDArray[np.float64]: ...
+def mu_min_many(problem: Problem, loads: ArrayLike, *, on_invalid: _OnInvalid = "raise") -> npt.NDArray[np.float64]: ...
+def percentage_many(
+    problem: Problem,
+    loads: ArrayLike,
+    *,
+    method: _PercentageMethod = "auto",
+    hs: Optional[float] = None,
+    samples: int = 100000,
+    seed: int = 0,
+    sampler: _Sampler = "auto",
+    cone_width: float = 1e-6,
+    independent: Optional[Sequence[int]] = None,
+    on_invalid: _OnInvalid = "raise",
+) -> npt.NDArray[np.float64]: ...
 def load_scenario(path: str) -> Scenario: ...
 def analyze(
     scenario: Union[str, Scenario],

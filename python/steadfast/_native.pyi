@@ -25,6 +25,9 @@ __all__ = [
     "check_many",
     "query_many",
     "check_json",
+    "margin_many",
+    "mu_min_many",
+    "percentage_many",
     "load_scenario",
 ]
 
@@ -151,4 +154,22 @@ def check_json(
     cone_width: float = 1e-6,
     independent: Optional[list[int]] = None,
 ) -> str: ...
+def margin_many(
+    problem: Problem, loads: npt.NDArray[np.float64], on_invalid: str = "raise"
+) -> tuple[npt.NDArray[np.float64], Optional[npt.NDArray[np.bool_]]]: ...
+def mu_min_many(
+    problem: Problem, loads: npt.NDArray[np.float64], on_invalid: str = "raise"
+) -> tuple[npt.NDArray[np.float64], Optional[npt.NDArray[np.bool_]]]: ...
+def percentage_many(
+    problem: Problem,
+    loads: npt.NDArray[np.float64],
+    method: str = "auto",
+    hs: Optional[float] = None,
+    samples: int = 100000,
+    seed: int = 0,
+    sampler: str = "auto",
+    cone_width: float = 1e-6,
+    independent: Optional[list[int]] = None,
+    on_invalid: str = "raise",
+) -> tuple[npt.NDArray[np.float64], Optional[npt.NDArray[np.bool_]]]: ...
 def load_scenario(path: str) -> Scenario: ...

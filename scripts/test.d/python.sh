@@ -51,7 +51,10 @@ wheel=${wheels[0]}
 # auditwheel reads the extension's symbol versions and libraries: the
 # wheel must be consistent with manylinux_2_17 (= manylinux2014).
 show=$("$VENV/bin/auditwheel" show "$wheel")
-echo "$show" | tr -s ' \n' ' ' | grep -q 'consistent with the following platform tag: "manylinux_2_17_x86_64"' || {
+# (Here-strings, not `echo | grep -q`: grep stops at the first match and
+# pipefail would fail on echo's broken pipe.)
+flat=$(tr -s ' \n' ' ' <<<"$show")
+grep -q 'consistent with the following platform tag: "manylinux_2_17_x86_64"' <<<"$flat" || {
   echo "python.sh: auditwheel does not find $wheel manylinux2014-consistent:" >&2
   echo "$show" >&2
   exit 1
@@ -84,7 +87,7 @@ listing=$(tar tzf "${sdists[0]}")
 for f in pyproject.toml README.md LICENSE-MIT LICENSE-APACHE python/Cargo.toml python/Cargo.lock \
   python/src/lib.rs steadfast/__init__.py steadfast/_native.pyi crates/steadfast/Cargo.toml \
   crates/steadfast/src/lib.rs; do
-  echo "$listing" | grep -q "^steadfast_stability-[^/]*/$f\$" || {
+  grep -q "^steadfast_stability-[^/]*/$f\$" <<<"$listing" || {
     echo "python.sh: the sdist lacks $f" >&2
     exit 1
   }
