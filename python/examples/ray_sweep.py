@@ -80,9 +80,13 @@ def chunks(grid: Grid, force_chunk: int):
             yield i, slice(s, min(s + force_chunk, len(grid.force)))
 
 
-def run_chunk(grid: Grid, i: int, fs: slice) -> np.ndarray:
+def problems(grid: Grid) -> list:
+    """One Problem per μ of the grid (they pickle: Ray ships them to the tasks)."""
+    return [sf.Problem(CORNERS, mu=float(mu), friction="pyramid:4") for mu in grid.mu]
+
+
+def run_chunk(grid: Grid, problem, fs: slice) -> np.ndarray:
     """One chunk: (n_com, n_com, len(fs)) stability flags."""
-    problem = sf.Problem(CORNERS, mu=float(grid.mu[i]), friction="pyramid:4")
     forces = grid.force[fs]
     stable = sf.check_many(problem, loads(grid, forces))
     return stable.reshape(len(grid.com), len(grid.com), len(forces))
@@ -90,8 +94,9 @@ def run_chunk(grid: Grid, i: int, fs: slice) -> np.ndarray:
 
 def serial(grid: Grid, force_chunk: int) -> np.ndarray:
     out = np.zeros(grid.shape, dtype=bool)
+    ps = problems(grid)
     for i, fs in chunks(grid, force_chunk):
-        out[i, :, :, fs] = run_chunk(grid, i, fs)
+        out[i, :, :, fs] = run_chunk(grid, ps[i], fs)
     return out
 
 
@@ -101,7 +106,9 @@ def on_ray(grid: Grid, force_chunk: int) -> np.ndarray:
 
     task = ray.remote(run_chunk)
     grid_ref = ray.put(grid)
-    pending = {task.remote(grid_ref, i, fs): (i, fs) for i, fs in chunks(grid, force_chunk)}
+    # Each Problem goes to the object store once, not once per task.
+    refs = [ray.put(p) for p in problems(grid)]
+    pending = {task.remote(grid_ref, refs[i], fs): (i, fs) for i, fs in chunks(grid, force_chunk)}
     out = np.zeros(grid.shape, dtype=bool)
     while pending:
         done, _ = ray.wait(list(pending), num_returns=1)

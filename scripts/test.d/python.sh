@@ -5,7 +5,8 @@
 # by auditwheel, and the sdist, its contents checked); then a clean venv that
 # installs only the wheel and the test dependencies runs pytest (Cases 1-6
 # against the CLI's JSON, errors, numpy input, pickling, the Checker,
-# threads, the Ray tests on 2 workers) and mypy.stubtest on the stubs.
+# threads, the Ray tests on 2 workers), mypy.stubtest on the stubs and the
+# notebook python/examples/stability-tour.ipynb (nbclient).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 ROOT=$PWD
@@ -103,7 +104,8 @@ rm -rf "$unpacked"
 rm -rf "$TEST_VENV"
 "$PY" -m venv "$TEST_VENV"
 "$TEST_VENV/bin/python" -m pip install -q --upgrade pip
-"$TEST_VENV/bin/python" -m pip install -q numpy pytest scipy clarabel hpp-centroidal-dynamics ray mypy
+"$TEST_VENV/bin/python" -m pip install -q numpy pytest scipy clarabel hpp-centroidal-dynamics ray mypy \
+  matplotlib nbclient nbformat ipykernel
 "$TEST_VENV/bin/python" -m pip install -q --no-deps "$wheel"
 
 # The CLI the figures are compared with (cargo test --workspace built it).
@@ -127,3 +129,18 @@ fi
 
 # The stubs describe what the installed package has (names, signatures).
 "$TEST_VENV/bin/python" -m mypy.stubtest steadfast --allowlist "$ROOT/python/stubtest-allowlist.txt"
+
+# The notebook, run as Jupyter runs it (nbclient, a kernel of the test
+# venv, from its folder); any cell's error fails the step. Its hpp cell
+# needs the hpp wheel's libraries, which have no RPATH.
+hpp_libs=$("$TEST_VENV/bin/python" -c 'import glob, site; print(":".join(d for p in site.getsitepackages() for d in glob.glob(p + "/cmeel.prefix/lib")))')
+LD_LIBRARY_PATH="$hpp_libs${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" \
+  "$TEST_VENV/bin/python" - "$ROOT/python/examples/stability-tour.ipynb" <<'PY'
+import os, sys
+import nbclient, nbformat
+path = sys.argv[1]
+nb = nbformat.read(path, as_version=4)
+nbclient.NotebookClient(nb, timeout=600, kernel_name="python3",
+                        resources={"metadata": {"path": os.path.dirname(path)}}).execute()
+print(f"python.sh: {os.path.basename(path)} ran, {sum(c.cell_type == 'code' for c in nb.cells)} code cells")
+PY
