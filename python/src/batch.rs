@@ -6,7 +6,7 @@ use rayon::prelude::*;
 
 use super::*;
 use steadfast::analysis::percentage_applies;
-use steadfast::stability::{mu_min, percentage_stability, robustness_margin, Method};
+use steadfast::stability::{mu_min, percentage_stability, robustness_margin};
 
 /// The rows' values (NaN where a row has none) and the invalid-row mask.
 type Values<'py> = (
@@ -109,6 +109,10 @@ pub(crate) fn percentage_many<'py>(
     on_invalid: &str,
 ) -> PyResult<Values<'py>> {
     let p = &problem.inner;
+    // As analyze_static: an error of the default method is an unknown PS,
+    // one of a method the caller chose is raised (decided from the
+    // arguments, not from the options' fields).
+    let lenient = method == "auto" && independent.is_none();
     let options = percentage_options(
         py,
         method,
@@ -125,9 +129,6 @@ pub(crate) fn percentage_many<'py>(
     if let Err(why) = percentage_applies(p.contacts()) {
         return Err(invalid(py, "contacts", &why.to_string()));
     }
-    // As analyze_static: an error of the default method is an unknown PS,
-    // one of a method the caller chose is raised.
-    let lenient = options.method == Method::Auto && options.independent.is_none();
     per_row(py, &loads, on_invalid, |r| {
         match percentage_stability(p, r, &options) {
             Ok(pct) => {

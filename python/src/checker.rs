@@ -31,7 +31,7 @@ fn wrench_of(py: Python<'_>, field: &str, obj: &Bound<'_, PyAny>) -> PyResult<Gr
     let w: [f64; 6] = if let Ok(a) = obj.cast::<PyArray1<f64>>() {
         // SAFETY: the GIL is held from here to the copy below and no Rust
         // reference into the array outlives it; skipping rust-numpy's
-        // borrow registry (a third of a query's cost) only forgoes its
+        // borrow registry (about 40 % of a query's cost) only forgoes its
         // check against a mutable borrow held by other Rust code, which
         // this crate never takes.
         if let Ok(&[a0, a1, a2, a3, a4, a5]) = unsafe { a.as_slice() } {

@@ -235,8 +235,8 @@ impl Problem {
                 c.mu = Some(m);
             }
         }
-        let model = parse_model(py, friction)?;
         let set = ContactSet::new(&contacts, mu_common).map_err(|e| lib_err(py, e))?;
+        let model = parse_model(py, friction)?;
         let mut problem = ContactProblem::new(set, model);
         if let Some(o) = reference_point {
             problem = problem

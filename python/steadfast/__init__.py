@@ -19,13 +19,19 @@ Entry points
 ------------
 Problem           contacts (points n x 3, normals, mu common or per contact) + friction model
 ground_reaction   eq. (4.1): (F_R, M_O) from mass, centre of mass, forces, moments
+loads_from_com    (F_R, M_O) of a moving body from m, CoM, its acceleration, dL/dt; O explicit
 check             the full static analysis -> Report (the fields of `steadfast check --format json`)
 potential         potential stability of one load by the fast path -> Verdict
+Checker           fixed contacts: checker(w) -> bool in a fraction of a microsecond, .verdict, .many
 check_many        many loads (m x 6) -> bool array (GIL released, rayon inside)
 query_many        many loads (m x 6) -> bool array, fast answers without evidence
+margin_many, mu_min_many, percentage_many   check()'s numbers for many loads
 load_scenario     a scenario file (TOML / JSON) -> Scenario
 analyze           stability of a motion -> Motion (arrays per step + the intervals)
-InvalidInput      the exception for bad input (a ValueError) with .field and .reason
+InvalidInput      the exception for bad input (a ValueError) with .field, .reason, .line, .column
+
+Batches take on_invalid="raise" (default) or "unknown" (a masked array
+marks invalid rows). Problem, Scenario, Checker and the results pickle.
 
 Arrays
 ------

@@ -39,6 +39,22 @@ def test_problem_pickles_bit_for_bit():
             assert q.friction == p.friction and q.reference_point == p.reference_point
 
 
+def test_problem_pickles_random_numbers_exactly():
+    """Full-precision coordinates, normals, tangents and μ survive the JSON
+    of the state to the last bit."""
+    rng = np.random.default_rng(21)
+    for _ in range(50):
+        n = int(rng.integers(3, 9))
+        pts = rng.normal(0, 0.1, (n, 3))
+        normals = rng.normal(0, 0.2, (n, 3)) + [0, 0, 1]
+        tangents = rng.normal(0, 1, (n, 3))
+        p = sf.Problem(pts, normals=normals, tangents=tangents, mu=rng.uniform(0.05, 1.5, n),
+                       reference_point=rng.normal(0, 1, 3))
+        q = pickle.loads(pickle.dumps(p))
+        assert q == p
+        assert q.points.tobytes() == p.points.tobytes() and q.tangents.tobytes() == p.tangents.tobytes()
+
+
 def test_problem_equality_sees_every_part():
     sq = np.array([[0, 0, 0], [0.06, 0, 0], [0.06, 0.06, 0], [0, 0.06, 0]], dtype=float)
     p = sf.Problem(sq, mu=0.3)
