@@ -8,7 +8,7 @@ use super::chart::{chart, plot_vertices, s_halfspaces, volumes};
 use super::cone::cone_exact;
 use super::degenerate::degenerate;
 use super::options::PercentageOptions;
-use super::outcome::{Percentage, Plot};
+use super::outcome::{ConeBracketing, Percentage, Plot};
 use crate::contact::{ContactProblem, FrictionModel};
 use crate::error::{Error, Result};
 use crate::ground::valid_normal_forces::Vertex;
@@ -48,6 +48,11 @@ struct Ratio {
 /// Most faces of the cone's bracketing pyramids for n_z ≥ 4 (S's rows grow
 /// as the square of the generators, n_c·N/2).
 const HIGH_DIM_CONE_FACES: usize = crate::contact::friction::ConeBracket::HIGH_DIM_VOLUME;
+
+/// The error of an exact volume asked for beyond n_z = [`MAX_DIM`].
+pub(super) fn too_many_dimensions(nz: usize) -> Error {
+    failure(nz, VolumeFailure::Dimension)
+}
 
 fn failure(nz: usize, e: VolumeFailure) -> Error {
     Error::invalid(
@@ -139,7 +144,7 @@ pub(super) fn exact(
 ) -> Result<Percentage> {
     let nz = base.dimension;
     if nz > MAX_DIM {
-        return Err(failure(nz, VolumeFailure::Dimension));
+        return Err(too_many_dimensions(nz));
     }
     let chart = chart(g, options.independent.as_deref())?;
     let model = problem.model();
@@ -187,12 +192,15 @@ pub(super) fn exact(
         }
         _ => None,
     };
-    Ok(Percentage {
+    let mut out = Percentage {
         value: Some(r.value),
         interval: Some(r.interval),
         potentially_stable,
-        faces: r.faces,
-        plot,
         ..base
-    })
+    };
+    out.set_plot(plot);
+    if let Some(faces) = r.faces {
+        out.set_bracket(ConeBracketing::Pyramids { faces });
+    }
+    Ok(out)
 }

@@ -31,18 +31,94 @@ use degenerate::Extent;
 
 pub use options::{Method, PercentageOptions, Sampling};
 pub use outcome::{
-    ConeInterval, Grid, GridPoint, Measure, Percentage, PercentageMethod, Plot, Progress,
-    SamplerKind, Samples,
+    ConeBracketing, ConeInterval, Grid, GridPoint, Measure, Percentage, PercentageDetail,
+    PercentageMethod, Plot, Progress, SamplerKind, Samples,
 };
 pub use plot::{segment, Segment};
 pub use settings::{MethodName, PercentageOptionsBuilder};
+
+/// The method `method` stands for on n_z independent forces under `model`:
+/// [`Method::Auto`] resolved.
+fn resolve(method: &Method, nz: usize, model: FrictionModel) -> Method {
+    match method {
+        Method::Auto if nz <= 3 || (model != FrictionModel::Cone && nz <= polytope::MAX_DIM) => {
+            Method::Exact
+        }
+        Method::Auto => Method::MonteCarlo {
+            samples: AUTO_SAMPLES,
+            seed: 0,
+        },
+        m => m.clone(),
+    }
+}
+
+impl Percentage {
+    /// Nothing computed yet by `method` (resolved), on n_z under `model`.
+    fn empty(method: &Method, nz: usize, model: FrictionModel) -> Percentage {
+        Percentage {
+            value: None,
+            detail: match method {
+                Method::Exact if model == FrictionModel::Cone => PercentageDetail::ExactBracket {
+                    bracket: None,
+                    plot: None,
+                },
+                Method::Exact => PercentageDetail::Exact { plot: None },
+                Method::Grid { .. } => PercentageDetail::Grid(None),
+                Method::MonteCarlo { .. } | Method::Auto => PercentageDetail::MonteCarlo(None),
+            },
+            interval: None,
+            potentially_stable: false,
+            zero_volume_stable_set: false,
+            measure: Measure::Full,
+            dimension: nz,
+            model,
+            unknown: None,
+        }
+    }
+
+    /// PS left unknown for `reason` before `options`' method could report
+    /// anything (it stopped with an error on this load).
+    pub(crate) fn unknown_for(
+        problem: &ContactProblem,
+        options: &PercentageOptions,
+        reason: UnknownReason,
+    ) -> Percentage {
+        let nz = problem.contacts().len().saturating_sub(3);
+        let model = problem.model();
+        Percentage {
+            unknown: Some(reason),
+            ..Percentage::empty(&resolve(&options.method, nz, model), nz, model)
+        }
+    }
+
+    /// Whether S is empty, as far as this PS decided it: `Some(false)` with
+    /// a proven point of S, `Some(true)` when decided without one, `None`
+    /// when unknown without one.
+    pub fn stable_set_empty(&self) -> Option<bool> {
+        if self.potentially_stable {
+            Some(false)
+        } else {
+            self.unknown.is_none().then_some(true)
+        }
+    }
+}
+
+/// An exact method named for more independent forces than the exact
+/// volume handles is an error, known before any load (errors name
+/// `method`).
+pub(crate) fn exact_method_fits(method: &Method, nz: usize) -> Result<()> {
+    if *method == Method::Exact && nz > polytope::MAX_DIM {
+        return Err(exact::too_many_dimensions(nz));
+    }
+    Ok(())
+}
 
 /// Monte Carlo samples of [`Method::Auto`].
 pub(super) const AUTO_SAMPLES: u64 = 100_000;
 
 /// PS of the body on its contacts under `reaction` (thesis §4.3). Errors
 /// name the field: `contacts` (not on one plane, fewer than 4),
-/// `method.hs`, `method.independent`, `method.samples`, `method` (exact
+/// `method.hs`, `method.samples`, `independent`, `method` (exact
 /// volume beyond n_z = 7, or past its vertex limit).
 pub fn percentage_stability(
     problem: &ContactProblem,
@@ -94,48 +170,12 @@ pub(crate) fn percentage_stability_tuned(
     // A given choice of independent contacts is checked whatever the method
     // (Monte Carlo and the exact volume do not depend on it, but a wrong
     // one is still wrong input).
-    let given = match &options.method {
-        Method::Grid {
-            independent: Some(i),
-            ..
-        } => Some(i.as_slice()),
-        _ => options.independent.as_deref(),
-    };
-    if given.is_some() {
-        Chart::new(&g, given)?;
+    if let Some(given) = options.independent.as_deref() {
+        Chart::new(&g, Some(given))?;
     }
     let model = problem.model();
-    let method = match &options.method {
-        Method::Auto if nz <= 3 || (model != FrictionModel::Cone && nz <= polytope::MAX_DIM) => {
-            Method::Exact
-        }
-        Method::Auto => Method::MonteCarlo {
-            samples: AUTO_SAMPLES,
-            seed: 0,
-        },
-        m => m.clone(),
-    };
-    let base = Percentage {
-        value: None,
-        method: match method {
-            Method::Exact if model == FrictionModel::Cone => PercentageMethod::ExactBracket,
-            Method::Exact => PercentageMethod::Exact,
-            Method::Grid { .. } => PercentageMethod::Grid,
-            _ => PercentageMethod::MonteCarlo,
-        },
-        interval: None,
-        potentially_stable: false,
-        zero_volume_stable_set: false,
-        measure: Measure::Full,
-        dimension: nz,
-        model,
-        faces: None,
-        cone: None,
-        grid: None,
-        samples: None,
-        plot: None,
-        unknown: None,
-    };
+    let method = resolve(&options.method, nz, model);
+    let base = Percentage::empty(&method, nz, model);
     // Many contacts under Monte Carlo: the sampler's O(n_c) set-up finds a
     // triangle with positive loads, which makes V_N full-dimensional (or
     // leaves PS unknown); the O(n_c³) stream of vertices is skipped.
@@ -173,7 +213,7 @@ pub(crate) fn percentage_stability_tuned(
         }
         Extent::Spread => {}
     }
-    let mut out = match method {
+    let run = match method {
         Method::Exact => match exact::exact(problem, &g, &vertices(&g), options, base.clone()) {
             // Auto's exact volume gave up (too many vertices): sample.
             Err(_) if options.method == Method::Auto => {
@@ -184,19 +224,14 @@ pub(crate) fn percentage_stability_tuned(
                     tuning,
                 };
                 let base = Percentage {
-                    method: PercentageMethod::MonteCarlo,
-                    ..base
+                    detail: PercentageDetail::MonteCarlo(None),
+                    ..base.clone()
                 };
                 monte_carlo::monte_carlo(&g, request, base, progress)
             }
             r => r,
         },
-        Method::Grid { hs, independent } => grid::grid(
-            &g,
-            hs,
-            independent.as_deref().or(options.independent.as_deref()),
-            base,
-        ),
+        Method::Grid { hs } => grid::grid(&g, hs, options.independent.as_deref(), base.clone()),
         Method::MonteCarlo { samples, seed } => {
             let request = monte_carlo::Request {
                 samples,
@@ -204,10 +239,20 @@ pub(crate) fn percentage_stability_tuned(
                 sampling: options.sampling,
                 tuning,
             };
-            monte_carlo::monte_carlo(&g, request, base, progress)
+            monte_carlo::monte_carlo(&g, request, base.clone(), progress)
         }
         Method::Auto => unreachable!("resolved above"),
-    }?;
+    };
+    let mut out = match run {
+        Ok(out) => out,
+        // A method or chart the caller named that cannot run is an input
+        // error; the default one that cannot is an unknown PS.
+        Err(e) if options.method == Method::Auto && options.independent.is_none() => Percentage {
+            unknown: Some(UnknownReason::MethodLimit(e)),
+            ..base
+        },
+        Err(e) => return Err(e),
+    };
     // S may be non-empty with zero volume (or missed by every sample): the
     // general solver, with re-checked evidence, settles potential stability.
     if !out.potentially_stable {
@@ -220,7 +265,7 @@ pub(crate) fn percentage_stability_tuned(
     }
     out.zero_volume_stable_set = out.potentially_stable
         && out.measure == Measure::Full
-        && out.method.is_exact()
+        && out.method().is_exact()
         && out.interval.is_some_and(|[_, hi]| hi <= 1e-9);
     Ok(out)
 }
