@@ -30,7 +30,8 @@ create_exception!(
     InvalidInput,
     PyValueError,
     "Bad input: `.field` names the offending field (a dotted path such as \
-     `points[2]` or `contacts[1].mu`), `.reason` says why it was rejected."
+     `points[2]` or `contacts[1].mu`), `.reason` says why it was rejected; \
+     `.line` and `.column` (1-based) locate it in a scenario file, else None."
 );
 
 /// Most contacts a problem may have (checked before anything is allocated).
@@ -45,6 +46,9 @@ fn invalid(py: Python<'_>, field: &str, reason: &str) -> PyErr {
     // Setting attributes on a fresh exception instance cannot fail.
     let _ = value.setattr("field", field);
     let _ = value.setattr("reason", reason);
+    // Where in a scenario file, when the error is about one (1-based).
+    let _ = value.setattr("line", py.None());
+    let _ = value.setattr("column", py.None());
     err
 }
 
@@ -96,9 +100,79 @@ fn parse_model(py: Python<'_>, s: &str) -> PyResult<FrictionModel> {
 
 /// A contact problem: validated contacts, a friction model and the
 /// reference point O of the moments (the library's `ContactProblem`).
-#[pyclass(module = "steadfast._native", frozen)]
+// `subclass`: the typed façade `steadfast.Problem` is declared as one.
+#[pyclass(module = "steadfast._native", frozen, subclass)]
 pub struct Problem {
     inner: ContactProblem,
+    /// What `inner` was built from: pickling stores these inputs (serde
+    /// JSON of the library's `Contact` and `FrictionModel`), so that the
+    /// problem is rebuilt bit for bit (normalising a stored normal again
+    /// could move its last bit).
+    source: Source,
+}
+
+/// The inputs of a [`ContactProblem`]: contacts as given, the common μ, the
+/// model and O.
+#[derive(serde::Serialize, serde::Deserialize)]
+struct Source {
+    contacts: Vec<Contact>,
+    mu: f64,
+    friction: FrictionModel,
+    reference_point: [f64; 3],
+}
+
+impl Source {
+    fn build(self) -> steadfast::Result<Problem> {
+        let set = ContactSet::new(&self.contacts, self.mu)?;
+        let inner = ContactProblem::new(set, self.friction).with_origin(self.reference_point)?;
+        Ok(Problem {
+            inner,
+            source: self,
+        })
+    }
+
+    /// The inputs that rebuild `p` (a problem made by the library from a
+    /// scenario's robot or the standard instance): its frames, with μ and
+    /// t₁ per contact.
+    fn of(p: &ContactProblem) -> Self {
+        let contacts = p
+            .contacts()
+            .frames()
+            .iter()
+            .map(|f| Contact {
+                position: f.position,
+                normal: f.normal,
+                mu: Some(f.mu),
+                tangent: Some(f.t1),
+            })
+            .collect();
+        Source {
+            contacts,
+            mu: 0.0,
+            friction: p.model(),
+            reference_point: p.origin(),
+        }
+    }
+}
+
+impl Problem {
+    /// A problem the library built (not from Python's arrays).
+    pub(crate) fn wrap(inner: ContactProblem) -> Self {
+        let source = Source::of(&inner);
+        Problem { inner, source }
+    }
+
+    fn state(&self) -> String {
+        serde_json::to_string(&self.source).expect("plain numbers and strings")
+    }
+}
+
+/// Rebuilds a pickled [`Problem`] from its state (the JSON of its inputs).
+#[pyfunction]
+fn _problem_from_state(py: Python<'_>, state: &str) -> PyResult<Problem> {
+    let source: Source = serde_json::from_str(state)
+        .map_err(|e| invalid(py, "state", &format!("not a Problem's state: {e}")))?;
+    source.build().map_err(|e| lib_err(py, e))
 }
 
 #[pymethods]
@@ -162,13 +236,39 @@ impl Problem {
             }
         }
         let set = ContactSet::new(&contacts, mu_common).map_err(|e| lib_err(py, e))?;
-        let mut problem = ContactProblem::new(set, parse_model(py, friction)?);
+        let model = parse_model(py, friction)?;
+        let mut problem = ContactProblem::new(set, model);
         if let Some(o) = reference_point {
             problem = problem
                 .with_origin(vec3(py, "reference_point", &o)?)
                 .map_err(|e| lib_err(py, e))?;
         }
-        Ok(Problem { inner: problem })
+        let source = Source {
+            contacts,
+            mu: mu_common,
+            friction: model,
+            reference_point: problem.origin(),
+        };
+        Ok(Problem {
+            inner: problem,
+            source,
+        })
+    }
+
+    /// Pickle and copy: the problem is rebuilt from the JSON of its inputs.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (String,))> {
+        let f = py
+            .import("steadfast._native")?
+            .getattr("_problem_from_state")?;
+        Ok((f, (self.state(),)))
+    }
+
+    /// Equal contacts (points, normals, tangents, μ), friction model and O.
+    fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
+        match other.cast::<Problem>() {
+            Ok(o) => self.inner == o.get().inner,
+            Err(_) => false,
+        }
     }
 
     /// n_c, the number of contacts.
@@ -230,8 +330,15 @@ impl Problem {
 
     /// The same contacts under another friction model.
     fn with_friction(&self, py: Python<'_>, friction: &str) -> PyResult<Problem> {
+        let model = parse_model(py, friction)?;
         Ok(Problem {
-            inner: self.inner.with_model(parse_model(py, friction)?),
+            inner: self.inner.with_model(model),
+            source: Source {
+                contacts: self.source.contacts.clone(),
+                mu: self.source.mu,
+                friction: model,
+                reference_point: self.source.reference_point,
+            },
         })
     }
 }
@@ -259,9 +366,9 @@ fn standard_instance(py: Python<'_>, contacts: usize, friction: &str) -> PyResul
         return Err(invalid(py, "contacts", &format!("at most {MAX_CONTACTS}")));
     }
     let model = parse_model(py, friction)?;
-    Ok(Problem {
-        inner: steadfast::bench_instance::standard(contacts, model).map_err(|e| lib_err(py, e))?,
-    })
+    Ok(Problem::wrap(
+        steadfast::bench_instance::standard(contacts, model).map_err(|e| lib_err(py, e))?,
+    ))
 }
 
 /// The load of eq. (4.21) used by the standard instance, as (F_R, M_O).
@@ -372,8 +479,20 @@ fn potential<'py>(
     verdict_dict(py, v)
 }
 
-/// What `check_many` returns: the flags and, on demand, the verdict dicts.
-type Batch<'py> = (Bound<'py, PyArray1<bool>>, Option<Bound<'py, PyList>>);
+/// What `query_many` and `Checker.many` return: the flags and the mask of
+/// invalid rows (with `on_invalid="unknown"`).
+type Flags<'py> = (
+    Bound<'py, PyArray1<bool>>,
+    Option<Bound<'py, PyArray1<bool>>>,
+);
+
+/// What `check_many` returns: the flags, the mask of invalid rows (with
+/// `on_invalid="unknown"`) and, on demand, the verdict dicts.
+type Batch<'py> = (
+    Bound<'py, PyArray1<bool>>,
+    Option<Bound<'py, PyArray1<bool>>>,
+    Option<Bound<'py, PyList>>,
+);
 
 /// `loads` as an m×6 view, its shape and size checked (field `loads`).
 fn load_rows<'a>(
@@ -406,75 +525,148 @@ fn load_rows<'a>(
 }
 
 /// Row `i` of `loads` as a ground reaction, validated as a single load is
-/// (finite, within range); errors name `loads[i]`.
-fn load_row(py: Python<'_>, i: usize, r: [f64; 6]) -> PyResult<GroundReaction> {
+/// (finite, within range); the error names `loads[i]`: (field, reason).
+fn row_reaction(i: usize, r: [f64; 6]) -> Result<GroundReaction, (String, String)> {
     GroundReaction::new([r[0], r[1], r[2]], [r[3], r[4], r[5]]).map_err(|e| match e {
-        steadfast::Error::Invalid { field, reason } => invalid(
-            py,
-            &field.replace("reaction", &format!("loads[{i}]")),
-            &reason,
-        ),
+        steadfast::Error::Invalid { field, reason } => {
+            (field.replace("reaction", &format!("loads[{i}]")), reason)
+        }
     })
+}
+
+/// What a batch does with a row that fails validation.
+#[derive(Clone, Copy, PartialEq)]
+enum OnInvalid {
+    /// Raise InvalidInput naming the first such row.
+    Raise,
+    /// Answer it "unknown" (not stable) and mark it in the mask.
+    Unknown,
+}
+
+fn on_invalid(py: Python<'_>, s: &str) -> PyResult<OnInvalid> {
+    match s {
+        "raise" => Ok(OnInvalid::Raise),
+        "unknown" => Ok(OnInvalid::Unknown),
+        _ => Err(invalid(
+            py,
+            "on_invalid",
+            &format!("must be \"raise\" or \"unknown\", got {s:?}"),
+        )),
+    }
+}
+
+/// The validated rows of a batch: every row as given, its reaction (a zero
+/// wrench stands in for an invalid one, whose answer is then overwritten)
+/// and, per invalid row, its error message "field: reason".
+struct Rows {
+    rows: Vec<[f64; 6]>,
+    reactions: Vec<GroundReaction>,
+    bad: Vec<(usize, String)>,
+}
+
+fn checked_rows(py: Python<'_>, a: &ArrayView2<'_, f64>, mode: OnInvalid) -> PyResult<Rows> {
+    let mut rows: Vec<[f64; 6]> = Vec::with_capacity(a.nrows());
+    let mut reactions = Vec::with_capacity(a.nrows());
+    let mut bad = Vec::new();
+    for (i, r) in a.rows().into_iter().enumerate() {
+        let mut w = [r[0], r[1], r[2], r[3], r[4], r[5]];
+        match row_reaction(i, w) {
+            Ok(g) => reactions.push(g),
+            Err((field, reason)) => {
+                if mode == OnInvalid::Raise {
+                    return Err(invalid(py, &field, &reason));
+                }
+                bad.push((i, format!("{field}: {reason}")));
+                w = [0.0; 6];
+                reactions.push(GroundReaction::new([0.0; 3], [0.0; 3]).expect("zero is valid"));
+            }
+        }
+        rows.push(w);
+    }
+    Ok(Rows {
+        rows,
+        reactions,
+        bad,
+    })
+}
+
+impl Rows {
+    /// Marks the invalid rows not stable; the mask when they are reported.
+    fn finish<'py>(
+        &self,
+        py: Python<'py>,
+        stable: &mut [bool],
+        mode: OnInvalid,
+    ) -> Option<Bound<'py, PyArray1<bool>>> {
+        let mut mask = vec![false; stable.len()];
+        for (i, _) in &self.bad {
+            stable[*i] = false;
+            mask[*i] = true;
+        }
+        (mode == OnInvalid::Unknown).then(|| mask.into_pyarray(py))
+    }
 }
 
 /// Potential stability of every row (F_R, M_O) of `loads` (m×6, borrowed),
 /// in parallel on rayon's pool with the GIL released. Returns the bool array
-/// (unknown counts as not stable) and, with `detail`, the verdict dicts.
+/// (unknown counts as not stable), the mask of invalid rows (with
+/// `on_invalid="unknown"`) and, with `detail`, the verdict dicts.
 #[pyfunction]
-#[pyo3(signature = (problem, loads, detail=false))]
+#[pyo3(signature = (problem, loads, detail=false, on_invalid="raise"))]
 fn check_many<'py>(
     py: Python<'py>,
     problem: &Problem,
     loads: PyReadonlyArray2<'py, f64>,
     detail: bool,
+    on_invalid: &str,
 ) -> PyResult<Batch<'py>> {
+    let mode = self::on_invalid(py, on_invalid)?;
     let a = load_rows(py, &loads)?;
-    let mut reactions = Vec::with_capacity(a.nrows());
-    for (i, r) in a.rows().into_iter().enumerate() {
-        reactions.push(load_row(py, i, [r[0], r[1], r[2], r[3], r[4], r[5]])?);
-    }
+    let rows = checked_rows(py, &a, mode)?;
     let inner = &problem.inner;
-    let verdicts = py.detach(|| batch_check(inner, &reactions));
-    let stable: Vec<bool> = verdicts.iter().map(Verdict::is_stable).collect();
+    let verdicts = py.detach(|| batch_check(inner, &rows.reactions));
+    let mut stable: Vec<bool> = verdicts.iter().map(Verdict::is_stable).collect();
+    let mask = rows.finish(py, &mut stable, mode);
     let details = if detail {
         let list = PyList::empty(py);
         for v in verdicts {
             list.append(verdict_dict(py, v)?)?;
         }
+        for (i, reason) in &rows.bad {
+            let d = PyDict::new(py);
+            d.set_item("verdict", "unknown")?;
+            d.set_item("reason", format!("invalid input: {reason}"))?;
+            list.set_item(*i, d)?;
+        }
         Some(list)
     } else {
         None
     };
-    Ok((stable.into_pyarray(py), details))
+    Ok((stable.into_pyarray(py), mask, details))
 }
 
 /// The fast yes/no of every row (F_R, M_O) of `loads` (m×6) by
 /// [`BatchQuery::stable_into`]: the face-matrix answer without evidence,
-/// GIL released.
+/// GIL released; with `on_invalid="unknown"` also the mask of invalid rows.
 #[pyfunction]
+#[pyo3(signature = (problem, loads, on_invalid="raise"))]
 fn query_many<'py>(
     py: Python<'py>,
     problem: &Problem,
     loads: PyReadonlyArray2<'py, f64>,
-) -> PyResult<Bound<'py, PyArray1<bool>>> {
+    on_invalid: &str,
+) -> PyResult<Flags<'py>> {
+    let mode = self::on_invalid(py, on_invalid)?;
     let a = load_rows(py, &loads)?;
-    // One copy into the library's row type (48 bytes a load, next to the
-    // validation pass it shares).
-    let rows: Vec<[f64; 6]> = a
-        .rows()
-        .into_iter()
-        .map(|r| [r[0], r[1], r[2], r[3], r[4], r[5]])
-        .collect();
-    for (i, r) in rows.iter().enumerate() {
-        load_row(py, i, *r)?;
-    }
+    let rows = checked_rows(py, &a, mode)?;
     let inner = &problem.inner;
-    let mut stable = vec![false; rows.len()];
-    py.detach(|| BatchQuery::new(inner).stable_into(&rows, &mut stable))
+    let mut stable = vec![false; rows.rows.len()];
+    py.detach(|| BatchQuery::new(inner).stable_into(&rows.rows, &mut stable))
         .map_err(|e| match e {
             steadfast::Error::Invalid { field, reason } => invalid(py, &field, &reason),
         })?;
-    Ok(stable.into_pyarray(py))
+    let mask = rows.finish(py, &mut stable, mode);
+    Ok((stable.into_pyarray(py), mask))
 }
 
 /// Percentage options from the Python keywords, checked by the library's
@@ -549,8 +741,11 @@ fn check_json(
     serde_json::to_string(&report).map_err(|e| PyValueError::new_err(e.to_string()))
 }
 
+mod batch;
+mod checker;
 mod scenario;
-use scenario::{load_scenario, Scenario};
+use checker::Checker;
+use scenario::{_scenario_from_state, load_scenario, Scenario};
 
 /// The native module; `steadfast/__init__.py` is the documented API.
 #[pymodule]
@@ -558,8 +753,14 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("InvalidInput", m.py().get_type::<InvalidInput>())?;
     m.add("MAX_CONTACTS", MAX_CONTACTS)?;
     m.add("MAX_LOADS", MAX_LOADS)?;
+    m.add("STANDARD_GRAVITY", steadfast::loads::STANDARD_GRAVITY)?;
     m.add_class::<Problem>()?;
     m.add_class::<Scenario>()?;
+    m.add_class::<Checker>()?;
+    // One version for the crate, the wheel (pyproject: dynamic) and Python.
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add_function(wrap_pyfunction!(_problem_from_state, m)?)?;
+    m.add_function(wrap_pyfunction!(_scenario_from_state, m)?)?;
     m.add_function(wrap_pyfunction!(standard_instance, m)?)?;
     m.add_function(wrap_pyfunction!(standard_load, m)?)?;
     m.add_function(wrap_pyfunction!(ground_reaction, m)?)?;
@@ -567,6 +768,9 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(check_many, m)?)?;
     m.add_function(wrap_pyfunction!(query_many, m)?)?;
     m.add_function(wrap_pyfunction!(check_json, m)?)?;
+    m.add_function(wrap_pyfunction!(batch::margin_many, m)?)?;
+    m.add_function(wrap_pyfunction!(batch::mu_min_many, m)?)?;
+    m.add_function(wrap_pyfunction!(batch::percentage_many, m)?)?;
     m.add_function(wrap_pyfunction!(load_scenario, m)?)?;
     Ok(())
 }

@@ -19,13 +19,19 @@ Entry points
 ------------
 Problem           contacts (points n x 3, normals, mu common or per contact) + friction model
 ground_reaction   eq. (4.1): (F_R, M_O) from mass, centre of mass, forces, moments
+loads_from_com    (F_R, M_O) of a moving body from m, CoM, its acceleration, dL/dt; O explicit
 check             the full static analysis -> Report (the fields of `steadfast check --format json`)
 potential         potential stability of one load by the fast path -> Verdict
+Checker           fixed contacts: checker(w) -> bool in a fraction of a microsecond, .verdict, .many
 check_many        many loads (m x 6) -> bool array (GIL released, rayon inside)
 query_many        many loads (m x 6) -> bool array, fast answers without evidence
+margin_many, mu_min_many, percentage_many   check()'s numbers for many loads
 load_scenario     a scenario file (TOML / JSON) -> Scenario
 analyze           stability of a motion -> Motion (arrays per step + the intervals)
-InvalidInput      the exception for bad input (a ValueError) with .field and .reason
+InvalidInput      the exception for bad input (a ValueError) with .field, .reason, .line, .column
+
+Batches take on_invalid="raise" (default) or "unknown" (a masked array
+marks invalid rows). Problem, Scenario, Checker and the results pickle.
 
 Arrays
 ------
@@ -38,31 +44,42 @@ Outputs are fresh numpy arrays that own the library's results (no copy).
 
 from __future__ import annotations
 
+import inspect
 import json
+import numbers
 from dataclasses import dataclass, field as _field
 from typing import Any, Optional, Sequence, Union
 
 import numpy as np
 
 from . import _native
-from ._native import InvalidInput, Problem, Scenario, MAX_CONTACTS, MAX_LOADS
+from ._native import InvalidInput, Problem, Scenario, MAX_CONTACTS, MAX_LOADS, STANDARD_GRAVITY
+
+__version__: str = _native.__version__
 
 __all__ = [
+    "__version__",
     "InvalidInput",
     "Problem",
     "Scenario",
+    "Checker",
     "Report",
     "Verdict",
     "Motion",
     "ground_reaction",
+    "loads_from_com",
     "check",
     "potential",
     "check_many",
     "query_many",
+    "margin_many",
+    "mu_min_many",
+    "percentage_many",
     "load_scenario",
     "analyze",
     "standard_instance",
     "standard_load",
+    "STANDARD_GRAVITY",
     "MAX_CONTACTS",
     "MAX_LOADS",
 ]
@@ -74,7 +91,32 @@ def _invalid(field: str, reason: str) -> InvalidInput:
     e = InvalidInput(f"{field}: {reason}")
     e.field = field
     e.reason = reason
+    e.line = e.column = None
     return e
+
+
+def _plain(x: Any) -> Any:
+    """`x` with numpy arrays and scalars as lists and floats, NaN as None
+    (strict JSON has no NaN), recursively through dicts, lists and tuples."""
+    if isinstance(x, dict):
+        return {k: _plain(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_plain(v) for v in x]
+    if isinstance(x, np.ndarray):
+        return _plain(x.tolist())
+    if isinstance(x, np.generic):
+        return _plain(x.item())
+    if isinstance(x, float) and x != x:
+        return None
+    return x
+
+
+def _number(x: Any, field: str) -> float:
+    """`x` as a float when it is a real number (not text, not a bool)."""
+    v = x.item() if isinstance(x, np.ndarray) and x.ndim == 0 else x
+    if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real):
+        raise _invalid(field, f"must be a number, got {x!r}")
+    return float(v)
 
 
 def _f64(x: ArrayLike, field: str, ndim: int) -> np.ndarray:
@@ -107,11 +149,11 @@ def _problem_init(
     tangents: Optional[ArrayLike] = None,
 ) -> Problem:
     if np.ndim(mu) == 0:
-        try:
-            m = float(mu)  # type: ignore[arg-type]
-        except (TypeError, ValueError):
-            raise _invalid("mu", f"must be a number or one number per point, got {mu!r}") from None
-        mu_arr, mu_common = None, m
+        # A number, not text that parses as one (mu="0.5" is a mistake) nor a bool.
+        m = mu.item() if isinstance(mu, np.ndarray) else mu
+        if isinstance(m, (bool, np.bool_)) or not isinstance(m, numbers.Real):
+            raise _invalid("mu", f"must be a number or one number per point, got {mu!r}")
+        mu_arr, mu_common = None, float(m)
     else:
         mu_arr, mu_common = _f64(mu, "mu", 1), 0.0
     return _native.Problem(
@@ -133,15 +175,36 @@ def make_problem(
     reference_point: Optional[ArrayLike] = None,
     tangents: Optional[ArrayLike] = None,
 ) -> Problem:
-    """A contact problem (thesis §4, Fig. 4.2).
+    """A contact problem (thesis §4, Fig. 4.2): contacts, a friction model
+    and the reference point O of the moments.
 
-    points: (n, 3) contact points P_i, m (n >= 3, not all on one line).
-    normals: (n, 3) inward normals (default +z, the ground); normalised.
-    mu: the common friction coefficient, or one per contact, (n,).
-    friction: "pyramid:N" (inscribed, N even >= 4), "outer:N" or "cone".
-    reference_point: O, the point M_O is taken about (default: the first contact).
-    tangents: (n, 3) first tangent t1 orienting each pyramid (default: world x
-      projected on the tangent plane).
+    Parameters
+    ----------
+    points : array_like, (n, 3)
+        The contact points P_i, m (n >= 1; a point or a line support is
+        allowed, the moment about it must then vanish).
+    normals : array_like, (n, 3), optional
+        Inward normals (default +z, the ground); normalised.
+    mu : float or array_like (n,), default 0.3
+        The common friction coefficient, or one per contact (a number, not
+        text).
+    friction : str, default "pyramid:4"
+        "pyramid:N" (inscribed, N even >= 4), "outer:N" or "cone".
+    reference_point : array_like (3,), optional
+        O, the point M_O is taken about, m (default: the first contact, as
+        the thesis; hpp takes the world origin, see `loads_from_com`).
+    tangents : array_like, (n, 3), optional
+        The first tangent t1 orienting each pyramid (default: world x
+        projected on the tangent plane).
+
+    Returns
+    -------
+    Problem
+
+    Raises
+    ------
+    InvalidInput
+        Naming the field (``points``, ``mu``, ``contacts[2].normal``, ...).
     """
     return _problem_init(points, normals, mu, friction, reference_point, tangents)
 
@@ -158,16 +221,36 @@ class _ProblemMeta(type):
 
 class Problem(metaclass=_ProblemMeta):  # type: ignore[no-redef]
     __doc__ = make_problem.__doc__
+    # What inspect.signature (and Jupyter's `Problem?`) shows, instead of
+    # the metaclass' (*args, **kwargs).
+    __signature__ = inspect.signature(make_problem)
 
 
 def standard_instance(contacts: int, friction: str = "pyramid:4") -> _native.Problem:
-    """The library's standard benchmark instance: the 4 corners of a 0.06 m
-    square centred on O, then grid-cell centres until n_c = `contacts`; μ = 0.3."""
+    """The library's standard benchmark instance.
+
+    Parameters
+    ----------
+    contacts : int
+        n_c >= 4: the 4 corners of a 0.06 m square centred on O = the world
+        origin, then grid-cell centres; normals +z, μ = 0.3.
+    friction : str, default "pyramid:4"
+
+    Returns
+    -------
+    Problem
+    """
     return _native.standard_instance(int(contacts), friction)
 
 
 def standard_load() -> np.ndarray:
-    """The load of thesis eq. (4.21): F_R = (0.2, 0.1, 5) N, M_O = (0.01, 0.01, 0.05) N·m."""
+    """The load of thesis eq. (4.21).
+
+    Returns
+    -------
+    numpy.ndarray, (6,)
+        F_R = (0.2, 0.1, 5) N, M_O = (0.01, 0.01, 0.05) N·m.
+    """
     return np.array(_native.standard_load())
 
 
@@ -180,10 +263,30 @@ def ground_reaction(
     moments: Optional[ArrayLike] = None,
     gravity: Optional[ArrayLike] = None,
 ) -> np.ndarray:
-    """Eq. (4.1): the ground reaction (F_R, M_O about the problem's O), shape (6,),
-    that balances a body of `mass` kg at `center_of_mass` under `gravity`
-    (default 9.80665 m/s² along -z), external `forces` (k, 3) applied at
-    `force_points` (k, 3) and free `moments` (j, 3)."""
+    """Thesis eq. (4.1): the ground reaction that balances a static body.
+
+    Parameters
+    ----------
+    problem : Problem
+        Its O is the point M_O is taken about.
+    mass : float
+        m_b, kg.
+    center_of_mass : array_like (3,)
+        C_m, m.
+    forces : array_like (k, 3), optional
+        External forces F_ex, N, applied at `force_points`.
+    force_points : array_like (k, 3), optional
+        Their points of application, m.
+    moments : array_like (j, 3), optional
+        Free external moments, N·m.
+    gravity : array_like (3,), optional
+        g, m/s² (default 9.80665 m/s² along -z).
+
+    Returns
+    -------
+    numpy.ndarray, (6,)
+        (F_R in N, M_O in N·m about O), rounding noise removed.
+    """
 
     def rows(x: Optional[ArrayLike], name: str) -> Optional[np.ndarray]:
         if x is None:
@@ -191,10 +294,7 @@ def ground_reaction(
         a = _f64(x, name, 2) if np.ndim(x) == 2 else _f64(np.atleast_2d(x), name, 2)
         return a
 
-    try:
-        m = float(mass)
-    except (TypeError, ValueError):
-        raise _invalid("mass", f"must be a number, got {mass!r}") from None
+    m = _number(mass, "mass")
     return np.array(
         _native.ground_reaction(
             problem,
@@ -206,6 +306,78 @@ def ground_reaction(
             None if gravity is None else _vec(gravity, "gravity", 3),
         )
     )
+
+
+def loads_from_com(
+    mass: float,
+    com: ArrayLike,
+    com_acc: ArrayLike = 0.0,
+    dL: ArrayLike = 0.0,
+    gravity: Optional[ArrayLike] = None,
+    *,
+    reference_point: Union[_native.Problem, ArrayLike],
+) -> np.ndarray:
+    """The ground reaction (F_R, M_O) that moves a body as its centroidal
+    quantities say (Newton-Euler about the centre of mass), for the loads of
+    a dynamic motion from a whole-body stack (pinocchio, hpp, a planner).
+
+    F_R = m (c̈ − g) and M_O = (c − O) × F_R + L̇_G: what the contacts must
+    supply, in the form `check`, `check_many`, `query_many` and `Checker`
+    take. With c̈ = 0 and L̇_G = 0 this is thesis eq. (4.1) with only the
+    weight (`ground_reaction`).
+
+    Parameters
+    ----------
+    mass : float
+        m, kg (> 0).
+    com : array_like, (3,) or (k, 3)
+        c, the centre of mass, m, in the problem's world frame.
+    com_acc : array_like, (3,) or (k, 3), default 0
+        c̈, the centre of mass' acceleration, m/s².
+    dL : array_like, (3,) or (k, 3), default 0
+        L̇_G, the rate of the angular momentum about the centre of mass
+        (pinocchio's ``dhg.angular``, hpp's L̇), N·m.
+    gravity : array_like, (3,), optional
+        g, m/s²; default (0, 0, −STANDARD_GRAVITY), 9.80665 m/s² (hpp and
+        pinocchio use 9.81: pass ``[0, 0, -9.81]`` to match them).
+    reference_point : Problem or array_like (3,), keyword-only, required
+        O, the point M_O is taken about: a Problem's own O (the first
+        contact unless it was set; hpp takes the world origin, pinocchio's
+        centroidal quantities the CoM), or a point, m.
+
+    Returns
+    -------
+    numpy.ndarray, (6,) or (k, 6)
+        Rows (F_R in N, M_O in N·m about O).
+    """
+    m = _number(mass, "mass")
+    if not (m > 0 and np.isfinite(m)):
+        raise _invalid("mass", f"must be a positive number of kg, got {mass!r}")
+    if isinstance(reference_point, _native.Problem):
+        o = np.array(reference_point.reference_point)
+    else:
+        o = np.array(_vec(reference_point, "reference_point", 3))
+    g = np.array([0.0, 0.0, -STANDARD_GRAVITY]) if gravity is None else np.array(_vec(gravity, "gravity", 3))
+
+    def rows(x: ArrayLike, name: str) -> np.ndarray:
+        a = np.asarray(x)
+        if a.ndim == 0:
+            a = np.full(3, a)
+        a = _f64(a, name, a.ndim)
+        if a.shape[-1:] != (3,) or a.ndim > 2:
+            raise _invalid(name, f"must have shape (3,) or (k, 3), got {a.shape}")
+        if not np.all(np.isfinite(a)):
+            raise _invalid(name, "must be finite")
+        return a
+
+    c, a, dl = rows(com, "com"), rows(com_acc, "com_acc"), rows(dL, "dL")
+    try:
+        c, a, dl = np.broadcast_arrays(c, a, dl)
+    except ValueError:
+        raise _invalid("com_acc", f"shapes {c.shape}, {a.shape}, {dL!r} do not match") from None
+    f = m * (a - g)
+    out = np.concatenate([f, np.cross(c - o, f) + dl], axis=-1)
+    return out
 
 
 @dataclass
@@ -231,6 +403,13 @@ class Verdict:
     @classmethod
     def _from(cls, d: dict) -> "Verdict":
         return cls(d["verdict"], d.get("forces"), d.get("certificate"), d.get("reason"))
+
+    def to_dict(self) -> dict:
+        """The verdict as plain JSON values (lists, floats, str), the form of
+        `steadfast check --format json`'s "potential" entry (without its
+        model and tolerance): ``json.dumps(v.to_dict())`` works."""
+        return _plain({"verdict": self.verdict, "forces": self.forces,
+                       "certificate": self.certificate, "reason": self.reason})
 
 
 @dataclass
@@ -296,6 +475,11 @@ class Report:
     def __getitem__(self, key: str) -> Any:
         return self.data[key]
 
+    def to_dict(self) -> dict:
+        """The JSON document of `steadfast check --format json` (a copy):
+        ``json.dumps(report.to_dict())`` works."""
+        return json.loads(json.dumps(self.data))
+
     def __repr__(self) -> str:
         return (
             f"Report(verdict={self.verdict!r}, margin={self.margin}, mu_min={self.mu_min}, "
@@ -359,18 +543,42 @@ def check(
     cone_width: float = 1e-6,
     independent: Optional[Sequence[int]] = None,
 ) -> Report:
-    """The static analysis of one load (the library's `analyze_static`):
-    potential stability with its evidence, robustness margin, μ_min,
+    """The static analysis of one load (the library's `analyze_static`).
+
+    Potential stability with its evidence (§4.1), robustness margin, μ_min,
     percentage stability PS (eq. 4.23) and guaranteed stability (§4.3).
 
-    The load is `reaction` = (F_R, M_O) about the problem's O, or `F_R` and
-    `M_O`, or the loads of eq. (4.1): `mass`, `center_of_mass` (+ `forces` at
-    `force_points`, `moments`, `gravity`). A static Scenario brings its own.
-    `friction` overrides the model; `bounds` adds the inscribed pyramid, cone
-    and outer pyramid. PS: `method` "auto" | "exact" | "grid" (spacing `hs`, N)
-    | "monte-carlo" (`samples`, `seed`, `sampler`); `independent`: the
-    chart's independent contacts as 1-based contact numbers (P1 … Pn, as in
-    the scenario files and the CLI). Returns a Report.
+    Parameters
+    ----------
+    problem : Problem or Scenario
+        A static Scenario brings its own loads.
+    reaction : array_like (6,), optional
+        (F_R in N, M_O in N·m about the problem's O).
+    F_R, M_O : array_like (3,), optional
+        The same in two parts.
+    mass, center_of_mass, forces, force_points, moments, gravity : optional
+        The loads of eq. (4.1) instead (see `ground_reaction`; kg, m, N,
+        N·m, m/s²).
+    friction : str, optional
+        Overrides the model ("pyramid:N", "outer:N", "cone").
+    bounds : bool, default False
+        Also the inscribed pyramid, cone and outer pyramid.
+    method : {"auto", "exact", "grid", "monte-carlo"}, default "auto"
+        How PS is computed.
+    hs : float, optional
+        Grid spacing of "grid", N.
+    samples, seed, sampler : optional
+        Monte Carlo settings (sampler "auto", "rejection", "hit-and-run").
+    cone_width : float, default 1e-6
+        Relative width of the band PS treats as the cone's boundary.
+    independent : sequence of int, optional
+        The chart's independent contacts as 1-based numbers (P1 … Pn, as in
+        the scenario files and the CLI).
+
+    Returns
+    -------
+    Report
+        The fields of ``steadfast check --format json`` (`Report.data`).
     """
     pct = dict(
         bounds=bounds,
@@ -397,44 +605,254 @@ def check(
 
 
 def potential(problem: _native.Problem, reaction: ArrayLike) -> Verdict:
-    """Potential stability (§4.1) of one load (F_R, M_O), (6,), by the fast
-    path (edge simplex; its evidence re-checked, Clarabel where it cannot)."""
+    """Potential stability (§4.1) of one load by the fast path (edge
+    simplex; its evidence re-checked, Clarabel where it cannot).
+
+    Parameters
+    ----------
+    problem : Problem
+    reaction : array_like (6,)
+        (F_R in N, M_O in N·m about the problem's O).
+
+    Returns
+    -------
+    Verdict
+        Use a `Checker` for many single loads on the same contacts.
+    """
     return Verdict._from(_native.potential(problem, _vec(reaction, "reaction", 6)))
 
 
-def check_many(problem: _native.Problem, loads: ArrayLike, *, detail: bool = False):
-    """Potential stability of every row (F_R, M_O) of `loads`, (m, 6).
+class Checker(_native.Checker):
+    """Potential stability of single loads on fixed contacts (the library's
+    repeated checker): the face matrix of the contact wrench cone is built
+    once, then each query is one mat-vec.
 
-    Returns a bool array (m,): True = potentially stable with a re-checked
-    witness; unstable and unknown are False. With detail=True returns
-    (stable, [Verdict, ...]). The GIL is released while the library's rayon
-    batch checker runs, so several Python threads may call it at once.
-    A float64 array (any strides) is borrowed without a copy.
-    At most MAX_LOADS rows per call: chunk larger sweeps.
+    Parameters
+    ----------
+    problem : Problem
+        The contacts, friction model and reference point O the checker is
+        bound to.
+
+    Examples
+    --------
+    >>> checker = Checker(standard_instance(4))
+    >>> bool(checker(standard_load()))
+    True
+
+    Calling the checker, ``checker(wrench)``, answers whether the wrench
+    (F_R in N, M_O in N·m about the problem's O; a float64 array or any
+    sequence of 6 numbers) is potentially stable: the face test of
+    `query_many`, no evidence. `verdict` gives the re-checked verdict with
+    its evidence, `many` the answers for the rows of an (m, 6) array.
+    Checkers pickle (as their problem) and are safe to share between
+    threads.
+    """
+
+    def verdict(self, wrench: ArrayLike) -> "Verdict":
+        """The verdict on `wrench` = (F_R, M_O), (6,), with re-checked evidence.
+
+        Returns
+        -------
+        Verdict
+            "stable" with witness forces (n, 3) in N, "unstable" with a
+            Farkas certificate, or "unknown" (a solver failure).
+        """
+        return Verdict._from(super().verdict(wrench))
+
+    def many(self, loads: ArrayLike, *, on_invalid: str = "raise") -> np.ndarray:
+        """The checker's answer for every row (F_R, M_O) of `loads`, (m, 6).
+
+        Parameters
+        ----------
+        loads : array_like, (m, 6)
+            Rows (F_R in N, M_O in N·m about the problem's O).
+        on_invalid : {"raise", "unknown"}, default "raise"
+            As for check_many.
+
+        Returns
+        -------
+        numpy.ndarray of bool, (m,), or numpy.ma.MaskedArray with on_invalid="unknown"
+            True where potentially stable. The GIL is released.
+        """
+        stable, mask = self._many(_f64(loads, "loads", 2), on_invalid)
+        return _masked(stable, mask)
+
+
+def _masked(stable: np.ndarray, mask: Optional[np.ndarray]) -> np.ndarray:
+    """`stable`, or with a mask of invalid rows a numpy masked array."""
+    return stable if mask is None else np.ma.MaskedArray(stable, mask=mask)
+
+
+def check_many(
+    problem: _native.Problem, loads: ArrayLike, *, detail: bool = False, on_invalid: str = "raise"
+):
+    """Potential stability (thesis §4.1) of every row of `loads`.
+
+    Parameters
+    ----------
+    problem : Problem
+    loads : array_like, (m, 6)
+        Rows (F_R in N, M_O in N·m about the problem's O). A float64 array
+        (any strides) is borrowed without a copy. At most MAX_LOADS rows
+        per call: chunk larger sweeps.
+    detail : bool, default False
+        Also return the Verdict of every row (witness forces or certificate).
+    on_invalid : {"raise", "unknown"}, default "raise"
+        A row with a NaN, an infinity or a value out of range: "raise"
+        raises InvalidInput naming it (``loads[5].F_R[0]``); "unknown"
+        answers it not stable and returns a masked array whose mask marks
+        the invalid rows (their Verdict is "unknown" with the reason).
+
+    Returns
+    -------
+    numpy.ndarray of bool, (m,), or numpy.ma.MaskedArray with on_invalid="unknown"
+        True = potentially stable with a re-checked witness; unstable and
+        unknown are False. With ``detail=True``: (stable, [Verdict, ...]).
+
+    The GIL is released while the library's rayon batch checker runs, so
+    several Python threads may call it at once.
     """
     a = _f64(loads, "loads", 2)
-    stable, details = _native.check_many(problem, a, detail)
+    stable, mask, details = _native.check_many(problem, a, detail, on_invalid)
+    out = _masked(stable, mask)
     if detail:
-        return stable, [Verdict._from(d) for d in details]
-    return stable
+        return out, [Verdict._from(d) for d in details]
+    return out
 
 
-def query_many(problem: _native.Problem, loads: ArrayLike):
-    """The fast yes/no of every row (F_R, M_O) of `loads`, (m, 6): the
-    library's BatchQuery (face matrix, an f32 screen with a proven error
+def query_many(problem: _native.Problem, loads: ArrayLike, *, on_invalid: str = "raise"):
+    """The fast yes/no of every row (F_R, M_O) of `loads`, (m, 6).
+
+    The library's BatchQuery (face matrix, an f32 screen with a proven error
     bound, the f64 face test near a face), with no evidence built, so many
     times faster per load than check_many. Unknown counts as not stable;
     use check_many (or potential) for the verdict with its evidence.
-    At most MAX_LOADS rows per call.
+
+    Parameters
+    ----------
+    problem : Problem
+    loads : array_like, (m, 6)
+        Rows (F_R in N, M_O in N·m about the problem's O); at most
+        MAX_LOADS rows per call.
+    on_invalid : {"raise", "unknown"}, default "raise"
+        As for check_many: "unknown" answers an invalid row not stable and
+        returns a masked array marking it.
+
+    Returns
+    -------
+    numpy.ndarray of bool, (m,), or numpy.ma.MaskedArray with on_invalid="unknown"
     """
-    return _native.query_many(problem, _f64(loads, "loads", 2))
+    stable, mask = _native.query_many(problem, _f64(loads, "loads", 2), on_invalid)
+    return _masked(stable, mask)
+
+
+def margin_many(problem: _native.Problem, loads: ArrayLike, *, on_invalid: str = "raise") -> np.ndarray:
+    """The robustness margin of every row of `loads`, as `check` reports it.
+
+    Parameters
+    ----------
+    problem : Problem
+    loads : array_like, (m, 6)
+        Rows (F_R in N, M_O in N·m about the problem's O).
+    on_invalid : {"raise", "unknown"}, default "raise"
+        As for check_many ("unknown": NaN and a masked array).
+
+    Returns
+    -------
+    numpy.ndarray of float, (m,)
+        The signed margin ε (≥ 0: a box of that radius around the load is
+        stable; < 0: minus the distance to the stable set) per unit
+        ‖F_R‖ (``Report.data["margin_norm"]`` says the norm); NaN where the
+        verdict is unknown. Rows run in parallel with the GIL released.
+    """
+    values, mask = _native.margin_many(problem, _f64(loads, "loads", 2), on_invalid)
+    return values if mask is None else np.ma.MaskedArray(values, mask=mask)
+
+
+def mu_min_many(problem: _native.Problem, loads: ArrayLike, *, on_invalid: str = "raise") -> np.ndarray:
+    """μ_min (thesis Fig. 4.11) of every row of `loads`, as `check` reports it.
+
+    Parameters
+    ----------
+    problem : Problem
+        Its per-contact μ are replaced by the common μ sought.
+    loads : array_like, (m, 6)
+        Rows (F_R in N, M_O in N·m about the problem's O).
+    on_invalid : {"raise", "unknown"}, default "raise"
+        As for check_many.
+
+    Returns
+    -------
+    numpy.ndarray of float, (m,)
+        The smallest common friction coefficient that holds the load
+        (dimensionless); +inf where no μ suffices, NaN where the solver
+        could not decide. Rows run in parallel with the GIL released.
+    """
+    values, mask = _native.mu_min_many(problem, _f64(loads, "loads", 2), on_invalid)
+    return values if mask is None else np.ma.MaskedArray(values, mask=mask)
+
+
+def percentage_many(
+    problem: _native.Problem,
+    loads: ArrayLike,
+    *,
+    method: str = "auto",
+    hs: Optional[float] = None,
+    samples: int = 100_000,
+    seed: int = 0,
+    sampler: str = "auto",
+    cone_width: float = 1e-6,
+    independent: Optional[Sequence[int]] = None,
+    on_invalid: str = "raise",
+) -> np.ndarray:
+    """Percentage stability PS (thesis eq. 4.23) of every row of `loads`.
+
+    Parameters
+    ----------
+    problem : Problem
+        Contacts on one plane, n_c >= 4 (else InvalidInput naming
+        ``contacts``).
+    loads : array_like, (m, 6)
+        Rows (F_R in N, M_O in N·m about the problem's O).
+    method, hs, samples, seed, sampler, cone_width, independent
+        As for `check` (every row uses the same seed).
+    on_invalid : {"raise", "unknown"}, default "raise"
+        As for check_many.
+
+    Returns
+    -------
+    numpy.ndarray of float, (m,)
+        PS in % (the value `check` reports with the same options); NaN
+        where it is unknown or the default method cannot compute it. Rows
+        run in parallel with the GIL released.
+    """
+    values, mask = _native.percentage_many(
+        problem, _f64(loads, "loads", 2), method, hs, int(samples), int(seed), sampler, float(cone_width),
+        None if independent is None else [int(i) for i in independent], on_invalid,
+    )
+    return values if mask is None else np.ma.MaskedArray(values, mask=mask)
 
 
 def load_scenario(path: str) -> _native.Scenario:
-    """Reads a scenario file (TOML, or JSON by its .json extension): static
-    (contacts and loads, use `check`) or a motion (a `[robot]` table, use
-    `analyze`), read as the CLI reads it; CSV joint samples (`csv = ...`) are
-    read relative to the scenario file. A planning problem is refused."""
+    """Reads a scenario file as the CLI reads it.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        TOML, or JSON by its .json extension: static (contacts and loads,
+        use `check`) or a motion (a ``[robot]`` table, use `analyze`); CSV
+        joint samples (``csv = ...``) are read relative to the file. A
+        planning problem is refused.
+
+    Returns
+    -------
+    Scenario
+
+    Raises
+    ------
+    InvalidInput
+        Naming the field, with ``.line`` and ``.column`` for text errors.
+    """
     return _native.load_scenario(str(path))
 
 
@@ -452,12 +870,33 @@ class Motion:
 
     data: dict = _field(repr=False)
 
-    def __getattr__(self, name: str) -> Any:
-        d = self.__dict__.get("data", {})
-        key = "class" if name == "klass" else name
-        if key in d:
-            return d[key]
-        raise AttributeError(name)
+    def _key(key: str) -> property:  # type: ignore[misc]  # class-body helper
+        return property(lambda self: self.data[key], doc=f'data["{key}"]')
+
+    scenario = _key("scenario")
+    friction = _key("friction")
+    mu = _key("mu")
+    contacts = _key("contacts")
+    h = _key("h")
+    instants = _key("instants")
+    tolerance = _key("tolerance")
+    assessor = _key("assessor")
+    t = _key("t")
+    theta = _key("theta")
+    F_R = _key("F_R")
+    M_O = _key("M_O")
+    potential = _key("potential")
+    klass = _key("class")
+    percentage = _key("percentage")
+    guaranteed = _key("guaranteed")
+    intervals = _key("intervals")
+    executable = _key("executable")
+    del _key
+
+    def to_dict(self) -> dict:
+        """Everything as plain JSON values: arrays as lists, NaN (no PS
+        computed) as None; ``json.dumps(motion.to_dict())`` works."""
+        return _plain(self.data)
 
     def __repr__(self) -> str:
         return (
@@ -480,10 +919,29 @@ def analyze(
     sampler: str = "auto",
     cone_width: float = 1e-6,
 ) -> Motion:
-    """Stability of a motion scenario (a path or a loaded Scenario): the ground
-    reaction, potential, percentage and guaranteed stability at every instant
-    of the grid (step `step` overrides the scenario's h), and the intervals of
-    each class with boundaries refined to `tolerance` s (`steadfast analyze`)."""
+    """Stability of a motion scenario (thesis Fig. 6.1, ``steadfast analyze``).
+
+    Parameters
+    ----------
+    scenario : str or Scenario
+        A motion scenario's path, or one loaded.
+    step : float, optional
+        The grid step h, s (overrides the scenario's).
+    friction : str, optional
+        Overrides the friction model.
+    tolerance : float, default 1e-6
+        Interval boundaries are refined to this, s.
+    potential_only : bool, default False
+        Potential stability only (no PS).
+    method, hs, samples, seed, sampler, cone_width : optional
+        PS settings, as for `check`.
+
+    Returns
+    -------
+    Motion
+        The ground reaction, potential, percentage and guaranteed stability
+        at every instant of the grid, and the intervals of each class.
+    """
     if not isinstance(scenario, _native.Scenario):
         scenario = load_scenario(scenario)
     return Motion(
