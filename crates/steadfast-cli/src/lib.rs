@@ -13,6 +13,7 @@ pub mod percentage;
 pub mod plan;
 mod plan_view;
 pub mod plot;
+pub mod region;
 pub mod report;
 pub mod schema;
 pub mod simulate;

@@ -7,8 +7,8 @@ use clap::{Parser, Subcommand};
 use steadfast::FrictionModel;
 use steadfast_cli::output::{self, Format};
 use steadfast_cli::{
-    analyze, bench, check, parse_model, percentage, plan, plot, report, schema, simulate, view,
-    Failure,
+    analyze, bench, check, parse_model, percentage, plan, plot, region, report, schema, simulate,
+    view, Failure,
 };
 
 /// Does a modular robot stay put on the ground, and how sure is that?
@@ -52,6 +52,22 @@ enum Command {
         /// Scenario file (.toml, or .json; - reads standard input).
         file: String,
         /// Friction model overriding the scenario's.
+        #[arg(long, value_parser = parse_model)]
+        friction: Option<FrictionModel>,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = Format::Table)]
+        format: Format,
+    },
+    /// Where the centre of mass may go: the equilibrium region, the CoM
+    /// positions across gravity (mass, height and the other loads as given)
+    /// at which the body is potentially stable, a convex polygon computed
+    /// exactly, each vertex with re-checked contact forces and each edge
+    /// with a re-checked certificate that the CoM just beyond it is not.
+    Region {
+        /// Static scenario file (.toml, or .json; - reads standard input)
+        /// with `loads` (mass and centre of mass).
+        file: String,
+        /// Friction model overriding the scenario's: pyramid:N or outer:N.
         #[arg(long, value_parser = parse_model)]
         friction: Option<FrictionModel>,
         /// Output format.
@@ -258,6 +274,11 @@ fn main() -> ExitCode {
             format,
         } => check::mu_min(&file, friction, format),
         Command::Efficiency { faces, format } => check::efficiency(&faces, format),
+        Command::Region {
+            file,
+            friction,
+            format,
+        } => region::run(&file, friction, format),
         // Per instant, so streamed: written as rendered, never whole.
         Command::Analyze(args) => analyze::run(&args).and_then(|m| {
             output::stream_stdout(|w| analyze::write(&m, &args, w)).map(|()| String::new())

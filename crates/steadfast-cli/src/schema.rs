@@ -170,6 +170,11 @@ pub fn entries() -> Vec<Entry> {
             generate: output::<crate::check::MuMinOut>,
         },
         Entry {
+            name: "region",
+            describes: "The output of `steadfast region --format json`",
+            generate: output::<crate::region::RegionOut>,
+        },
+        Entry {
             name: "efficiency",
             describes: "The output of `steadfast efficiency --format json`",
             generate: output::<Vec<crate::check::EfficiencyRow>>,

@@ -98,6 +98,7 @@ fn each_command_reads_each_shipped_scenario_or_names_the_one_that_does() {
         // (arguments, accepted kinds)
         let mut commands: Vec<(Vec<&str>, &[Kind])> = vec![
             (vec!["mu-min", file], &[Kind::Static]),
+            (vec!["region", file], &[Kind::Static]),
             (
                 vec!["plot", "mu-min", file, "--faces", "4,8"],
                 &[Kind::Static],
@@ -145,6 +146,12 @@ fn each_command_reads_each_shipped_scenario_or_names_the_one_that_does() {
             // The documented limit of the rapier scene (docs/simulate.md).
             if args[0] == "simulate" && err.contains("simulate needs") {
                 assert_eq!(code, 2, "{args:?}: {err}");
+                continue;
+            }
+            // A static scenario given as (F_R, M_O) has no CoM to move.
+            if args[0] == "region" && err.contains("not `reaction`") {
+                assert_eq!(code, 2, "{args:?}: {err}");
+                assert!(err.starts_with("error: loads:"), "{args:?}: {err}");
                 continue;
             }
             if takes.contains(&k) {

@@ -316,6 +316,9 @@ fn every_json_output_on_the_shipped_scenarios_validates() {
         match kind_of(&std::fs::read_to_string(&p).unwrap()) {
             Kind::Static => {
                 check_output("mu-min", &["mu-min", f, "--format", "json"]);
+                if !std::fs::read_to_string(&p).unwrap().contains("[reaction]") {
+                    check_output("region", &["region", f, "--format", "json"]);
+                }
                 if !large {
                     check_output(
                         "check",

@@ -12,7 +12,7 @@ use crate::common::rng;
 
 fn polygon(r: Region) -> steadfast::stability::EquilibriumRegion {
     match r {
-        Region::Polygon(p) => p,
+        Region::Polygon { region } => region,
         other => panic!("expected a polygon, got {other:?}"),
     }
 }
@@ -122,7 +122,7 @@ fn random_contact_sets_classify_the_com_as_the_general_solver_does() {
             });
         }
         let r = match equilibrium_region(&problem, &loads).unwrap() {
-            Region::Polygon(r) => r,
+            Region::Polygon { region } => region,
             // Nothing to compare the grid with; the empty answer is checked
             // at the given CoM below.
             Region::Empty => {

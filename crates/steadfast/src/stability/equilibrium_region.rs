@@ -90,7 +90,11 @@ pub struct EquilibriumRegion {
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum Region {
     /// A bounded convex polygon (or a segment, or a point).
-    Polygon(EquilibriumRegion),
+    Polygon {
+        /// The polygon with its evidence.
+        #[serde(flatten)]
+        region: EquilibriumRegion,
+    },
     /// No CoM position across gravity lets the body stand (the other loads
     /// alone tip or slide it).
     Empty,
@@ -405,12 +409,14 @@ fn evidence(pr: &Projection, pts: Vec<([f64; 2], Vec<[f64; 3]>)>, lps: usize) ->
             certificate: certificate.direction,
         });
     }
-    Region::Polygon(EquilibriumRegion {
-        axes: pr.axes,
-        vertices,
-        edges,
-        lps,
-    })
+    Region::Polygon {
+        region: EquilibriumRegion {
+            axes: pr.axes,
+            vertices,
+            edges,
+            lps,
+        },
+    }
 }
 
 fn close(p: [f64; 2], q: [f64; 2]) -> bool {
