@@ -214,6 +214,36 @@ impl Scenario {
         }
     }
 
+    /// The equilibrium region of the CoM (`stability::equilibrium_region`)
+    /// of a static scenario with `loads`, as JSON text.
+    #[pyo3(signature = (friction=None))]
+    fn region_json(&self, py: Python<'_>, friction: Option<&str>) -> PyResult<String> {
+        let ScenarioKind::Static(s) = &self.kind else {
+            return Err(invalid(
+                py,
+                "robot",
+                "a motion scenario: the region is of a static one",
+            ));
+        };
+        let Some(spec) = &s.loads else {
+            return Err(invalid(
+                py,
+                "loads",
+                "the region moves the centre of mass, so the scenario must give `loads`, not `reaction`",
+            ));
+        };
+        let model = match friction {
+            Some(f) => parse_model(py, f)?,
+            None => s.friction,
+        };
+        let problem = s.problem_with(model).map_err(|e| lib_err(py, e))?;
+        let loads = spec.to_loads().map_err(|e| lib_err(py, e))?;
+        let region = py
+            .detach(|| steadfast::stability::equilibrium_region(&problem, &loads))
+            .map_err(|e| lib_err(py, e))?;
+        serde_json::to_string(&region).map_err(|e| PyValueError::new_err(e.to_string()))
+    }
+
     /// `analyze_static` of a static scenario, as the JSON text of `check`.
     #[pyo3(signature = (friction=None, bounds=false, method="auto", hs=None, samples=100_000, seed=0, sampler="auto", cone_width=1e-6, independent=None))]
     #[allow(clippy::too_many_arguments)]

@@ -76,6 +76,7 @@ __all__ = [
     "mu_min_many",
     "percentage_many",
     "load_scenario",
+    "equilibrium_region",
     "analyze",
     "standard_instance",
     "standard_load",
@@ -854,6 +855,39 @@ def load_scenario(path: str) -> _native.Scenario:
         Naming the field, with ``.line`` and ``.column`` for text errors.
     """
     return _native.load_scenario(str(path))
+
+
+def equilibrium_region(scenario: _native.Scenario, friction: Optional[str] = None) -> dict:
+    """Where the centre of mass may go: the equilibrium region of a static
+    scenario (the CoM moved across gravity, everything else held), as
+    ``steadfast region --format json`` prints it under ``equilibrium``.
+
+    Parameters
+    ----------
+    scenario : Scenario
+        A static scenario with ``loads`` (mass and centre of mass).
+    friction : str, optional
+        A pyramid model overriding the scenario's (``pyramid:N`` or
+        ``outer:N``; the cone's region is not a polygon and is refused).
+
+    Returns
+    -------
+    dict
+        ``kind`` (``"polygon"``, ``"empty"``, ``"unbounded"`` or
+        ``"unknown"`` with ``reason``); for a polygon ``axes`` (the plane's
+        u, v, unit vectors perpendicular to g), ``vertices`` (each ``com``,
+        m, counter-clockwise seen against g, and the re-checked contact
+        ``forces``, N), ``edges`` (outward ``normal`` in (u, v), the CoM
+        ``beyond`` the edge and its re-checked ``certificate``) and ``lps``.
+
+    Raises
+    ------
+    InvalidInput
+        Naming the field: ``loads`` (the scenario gives a ``reaction``),
+        ``friction`` (the cone), ``loads.mass`` (no weight), ``robot`` (a
+        motion scenario).
+    """
+    return json.loads(scenario.region_json(friction))
 
 
 @dataclass

@@ -32,6 +32,7 @@ __all__ = [
     "mu_min_many",
     "percentage_many",
     "load_scenario",
+    "equilibrium_region",
     "analyze",
     "standard_instance",
     "standard_load",
@@ -223,6 +224,7 @@ def percentage_many(
     on_invalid: _OnInvalid = "raise",
 ) -> npt.NDArray[np.float64]: ...
 def load_scenario(path: str) -> Scenario: ...
+def equilibrium_region(scenario: Scenario, friction: Optional[str] = None) -> dict[str, Any]: ...
 def analyze(
     scenario: Union[str, Scenario],
     *,

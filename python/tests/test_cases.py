@@ -89,3 +89,23 @@ def test_motion_with_overrides_equals_cli_json(cli, root):
     assert got.klass == [s["class"] for s in want["steps"]]
     np.testing.assert_array_equal(got.F_R, np.array([s["F_R"] for s in want["steps"]]))
     assert [{k: i[k] for k in ("from", "to", "class")} for i in got.intervals] == want["intervals"]
+
+
+@pytest.mark.parametrize("name", ["case1-torque", "case6-two-face"])
+def test_equilibrium_region_equals_the_cli_json(cli, root, name):
+    path = f"scenarios/thesis/{name}.toml"
+    want = cli("region", path)["equilibrium"]
+    got = sf.equilibrium_region(sf.load_scenario(str(root / path)))
+    assert got == want
+    assert got["kind"] == "polygon" and len(got["vertices"]) >= 4
+
+
+def test_equilibrium_region_refuses_a_reaction_and_the_cone(root):
+    given_as_reaction = sf.load_scenario(str(root / "scenarios/thesis/fig4-7.toml"))
+    with pytest.raises(sf.InvalidInput) as e:
+        sf.equilibrium_region(given_as_reaction)
+    assert e.value.field == "loads"
+    case1 = sf.load_scenario(str(root / "scenarios/thesis/case1-torque.toml"))
+    with pytest.raises(sf.InvalidInput) as e:
+        sf.equilibrium_region(case1, friction="cone")
+    assert e.value.field == "friction"
