@@ -2,15 +2,20 @@
 //! (`analyze_static`: potential, margin, μ_min, PS, guaranteed) and each of
 //! its components on the instances of
 //! [`static_instances`]
-//! (n_c = 4, 5 and 8), the same as `cargo bench --bench static_analysis`.
+//! (n_c = 4, 5 and 8), the same as `cargo bench --bench static_analysis`;
+//! then the CoM's equilibrium region on the standard instance at n_c = 4,
+//! 8 and 64 (its weight alone, the CoM 5 cm above the contacts' centroid).
 
 use std::hint::black_box;
 
 use steadfast::analysis::{analyze_static, PotentialReport, StaticOptions};
-use steadfast::bench_instance::static_instances;
+use steadfast::bench_instance::{standard, static_instances};
+use steadfast::loads::Loads;
 use steadfast::stability::{
-    guaranteed_stability, mu_min, percentage_stability, robustness_margin, PercentageOptions,
+    equilibrium_region, guaranteed_stability, mu_min, percentage_stability, robustness_margin,
+    PercentageOptions,
 };
+use steadfast::FrictionModel;
 
 use crate::timing::median_us;
 
@@ -45,6 +50,17 @@ pub fn run(samples: usize) -> Result<Vec<(String, f64)>, String> {
         time("guaranteed", &mut || {
             black_box(guaranteed_stability(p, r).ok());
         });
+    }
+    for n in [4, 8, 64] {
+        let p = standard(n, FrictionModel::default()).map_err(|e| e.to_string())?;
+        let c = p.contacts().centroid();
+        let loads = Loads::weight(1.0, [c[0], c[1], c[2] + 0.05]);
+        rows.push((
+            format!("equilibrium region, standard n_c = {n}"),
+            median_us(samples, 2000.0, || {
+                black_box(equilibrium_region(&p, &loads).ok());
+            }),
+        ));
     }
     Ok(rows)
 }
