@@ -70,6 +70,10 @@ enum Command {
         /// Friction model overriding the scenario's: pyramid:N or outer:N.
         #[arg(long, value_parser = parse_model)]
         friction: Option<FrictionModel>,
+        /// Also PS (eq. 4.23, the default method) on an N × N grid of CoM
+        /// positions over the region's bounding box.
+        #[arg(long, value_name = "N")]
+        ps_map: Option<usize>,
         /// Output format.
         #[arg(long, value_enum, default_value_t = Format::Table)]
         format: Format,
@@ -277,8 +281,9 @@ fn main() -> ExitCode {
         Command::Region {
             file,
             friction,
+            ps_map,
             format,
-        } => region::run(&file, friction, format),
+        } => region::run(&file, friction, ps_map, format),
         // Per instant, so streamed: written as rendered, never whole.
         Command::Analyze(args) => analyze::run(&args).and_then(|m| {
             output::stream_stdout(|w| analyze::write(&m, &args, w)).map(|()| String::new())

@@ -2,7 +2,9 @@
 //! static scenario, with each vertex's forces and each edge's certificate.
 
 use serde::Serialize;
-use steadfast::stability::{equilibrium_region, Region};
+use steadfast::stability::{
+    equilibrium_region, percentage_map, PercentageMap, PercentageOptions, Region,
+};
 use steadfast::FrictionModel;
 
 use crate::check::load;
@@ -22,10 +24,18 @@ pub struct RegionOut {
     /// height and the other loads as the scenario gives them) at which the
     /// body is potentially stable.
     pub equilibrium: Region,
+    /// With --ps-map N: PS on an N × N grid over the region's bounding box.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ps_map: Option<PercentageMap>,
 }
 
 /// `steadfast region FILE`.
-pub fn run(file: &str, friction: Option<FrictionModel>, format: Format) -> Result<String, Failure> {
+pub fn run(
+    file: &str,
+    friction: Option<FrictionModel>,
+    ps_map: Option<usize>,
+    format: Format,
+) -> Result<String, Failure> {
     let input = Input::read(file)?;
     let (sc, problem, _) = load(&input, friction, "region")?;
     let Some(spec) = &sc.loads else {
@@ -34,10 +44,28 @@ pub fn run(file: &str, friction: Option<FrictionModel>, format: Format) -> Resul
         ));
     };
     let loads = spec.to_loads()?;
+    let equilibrium = equilibrium_region(&problem, &loads)?;
+    let ps_map = match (ps_map, &equilibrium) {
+        (None, _) => None,
+        (Some(n), Region::Polygon { region }) => Some(percentage_map(
+            &problem,
+            &loads,
+            region,
+            n,
+            &PercentageOptions::default(),
+        )?),
+        (Some(_), _) => {
+            return Err(Failure::Input(
+                "--ps-map: the equilibrium region is not a polygon, so there is no box to map"
+                    .into(),
+            ))
+        }
+    };
     let out = RegionOut {
         scenario: sc.name.clone(),
         friction: problem.model().to_string(),
-        equilibrium: equilibrium_region(&problem, &loads)?,
+        equilibrium,
+        ps_map,
     };
     match format {
         Format::Json => json(&out),
@@ -75,6 +103,18 @@ fn region_table(out: &RegionOut) -> String {
                 rows.push(vec![format!("{}", k + 1), vec(&v.com), normal]);
             }
             s += &table(&rows);
+            if let Some(m) = &out.ps_map {
+                let count =
+                    |f: &dyn Fn(f64) -> bool| m.values.iter().filter(|v| v.is_some_and(f)).count();
+                s += &format!(
+                    "PS map: {n} × {n} points over the region's bounding box: 100 % at {}, between 0 and 100 % at {}, 0 at {}, unknown at {}\n",
+                    count(&|v| v >= 100.0),
+                    count(&|v| v > 0.0 && v < 100.0),
+                    count(&|v| v <= 0.0),
+                    m.values.iter().filter(|v| v.is_none()).count(),
+                    n = m.side
+                );
+            }
             s
         }
     }

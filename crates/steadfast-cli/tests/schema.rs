@@ -317,7 +317,15 @@ fn every_json_output_on_the_shipped_scenarios_validates() {
             Kind::Static => {
                 check_output("mu-min", &["mu-min", f, "--format", "json"]);
                 if !std::fs::read_to_string(&p).unwrap().contains("[reaction]") {
-                    check_output("region", &["region", f, "--format", "json"]);
+                    // The PS map of Case 1 (PS needs coplanar contacts, and
+                    // takes minutes on the large grids in a test build).
+                    let map: &[&str] = if f.ends_with("case1-torque.toml") {
+                        &["--ps-map", "3"]
+                    } else {
+                        &[]
+                    };
+                    let args = [&["region", f, "--format", "json"], map].concat();
+                    check_output("region", &args);
                 }
                 if !large {
                     check_output(

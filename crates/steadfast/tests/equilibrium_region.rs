@@ -175,3 +175,45 @@ fn the_cone_and_a_weightless_body_are_refused_by_field() {
     let e = equilibrium_region(&p, &Loads::weight(0.0, [0.02, 0.02, 0.05])).unwrap_err();
     assert_eq!(e.field(), "loads.mass");
 }
+
+#[test]
+fn the_ps_map_of_case1_equals_the_static_analysis_at_its_points() {
+    use steadfast::analysis::StaticOptions;
+    use steadfast::scenario::Scenario;
+    use steadfast::stability::{percentage_map, PercentageOptions};
+    let sc: Scenario = toml::from_str(&crate::motion_support::text("case1-torque.toml")).unwrap();
+    let problem = sc.problem().unwrap();
+    let loads = sc.loads.as_ref().unwrap().to_loads().unwrap();
+    let r = polygon(equilibrium_region(&problem, &loads).unwrap());
+    let map = percentage_map(&problem, &loads, &r, 7, &PercentageOptions::default()).unwrap();
+    assert_eq!(map.values.len(), 49);
+    let [u, v] = map.axes;
+    let (mut inside, mut outside) = (0, 0);
+    for j in 0..7 {
+        for i in 0..7 {
+            let (a, b) = (i as f64 * map.step[0], j as f64 * map.step[1]);
+            let com: Vec<f64> = (0..3)
+                .map(|k| map.origin[k] + a * u[k] + b * v[k])
+                .collect();
+            let mut moved = sc.clone();
+            moved.loads.as_mut().unwrap().center_of_mass = [com[0], com[1], com[2]];
+            let report = moved
+                .analyze_static(None, &StaticOptions::default())
+                .unwrap();
+            let want = report.percentage.percentage().unwrap().value;
+            assert_eq!(map.values[j * 7 + i], want, "point ({i}, {j})");
+            if want.is_some_and(|p| p > 0.0) {
+                inside += 1;
+            } else {
+                outside += 1;
+            }
+        }
+    }
+    // The diamond's bounding box holds points on both sides.
+    assert!(
+        inside > 5 && outside > 5,
+        "{inside} inside, {outside} outside"
+    );
+    let e = percentage_map(&problem, &loads, &r, 1, &PercentageOptions::default()).unwrap_err();
+    assert_eq!(e.field(), "side");
+}

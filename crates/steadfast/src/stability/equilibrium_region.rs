@@ -437,3 +437,88 @@ fn outward(a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
     let n = dx.hypot(dy);
     [dy / n, -dx / n]
 }
+
+/// Most grid points of a [`percentage_map`] per axis.
+pub const MAX_MAP_SIDE: usize = 1000;
+
+/// PS over a grid of CoM positions (thesis eq. 4.23 at each): the region's
+/// bounding box in the plane across gravity, `side` × `side` points.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+pub struct PercentageMap {
+    /// The plane's axes u, v, as the region's.
+    pub axes: [[f64; 3]; 2],
+    /// The CoM at grid point (0, 0), m.
+    pub origin: [f64; 3],
+    /// The grid's spacing along u and v, m.
+    pub step: [f64; 2],
+    /// Points per axis.
+    pub side: usize,
+    /// PS in % at point (i, j) (CoM at origin + i·step_u·u + j·step_v·v),
+    /// row j after row j − 1; `null` where it is unknown or undefined.
+    pub values: Vec<Option<f64>>,
+}
+
+/// PS at every point of a `side` × `side` grid over `region`'s bounding box
+/// (outside the region PS is 0: S is empty), computed as
+/// [`percentage_stability`](crate::stability::percentage_stability) computes
+/// it with `options`. Errors name `side` (2 … [`MAX_MAP_SIDE`]) and those of
+/// percentage stability (contacts not on one plane, n_c < 4).
+pub fn percentage_map(
+    problem: &ContactProblem,
+    loads: &Loads,
+    region: &EquilibriumRegion,
+    side: usize,
+    options: &crate::stability::PercentageOptions,
+) -> Result<PercentageMap> {
+    if !(2..=MAX_MAP_SIDE).contains(&side) {
+        return Err(Error::invalid(
+            "side",
+            format!("a map needs 2 to {MAX_MAP_SIDE} points per axis, got {side}"),
+        ));
+    }
+    crate::analysis::percentage_applies(problem.contacts())
+        .map_err(|why| Error::invalid("contacts", why.label()))?;
+    let [u, v] = region.axes;
+    let c0 = loads.center_of_mass;
+    let along = |p: [f64; 3], a: [f64; 3]| dot(sub(p, c0), a);
+    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+    for vx in &region.vertices {
+        let q = [along(vx.com, u), along(vx.com, v)];
+        for k in 0..2 {
+            lo[k] = lo[k].min(q[k]);
+            hi[k] = hi[k].max(q[k]);
+        }
+    }
+    let step = [
+        (hi[0] - lo[0]) / (side - 1) as f64,
+        (hi[1] - lo[1]) / (side - 1) as f64,
+    ];
+    let at = |i: usize, j: usize| {
+        let (a, b) = (lo[0] + i as f64 * step[0], lo[1] + j as f64 * step[1]);
+        [
+            c0[0] + a * u[0] + b * v[0],
+            c0[1] + a * u[1] + b * v[1],
+            c0[2] + a * u[2] + b * v[2],
+        ]
+    };
+    let mut values = Vec::with_capacity(side * side);
+    for j in 0..side {
+        for i in 0..side {
+            let moved = Loads {
+                center_of_mass: at(i, j),
+                ..loads.clone()
+            };
+            let r = problem.denoised(moved.ground_reaction(problem.origin())?);
+            let ps = crate::stability::percentage_stability(problem, &r, options)?;
+            values.push(ps.unknown.is_none().then_some(ps.value).flatten());
+        }
+    }
+    Ok(PercentageMap {
+        axes: region.axes,
+        origin: at(0, 0),
+        step,
+        side,
+        values,
+    })
+}

@@ -26,7 +26,9 @@ pub mod potential;
 pub mod statical_equivalence;
 pub mod unknown;
 
-pub use equilibrium_region::{equilibrium_region, EquilibriumRegion, Region};
+pub use equilibrium_region::{
+    equilibrium_region, percentage_map, EquilibriumRegion, PercentageMap, Region,
+};
 pub use guaranteed::{guaranteed_stability, Counterexample, Guaranteed, GuaranteedMethod};
 pub use margin::{measured_margin, robustness_margin, Margin};
 pub use mu_min::{mu_min, mu_min_general, MuMin, MuMinStatus};
