@@ -76,7 +76,9 @@ pub fn run(
 fn region_table(out: &RegionOut) -> String {
     let head = format!("equilibrium region under {}: ", out.friction);
     match &out.equilibrium {
-        Region::Empty => head + "empty: no position of the centre of mass lets the body stand\n",
+        Region::Empty { .. } => {
+            head + "empty: no position of the centre of mass lets the body stand\n"
+        }
         Region::Unbounded => head + "unbounded: the contacts do not oppose the weight\n",
         Region::Unknown { reason } => head + &format!("unknown: {reason}\n"),
         Region::Polygon { region: r } => {

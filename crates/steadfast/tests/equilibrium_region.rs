@@ -125,7 +125,7 @@ fn random_contact_sets_classify_the_com_as_the_general_solver_does() {
             Region::Polygon { region } => region,
             // Nothing to compare the grid with; the empty answer is checked
             // at the given CoM below.
-            Region::Empty => {
+            Region::Empty { .. } => {
                 let re = loads.ground_reaction(problem.origin()).unwrap();
                 assert!(!potential_stability(&problem, &problem.denoised(re)).is_stable());
                 continue;
@@ -216,4 +216,37 @@ fn the_ps_map_of_case1_equals_the_static_analysis_at_its_points() {
     );
     let e = percentage_map(&problem, &loads, &r, 1, &PercentageOptions::default()).unwrap_err();
     assert_eq!(e.field(), "side");
+}
+
+#[test]
+fn two_contacts_under_their_weight_give_the_segment_between_them() {
+    // Two ground points: the CoM must lie above the segment joining them.
+    let set = ContactSet::on_ground(&[[0.0; 3], [0.1, 0.0, 0.0]], 0.5).unwrap();
+    let p = ContactProblem::new(set, "pyramid:4".parse().unwrap());
+    let r = polygon(equilibrium_region(&p, &Loads::weight(1.0, [0.03, 0.0, 0.05])).unwrap());
+    let mut xs: Vec<f64> = r.vertices.iter().map(|v| v.com[0]).collect();
+    xs.sort_by(f64::total_cmp);
+    assert_eq!(xs.len(), 2, "{:?}", r.vertices);
+    assert!(xs[0].abs() < 1e-9 && (xs[1] - 0.1).abs() < 1e-9, "{xs:?}");
+    assert!(r.vertices.iter().all(|v| v.com[1].abs() < 1e-9));
+    assert_eq!(r.edges.len(), 2);
+}
+
+#[test]
+fn a_lateral_push_no_friction_can_hold_leaves_the_region_empty_with_a_certificate() {
+    let d = 0.06;
+    let corners = [[0.0, 0.0, 0.0], [d, 0.0, 0.0], [d, d, 0.0], [0.0, d, 0.0]];
+    let set = ContactSet::on_ground(&corners, 0.2).unwrap();
+    let p = ContactProblem::new(set, "pyramid:4".parse().unwrap());
+    let mut loads = Loads::weight(1.0, [0.03, 0.03, 0.03]);
+    // A push of half the weight at the CoM's height: μ = 0.2 cannot hold it
+    // wherever the CoM is.
+    loads.forces.push(PointForce {
+        force: [0.5 * 9.80665, 0.0, 0.0],
+        point: [0.03, 0.03, 0.03],
+    });
+    match equilibrium_region(&p, &loads).unwrap() {
+        Region::Empty { certificate } => assert!(certificate.iter().any(|c| *c != 0.0)),
+        other => panic!("{other:?}"),
+    }
 }

@@ -96,8 +96,13 @@ pub enum Region {
         region: EquilibriumRegion,
     },
     /// No CoM position across gravity lets the body stand (the other loads
-    /// alone tip or slide it).
-    Empty,
+    /// alone tip or slide it): the support LP has no feasible point, and at
+    /// the CoM as given the body is shown unstable by `certificate`.
+    Empty {
+        /// The Farkas direction (about the contacts' centroid, moments per
+        /// contact radius) for the CoM as given, re-checked.
+        certificate: [f64; 6],
+    },
     /// The region is unbounded (the weight is not opposed by the contacts'
     /// normals: e.g. gravity along the ground).
     Unbounded,
@@ -278,7 +283,7 @@ fn project(pr: &Projection) -> Region {
                     pts.push((p, f));
                 }
             }
-            Support::Empty => return Region::Empty,
+            Support::Empty => return empty(pr),
             Support::Unbounded => return Region::Unbounded,
             Support::Failed(why) => {
                 return Region::Unknown {
@@ -324,7 +329,7 @@ fn project(pr: &Projection) -> Region {
                     k += 1;
                 }
             }
-            Support::Empty => return Region::Empty,
+            Support::Empty => return empty(pr),
             Support::Unbounded => return Region::Unbounded,
             Support::Failed(why) => {
                 return Region::Unknown {
@@ -342,15 +347,43 @@ fn project(pr: &Projection) -> Region {
 /// inside it): they are not vertices.
 fn drop_collinear(pts: &mut Vec<([f64; 2], Vec<[f64; 3]>)>) {
     let mut i = 0;
-    while pts.len() > 3 && i < pts.len() {
+    while pts.len() > 2 && i < pts.len() {
         let n = pts.len();
         let (a, p, b) = (pts[(i + n - 1) % n].0, pts[i].0, pts[(i + 1) % n].0);
         let off = dot2(outward(a, b), [p[0] - a[0], p[1] - a[1]]);
-        if off.abs() <= SAME_POINT {
+        // Between them too: of three points on one line (a segment region)
+        // each is on the others' line, and only the middle one goes.
+        let ab = [b[0] - a[0], b[1] - a[1]];
+        let along = dot2(ab, [p[0] - a[0], p[1] - a[1]]);
+        if off.abs() <= SAME_POINT && along > 0.0 && along < dot2(ab, ab) {
             pts.remove(i);
         } else {
             i += 1;
         }
+    }
+}
+
+/// The support LP found no feasible point: the region is empty, confirmed
+/// at the CoM as given by a re-checked certificate (else unknown).
+fn empty(pr: &Projection) -> Region {
+    let verdict = match pr.reaction([0.0, 0.0]) {
+        Ok(r) => potential_stability_fast(pr.problem, &r),
+        Err(e) => {
+            return Region::Unknown {
+                reason: UnknownReason::CertificateRejected(e.to_string()),
+            }
+        }
+    };
+    match verdict {
+        Verdict::Unstable { certificate } => Region::Empty {
+            certificate: certificate.direction,
+        },
+        _ => Region::Unknown {
+            reason: UnknownReason::CertificateRejected(
+                "the support LP found no stable CoM, but the CoM as given was not shown unstable"
+                    .into(),
+            ),
+        },
     }
 }
 
