@@ -510,8 +510,6 @@ pub fn percentage_map(
             format!("a map needs 2 to {MAX_MAP_SIDE} points per axis, got {side}"),
         ));
     }
-    crate::analysis::percentage_applies(problem.contacts())
-        .map_err(|why| Error::invalid("contacts", why.label()))?;
     let [u, v] = region.axes;
     let c0 = loads.center_of_mass;
     let along = |p: [f64; 3], a: [f64; 3]| dot(sub(p, c0), a);
