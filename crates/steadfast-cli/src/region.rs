@@ -7,9 +7,9 @@ use steadfast::stability::{
 };
 use steadfast::FrictionModel;
 
-use crate::check::load;
+use crate::check::{force_cell, load};
 use crate::input::Input;
-use crate::output::{json, num, table, vec, Format};
+use crate::output::{json, table, vec, Format};
 use crate::Failure;
 
 /// The output of `steadfast region --format json`.
@@ -99,7 +99,7 @@ fn region_table(out: &RegionOut) -> String {
             for (k, v) in r.vertices.iter().enumerate() {
                 let normal = r.edges.get(k).map_or_else(String::new, |e| {
                     // A unit normal's rounding noise (1e-16) is printed 0.
-                    let c = |x: f64| num(if x.abs() < 1e-12 { 0.0 } else { x });
+                    let c = |x: f64| force_cell(x, 1.0);
                     format!("({}, {})", c(e.normal[0]), c(e.normal[1]))
                 });
                 rows.push(vec![format!("{}", k + 1), vec(&v.com), normal]);

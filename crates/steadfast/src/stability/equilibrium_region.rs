@@ -134,15 +134,14 @@ struct Projection<'a> {
     problem: &'a ContactProblem,
     loads: &'a Loads,
     axes: [[f64; 3]; 2],
-    /// The edge wrenches W_j (about C, moments per L, per unit normal force).
+    /// The LP's columns, built once: the edge wrenches W_j (about C,
+    /// moments per L, per unit normal force), then −J_u, J_u, −J_v, J_v
+    /// (∂w/∂a, ∂w/∂b for δ = L·(a u + b v), per unit load) for a⁺, a⁻, b⁺, b⁻.
     cols: Vec<[f64; ROWS]>,
-    /// World force of each column, per unit λ.
+    /// World force of each edge column, per unit λ.
     forces: Vec<(usize, [f64; 3])>,
     /// w₀ per unit load s.
     w0: [f64; ROWS],
-    /// ∂w/∂a, ∂w/∂b for δ = L·(a u + b v), per unit load.
-    ju: [f64; ROWS],
-    jv: [f64; ROWS],
     /// s, N, and L, m.
     s: f64,
     l: f64,
@@ -173,13 +172,10 @@ impl Projection<'_> {
     /// The support LP in direction d: the point maximising d·(a, b) and its
     /// witness forces.
     fn support(&self, d: [f64; 2]) -> Support {
-        let n = self.cols.len();
-        let mut cols = self.cols.clone();
-        let neg = |c: [f64; ROWS]| c.map(|x| -x);
-        cols.extend([neg(self.ju), self.ju, neg(self.jv), self.jv]);
+        let n = self.forces.len();
         let mut cost = vec![0.0; n];
         cost.extend([-d[0], d[0], -d[1], d[1]]);
-        match dense_lp::solve(&cols, &cost, self.w0) {
+        match dense_lp::solve(&self.cols, &cost, self.w0) {
             LpOutcome::Optimal { x, .. } => {
                 let p = [x[n] - x[n + 1], x[n + 2] - x[n + 3]];
                 let mut f = vec![[0.0; 3]; self.problem.contacts().len()];
@@ -253,12 +249,13 @@ pub fn equilibrium_region(problem: &ContactProblem, loads: &Loads) -> Result<Reg
         let m = scale(cross(u, weight), -1.0 / s);
         [0.0, 0.0, 0.0, m[0], m[1], m[2]]
     };
+    let (ju, jv) = (j(axes[0]), j(axes[1]));
+    let neg = |c: [f64; ROWS]| c.map(|x| -x);
+    cols.extend([neg(ju), ju, neg(jv), jv]);
     let pr = Projection {
         problem,
         loads,
         axes,
-        ju: j(axes[0]),
-        jv: j(axes[1]),
         cols,
         forces,
         w0,
