@@ -1,146 +1,32 @@
 #!/usr/bin/env bash
-# Python package (python/): fmt and clippy of the PyO3 crate (not a
-# workspace member: python/Cargo.toml says why); the release artefacts an
-# index takes (the manylinux2014 abi3 wheel, built with zig, its tags checked
-# by auditwheel, and the sdist, its contents checked); then a clean venv that
-# installs only the wheel and the test dependencies runs pytest (Cases 1-6
-# against the CLI's JSON, errors, numpy input, pickling, the Checker,
-# threads, the Ray tests on 2 workers), mypy.stubtest on the stubs and the
-# notebook python/examples/stability-tour.ipynb (nbclient).
+# Python package (python/): a wheel built with the settings of the
+# workspace's test profile (python/Cargo.toml's dev profile: it reuses the
+# dependencies `cargo test` compiled in the same target folder), tagged for
+# this machine only (the manylinux tag is the release build's), installed into a venv of the test dependencies
+# (python/requirements-test.txt, created once by scripts/python-venv.sh),
+# then pytest (Cases 1-6 against the CLI's JSON, errors, numpy input,
+# pickling, the Checker, threads, the peers, the Ray tests on 2 workers),
+# mypy.stubtest on the stubs and the notebook python/examples/stability-tour.ipynb
+# (nbclient). The release artefacts (the manylinux2014 wheel, the sdist) and
+# the crate's fmt and clippy are CI's: scripts/python-release.sh.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 ROOT=$PWD
 TARGET=${CARGO_TARGET_DIR:-$ROOT/target}
-# Build tools (maturin, zig, auditwheel); the tests run in another venv.
-VENV=$TARGET/py-venv
-TEST_VENV=$TARGET/py-test-venv
-OUT=$TARGET/py-dist
-PY=${PYTHON:-python3}
-
-if ! command -v "$PY" >/dev/null || ! "$PY" -c 'import ensurepip, venv' 2>/dev/null; then
-  scripts/apt-install.sh python3 python3-venv python3-dev
-  PY=python3
-fi
-[ -x "$VENV/bin/python" ] || "$PY" -m venv "$VENV"
-"$VENV/bin/python" -m pip install -q --upgrade pip
-"$VENV/bin/python" -m pip install -q 'maturin>=1.9.4,<2' ziglang auditwheel
-
-export PYO3_PYTHON="$VENV/bin/python"
-# The workspace's target folder: the library and most dependencies are
-# already built there (by clippy, and in release by the examples step).
 export CARGO_TARGET_DIR="$TARGET"
-cargo fmt --manifest-path python/Cargo.toml --check
-cargo clippy --manifest-path python/Cargo.toml --locked --all-targets -- -D warnings
-
-# The wheel an index takes: abi3 (one file for every CPython >= 3.9),
-# manylinux2014 (glibc 2.17: zig links against that glibc's symbols).
+BUILD_VENV=$(scripts/python-venv.sh py-build python/requirements-build.txt)
+TEST_VENV=$(scripts/python-venv.sh py-test python/requirements-test.txt)
+OUT=$TARGET/py-dist-test
 rm -rf "$OUT"
-# maturin runs zig as `python -m ziglang` with the python on PATH.
-PATH="$VENV/bin:$PATH" "$VENV/bin/maturin" build --release --locked --zig --compatibility manylinux2014 \
-  -m python/Cargo.toml -o "$OUT" -q
-"$VENV/bin/maturin" sdist -m python/Cargo.toml -o "$OUT" >/dev/null
+export PYO3_PYTHON="$BUILD_VENV/bin/python"
+"$BUILD_VENV/bin/maturin" build --locked --compatibility linux -m python/Cargo.toml -o "$OUT"
 shopt -s nullglob
-wheels=("$OUT"/steadfast_stability-*-cp39-abi3-*manylinux2014_x86_64*.whl)
-sdists=("$OUT"/steadfast_stability-*.tar.gz)
+wheels=("$OUT"/steadfast_stability-*.whl)
 shopt -u nullglob
-if [ "${#wheels[@]}" -ne 1 ] || [ "${#sdists[@]}" -ne 1 ]; then
-  echo "python.sh: expected one manylinux2014 abi3 wheel and one sdist in $OUT:" >&2
+[ "${#wheels[@]}" -eq 1 ] || {
+  echo "python.sh: expected one wheel in $OUT:" >&2
   ls "$OUT" >&2
   exit 1
-fi
-wheel=${wheels[0]}
-# auditwheel reads the extension's symbol versions and libraries: the
-# wheel must be consistent with manylinux_2_17 (= manylinux2014).
-show=$("$VENV/bin/auditwheel" show "$wheel")
-# (Here-strings, not `echo | grep -q`: grep stops at the first match and
-# pipefail would fail on echo's broken pipe.)
-flat=$(tr -s ' \n' ' ' <<<"$show")
-grep -q 'consistent with the following platform tag: "manylinux_2_17_x86_64"' <<<"$flat" || {
-  echo "python.sh: auditwheel does not find $wheel manylinux2014-consistent:" >&2
-  echo "$show" >&2
-  exit 1
 }
-# abi3: the extension is the stable-ABI module, the WHEEL file says so,
-# and the metadata an index shows is complete.
-"$VENV/bin/python" - "$wheel" <<'PY'
-import sys, zipfile
-z = zipfile.ZipFile(sys.argv[1])
-names = z.namelist()
-assert "steadfast/_native.abi3.so" in names, names
-info = next(n for n in names if n.endswith(".dist-info/WHEEL"))
-tags = {l.split(": ", 1)[1] for l in z.read(info).decode().splitlines() if l.startswith("Tag: ")}
-assert tags == {"cp39-abi3-manylinux2014_x86_64", "cp39-abi3-manylinux_2_17_x86_64"}, tags
-meta = z.read(info.replace("WHEEL", "METADATA")).decode()
-head = meta.split("\n\n", 1)[0]
-for field in ("Name: steadfast-stability", "Requires-Python: >=3.9", "License-Expression: MIT OR Apache-2.0",
-              "License-File: LICENSE-MIT", "License-File: LICENSE-APACHE",
-              "Classifier: Programming Language :: Rust", "Author: steadfast developers"):
-    assert field in head.splitlines(), (field, head)
-assert "Description-Content-Type: text/markdown" in head, head
-assert "# steadfast-stability" in meta.split("\n\n", 1)[1], "README.md is not the long description"
-for lic in ("LICENSE-MIT", "LICENSE-APACHE"):
-    assert any(n.endswith(f".dist-info/licenses/{lic}") for n in names), (lic, names)
-PY
-# The sdist holds the binding, the library it depends on and the metadata
-# files, and its manifests resolve offline against the locked dependencies
-# (building it would be a second release build of the library).
-listing=$(tar tzf "${sdists[0]}")
-for f in pyproject.toml README.md LICENSE-MIT LICENSE-APACHE python/Cargo.toml python/Cargo.lock \
-  python/src/lib.rs steadfast/__init__.py steadfast/_native.pyi crates/steadfast/Cargo.toml \
-  crates/steadfast/src/lib.rs; do
-  grep -q "^steadfast_stability-[^/]*/$f\$" <<<"$listing" || {
-    echo "python.sh: the sdist lacks $f" >&2
-    exit 1
-  }
-done
-unpacked=$OUT/sdist
-mkdir -p "$unpacked"
-tar xzf "${sdists[0]}" -C "$unpacked"
-cargo metadata --manifest-path "$unpacked"/steadfast_stability-*/python/Cargo.toml \
-  --locked --offline --format-version 1 >/dev/null
-rm -rf "$unpacked"
-
-# A clean venv each run: the test dependencies, then only the wheel.
-rm -rf "$TEST_VENV"
-"$PY" -m venv "$TEST_VENV"
-"$TEST_VENV/bin/python" -m pip install -q --upgrade pip
-"$TEST_VENV/bin/python" -m pip install -q numpy pytest scipy clarabel hpp-centroidal-dynamics ray mypy \
-  matplotlib nbclient nbformat ipykernel
-"$TEST_VENV/bin/python" -m pip install -q --no-deps "$wheel"
-
-# The CLI the figures are compared with (cargo test --workspace built it).
-export STEADFAST_BIN=${STEADFAST_BIN:-$TARGET/debug/steadfast}
-[ -x "$STEADFAST_BIN" ] || cargo build -p steadfast-cli --locked
-
-# From outside the source tree, so nothing but the venv can provide
-# `steadfast` (conftest.py also drops python/ from sys.path and, with
-# STEADFAST_TEST_INSTALLED, checks where the package came from).
-cd "$TARGET"
-set +e
-STEADFAST_TEST_INSTALLED=1 STEADFAST_REQUIRE_PEERS=1 "$TEST_VENV/bin/python" -m pytest -q -p no:cacheprovider \
-  -c "$ROOT/python/pytest.ini" --rootdir "$ROOT/python" "$ROOT/python/tests"
-rc=$?
-set -e
-if [ "$rc" -eq 5 ]; then
-  echo "python.sh: pytest collected no tests" >&2
-  exit 1
-fi
-[ "$rc" -eq 0 ] || exit "$rc"
-
-# The stubs describe what the installed package has (names, signatures).
-"$TEST_VENV/bin/python" -m mypy.stubtest steadfast --allowlist "$ROOT/python/stubtest-allowlist.txt"
-
-# The notebook, run as Jupyter runs it (nbclient, a kernel of the test
-# venv, from its folder); any cell's error fails the step. Its hpp cell
-# needs the hpp wheel's libraries, which have no RPATH.
-hpp_libs=$("$TEST_VENV/bin/python" -c 'import glob, site; print(":".join(d for p in site.getsitepackages() for d in glob.glob(p + "/cmeel.prefix/lib")))')
-LD_LIBRARY_PATH="$hpp_libs${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" \
-  "$TEST_VENV/bin/python" - "$ROOT/python/examples/stability-tour.ipynb" <<'PY'
-import os, sys
-import nbclient, nbformat
-path = sys.argv[1]
-nb = nbformat.read(path, as_version=4)
-nbclient.NotebookClient(nb, timeout=600, kernel_name="python3",
-                        resources={"metadata": {"path": os.path.dirname(path)}}).execute()
-print(f"python.sh: {os.path.basename(path)} ran, {sum(c.cell_type == 'code' for c in nb.cells)} code cells")
-PY
+"$TEST_VENV/bin/python" -m pip install -q --force-reinstall --no-deps "${wheels[0]}"
+bash scripts/python-tests.sh "$TEST_VENV"

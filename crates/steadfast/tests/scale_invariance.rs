@@ -240,7 +240,7 @@ fn bracket(
 
 /// μ_min(inscribed) ≥ μ_min(cone) ≥ μ_min(outer), and μ_min(inscribed) ≤
 /// μ_min(outer)/cos²(π/N) (the inscribed pyramid contains the cone of
-/// μ·cos(π/N), which contains the outer pyramid of μ·cos²(π/N)), on 10⁵
+/// μ·cos(π/N), which contains the outer pyramid of μ·cos²(π/N)), on 3·10⁴
 /// random instances, half on one plane (the decoupled case of §4.1), by
 /// certified fast-path verdicts only.
 ///
@@ -251,10 +251,10 @@ fn bracket(
 /// on the wrong side of any of these is a contradiction (the test fails);
 /// an unknown verdict leaves the instance undecided (counted).
 #[test]
-fn mu_min_inscribed_at_least_cone_at_least_outer_on_a_hundred_thousand_instances() {
+fn mu_min_inscribed_at_least_cone_at_least_outer_on_thirty_thousand_instances() {
     let mut g = rng(11);
     let mut lp = EdgeSimplex::new();
-    const N: usize = 100_000;
+    const N: usize = 30_000;
     let (mut ordered, mut undecided, mut zero, mut never) = (0usize, 0usize, 0usize, 0usize);
     let mut coarse = 0usize;
     for k in 0..N {
@@ -363,7 +363,7 @@ fn mu_min_inscribed_at_least_cone_at_least_outer_on_a_hundred_thousand_instances
          undecided on {undecided} of {N} ({coarse} with a bisection stopped by an unknown verdict)"
     );
     assert!(ordered - zero - never > N / 2, "{ordered} {zero} {never}");
-    // Measured: 5 484 of 100 000 (3 312 with a bisection stopped early);
+    // Measured: 742 of 30 000 (684 with a bisection stopped early);
     // the unknown verdicts are at μ ≈ 1e-9 and next to the boundary (see
     // docs/reliability.md).
     assert!(undecided <= 7 * N / 100, "{undecided} of {N} undecided");

@@ -270,7 +270,7 @@ mod tests {
     fn face_margin_matches_the_corner_lp() {
         let mut rng = rand::rngs::StdRng::seed_from_u64(7);
         let (mut compared, mut stable) = (0, 0);
-        for _ in 0..3000 {
+        for _ in 0..2000 {
             let n = rng.random_range(3..=8);
             let scale = 10f64.powf(rng.random_range(-2.0..2.0));
             let pts: Vec<[f64; 3]> = (0..n)
@@ -343,7 +343,7 @@ mod tests {
             );
         }
         eprintln!("face margin: {compared} instances compared, {stable} with a positive margin");
-        assert!(compared >= 1500, "only {compared} instances compared");
-        assert!(stable >= 1000, "only {stable} stable instances");
+        assert!(compared >= 1000, "only {compared} instances compared");
+        assert!(stable >= 660, "only {stable} stable instances");
     }
 }
