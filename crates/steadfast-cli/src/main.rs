@@ -64,8 +64,8 @@ enum Command {
     /// exactly, each vertex with re-checked contact forces and each edge
     /// with a re-checked certificate that the CoM just beyond it is not.
     Region {
-        /// Static scenario file (.toml, or .json; - reads standard input)
-        /// with `loads` (mass and centre of mass).
+        /// Scenario file (.toml, or .json; - reads standard input): static
+        /// with `loads` (mass and centre of mass), or a motion with --at.
         file: String,
         /// Friction model overriding the scenario's: pyramid:N or outer:N.
         #[arg(long, value_parser = parse_model)]
@@ -74,6 +74,11 @@ enum Command {
         /// positions over the region's bounding box.
         #[arg(long, value_name = "N")]
         ps_map: Option<usize>,
+        /// A motion scenario (I-Cubes or URDF) at time T, s: its mass,
+        /// centre of mass and inertial force and moment at T, held while
+        /// the CoM moves.
+        #[arg(long, value_name = "T", allow_negative_numbers = true)]
+        at: Option<f64>,
         /// Output format.
         #[arg(long, value_enum, default_value_t = Format::Table)]
         format: Format,
@@ -282,8 +287,9 @@ fn main() -> ExitCode {
             file,
             friction,
             ps_map,
+            at,
             format,
-        } => region::run(&file, friction, ps_map, format),
+        } => region::run(&file, friction, ps_map, at, format),
         // Per instant, so streamed: written as rendered, never whole.
         Command::Analyze(args) => analyze::run(&args).and_then(|m| {
             output::stream_stdout(|w| analyze::write(&m, &args, w)).map(|()| String::new())

@@ -1,11 +1,15 @@
 //! `region`: where the centre of mass may go — the equilibrium region of a
-//! static scenario, with each vertex's forces and each edge's certificate.
+//! static scenario, or of a motion at an instant (`--at T`), with each
+//! vertex's forces and each edge's certificate.
 
 use serde::Serialize;
+use steadfast::contact::ContactProblem;
+use steadfast::motion::MotionModel;
+use steadfast::scenario::Document;
 use steadfast::stability::{
     equilibrium_region, percentage_map, PercentageMap, PercentageOptions, Region,
 };
-use steadfast::FrictionModel;
+use steadfast::{FrictionModel, Loads};
 
 use crate::check::{force_cell, load};
 use crate::input::Input;
@@ -20,6 +24,9 @@ pub struct RegionOut {
     pub scenario: Option<String>,
     /// The friction model, as written in a scenario (`pyramid:4`, …).
     pub friction: String,
+    /// With --at T (a motion scenario): the instant and the loads it gives.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub at: Option<AtInstant>,
     /// The equilibrium region: the CoM positions across gravity (mass,
     /// height and the other loads as the scenario gives them) at which the
     /// body is potentially stable.
@@ -29,21 +36,80 @@ pub struct RegionOut {
     pub ps_map: Option<PercentageMap>,
 }
 
+/// The instant of a motion the region is taken at.
+#[derive(Serialize, schemars::JsonSchema)]
+pub struct AtInstant {
+    /// T, s.
+    pub t: f64,
+    /// The static load the motion gives at T (`MotionModel::loads_at`): the
+    /// robot's mass, its centre of mass C_m(T), gravity, and the inertial
+    /// terms of the Newton–Euler recursion (eqs. 5.24–5.31) as one force at
+    /// C_m(T) (`forces[0]`, −Σ m_k a_k) and one free moment (`moments[0]`),
+    /// held where they are while the CoM moves. At C_m(T) they give back the
+    /// ground reaction `analyze` finds at T.
+    pub loads: Loads,
+}
+
+/// The contact problem and the loads of `input`: a static scenario's, or a
+/// motion's at time `at`.
+fn problem_and_loads(
+    input: &Input,
+    friction: Option<FrictionModel>,
+    at: Option<f64>,
+) -> Result<(Option<String>, ContactProblem, Loads), Failure> {
+    let model = |mut m: MotionModel, t: f64| {
+        if let Some(f) = friction {
+            m = m.with_friction(f);
+        }
+        let mut ws = m.workspace();
+        let loads = m.loads_at(&mut ws, t).map_err(|e| match e {
+            steadfast::Error::Invalid { field, reason } if field == "t" => {
+                Failure::Input(format!("--at: {reason}"))
+            }
+            e => e.into(),
+        })?;
+        Ok::<_, Failure>((m.problem().clone(), loads))
+    };
+    match (&input.doc, at) {
+        (Document::Static(_), None) => {
+            let (sc, problem, _) = load(input, friction, "region")?;
+            let Some(spec) = &sc.loads else {
+                return Err(Failure::Input(
+                    "loads: the region moves the centre of mass, so the scenario must give `loads` (mass and centre of mass), not `reaction`".into(),
+                ));
+            };
+            Ok((sc.name.clone(), problem, spec.to_loads()?))
+        }
+        (Document::Static(_), Some(_)) => Err(Failure::Input(format!(
+            "--at: {}: a static scenario has no instants; --at T takes a motion scenario (one with `[robot]`)",
+            input.name
+        ))),
+        (Document::Motion(_) | Document::UrdfMotion(_), None) => Err(Failure::Input(format!(
+            "--at: {}: a motion scenario: `region` takes it at an instant, --at T (0 ≤ T ≤ t_f, s)",
+            input.name
+        ))),
+        (Document::Motion(sc), Some(t)) => {
+            let (p, l) = model(sc.build()?, t)?;
+            Ok((sc.name.clone(), p, l))
+        }
+        (Document::UrdfMotion(sc), Some(t)) => {
+            let (p, l) = model(sc.build(&input.urdf()?)?, t)?;
+            Ok((sc.name.clone(), p, l))
+        }
+        _ => Err(input.refuse("region")),
+    }
+}
+
 /// `steadfast region FILE`.
 pub fn run(
     file: &str,
     friction: Option<FrictionModel>,
     ps_map: Option<usize>,
+    at: Option<f64>,
     format: Format,
 ) -> Result<String, Failure> {
     let input = Input::read(file)?;
-    let (sc, problem, _) = load(&input, friction, "region")?;
-    let Some(spec) = &sc.loads else {
-        return Err(Failure::Input(
-            "loads: the region moves the centre of mass, so the scenario must give `loads` (mass and centre of mass), not `reaction`".into(),
-        ));
-    };
-    let loads = spec.to_loads()?;
+    let (name, problem, loads) = problem_and_loads(&input, friction, at)?;
     let equilibrium = equilibrium_region(&problem, &loads)?;
     let ps_map = match (ps_map, &equilibrium) {
         (None, _) => None,
@@ -62,8 +128,9 @@ pub fn run(
         }
     };
     let out = RegionOut {
-        scenario: sc.name.clone(),
+        scenario: name,
         friction: problem.model().to_string(),
+        at: at.map(|t| AtInstant { t, loads }),
         equilibrium,
         ps_map,
     };
@@ -74,7 +141,18 @@ pub fn run(
 }
 
 fn region_table(out: &RegionOut) -> String {
-    let head = format!("equilibrium region under {}: ", out.friction);
+    let head = match &out.at {
+        None => format!("equilibrium region under {}: ", out.friction),
+        Some(a) => format!(
+            "at t = {} s (mass {} kg, centre of mass {}, inertial force {} N at it, free moment {} N·m, held while the CoM moves)\nequilibrium region under {}: ",
+            a.t,
+            a.loads.mass,
+            vec(&a.loads.center_of_mass),
+            vec(&a.loads.forces[0].force),
+            vec(&a.loads.moments[0]),
+            out.friction
+        ),
+    };
     match &out.equilibrium {
         Region::Empty { .. } => {
             head + "empty: no position of the centre of mass lets the body stand\n"

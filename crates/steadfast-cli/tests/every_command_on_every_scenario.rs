@@ -100,6 +100,10 @@ fn each_command_reads_each_shipped_scenario_or_names_the_one_that_does() {
             (vec!["mu-min", file], &[Kind::Static]),
             (vec!["region", file], &[Kind::Static]),
             (
+                vec!["region", file, "--at", "1"],
+                &[Kind::Motion, Kind::Urdf],
+            ),
+            (
                 vec!["plot", "mu-min", file, "--faces", "4,8"],
                 &[Kind::Static],
             ),
@@ -152,6 +156,15 @@ fn each_command_reads_each_shipped_scenario_or_names_the_one_that_does() {
             if args[0] == "region" && err.contains("not `reaction`") {
                 assert_eq!(code, 2, "{args:?}: {err}");
                 assert!(err.starts_with("error: loads:"), "{args:?}: {err}");
+                continue;
+            }
+            // A static file has no instant to take, a motion needs one.
+            if args[0] == "region"
+                && matches!(k, Kind::Static | Kind::Motion | Kind::Urdf)
+                && !takes.contains(&k)
+            {
+                assert_eq!(code, 2, "{args:?}: {err}");
+                assert!(err.starts_with("error: --at:"), "{args:?}: {err}");
                 continue;
             }
             if takes.contains(&k) {

@@ -16,6 +16,7 @@ mod json_golden;
 mod plan_cli;
 mod plot_cli;
 mod plot_svg;
+mod region_cli;
 mod schema;
 // The rapier cross-check needs the `simulate` feature; without it the
 // command is refused, and that is what is checked.

@@ -1,7 +1,8 @@
 //! The I-Cubes catalogue written as URDF (thesis Cases 2–5 of §6.5): the
 //! general tree Newton–Euler gives the built-in body-system loads to 1e-9,
 //! the contacts from the base collision boxes are the §5.6 hull, and the
-//! motion analysis is the same. The URDF and scenario files shipped under
+//! motion analysis is the same; the static load at an instant (for the
+//! equilibrium region) gives back the ground reaction. The URDF and scenario files shipped under
 //! scenarios/urdf/icubes/ are the ones generated here (regenerate with
 //! `STEADFAST_WRITE_URDF=1`).
 #![cfg(feature = "urdf")]
@@ -204,6 +205,54 @@ fn shipped_icubes_urdf_files_are_the_generated_ones() {
             let on_disk = std::fs::read_to_string(&path)
                 .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
             assert_eq!(on_disk, text, "{} is stale", path.display());
+        }
+    }
+}
+
+#[test]
+fn the_load_at_an_instant_gives_back_the_ground_reaction_at_the_mass_centre_of_both_models() {
+    use steadfast::motion::GROUND_ORIGIN;
+    for name in CASES {
+        let sc = scenario(name);
+        let urdf = chain_urdf(stem(name), &sc.robot);
+        let builtin = sc.build().unwrap();
+        let tree = urdf_scenario(&sc, name, UrdfContactsSpec::Geometry)
+            .build(&urdf)
+            .unwrap();
+        let (mut wa, mut wb) = (builtin.workspace(), tree.workspace());
+        for i in 0..=40 {
+            let t = 10.0 * i as f64 / 40.0;
+            let want = builtin.ground_reaction(&mut wa, t).unwrap();
+            let scale = want.force.iter().map(|x| x.abs()).fold(0.0, f64::max);
+            let a = builtin.loads_at(&mut wa, t).unwrap();
+            let b = tree.loads_at(&mut wb, t).unwrap();
+            // The whole robot's mass centre: the mass-weighted body poses.
+            let poses = builtin.body_poses(&mut wa, t).unwrap();
+            let m: f64 = poses.iter().map(|p| p.mass).sum();
+            assert!((a.mass - m).abs() <= 1e-12 * m, "{name}");
+            for k in 0..3 {
+                let c = poses.iter().map(|p| p.mass * p.center[k]).sum::<f64>() / m;
+                assert!((a.center_of_mass[k] - c).abs() < 1e-12, "{name} t={t}");
+                assert!((a.center_of_mass[k] - b.center_of_mass[k]).abs() < 1e-9);
+            }
+            // At C_m(t) the static loads are the motion's ground reaction.
+            for l in [&a, &b] {
+                let r = l.ground_reaction(GROUND_ORIGIN).unwrap();
+                for k in 0..3 {
+                    assert!(
+                        (r.force[k] - want.force[k]).abs() < 1e-9 * scale,
+                        "{name} t={t}"
+                    );
+                    assert!(
+                        (r.moment[k] - want.moment[k]).abs() < 1e-9 * scale,
+                        "{name} t={t}"
+                    );
+                }
+            }
+        }
+        for t in [-1e-9, 10.0 + 1e-9, f64::NAN] {
+            let e = builtin.loads_at(&mut wa, t).unwrap_err();
+            assert_eq!(e.field(), "t", "{name} {t}");
         }
     }
 }

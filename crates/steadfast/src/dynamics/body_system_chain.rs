@@ -281,6 +281,18 @@ impl BodySystemChain {
         self.links.len()
     }
 
+    /// The whole robot's mass centre in F_0 after the last evaluation of
+    /// `ws` (eq. 5.1's Ḡ_1^(0) and each active body system's P_k, eq. 5.19,
+    /// weighted by their masses); `None` for a massless robot.
+    pub fn center_of_mass(&self, ws: &NewtonEulerWorkspace) -> Option<[f64; 3]> {
+        let mut sum = self.g1 * self.passive.mass;
+        for (l, s) in self.links.iter().zip(&ws.links) {
+            sum += s.com * l.body.mass;
+        }
+        let m = self.total_mass();
+        (m > 0.0).then(|| (sum / m).into())
+    }
+
     pub(crate) fn shapes(&self) -> &[Vec<BodyShape>] {
         &self.shapes
     }

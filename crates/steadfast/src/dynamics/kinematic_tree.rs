@@ -206,6 +206,18 @@ impl KinematicTree {
         self.links.iter().map(|l| l.mass).sum()
     }
 
+    /// The whole tree's mass centre in F_0 after the last evaluation of
+    /// `ws` (each link's mass centre weighted by its mass); `None` for a
+    /// massless tree.
+    pub fn center_of_mass(&self, ws: &TreeWorkspace) -> Option<[f64; 3]> {
+        let mut sum = Vector3::zeros();
+        for (l, s) in self.links.iter().zip(&ws.links) {
+            sum += s.com * l.mass;
+        }
+        let m = self.total_mass();
+        (m > 0.0).then(|| (sum / m).into())
+    }
+
     /// The base frame in F_0: (rotation, origin).
     pub fn base_pose(&self) -> (Matrix3<f64>, Vector3<f64>) {
         (self.base_rotation, self.base_translation)

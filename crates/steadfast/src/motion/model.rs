@@ -6,8 +6,9 @@
 use crate::contact::{ContactProblem, ContactSet, FrictionModel};
 use crate::dynamics::{BodyPose, BodySystemChain, NewtonEulerWorkspace, TimeGrid, Trajectory};
 use crate::error::{Error, Result};
-use crate::loads::GroundReaction;
+use crate::loads::{GroundReaction, Loads, PointForce};
 use crate::motion::assessment::unjudgeable_load;
+use crate::numerics::vec3::{add, cross, scale};
 
 /// O_0, the origin of F_0: the Newton–Euler recursion gives M_O about it
 /// (eqs. 5.28–5.31), so the contact problem takes its moments there too.
@@ -213,6 +214,58 @@ impl MotionModel {
             #[cfg(feature = "urdf")]
             _ => Err(Error::invalid("workspace", "not a workspace of this model")),
         }
+    }
+
+    /// The motion at time t as a static load (eq. 4.1), for the questions
+    /// that move the centre of mass (the equilibrium region): the robot's
+    /// mass m, its mass centre C_m(t), gravity, and the rest of the ground
+    /// reaction of eqs. 5.24–5.31, the inertial terms, as one force at C_m(t)
+    /// and one free moment: F_ex = −F_R − m g (the d'Alembert force
+    /// −Σ m_k a_k) and M_ex = −M_O + C_m × F_R (−Σ (G_k × m_k a_k + dH_k/dt)
+    /// shifted to C_m(t)), both about O_0. At C_m(t) these loads give back
+    /// [`Self::ground_reaction`] at t exactly; moving the CoM across gravity
+    /// then moves the weight only, the inertial force and moment staying
+    /// where the motion puts them at t.
+    ///
+    /// # Errors
+    /// t outside [0, t_f] (field `t`), a massless robot (field `robot`), and
+    /// those of [`Self::ground_reaction`].
+    pub fn loads_at(&self, ws: &mut MotionWorkspace, t: f64) -> Result<Loads> {
+        let t_f = self.grid.time(self.grid.intervals()).unwrap_or(0.0);
+        if !(0.0..=t_f).contains(&t) {
+            return Err(Error::invalid(
+                "t",
+                format!("{t} s is outside the motion, which runs over [0, {t_f}] s"),
+            ));
+        }
+        let reaction = self.ground_reaction(ws, t)?;
+        let (mass, com, g) = match (&self.robot, &*ws) {
+            (RobotDynamics::BodySystems(c), MotionWorkspace::BodySystems(w)) => {
+                (c.total_mass(), c.center_of_mass(w), c.gravity())
+            }
+            #[cfg(feature = "urdf")]
+            (RobotDynamics::Tree(tree), MotionWorkspace::Tree(w)) => {
+                (tree.total_mass(), tree.center_of_mass(w), tree.gravity())
+            }
+            #[cfg(feature = "urdf")]
+            _ => return Err(Error::invalid("workspace", "not a workspace of this model")),
+        };
+        let Some(com) = com else {
+            return Err(Error::invalid(
+                "robot",
+                "a massless robot has no centre of mass to move",
+            ));
+        };
+        let gravity = [0.0, 0.0, -g];
+        let force = scale(add(reaction.force, scale(gravity, mass)), -1.0);
+        let moment = add(scale(reaction.moment, -1.0), cross(com, reaction.force));
+        Ok(Loads {
+            mass,
+            center_of_mass: com,
+            gravity,
+            forces: vec![PointForce { force, point: com }],
+            moments: vec![moment],
+        })
     }
 
     /// Every body's pose at time t (forward kinematics of §5.2.1): passive
