@@ -27,6 +27,7 @@ mod friction_rows;
 mod geometry_cache;
 mod ground_api;
 mod guaranteed_reference;
+mod guaranteed_region;
 mod input_limits;
 mod large_contact_sets;
 mod layers;

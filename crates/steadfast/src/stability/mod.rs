@@ -10,7 +10,7 @@
 //! | percentage stability PS | [`percentage_stability`] | [`percentage_stability_with_progress`]: a progress callback |
 //! | guaranteed (PS = 100 %)? | [`guaranteed_stability()`] | — |
 //! | robustness margin | [`robustness_margin`] (given the verdict) | [`measured_margin`]: without a verdict, both sides measured (the boundary band) |
-//! | where may the CoM go? | [`equilibrium_region()`] | — |
+//! | where may the CoM go? | [`equilibrium_region()`] | [`guaranteed_region()`]: where PS = 100 % |
 //! | μ_min | [`mu_min()`] | [`mu_min_general`]: the decoupled LP by clarabel, the reference |
 //! | a motion instant | [`assess_instant`](crate::motion::assess_instant) | the [`InstantAssessor`](crate::motion::InstantAssessor)s it runs |
 //!
@@ -19,6 +19,7 @@
 
 pub mod equilibrium_region;
 pub mod guaranteed;
+pub mod guaranteed_region;
 pub mod margin;
 pub mod mu_min;
 pub mod percentage;
@@ -30,6 +31,7 @@ pub use equilibrium_region::{
     equilibrium_region, percentage_map, EquilibriumRegion, PercentageMap, Region,
 };
 pub use guaranteed::{guaranteed_stability, Counterexample, Guaranteed, GuaranteedMethod};
+pub use guaranteed_region::{guaranteed_region, GuaranteedRay, GuaranteedRegion};
 pub use margin::{measured_margin, robustness_margin, Margin};
 pub use mu_min::{mu_min, mu_min_general, MuMin, MuMinStatus};
 pub use percentage::{
