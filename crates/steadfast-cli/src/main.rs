@@ -70,18 +70,28 @@ enum Command {
         /// Friction model overriding the scenario's: pyramid:N or outer:N.
         #[arg(long, value_parser = parse_model)]
         friction: Option<FrictionModel>,
-        /// Also PS (eq. 4.23, the default method) on an N × N grid of CoM
-        /// positions over the region's bounding box.
-        #[arg(long, value_name = "N")]
-        ps_map: Option<usize>,
+        /// What to compute, comma separated: equilibrium (always), guaranteed
+        /// (PS = 100 %, §4.3), ps (the PS map, eq. 4.23).
+        #[arg(long, value_enum, value_delimiter = ',', default_value = "equilibrium")]
+        what: Vec<region::What>,
+        /// The PS map's grid: N × N CoM positions over the region's bounding
+        /// box (implies --what ps; default 40 with --what ps).
+        #[arg(long, value_name = "N", visible_alias = "ps-map")]
+        grid: Option<usize>,
+        /// Rays bracketing the guaranteed region under a tangential load.
+        #[arg(long, value_name = "N", default_value_t = 32)]
+        rays: usize,
         /// A motion scenario (I-Cubes or URDF) at time T, s: its mass,
         /// centre of mass and inertial force and moment at T, held while
         /// the CoM moves.
         #[arg(long, value_name = "T", allow_negative_numbers = true)]
         at: Option<f64>,
         /// Output format.
-        #[arg(long, value_enum, default_value_t = Format::Table)]
-        format: Format,
+        #[arg(long, value_enum, default_value_t = region::RegionFormat::Table)]
+        format: region::RegionFormat,
+        /// Output file; standard output if omitted.
+        #[arg(short, long)]
+        out: Option<String>,
     },
     /// Linearisation efficiency η(N) of the inscribed and the outer
     /// (circumscribed) pyramids (Fig. 4.6).
@@ -286,10 +296,24 @@ fn main() -> ExitCode {
         Command::Region {
             file,
             friction,
-            ps_map,
+            what,
+            grid,
+            rays,
             at,
             format,
-        } => region::run(&file, friction, ps_map, at, format),
+            out,
+        } => region::run(
+            &file,
+            &region::RegionRequest {
+                friction,
+                what: &what,
+                grid,
+                rays,
+                at,
+                format,
+            },
+            out.as_deref(),
+        ),
         // Per instant, so streamed: written as rendered, never whole.
         Command::Analyze(args) => analyze::run(&args).and_then(|m| {
             output::stream_stdout(|w| analyze::write(&m, &args, w)).map(|()| String::new())

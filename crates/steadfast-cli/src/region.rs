@@ -2,18 +2,22 @@
 //! static scenario, or of a motion at an instant (`--at T`), with each
 //! vertex's forces and each edge's certificate.
 
+pub mod svg;
+
+use clap::ValueEnum;
 use serde::Serialize;
 use steadfast::contact::ContactProblem;
 use steadfast::motion::MotionModel;
 use steadfast::scenario::Document;
 use steadfast::stability::{
-    equilibrium_region, percentage_map, PercentageMap, PercentageOptions, Region,
+    equilibrium_region, guaranteed_region, percentage_map, GuaranteedRegion, PercentageMap,
+    PercentageOptions, Region,
 };
 use steadfast::{FrictionModel, Loads};
 
 use crate::check::{force_cell, load};
 use crate::input::Input;
-use crate::output::{json, table, vec, Format};
+use crate::output::{json, table, vec};
 use crate::Failure;
 
 /// The output of `steadfast region --format json`.
@@ -31,9 +35,47 @@ pub struct RegionOut {
     /// height and the other loads as the scenario gives them) at which the
     /// body is potentially stable.
     pub equilibrium: Region,
-    /// With --ps-map N: PS on an N × N grid over the region's bounding box.
+    /// With `--what guaranteed`: the guaranteed region (PS = 100 %, thesis
+    /// §4.3): the equilibrium region itself when there is no tangential
+    /// load, else bracketed along rays from a guaranteed CoM, each ray with
+    /// a CoM that passes the exact test and, where it leaves the region
+    /// inside the equilibrium region, one just beyond with a counterexample.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub guaranteed: Option<GuaranteedRegion>,
+    /// With `--what ps` or --grid N: PS on an N × N grid over the region's
+    /// bounding box.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub ps_map: Option<PercentageMap>,
+}
+
+/// What `region` computes (`--what`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum What {
+    /// The equilibrium region (always computed: the others lie in it).
+    Equilibrium,
+    /// The guaranteed region, PS = 100 % (§4.3).
+    Guaranteed,
+    /// The PS map on a grid (--grid N, default 40).
+    Ps,
+}
+
+/// The PS map's side when `--what ps` is given without --grid.
+pub const DEFAULT_GRID: usize = 40;
+
+/// The options of `steadfast region`.
+pub struct RegionRequest<'a> {
+    /// Friction model overriding the scenario's.
+    pub friction: Option<FrictionModel>,
+    /// What to compute.
+    pub what: &'a [What],
+    /// The PS map's side.
+    pub grid: Option<usize>,
+    /// Rays bracketing the guaranteed region.
+    pub rays: usize,
+    /// A motion scenario's instant, s.
+    pub at: Option<f64>,
+    /// Output format.
+    pub format: RegionFormat,
 }
 
 /// The instant of a motion the region is taken at.
@@ -100,16 +142,41 @@ fn problem_and_loads(
     }
 }
 
-/// `steadfast region FILE`.
-pub fn run(
-    file: &str,
-    friction: Option<FrictionModel>,
-    ps_map: Option<usize>,
-    at: Option<f64>,
-    format: Format,
-) -> Result<String, Failure> {
+/// How `region` prints its result.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum RegionFormat {
+    /// Aligned text for people.
+    Table,
+    /// One JSON document with stable field names.
+    Json,
+    /// A picture of the footprint seen from above: the support polygon,
+    /// the equilibrium region, the PS contours (with --ps-map) and the CoM.
+    Svg,
+}
+
+/// `steadfast region FILE`; with `out`, the result is written there (a note
+/// on standard error) and nothing is returned for standard output.
+pub fn run(file: &str, req: &RegionRequest, out: Option<&str>) -> Result<String, Failure> {
+    let text = render(file, req)?;
+    match out {
+        None => Ok(text),
+        Some(path) => {
+            crate::output::write_atomic(std::path::Path::new(path), text.as_bytes())?;
+            eprintln!("wrote {path}");
+            Ok(String::new())
+        }
+    }
+}
+
+fn render(file: &str, req: &RegionRequest) -> Result<String, Failure> {
     let input = Input::read(file)?;
-    let (name, problem, loads) = problem_and_loads(&input, friction, at)?;
+    let (name, problem, loads) = problem_and_loads(&input, req.friction, req.at)?;
+    let at = req.at;
+    let ps_map = match (req.grid, req.what.contains(&What::Ps)) {
+        (Some(n), _) => Some(n),
+        (None, true) => Some(DEFAULT_GRID),
+        (None, false) => None,
+    };
     let equilibrium = equilibrium_region(&problem, &loads)?;
     let ps_map = match (ps_map, &equilibrium) {
         (None, _) => None,
@@ -122,22 +189,66 @@ pub fn run(
         )?),
         (Some(_), _) => {
             return Err(Failure::Input(
-                "--ps-map: the equilibrium region is not a polygon, so there is no box to map"
+                "--grid: the equilibrium region is not a polygon, so there is no box to map".into(),
+            ))
+        }
+    };
+    let guaranteed = match (req.what.contains(&What::Guaranteed), &equilibrium) {
+        (false, _) => None,
+        (true, Region::Polygon { region }) => Some(
+            guaranteed_region(&problem, &loads, region, req.rays).map_err(|e| match e {
+                steadfast::Error::Invalid { field, reason } if field == "rays" => {
+                    Failure::Input(format!("--rays: {reason}"))
+                }
+                e => Failure::Input(format!("--what guaranteed: {e}")),
+            })?,
+        ),
+        (true, _) => {
+            return Err(Failure::Input(
+                "--what guaranteed: the equilibrium region is not a polygon, so nothing in it is guaranteed either"
                     .into(),
             ))
         }
     };
+    let loads_com = loads.center_of_mass;
     let out = RegionOut {
         scenario: name,
         friction: problem.model().to_string(),
         at: at.map(|t| AtInstant { t, loads }),
         equilibrium,
+        guaranteed,
         ps_map,
     };
-    match format {
-        Format::Json => json(&out),
-        Format::Table => Ok(region_table(&out)),
+    match req.format {
+        RegionFormat::Json => json(&out),
+        RegionFormat::Table => Ok(region_table(&out)),
+        RegionFormat::Svg => region_picture(&out, &problem, &loads_com),
     }
+}
+
+/// The SVG of a polygon region; another kind is said in words, exit 2.
+fn region_picture(
+    out: &RegionOut,
+    problem: &ContactProblem,
+    com: &[f64; 3],
+) -> Result<String, Failure> {
+    let Region::Polygon { region } = &out.equilibrium else {
+        return Err(Failure::Input(format!(
+            "--format svg: {}",
+            region_table(out).trim_end()
+        )));
+    };
+    let mut title = out.scenario.clone().unwrap_or_else(|| "region".into());
+    if let Some(a) = &out.at {
+        title += &format!(", t = {} s", a.t);
+    }
+    title += &format!(", {}", out.friction);
+    let mut picture = svg::RegionPicture::new(title, problem, region, *com, out.ps_map.as_ref());
+    picture.guaranteed = out
+        .guaranteed
+        .as_ref()
+        .map(|g| svg::GuaranteedPicture::new(region, *com, g));
+    Ok(svg::region_svg(&picture))
 }
 
 fn region_table(out: &RegionOut) -> String {
@@ -183,6 +294,9 @@ fn region_table(out: &RegionOut) -> String {
                 rows.push(vec![format!("{}", k + 1), vec(&v.com), normal]);
             }
             s += &table(&rows);
+            if let Some(g) = &out.guaranteed {
+                s += &guaranteed_line(g);
+            }
             if let Some(m) = &out.ps_map {
                 let count =
                     |f: &dyn Fn(f64) -> bool| m.values.iter().filter(|v| v.is_some_and(f)).count();
@@ -196,6 +310,40 @@ fn region_table(out: &RegionOut) -> String {
                 );
             }
             s
+        }
+    }
+}
+
+/// The table's line on the guaranteed region.
+fn guaranteed_line(g: &GuaranteedRegion) -> String {
+    match g {
+        GuaranteedRegion::Equilibrium => "guaranteed region (PS = 100 %): the equilibrium region itself (no tangential load: zero friction forces hold every valid distribution)\n".into(),
+        GuaranteedRegion::NoneFound { tried } => format!(
+            "guaranteed region (PS = 100 %): no guaranteed centre of mass found among {tried} tried (the CoM as given, the region's vertex mean, a grid over it); not a proof that there is none\n"
+        ),
+        GuaranteedRegion::Rays {
+            seed,
+            rays,
+            gap,
+            tests,
+        } => {
+            let cut = rays.iter().filter(|r| r.outside.is_some()).count();
+            let samples = steadfast::stability::guaranteed_region::RAY_SAMPLES;
+            let head = format!(
+                "guaranteed region (PS = {}): {} rays from {} (guaranteed), {samples} CoMs tested exactly along each out to the equilibrium region's edge",
+                "100 %",
+                rays.len(),
+                vec(seed)
+            );
+            if cut == 0 {
+                format!("{head}: every one guaranteed ({tests} exact tests)\n")
+            } else {
+                format!(
+                    "{head}: {} reach the edge guaranteed, {cut} leave the guaranteed region inside it, bracketed by a CoM that passes and one at most {} m beyond with a counterexample ({tests} exact tests)\n",
+                    rays.len() - cut,
+                    crate::output::num(*gap)
+                )
+            }
         }
     }
 }

@@ -141,7 +141,7 @@ fn case3_at_each_instant_has_its_com_inside_the_region_exactly_when_analyze_find
         }
     }
     // Case 3 is unstable before 5.9 s and stable after (thesis §6.5).
-    assert!(inside >= 2 && inside <= 5, "{inside}");
+    assert!((2..=5).contains(&inside), "{inside}");
 }
 
 #[test]
@@ -172,4 +172,198 @@ fn at_is_named_when_the_file_is_static_the_motion_has_no_instant_or_t_is_outside
             "{t}: {e}"
         );
     }
+}
+
+/// The `region` lines of docs/img/regenerate.sh: (arguments without
+/// `-o FILE`, FILE).
+fn region_pictures() -> Vec<(Vec<String>, String)> {
+    let script = std::fs::read_to_string(root().join("docs/img/regenerate.sh")).unwrap();
+    script
+        .lines()
+        .filter_map(|l| l.strip_prefix("run region "))
+        .map(|rest| {
+            let mut args: Vec<String> = rest.split_whitespace().map(String::from).collect();
+            let o = args.iter().position(|a| a == "-o").unwrap();
+            let file = args.remove(o + 1);
+            args.remove(o);
+            args.insert(0, "region".into());
+            (args, file)
+        })
+        .collect()
+}
+
+#[test]
+fn the_region_pictures_in_the_docs_are_what_the_command_draws_now() {
+    let pictures = region_pictures();
+    assert_eq!(pictures.len(), 5);
+    let guide = std::fs::read_to_string(root().join("docs/regions.md")).unwrap();
+    for (args, file) in pictures {
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let out = steadfast(&args);
+        assert!(out.status.success(), "{args:?}");
+        let now = String::from_utf8(out.stdout).unwrap();
+        let path = root().join(&file);
+        if std::env::var_os("STEADFAST_BLESS").is_some() {
+            std::fs::write(&path, &now).unwrap();
+        }
+        let committed = std::fs::read_to_string(&path).unwrap();
+        assert!(
+            committed == now,
+            "{file} is stale: run docs/img/regenerate.sh"
+        );
+        // Shown in the guide.
+        let shown = file.trim_start_matches("docs/");
+        assert!(
+            guide.contains(shown),
+            "docs/regions.md does not show {shown}"
+        );
+    }
+}
+
+#[test]
+fn the_case1_picture_has_the_square_footprint_the_diamond_and_contours_inside_it() {
+    let out = steadfast(&[
+        "region",
+        "scenarios/thesis/case1-torque.toml",
+        "--ps-map",
+        "30",
+        "--format",
+        "svg",
+    ]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    let doc = roxmltree::Document::parse(&text).unwrap();
+    let class = |c: &str| {
+        doc.descendants()
+            .filter(|n| n.attribute("class") == Some(c))
+            .collect::<Vec<_>>()
+    };
+    let points = |n: &roxmltree::Node| -> Vec<[f64; 2]> {
+        n.attribute("points")
+            .unwrap()
+            .split(' ')
+            .map(|p| {
+                let (x, y) = p.split_once(',').unwrap();
+                [x.parse().unwrap(), y.parse().unwrap()]
+            })
+            .collect()
+    };
+    // Five contacts (the corners and the centre), four on the hull.
+    assert_eq!(class("contact").len(), 5);
+    assert_eq!(points(&class("support")[0]).len(), 4);
+    let diamond = points(&class("equilibrium")[0]);
+    assert_eq!(diamond.len(), 4);
+    assert_eq!(class("com").len(), 1);
+    let levels: Vec<&str> = class("contour")
+        .iter()
+        .map(|n| n.attribute("data-level").unwrap())
+        .collect();
+    // PS stays below 47 % in Case 1: only the 25 % line is drawn.
+    assert_eq!(levels, ["25"]);
+    // PS > 0 only inside the region: every contour point is in the diamond
+    // or within one grid cell of it (a crossing interpolated between a grid
+    // point inside and one outside); pixels, y down: the vertices run
+    // clockwise on screen.
+    let width = diamond
+        .iter()
+        .map(|q| q[0])
+        .fold(f64::NEG_INFINITY, f64::max)
+        - diamond.iter().map(|q| q[0]).fold(f64::INFINITY, f64::min);
+    let cell = width / 29.0;
+    let inside = |q: [f64; 2]| {
+        (0..4).all(|k| {
+            let (a, b) = (diamond[k], diamond[(k + 1) % 4]);
+            let len = (b[0] - a[0]).hypot(b[1] - a[1]);
+            (b[0] - a[0]) * (q[1] - a[1]) - (b[1] - a[1]) * (q[0] - a[0]) <= 1.5 * cell * len
+        })
+    };
+    for n in class("contour") {
+        let d = n.attribute("d").unwrap();
+        let nums: Vec<f64> = d
+            .split(['M', 'L', ' '])
+            .filter(|s| !s.is_empty())
+            .map(|s| s.parse().unwrap())
+            .collect();
+        assert!(!nums.is_empty());
+        for q in nums.chunks(2) {
+            assert!(inside([q[0], q[1]]), "{q:?} outside {diamond:?}");
+        }
+    }
+}
+
+#[test]
+fn what_guaranteed_is_the_equilibrium_region_none_found_or_rays_with_counterexamples() {
+    // Case 3 at rest (t = 0): the weight alone, no tangential load.
+    let out = json(&[
+        "region",
+        "scenarios/thesis/case3-2c1l.toml",
+        "--at",
+        "0",
+        "--what",
+        "guaranteed",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(out["guaranteed"]["kind"], "equilibrium");
+    assert!(out.get("ps_map").is_none());
+    // Case 1's torque is more than any CoM leaves every distribution.
+    let out = json(&[
+        "region",
+        "scenarios/thesis/case1-torque.toml",
+        "--what",
+        "guaranteed,ps",
+        "--grid",
+        "12",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(out["guaranteed"]["kind"], "none_found");
+    assert_eq!(out["ps_map"]["side"], 12);
+    // With μ = 0.5 part of the region is guaranteed; each ray cut inside it
+    // has its counterexample, at most `gap` beyond its inside CoM.
+    let out = json(&[
+        "region",
+        "docs/img/regions/case1-mu0.5.toml",
+        "--what",
+        "guaranteed",
+        "--rays",
+        "12",
+        "--format",
+        "json",
+    ]);
+    let g = &out["guaranteed"];
+    assert_eq!(g["kind"], "rays");
+    let rays = g["rays"].as_array().unwrap();
+    assert_eq!(rays.len(), 12);
+    let mut cut = 0;
+    for r in rays {
+        if r["outside"].is_null() {
+            continue;
+        }
+        cut += 1;
+        assert!(r["counterexample"]["normal_forces"].is_array(), "{r}");
+        let d: f64 = (0..3)
+            .map(|k| (f(&r["outside"][k]) - f(&r["inside"][k])).powi(2))
+            .sum::<f64>()
+            .sqrt();
+        assert!(d <= f(&g["gap"]) * (1.0 + 1e-9));
+    }
+    assert!(cut >= 2, "{cut}");
+    // Non-coplanar contacts have no guaranteed stability to ask about.
+    let e = refused(&[
+        "region",
+        "scenarios/thesis/case6-two-face.toml",
+        "--what",
+        "guaranteed",
+    ]);
+    assert!(e.starts_with("error: --what guaranteed:"), "{e}");
+    let e = refused(&[
+        "region",
+        "scenarios/thesis/case1-torque.toml",
+        "--what",
+        "guaranteed",
+        "--rays",
+        "2",
+    ]);
+    assert!(e.starts_with("error: --rays:"), "{e}");
 }
