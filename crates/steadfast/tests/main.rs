@@ -45,6 +45,7 @@ mod percentage_properties;
 mod percentage_segment;
 mod point_and_line_supports;
 mod potential_properties;
+mod robust_region;
 mod scale_invariance;
 mod scenario_text;
 mod thesis_static;

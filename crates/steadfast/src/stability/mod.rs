@@ -10,7 +10,7 @@
 //! | percentage stability PS | [`percentage_stability`] | [`percentage_stability_with_progress`]: a progress callback |
 //! | guaranteed (PS = 100 %)? | [`guaranteed_stability()`] | — |
 //! | robustness margin | [`robustness_margin`] (given the verdict) | [`measured_margin`]: without a verdict, both sides measured (the boundary band) |
-//! | where may the CoM go? | [`equilibrium_region()`] | [`guaranteed_region()`]: where PS = 100 % |
+//! | where may the CoM go? | [`equilibrium_region()`] | [`guaranteed_region()`]: where PS = 100 %; [`robust_region()`]: where the margin is ≥ ε |
 //! | μ_min | [`mu_min()`] | [`mu_min_general`]: the decoupled LP by clarabel, the reference |
 //! | a motion instant | [`assess_instant`](crate::motion::assess_instant) | the [`InstantAssessor`](crate::motion::InstantAssessor)s it runs |
 //!
@@ -24,6 +24,7 @@ pub mod margin;
 pub mod mu_min;
 pub mod percentage;
 pub mod potential;
+pub mod robust_region;
 pub mod statical_equivalence;
 pub mod unknown;
 
@@ -43,4 +44,5 @@ pub use potential::{
     potential_stability, potential_stability_with, Certificate, Clarabel, PotentialSolver,
     RawOutcome, Verdict, TOLERANCE,
 };
+pub use robust_region::{robust_region, RobustRegion};
 pub use unknown::UnknownReason;
