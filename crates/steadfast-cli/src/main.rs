@@ -71,7 +71,8 @@ enum Command {
         #[arg(long, value_parser = parse_model)]
         friction: Option<FrictionModel>,
         /// What to compute, comma separated: equilibrium (always), guaranteed
-        /// (PS = 100 %, §4.3), ps (the PS map, eq. 4.23).
+        /// (PS = 100 %, §4.3), ps (the PS map, eq. 4.23), robust (margin ≥
+        /// ε, with --margin).
         #[arg(long, value_enum, value_delimiter = ',', default_value = "equilibrium")]
         what: Vec<region::What>,
         /// The PS map's grid: N × N CoM positions over the region's bounding
@@ -81,6 +82,11 @@ enum Command {
         /// Rays bracketing the guaranteed region under a tangential load.
         #[arg(long, value_name = "N", default_value_t = 32)]
         rays: usize,
+        /// The robust region: CoMs whose robustness margin (per unit
+        /// ‖F_R‖, as `check` prints it) is at least ε (implies --what
+        /// robust).
+        #[arg(long, value_name = "ε", allow_negative_numbers = true)]
+        margin: Option<f64>,
         /// A motion scenario (I-Cubes or URDF) at time T, s: its mass,
         /// centre of mass and inertial force and moment at T, held while
         /// the CoM moves.
@@ -299,6 +305,7 @@ fn main() -> ExitCode {
             what,
             grid,
             rays,
+            margin,
             at,
             format,
             out,
@@ -309,6 +316,7 @@ fn main() -> ExitCode {
                 what: &what,
                 grid,
                 rays,
+                margin,
                 at,
                 format,
             },

@@ -10,8 +10,8 @@ use steadfast::contact::ContactProblem;
 use steadfast::motion::MotionModel;
 use steadfast::scenario::Document;
 use steadfast::stability::{
-    equilibrium_region, guaranteed_region, percentage_map, GuaranteedRegion, PercentageMap,
-    PercentageOptions, Region,
+    equilibrium_region, guaranteed_region, percentage_map, robust_region, GuaranteedRegion,
+    PercentageMap, PercentageOptions, Region, RobustRegion,
 };
 use steadfast::{FrictionModel, Loads};
 
@@ -42,6 +42,11 @@ pub struct RegionOut {
     /// inside the equilibrium region, one just beyond with a counterexample.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub guaranteed: Option<GuaranteedRegion>,
+    /// With --margin ε (`--what robust`): the robust region, the CoMs whose
+    /// robustness margin is at least ε (the intersection of the 64
+    /// equilibrium regions of the load shifted by the margin box's corners).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub robust: Option<RobustRegion>,
     /// With `--what ps` or --grid N: PS on an N × N grid over the region's
     /// bounding box.
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -57,6 +62,8 @@ pub enum What {
     Guaranteed,
     /// The PS map on a grid (--grid N, default 40).
     Ps,
+    /// The robust region, margin ≥ ε (--margin ε).
+    Robust,
 }
 
 /// The PS map's side when `--what ps` is given without --grid.
@@ -72,6 +79,8 @@ pub struct RegionRequest<'a> {
     pub grid: Option<usize>,
     /// Rays bracketing the guaranteed region.
     pub rays: usize,
+    /// ε of the robust region.
+    pub margin: Option<f64>,
     /// A motion scenario's instant, s.
     pub at: Option<f64>,
     /// Output format.
@@ -193,6 +202,20 @@ fn render(file: &str, req: &RegionRequest) -> Result<String, Failure> {
             ))
         }
     };
+    let robust =
+        match (req.margin, req.what.contains(&What::Robust)) {
+            (None, false) => None,
+            (None, true) => return Err(Failure::Input(
+                "--what robust: give the margin, --margin ε (per unit ‖F_R‖, as `check` prints it)"
+                    .into(),
+            )),
+            (Some(eps), _) => Some(robust_region(&problem, &loads, eps).map_err(|e| match e {
+                steadfast::Error::Invalid { field, reason } if field == "margin" => {
+                    Failure::Input(format!("--margin: {reason}"))
+                }
+                e => e.into(),
+            })?),
+        };
     let guaranteed = match (req.what.contains(&What::Guaranteed), &equilibrium) {
         (false, _) => None,
         (true, Region::Polygon { region }) => Some(
@@ -217,6 +240,7 @@ fn render(file: &str, req: &RegionRequest) -> Result<String, Failure> {
         at: at.map(|t| AtInstant { t, loads }),
         equilibrium,
         guaranteed,
+        robust,
         ps_map,
     };
     match req.format {
@@ -248,6 +272,12 @@ fn region_picture(
         .guaranteed
         .as_ref()
         .map(|g| svg::GuaranteedPicture::new(region, *com, g));
+    if let Some(RobustRegion::Polygon {
+        margin, vertices, ..
+    }) = &out.robust
+    {
+        picture.robust = Some((*margin, picture_points(region, vertices)));
+    }
     Ok(svg::region_svg(&picture))
 }
 
@@ -297,6 +327,9 @@ fn region_table(out: &RegionOut) -> String {
             if let Some(g) = &out.guaranteed {
                 s += &guaranteed_line(g);
             }
+            if let Some(r) = &out.robust {
+                s += &robust_lines(r);
+            }
             if let Some(m) = &out.ps_map {
                 let count =
                     |f: &dyn Fn(f64) -> bool| m.values.iter().filter(|v| v.is_some_and(f)).count();
@@ -345,5 +378,50 @@ fn guaranteed_line(g: &GuaranteedRegion) -> String {
                 )
             }
         }
+    }
+}
+
+/// CoMs in the plane of `region`.
+fn picture_points(
+    region: &steadfast::stability::EquilibriumRegion,
+    pts: &[[f64; 3]],
+) -> Vec<[f64; 2]> {
+    let [u, v] = region.axes;
+    let d = |a: [f64; 3], p: [f64; 3]| a[0] * p[0] + a[1] * p[1] + a[2] * p[2];
+    pts.iter().map(|&p| [d(u, p), d(v, p)]).collect()
+}
+
+/// The table's lines on the robust region.
+fn robust_lines(r: &RobustRegion) -> String {
+    match r {
+        RobustRegion::Polygon {
+            margin,
+            vertices,
+            lps,
+        } => {
+            let mut s = format!(
+                "robust region (margin ≥ {}): a polygon of {} vertices, the 64 equilibrium regions of the load shifted by the margin box's corners intersected ({lps} support LPs)\n",
+                crate::output::num(*margin),
+                vertices.len()
+            );
+            let mut rows = vec![vec!["vertex".to_string(), "centre of mass (m)".to_string()]];
+            for (k, v) in vertices.iter().enumerate() {
+                rows.push(vec![format!("{}", k + 1), vec(v)]);
+            }
+            s += &table(&rows);
+            s
+        }
+        RobustRegion::Empty { margin, corner } => match corner {
+            Some(c) => format!(
+                "robust region (margin ≥ {}): empty: with the box corner {} added no CoM holds the load\n",
+                crate::output::num(*margin),
+                vec(c)
+            ),
+            None => format!(
+                "robust region (margin ≥ {}): empty: the 64 shifted loads' regions do not meet\n",
+                crate::output::num(*margin)
+            ),
+        },
+        RobustRegion::Unknown { reason } => format!("robust region: unknown: {reason}\n"),
     }
 }

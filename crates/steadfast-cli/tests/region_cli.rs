@@ -367,3 +367,48 @@ fn what_guaranteed_is_the_equilibrium_region_none_found_or_rays_with_counterexam
     ]);
     assert!(e.starts_with("error: --rays:"), "{e}");
 }
+
+#[test]
+fn margin_gives_the_robust_region_inside_the_equilibrium_region_and_contains_the_com_below_its_margin(
+) {
+    let file = "scenarios/thesis/case1-torque.toml";
+    let check = json(&["check", file, "--format", "json"]);
+    let m = f(&check["margin"]);
+    for (eps, com_inside) in [(0.5 * m, true), (1.5 * m, false)] {
+        let out = json(&[
+            "region",
+            file,
+            "--margin",
+            &eps.to_string(),
+            "--format",
+            "json",
+        ]);
+        let r = &out["robust"];
+        // Case 1 is symmetric about the cube's centre, the CoM as given:
+        // no CoM is more robust, so above its margin the region is empty.
+        if !com_inside {
+            assert_eq!(r["kind"], "empty", "{eps}");
+            continue;
+        }
+        assert_eq!(r["kind"], "polygon", "{eps}");
+        assert_eq!(f(&r["margin"]), eps);
+        // As a region object: vertices in the plane of the equilibrium one.
+        let as_region = serde_json::json!({
+            "axes": out["equilibrium"]["axes"],
+            "vertices": r["vertices"].as_array().unwrap().iter()
+                .map(|v| serde_json::json!({"com": v})).collect::<Vec<_>>(),
+        });
+        let com = [0.03, 0.03, 0.03];
+        let depth = depth_inside(&as_region, com).unwrap();
+        assert_eq!(depth > 0.0, com_inside, "ε = {eps}: depth {depth}");
+        // Inside the equilibrium region.
+        for v in r["vertices"].as_array().unwrap() {
+            let p = [0, 1, 2].map(|i| f(&v[i]));
+            assert!(depth_inside(&out["equilibrium"], p).unwrap() > -1e-12);
+        }
+    }
+    let e = refused(&["region", file, "--what", "robust"]);
+    assert!(e.starts_with("error: --what robust:"), "{e}");
+    let e = refused(&["region", file, "--margin", "-0.1"]);
+    assert!(e.starts_with("error: --margin:"), "{e}");
+}

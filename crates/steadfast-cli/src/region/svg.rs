@@ -25,6 +25,8 @@ pub struct RegionPicture {
     pub contours: Vec<(f64, Vec<[[f64; 2]; 2]>)>,
     /// The guaranteed region, when asked for.
     pub guaranteed: Option<GuaranteedPicture>,
+    /// The robust region: (ε, its vertices).
+    pub robust: Option<(f64, Vec<[f64; 2]>)>,
 }
 
 /// The guaranteed region as drawn.
@@ -101,6 +103,7 @@ impl RegionPicture {
                     .collect()
             }),
             guaranteed: None,
+            robust: None,
         }
     }
 }
@@ -245,6 +248,15 @@ pub fn region_svg(p: &RegionPicture) -> String {
             );
         }
     }
+    if let Some((_, vs)) = &p.robust {
+        if vs.len() >= 2 {
+            let _ = writeln!(
+                s,
+                r##"<polygon class="robust" points="{}" fill="none" stroke="#B35806" stroke-width="2"/>"##,
+                pts(vs)
+            );
+        }
+    }
     // A level PS never reaches has no line.
     for (level, segs) in p.contours.iter().filter(|(_, segs)| !segs.is_empty()) {
         let mut d = String::new();
@@ -359,6 +371,15 @@ pub fn region_svg(p: &RegionPicture) -> String {
             &mut s,
             "dashed: rays from the circle, guaranteed at each sample; red: just beyond, counterexamples",
         ),
+    }
+    if let Some((eps, _)) = &p.robust {
+        caption(
+            &mut s,
+            &format!(
+                "orange: robust region, margin ≥ {}",
+                crate::output::num(*eps)
+            ),
+        );
     }
     if p.contours.is_empty() {
         caption(
