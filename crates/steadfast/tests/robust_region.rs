@@ -1,6 +1,7 @@
 //! The robust region (margin ≥ ε): a convex polygon whose vertices have
 //! margin ε, whose inside has more and whose outside less (measured by the
-//! margin's own LPs); at ε = 0 the equilibrium region, for a large ε empty.
+//! margin's own LPs); at ε = 0 the equilibrium region, for a large ε empty;
+//! translating the scene moves it rigidly.
 
 use steadfast::contact::{ContactProblem, ContactSet};
 use steadfast::loads::{Loads, PointForce};
@@ -98,4 +99,41 @@ fn at_zero_margin_it_is_the_equilibrium_region_and_too_much_margin_is_empty() {
         robust_region(&p, &loads, -0.1).unwrap_err().field(),
         "margin"
     );
+}
+
+#[test]
+fn translating_the_scene_moves_the_robust_region_rigidly() {
+    use steadfast::contact::Contact;
+    let (p, loads) = case1();
+    let shift = [1.5, -2.0, 0.7];
+    let add = |a: [f64; 3]| -> [f64; 3] { std::array::from_fn(|k| a[k] + shift[k]) };
+    let moved_contacts: Vec<Contact> = p
+        .contacts()
+        .frames()
+        .iter()
+        .map(|f| Contact {
+            position: add(f.position),
+            normal: f.normal,
+            mu: Some(f.mu),
+            tangent: Some(f.t1),
+        })
+        .collect();
+    let q = ContactProblem::new(ContactSet::new(&moved_contacts, 0.3).unwrap(), p.model())
+        .with_origin(add(p.origin()))
+        .unwrap();
+    let mut moved = loads.clone();
+    moved.center_of_mass = add(loads.center_of_mass);
+    for f in &mut moved.forces {
+        f.point = add(f.point);
+    }
+    let a = vertices(robust_region(&p, &loads, 0.01).unwrap());
+    let b = vertices(robust_region(&q, &moved, 0.01).unwrap());
+    assert_eq!(a.len(), b.len());
+    for v in &a {
+        let w = add(*v);
+        assert!(
+            b.iter().any(|x| (0..3).all(|k| (x[k] - w[k]).abs() < 1e-9)),
+            "{w:?} not in {b:?}"
+        );
+    }
 }
