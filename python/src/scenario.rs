@@ -215,33 +215,63 @@ impl Scenario {
     }
 
     /// The equilibrium region of the CoM (`stability::equilibrium_region`)
-    /// of a static scenario with `loads`, as JSON text.
-    #[pyo3(signature = (friction=None))]
-    fn region_json(&self, py: Python<'_>, friction: Option<&str>) -> PyResult<String> {
-        let ScenarioKind::Static(s) = &self.kind else {
-            return Err(invalid(
-                py,
-                "robot",
-                "a motion scenario: the region is of a static one",
-            ));
-        };
-        let Some(spec) = &s.loads else {
-            return Err(invalid(
-                py,
-                "loads",
-                "the region moves the centre of mass, so the scenario must give `loads`, not `reaction`",
-            ));
-        };
-        let model = match friction {
-            Some(f) => parse_model(py, f)?,
-            None => s.friction,
-        };
-        let problem = s.problem_with(model).map_err(|e| lib_err(py, e))?;
-        let loads = spec.to_loads().map_err(|e| lib_err(py, e))?;
+    /// of a static scenario with `loads`, or of a motion at time `at`, as
+    /// JSON text.
+    #[pyo3(signature = (friction=None, at=None))]
+    fn region_json(
+        &self,
+        py: Python<'_>,
+        friction: Option<&str>,
+        at: Option<f64>,
+    ) -> PyResult<String> {
+        let (problem, loads) = self.region_load(py, friction, at)?;
         let region = py
             .detach(|| steadfast::stability::equilibrium_region(&problem, &loads))
             .map_err(|e| lib_err(py, e))?;
         serde_json::to_string(&region).map_err(|e| PyValueError::new_err(e.to_string()))
+    }
+
+    /// The guaranteed region (`stability::guaranteed_region`, PS = 100 %)
+    /// with `rays` rays, as JSON text; `null` when the equilibrium region is
+    /// not a polygon.
+    #[pyo3(signature = (friction=None, at=None, rays=32))]
+    fn guaranteed_region_json(
+        &self,
+        py: Python<'_>,
+        friction: Option<&str>,
+        at: Option<f64>,
+        rays: usize,
+    ) -> PyResult<String> {
+        let (problem, loads) = self.region_load(py, friction, at)?;
+        let g = py
+            .detach(
+                || match steadfast::stability::equilibrium_region(&problem, &loads)? {
+                    steadfast::stability::Region::Polygon { region } => {
+                        steadfast::stability::guaranteed_region(&problem, &loads, &region, rays)
+                            .map(Some)
+                    }
+                    _ => Ok(None),
+                },
+            )
+            .map_err(|e| lib_err(py, e))?;
+        serde_json::to_string(&g).map_err(|e| PyValueError::new_err(e.to_string()))
+    }
+
+    /// The robust region (`stability::robust_region`, margin ≥ `margin`),
+    /// as JSON text.
+    #[pyo3(signature = (margin, friction=None, at=None))]
+    fn robust_region_json(
+        &self,
+        py: Python<'_>,
+        margin: f64,
+        friction: Option<&str>,
+        at: Option<f64>,
+    ) -> PyResult<String> {
+        let (problem, loads) = self.region_load(py, friction, at)?;
+        let r = py
+            .detach(|| steadfast::stability::robust_region(&problem, &loads, margin))
+            .map_err(|e| lib_err(py, e))?;
+        serde_json::to_string(&r).map_err(|e| PyValueError::new_err(e.to_string()))
     }
 
     /// `analyze_static` of a static scenario, as the JSON text of `check`.
@@ -410,5 +440,53 @@ impl Scenario {
         d.set_item("intervals", intervals)?;
         d.set_item("executable", report.executable())?;
         Ok(d)
+    }
+}
+
+impl Scenario {
+    /// The contact problem and the loads a region is taken under: a static
+    /// scenario's `loads`, or a motion's at time `at` (`MotionModel::loads_at`).
+    fn region_load(
+        &self,
+        py: Python<'_>,
+        friction: Option<&str>,
+        at: Option<f64>,
+    ) -> PyResult<(steadfast::ContactProblem, steadfast::Loads)> {
+        let model = friction.map(|f| parse_model(py, f)).transpose()?;
+        match (&self.kind, at) {
+            (ScenarioKind::Static(s), None) => {
+                let Some(spec) = &s.loads else {
+                    return Err(invalid(
+                        py,
+                        "loads",
+                        "the region moves the centre of mass, so the scenario must give `loads`, not `reaction`",
+                    ));
+                };
+                let problem = s
+                    .problem_with(model.unwrap_or(s.friction))
+                    .map_err(|e| lib_err(py, e))?;
+                let loads = spec.to_loads().map_err(|e| lib_err(py, e))?;
+                Ok((problem, loads))
+            }
+            (ScenarioKind::Static(_), Some(_)) => Err(invalid(
+                py,
+                "at",
+                "a static scenario has no instants; `at` takes a motion scenario",
+            )),
+            (ScenarioKind::Motion(_), None) => Err(invalid(
+                py,
+                "at",
+                "a motion scenario: give the instant, at = T (0 <= T <= t_f, s)",
+            )),
+            (ScenarioKind::Motion(m), Some(t)) => {
+                let mut built = m.build().map_err(|e| lib_err(py, e))?;
+                if let Some(f) = model {
+                    built = built.with_friction(f);
+                }
+                let mut ws = built.workspace();
+                let loads = built.loads_at(&mut ws, t).map_err(|e| lib_err(py, e))?;
+                Ok((built.problem().clone(), loads))
+            }
+        }
     }
 }

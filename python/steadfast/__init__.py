@@ -77,6 +77,8 @@ __all__ = [
     "percentage_many",
     "load_scenario",
     "equilibrium_region",
+    "guaranteed_region",
+    "robust_region",
     "analyze",
     "standard_instance",
     "standard_load",
@@ -857,18 +859,26 @@ def load_scenario(path: str) -> _native.Scenario:
     return _native.load_scenario(str(path))
 
 
-def equilibrium_region(scenario: _native.Scenario, friction: Optional[str] = None) -> dict:
+def equilibrium_region(
+    scenario: _native.Scenario, friction: Optional[str] = None, at: Optional[float] = None
+) -> dict:
     """Where the centre of mass may go: the equilibrium region of a static
-    scenario (the CoM moved across gravity, everything else held), as
-    ``steadfast region --format json`` prints it under ``equilibrium``.
+    scenario, or of a motion at time ``at`` (the CoM moved across gravity,
+    everything else held), as ``steadfast region --format json`` prints it
+    under ``equilibrium``.
 
     Parameters
     ----------
     scenario : Scenario
-        A static scenario with ``loads`` (mass and centre of mass).
+        A static scenario with ``loads`` (mass and centre of mass), or a
+        motion scenario with ``at``.
     friction : str, optional
         A pyramid model overriding the scenario's (``pyramid:N`` or
         ``outer:N``; the cone's region is not a polygon and is refused).
+    at : float, optional
+        For a motion scenario: the instant T, s (0 <= T <= t_f). The load is
+        the robot's at T: its mass, its CoM and the Newton-Euler inertial
+        force (at the CoM) and moment, held while the CoM moves.
 
     Returns
     -------
@@ -884,10 +894,68 @@ def equilibrium_region(scenario: _native.Scenario, friction: Optional[str] = Non
     ------
     InvalidInput
         Naming the field: ``loads`` (the scenario gives a ``reaction``),
-        ``friction`` (the cone), ``loads.mass`` (no weight), ``robot`` (a
-        motion scenario).
+        ``friction`` (the cone), ``loads.mass`` (no weight), ``at`` (given
+        for a static scenario, missing for a motion), ``t`` (outside the
+        motion).
     """
-    return json.loads(scenario.region_json(friction))
+    return json.loads(scenario.region_json(friction, at))
+
+
+def guaranteed_region(
+    scenario: _native.Scenario,
+    friction: Optional[str] = None,
+    at: Optional[float] = None,
+    rays: int = 32,
+) -> Optional[dict]:
+    """The guaranteed region (PS = 100 %, thesis section 4.3), as
+    ``steadfast region --what guaranteed --format json`` prints it under
+    ``guaranteed`` (docs/regions.md).
+
+    Parameters are those of :func:`equilibrium_region`, and ``rays``, the
+    number of rays (>= 3) bracketing the region under a tangential load.
+
+    Returns
+    -------
+    dict or None
+        ``kind`` ``"equilibrium"`` (no tangential load: the equilibrium
+        region itself), ``"rays"`` (``seed``, ``rays`` each with
+        ``direction``, ``inside``, ``outside`` and ``counterexample``,
+        ``gap``, ``tests``) or ``"none_found"`` (``tried``); ``None`` when
+        the equilibrium region is not a polygon.
+
+    Raises
+    ------
+    InvalidInput
+        As :func:`equilibrium_region`, and ``contacts`` (not on one plane:
+        guaranteed stability is not defined), ``rays``.
+    """
+    return json.loads(scenario.guaranteed_region_json(friction, at, rays))
+
+
+def robust_region(
+    scenario: _native.Scenario,
+    margin: float,
+    friction: Optional[str] = None,
+    at: Optional[float] = None,
+) -> dict:
+    """The robust region: the CoM positions whose robustness margin (per
+    unit |F_R|, as ``check`` reports it) is at least ``margin``, as
+    ``steadfast region --margin EPS --format json`` prints it under
+    ``robust``: a convex polygon, exact (docs/regions.md).
+
+    Returns
+    -------
+    dict
+        ``kind`` ``"polygon"`` (``margin``, ``vertices``: CoMs, m,
+        counter-clockwise, ``lps``), ``"empty"`` (``margin``, ``corner``)
+        or ``"unknown"`` (``reason``).
+
+    Raises
+    ------
+    InvalidInput
+        As :func:`equilibrium_region`, and ``margin`` (negative).
+    """
+    return json.loads(scenario.robust_region_json(margin, friction, at))
 
 
 @dataclass

@@ -33,6 +33,8 @@ __all__ = [
     "percentage_many",
     "load_scenario",
     "equilibrium_region",
+    "guaranteed_region",
+    "robust_region",
     "analyze",
     "standard_instance",
     "standard_load",
@@ -224,7 +226,21 @@ def percentage_many(
     on_invalid: _OnInvalid = "raise",
 ) -> npt.NDArray[np.float64]: ...
 def load_scenario(path: str) -> Scenario: ...
-def equilibrium_region(scenario: Scenario, friction: Optional[str] = None) -> dict[str, Any]: ...
+def equilibrium_region(
+    scenario: Scenario, friction: Optional[str] = None, at: Optional[float] = None
+) -> dict[str, Any]: ...
+def guaranteed_region(
+    scenario: Scenario,
+    friction: Optional[str] = None,
+    at: Optional[float] = None,
+    rays: int = 32,
+) -> Optional[dict[str, Any]]: ...
+def robust_region(
+    scenario: Scenario,
+    margin: float,
+    friction: Optional[str] = None,
+    at: Optional[float] = None,
+) -> dict[str, Any]: ...
 def analyze(
     scenario: Union[str, Scenario],
     *,

@@ -100,6 +100,29 @@ def test_equilibrium_region_equals_the_cli_json(cli, root, name):
     assert got["kind"] == "polygon" and len(got["vertices"]) >= 4
 
 
+def test_regions_of_a_motion_instant_and_the_guaranteed_and_robust_ones_equal_the_cli_json(cli, root):
+    case3 = "scenarios/thesis/case3-2c1l.toml"
+    want = cli("region", case3, "--at", "8", "--what", "guaranteed", "--margin", "0.05")
+    sc = sf.load_scenario(str(root / case3))
+    assert sf.equilibrium_region(sc, at=8.0) == want["equilibrium"]
+    assert sf.guaranteed_region(sc, at=8.0) == want["guaranteed"]
+    assert sf.robust_region(sc, 0.05, at=8.0) == want["robust"]
+    with pytest.raises(sf.InvalidInput) as e:
+        sf.equilibrium_region(sc)
+    assert e.value.field == "at"
+    with pytest.raises(sf.InvalidInput) as e:
+        sf.equilibrium_region(sc, at=11.0)
+    assert e.value.field == "t"
+    case1 = "scenarios/thesis/case1-torque.toml"
+    want = cli("region", case1, "--what", "guaranteed", "--margin", "0.01")
+    sc = sf.load_scenario(str(root / case1))
+    assert sf.guaranteed_region(sc)["kind"] == want["guaranteed"]["kind"] == "none_found"
+    assert sf.robust_region(sc, 0.01) == want["robust"]
+    with pytest.raises(sf.InvalidInput) as e:
+        sf.robust_region(sc, -1.0)
+    assert e.value.field == "margin"
+
+
 def test_equilibrium_region_refuses_a_reaction_and_the_cone(root):
     given_as_reaction = sf.load_scenario(str(root / "scenarios/thesis/fig4-7.toml"))
     with pytest.raises(sf.InvalidInput) as e:
