@@ -42,7 +42,8 @@ pub const RAY_GAP: f64 = 1e-6;
 pub const RAY_SAMPLES: usize = 32;
 
 /// Grid points per side tried for a seed when neither the CoM as given nor
-/// the region's vertex mean is guaranteed.
+/// the region's vertex mean is guaranteed (the deepest guaranteed one is
+/// taken).
 const SEED_GRID: usize = 15;
 
 /// A tangential load below this, per unit of the load's scale, is none.
@@ -88,8 +89,8 @@ pub enum GuaranteedRegion {
         tests: usize,
     },
     /// No guaranteed CoM was found among those tried (the CoM as given,
-    /// the region's vertex mean, a grid over it): not a proof that there
-    /// is none.
+    /// the region's vertex mean, a 15 × 15 grid over it): not a proof that
+    /// there is none.
     NoneFound {
         /// CoMs tested.
         tried: usize,
@@ -169,26 +170,48 @@ pub fn guaranteed_region(
         ]
     };
     let inside_e = |p: [f64; 2]| inside_polygon(&verts, region, p);
-    let mut candidates = vec![[0.0, 0.0], mean];
-    let (lo, hi) = bounds(&verts);
-    for j in 0..SEED_GRID {
-        for i in 0..SEED_GRID {
-            let f =
-                |k: usize, a: usize| lo[k] + (hi[k] - lo[k]) * (a as f64 + 0.5) / SEED_GRID as f64;
-            candidates.push([f(0, i), f(1, j)]);
-        }
-    }
     let mut tests = 0;
     let mut seed = None;
-    for p in candidates {
-        if !inside_e(p) {
-            continue;
+    for p in [[0.0, 0.0], mean] {
+        if inside_e(p) && seed.is_none() {
+            tests += 1;
+            if test_at(problem, loads, at(p))?.is_guaranteed() {
+                seed = Some(p);
+            }
         }
-        tests += 1;
-        if test_at(problem, loads, at(p))?.is_guaranteed() {
-            seed = Some(p);
-            break;
+    }
+    if seed.is_none() {
+        // The grid point deepest in the guaranteed ones found: farthest (in
+        // grid steps) from every grid point that is not guaranteed or not
+        // in E, so that the rays see as much of the region as they can.
+        let (lo, hi) = bounds(&verts);
+        let f = |k: usize, a: usize| lo[k] + (hi[k] - lo[k]) * (a as f64 + 0.5) / SEED_GRID as f64;
+        let mut good = Vec::with_capacity(SEED_GRID * SEED_GRID);
+        for j in 0..SEED_GRID {
+            for i in 0..SEED_GRID {
+                let p = [f(0, i), f(1, j)];
+                let ok = inside_e(p) && {
+                    tests += 1;
+                    test_at(problem, loads, at(p))?.is_guaranteed()
+                };
+                good.push(((i, j), p, ok));
+            }
         }
+        let depth = |(i, j): (usize, usize)| {
+            good.iter()
+                .filter(|g| !g.2)
+                .map(|g| i.abs_diff(g.0 .0).max(j.abs_diff(g.0 .1)))
+                .min()
+                .unwrap_or(SEED_GRID)
+        };
+        let mut best: Option<(usize, [f64; 2])> = None;
+        for g in good.iter().filter(|g| g.2) {
+            let d = depth(g.0);
+            if best.is_none_or(|(b, _)| d > b) {
+                best = Some((d, g.1));
+            }
+        }
+        seed = best.map(|b| b.1);
     }
     let Some(s) = seed else {
         return Ok(GuaranteedRegion::NoneFound { tried: tests });
