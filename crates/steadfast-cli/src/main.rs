@@ -64,19 +64,40 @@ enum Command {
     /// exactly, each vertex with re-checked contact forces and each edge
     /// with a re-checked certificate that the CoM just beyond it is not.
     Region {
-        /// Static scenario file (.toml, or .json; - reads standard input)
-        /// with `loads` (mass and centre of mass).
+        /// Scenario file (.toml, or .json; - reads standard input): static
+        /// with `loads` (mass and centre of mass), or a motion with --at.
         file: String,
         /// Friction model overriding the scenario's: pyramid:N or outer:N.
         #[arg(long, value_parser = parse_model)]
         friction: Option<FrictionModel>,
-        /// Also PS (eq. 4.23, the default method) on an N × N grid of CoM
-        /// positions over the region's bounding box.
-        #[arg(long, value_name = "N")]
-        ps_map: Option<usize>,
+        /// What to compute, comma separated: equilibrium (always), guaranteed
+        /// (PS = 100 %, §4.3), ps (the PS map, eq. 4.23), robust (margin ≥
+        /// ε, with --margin).
+        #[arg(long, value_enum, value_delimiter = ',', default_value = "equilibrium")]
+        what: Vec<region::What>,
+        /// The PS map's grid: N × N CoM positions over the region's bounding
+        /// box (implies --what ps; default 40 with --what ps).
+        #[arg(long, value_name = "N", visible_alias = "ps-map")]
+        grid: Option<usize>,
+        /// Rays bracketing the guaranteed region under a tangential load.
+        #[arg(long, value_name = "N", default_value_t = 32)]
+        rays: usize,
+        /// The robust region: CoMs whose robustness margin (per unit
+        /// ‖F_R‖, as `check` prints it) is at least ε (implies --what
+        /// robust).
+        #[arg(long, value_name = "ε", allow_negative_numbers = true)]
+        margin: Option<f64>,
+        /// A motion scenario (I-Cubes or URDF) at time T, s: its mass,
+        /// centre of mass and inertial force and moment at T, held while
+        /// the CoM moves.
+        #[arg(long, value_name = "T", allow_negative_numbers = true)]
+        at: Option<f64>,
         /// Output format.
-        #[arg(long, value_enum, default_value_t = Format::Table)]
-        format: Format,
+        #[arg(long, value_enum, default_value_t = region::RegionFormat::Table)]
+        format: region::RegionFormat,
+        /// Output file; standard output if omitted.
+        #[arg(short, long)]
+        out: Option<String>,
     },
     /// Linearisation efficiency η(N) of the inscribed and the outer
     /// (circumscribed) pyramids (Fig. 4.6).
@@ -281,9 +302,26 @@ fn main() -> ExitCode {
         Command::Region {
             file,
             friction,
-            ps_map,
+            what,
+            grid,
+            rays,
+            margin,
+            at,
             format,
-        } => region::run(&file, friction, ps_map, format),
+            out,
+        } => region::run(
+            &file,
+            &region::RegionRequest {
+                friction,
+                what: &what,
+                grid,
+                rays,
+                margin,
+                at,
+                format,
+            },
+            out.as_deref(),
+        ),
         // Per instant, so streamed: written as rendered, never whole.
         Command::Analyze(args) => analyze::run(&args).and_then(|m| {
             output::stream_stdout(|w| analyze::write(&m, &args, w)).map(|()| String::new())

@@ -1,15 +1,23 @@
 //! `region`: where the centre of mass may go — the equilibrium region of a
-//! static scenario, with each vertex's forces and each edge's certificate.
+//! static scenario, or of a motion at an instant (`--at T`), with each
+//! vertex's forces and each edge's certificate.
 
+pub mod svg;
+
+use clap::ValueEnum;
 use serde::Serialize;
+use steadfast::contact::ContactProblem;
+use steadfast::motion::MotionModel;
+use steadfast::scenario::Document;
 use steadfast::stability::{
-    equilibrium_region, percentage_map, PercentageMap, PercentageOptions, Region,
+    equilibrium_region, guaranteed_region, percentage_map, robust_region, GuaranteedRegion,
+    PercentageMap, PercentageOptions, Region, RobustRegion,
 };
-use steadfast::FrictionModel;
+use steadfast::{FrictionModel, Loads};
 
 use crate::check::{force_cell, load};
 use crate::input::Input;
-use crate::output::{json, table, vec, Format};
+use crate::output::{json, table, vec};
 use crate::Failure;
 
 /// The output of `steadfast region --format json`.
@@ -20,30 +28,164 @@ pub struct RegionOut {
     pub scenario: Option<String>,
     /// The friction model, as written in a scenario (`pyramid:4`, …).
     pub friction: String,
+    /// With --at T (a motion scenario): the instant and the loads it gives.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub at: Option<AtInstant>,
     /// The equilibrium region: the CoM positions across gravity (mass,
     /// height and the other loads as the scenario gives them) at which the
     /// body is potentially stable.
     pub equilibrium: Region,
-    /// With --ps-map N: PS on an N × N grid over the region's bounding box.
+    /// With `--what guaranteed`: the guaranteed region (PS = 100 %, thesis
+    /// §4.3): the equilibrium region itself when there is no tangential
+    /// load, else bracketed along rays from a guaranteed CoM, each ray with
+    /// a CoM that passes the exact test and, where it leaves the region
+    /// inside the equilibrium region, one just beyond with a counterexample.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub guaranteed: Option<GuaranteedRegion>,
+    /// With --margin ε (`--what robust`): the robust region, the CoMs whose
+    /// robustness margin is at least ε (the intersection of the 64
+    /// equilibrium regions of the load shifted by the margin box's corners).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub robust: Option<RobustRegion>,
+    /// With `--what ps` or --grid N: PS on an N × N grid over the region's
+    /// bounding box.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub ps_map: Option<PercentageMap>,
 }
 
-/// `steadfast region FILE`.
-pub fn run(
-    file: &str,
+/// What `region` computes (`--what`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum What {
+    /// The equilibrium region (always computed: the others lie in it).
+    Equilibrium,
+    /// The guaranteed region, PS = 100 % (§4.3).
+    Guaranteed,
+    /// The PS map on a grid (--grid N, default 40).
+    Ps,
+    /// The robust region, margin ≥ ε (--margin ε).
+    Robust,
+}
+
+/// The PS map's side when `--what ps` is given without --grid.
+pub const DEFAULT_GRID: usize = 40;
+
+/// The options of `steadfast region`.
+pub struct RegionRequest<'a> {
+    /// Friction model overriding the scenario's.
+    pub friction: Option<FrictionModel>,
+    /// What to compute.
+    pub what: &'a [What],
+    /// The PS map's side.
+    pub grid: Option<usize>,
+    /// Rays bracketing the guaranteed region.
+    pub rays: usize,
+    /// ε of the robust region.
+    pub margin: Option<f64>,
+    /// A motion scenario's instant, s.
+    pub at: Option<f64>,
+    /// Output format.
+    pub format: RegionFormat,
+}
+
+/// The instant of a motion the region is taken at.
+#[derive(Serialize, schemars::JsonSchema)]
+pub struct AtInstant {
+    /// T, s.
+    pub t: f64,
+    /// The static load the motion gives at T (`MotionModel::loads_at`): the
+    /// robot's mass, its centre of mass C_m(T), gravity, and the inertial
+    /// terms of the Newton–Euler recursion (eqs. 5.24–5.31) as one force at
+    /// C_m(T) (`forces[0]`, −Σ m_k a_k) and one free moment (`moments[0]`),
+    /// held where they are while the CoM moves. At C_m(T) they give back the
+    /// ground reaction `analyze` finds at T.
+    pub loads: Loads,
+}
+
+/// The contact problem and the loads of `input`: a static scenario's, or a
+/// motion's at time `at`.
+fn problem_and_loads(
+    input: &Input,
     friction: Option<FrictionModel>,
-    ps_map: Option<usize>,
-    format: Format,
-) -> Result<String, Failure> {
-    let input = Input::read(file)?;
-    let (sc, problem, _) = load(&input, friction, "region")?;
-    let Some(spec) = &sc.loads else {
-        return Err(Failure::Input(
-            "loads: the region moves the centre of mass, so the scenario must give `loads` (mass and centre of mass), not `reaction`".into(),
-        ));
+    at: Option<f64>,
+) -> Result<(Option<String>, ContactProblem, Loads), Failure> {
+    let model = |mut m: MotionModel, t: f64| {
+        if let Some(f) = friction {
+            m = m.with_friction(f);
+        }
+        let mut ws = m.workspace();
+        let loads = m.loads_at(&mut ws, t).map_err(|e| match e {
+            steadfast::Error::Invalid { field, reason } if field == "t" => {
+                Failure::Input(format!("--at: {reason}"))
+            }
+            e => e.into(),
+        })?;
+        Ok::<_, Failure>((m.problem().clone(), loads))
     };
-    let loads = spec.to_loads()?;
+    match (&input.doc, at) {
+        (Document::Static(_), None) => {
+            let (sc, problem, _) = load(input, friction, "region")?;
+            let Some(spec) = &sc.loads else {
+                return Err(Failure::Input(
+                    "loads: the region moves the centre of mass, so the scenario must give `loads` (mass and centre of mass), not `reaction`".into(),
+                ));
+            };
+            Ok((sc.name.clone(), problem, spec.to_loads()?))
+        }
+        (Document::Static(_), Some(_)) => Err(Failure::Input(format!(
+            "--at: {}: a static scenario has no instants; --at T takes a motion scenario (one with `[robot]`)",
+            input.name
+        ))),
+        (Document::Motion(_) | Document::UrdfMotion(_), None) => Err(Failure::Input(format!(
+            "--at: {}: a motion scenario: `region` takes it at an instant, --at T (0 ≤ T ≤ t_f, s)",
+            input.name
+        ))),
+        (Document::Motion(sc), Some(t)) => {
+            let (p, l) = model(sc.build()?, t)?;
+            Ok((sc.name.clone(), p, l))
+        }
+        (Document::UrdfMotion(sc), Some(t)) => {
+            let (p, l) = model(sc.build(&input.urdf()?)?, t)?;
+            Ok((sc.name.clone(), p, l))
+        }
+        _ => Err(input.refuse("region")),
+    }
+}
+
+/// How `region` prints its result.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum RegionFormat {
+    /// Aligned text for people.
+    Table,
+    /// One JSON document with stable field names.
+    Json,
+    /// A picture of the footprint seen from above: the support polygon,
+    /// the equilibrium region, the PS contours (with --ps-map) and the CoM.
+    Svg,
+}
+
+/// `steadfast region FILE`; with `out`, the result is written there (a note
+/// on standard error) and nothing is returned for standard output.
+pub fn run(file: &str, req: &RegionRequest, out: Option<&str>) -> Result<String, Failure> {
+    let text = render(file, req)?;
+    match out {
+        None => Ok(text),
+        Some(path) => {
+            crate::output::write_atomic(std::path::Path::new(path), text.as_bytes())?;
+            eprintln!("wrote {path}");
+            Ok(String::new())
+        }
+    }
+}
+
+fn render(file: &str, req: &RegionRequest) -> Result<String, Failure> {
+    let input = Input::read(file)?;
+    let (name, problem, loads) = problem_and_loads(&input, req.friction, req.at)?;
+    let at = req.at;
+    let ps_map = match (req.grid, req.what.contains(&What::Ps)) {
+        (Some(n), _) => Some(n),
+        (None, true) => Some(DEFAULT_GRID),
+        (None, false) => None,
+    };
     let equilibrium = equilibrium_region(&problem, &loads)?;
     let ps_map = match (ps_map, &equilibrium) {
         (None, _) => None,
@@ -56,25 +198,102 @@ pub fn run(
         )?),
         (Some(_), _) => {
             return Err(Failure::Input(
-                "--ps-map: the equilibrium region is not a polygon, so there is no box to map"
+                "--grid: the equilibrium region is not a polygon, so there is no box to map".into(),
+            ))
+        }
+    };
+    let robust =
+        match (req.margin, req.what.contains(&What::Robust)) {
+            (None, false) => None,
+            (None, true) => return Err(Failure::Input(
+                "--what robust: give the margin, --margin ε (per unit ‖F_R‖, as `check` prints it)"
+                    .into(),
+            )),
+            (Some(eps), _) => Some(robust_region(&problem, &loads, eps).map_err(|e| match e {
+                steadfast::Error::Invalid { field, reason } if field == "margin" => {
+                    Failure::Input(format!("--margin: {reason}"))
+                }
+                e => e.into(),
+            })?),
+        };
+    let guaranteed = match (req.what.contains(&What::Guaranteed), &equilibrium) {
+        (false, _) => None,
+        (true, Region::Polygon { region }) => Some(
+            guaranteed_region(&problem, &loads, region, req.rays).map_err(|e| match e {
+                steadfast::Error::Invalid { field, reason } if field == "rays" => {
+                    Failure::Input(format!("--rays: {reason}"))
+                }
+                e => Failure::Input(format!("--what guaranteed: {e}")),
+            })?,
+        ),
+        (true, _) => {
+            return Err(Failure::Input(
+                "--what guaranteed: the equilibrium region is not a polygon, so nothing in it is guaranteed either"
                     .into(),
             ))
         }
     };
+    let loads_com = loads.center_of_mass;
     let out = RegionOut {
-        scenario: sc.name.clone(),
+        scenario: name,
         friction: problem.model().to_string(),
+        at: at.map(|t| AtInstant { t, loads }),
         equilibrium,
+        guaranteed,
+        robust,
         ps_map,
     };
-    match format {
-        Format::Json => json(&out),
-        Format::Table => Ok(region_table(&out)),
+    match req.format {
+        RegionFormat::Json => json(&out),
+        RegionFormat::Table => Ok(region_table(&out)),
+        RegionFormat::Svg => region_picture(&out, &problem, &loads_com),
     }
 }
 
+/// The SVG of a polygon region; another kind is said in words, exit 2.
+fn region_picture(
+    out: &RegionOut,
+    problem: &ContactProblem,
+    com: &[f64; 3],
+) -> Result<String, Failure> {
+    let Region::Polygon { region } = &out.equilibrium else {
+        return Err(Failure::Input(format!(
+            "--format svg: {}",
+            region_table(out).trim_end()
+        )));
+    };
+    let mut title = out.scenario.clone().unwrap_or_else(|| "region".into());
+    if let Some(a) = &out.at {
+        title += &format!(", t = {} s", a.t);
+    }
+    title += &format!(", {}", out.friction);
+    let mut picture = svg::RegionPicture::new(title, problem, region, *com, out.ps_map.as_ref());
+    picture.guaranteed = out
+        .guaranteed
+        .as_ref()
+        .map(|g| svg::GuaranteedPicture::new(region, *com, g));
+    if let Some(RobustRegion::Polygon {
+        margin, vertices, ..
+    }) = &out.robust
+    {
+        picture.robust = Some((*margin, picture_points(region, vertices)));
+    }
+    Ok(svg::region_svg(&picture))
+}
+
 fn region_table(out: &RegionOut) -> String {
-    let head = format!("equilibrium region under {}: ", out.friction);
+    let head = match &out.at {
+        None => format!("equilibrium region under {}: ", out.friction),
+        Some(a) => format!(
+            "at t = {} s (mass {} kg, centre of mass {}, inertial force {} N at it, free moment {} N·m, held while the CoM moves)\nequilibrium region under {}: ",
+            a.t,
+            a.loads.mass,
+            vec(&a.loads.center_of_mass),
+            vec(&a.loads.forces[0].force),
+            vec(&a.loads.moments[0]),
+            out.friction
+        ),
+    };
     match &out.equilibrium {
         Region::Empty { .. } => {
             head + "empty: no position of the centre of mass lets the body stand\n"
@@ -105,6 +324,12 @@ fn region_table(out: &RegionOut) -> String {
                 rows.push(vec![format!("{}", k + 1), vec(&v.com), normal]);
             }
             s += &table(&rows);
+            if let Some(g) = &out.guaranteed {
+                s += &guaranteed_line(g);
+            }
+            if let Some(r) = &out.robust {
+                s += &robust_lines(r);
+            }
             if let Some(m) = &out.ps_map {
                 let count =
                     |f: &dyn Fn(f64) -> bool| m.values.iter().filter(|v| v.is_some_and(f)).count();
@@ -119,5 +344,84 @@ fn region_table(out: &RegionOut) -> String {
             }
             s
         }
+    }
+}
+
+/// The table's line on the guaranteed region.
+fn guaranteed_line(g: &GuaranteedRegion) -> String {
+    match g {
+        GuaranteedRegion::Equilibrium => "guaranteed region (PS = 100 %): the equilibrium region itself (no tangential load: zero friction forces hold every valid distribution)\n".into(),
+        GuaranteedRegion::NoneFound { tried } => format!(
+            "guaranteed region (PS = 100 %): no guaranteed centre of mass found among {tried} tried (the CoM as given, the region's vertex mean, a grid over it); not a proof that there is none\n"
+        ),
+        GuaranteedRegion::Rays {
+            seed,
+            rays,
+            gap,
+            tests,
+        } => {
+            let cut = rays.iter().filter(|r| r.outside.is_some()).count();
+            let samples = steadfast::stability::guaranteed_region::RAY_SAMPLES;
+            let head = format!(
+                "guaranteed region (PS = {}): {} rays from {} (guaranteed), {samples} CoMs tested exactly along each out to the equilibrium region's edge",
+                "100 %",
+                rays.len(),
+                vec(seed)
+            );
+            if cut == 0 {
+                format!("{head}: every one guaranteed ({tests} exact tests)\n")
+            } else {
+                format!(
+                    "{head}: {} reach the edge guaranteed, {cut} leave the guaranteed region inside it, bracketed by a CoM that passes and one at most {} m beyond with a counterexample ({tests} exact tests)\n",
+                    rays.len() - cut,
+                    crate::output::num(*gap)
+                )
+            }
+        }
+    }
+}
+
+/// CoMs in the plane of `region`.
+fn picture_points(
+    region: &steadfast::stability::EquilibriumRegion,
+    pts: &[[f64; 3]],
+) -> Vec<[f64; 2]> {
+    let [u, v] = region.axes;
+    let d = |a: [f64; 3], p: [f64; 3]| a[0] * p[0] + a[1] * p[1] + a[2] * p[2];
+    pts.iter().map(|&p| [d(u, p), d(v, p)]).collect()
+}
+
+/// The table's lines on the robust region.
+fn robust_lines(r: &RobustRegion) -> String {
+    match r {
+        RobustRegion::Polygon {
+            margin,
+            vertices,
+            lps,
+        } => {
+            let mut s = format!(
+                "robust region (margin ≥ {}): a polygon of {} vertices, the 64 equilibrium regions of the load shifted by the margin box's corners intersected ({lps} support LPs)\n",
+                crate::output::num(*margin),
+                vertices.len()
+            );
+            let mut rows = vec![vec!["vertex".to_string(), "centre of mass (m)".to_string()]];
+            for (k, v) in vertices.iter().enumerate() {
+                rows.push(vec![format!("{}", k + 1), vec(v)]);
+            }
+            s += &table(&rows);
+            s
+        }
+        RobustRegion::Empty { margin, corner } => match corner {
+            Some(c) => format!(
+                "robust region (margin ≥ {}): empty: with the box corner {} added no CoM holds the load\n",
+                crate::output::num(*margin),
+                vec(c)
+            ),
+            None => format!(
+                "robust region (margin ≥ {}): empty: the 64 shifted loads' regions do not meet\n",
+                crate::output::num(*margin)
+            ),
+        },
+        RobustRegion::Unknown { reason } => format!("robust region: unknown: {reason}\n"),
     }
 }
