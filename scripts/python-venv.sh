@@ -18,6 +18,13 @@ key=$({ "$PY" --version; cat "$@"; } | sha256sum | cut -c1-12)
 cache=${STEADFAST_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/steadfast}
 venv=$cache/$name-$key
 if [ ! -e "$venv/.complete" ]; then
+  # Debian packages a requirements file names on a `# apt: PKG...` line.
+  apt=$(sed -n 's/^# apt: //p' "$@" | tr '\n' ' ')
+  missing=()
+  for pkg in $apt; do
+    dpkg -s "$pkg" >/dev/null 2>&1 || missing+=("$pkg")
+  done
+  [ "${#missing[@]}" -eq 0 ] || scripts/apt-install.sh "${missing[@]}" >&2
   rm -rf "$venv"
   mkdir -p "$cache"
   echo "python-venv.sh: installing $* into $venv (once)" >&2
