@@ -29,3 +29,4 @@ for step in scripts/test.d/*.sh; do
   echo "== $step took $((SECONDS - start)) s"
 done
 echo "== the suites of scripts/test.d took $((SECONDS - begin)) s"
+echo "== the test command took $SECONDS s"

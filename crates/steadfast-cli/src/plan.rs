@@ -302,6 +302,24 @@ fn render(problem: &PlanProblem, r: &PlanResult) -> String {
             s.guided_nodes
         );
     }
+    // The shallowest state between moves: the plan's margin in metres.
+    let shallowest = r
+        .moves
+        .iter()
+        .enumerate()
+        .filter_map(|(k, m)| Some((k, m.com_depth?)))
+        .flat_map(|(k, d)| [(k, "before", d.before), (k, "after", d.after)])
+        .filter_map(|(k, when, d)| Some((k, when, d?)))
+        .min_by(|a, b| a.2.total_cmp(&b.2));
+    if let Some((k, when, d)) = shallowest {
+        let _ = writeln!(
+            out,
+            "CoM depth: at every state the CoM lies at least {} m inside its equilibrium region (least {} move {})",
+            num(d),
+            when,
+            k + 1
+        );
+    }
     if let Some(g) = &r.margins {
         let _ = writeln!(
             out,

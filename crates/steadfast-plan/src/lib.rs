@@ -30,7 +30,7 @@ pub mod search;
 pub use certify::{certify, motion_scenario, scenario_parts, MoveSettings, StabilitySummary};
 pub use constraints::Joint;
 pub use lattice::{Cell, Configuration, Link, Step, Terrain};
-pub use margins::{margins, Margins};
+pub use margins::{com_depth, margins, ComDepth, Margins};
 pub use moves::{apply, successors, Move, Rotation};
 pub use problem::{Goal, Limits, Objective, PlanProblem};
 pub use search::{Outcome, PlanResult, PlannedMove, SearchStats};
@@ -59,6 +59,13 @@ pub fn plan(problem: &PlanProblem) -> Result<PlanResult> {
         Some(goal) => bidirectional::plan_bidirectional(problem, &goal)?,
         None => forward::plan_forward(problem)?,
     };
+    if r.executable {
+        for m in r.moves.iter_mut() {
+            if let Some(sc) = &m.scenario {
+                m.com_depth = Some(margins::com_depth(sc)?);
+            }
+        }
+    }
     if r.executable && problem.margins && problem.objective != Objective::Time {
         let t0 = problem.duration_set()?[0];
         let scenarios: Vec<_> = r.moves.iter().filter_map(|m| m.scenario.clone()).collect();

@@ -13,11 +13,18 @@
 //! loads form a convex cone, so once inside it stays inside. (An instant
 //! the solver cannot decide would break this; the bisection then still
 //! reports a T it has certified.)
+//!
+//! And a margin in metres: how deep the robot's CoM lies in its equilibrium
+//! region (the CoM positions at which the group can stand, §4.1) before and
+//! after each rotation, where the joints are at rest (eq. 5.32 starts and
+//! ends with zero velocity and acceleration), so the region is the static
+//! one of that configuration.
 
 use serde::Serialize;
 use steadfast::dynamics::TrajectorySpec;
 use steadfast::error::Result;
 use steadfast::motion::MotionScenario;
+use steadfast::stability::{equilibrium_region, Region};
 
 use crate::certify::certify;
 
@@ -108,4 +115,35 @@ pub fn margins(scs: &[MotionScenario], mu: f64, t0: f64) -> Result<Option<Margin
         duration_tolerance,
         checks,
     }))
+}
+
+/// How deep the robot's CoM lies in the equilibrium region of its contacts
+/// (`EquilibriumRegion::depth`, m), before and after one rotation.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+pub struct ComDepth {
+    /// At the start of the move, m: the distance from the CoM (projected
+    /// along gravity) to the region's nearest edge, negative outside; null
+    /// when the region is not a polygon (empty, unbounded or unknown).
+    pub before: Option<f64>,
+    /// At the end of the move, m, as `before`.
+    pub after: Option<f64>,
+}
+
+/// The CoM depths of one rotation's motion scenario, at t = 0 and t = t_f.
+pub fn com_depth(scenario: &MotionScenario) -> Result<ComDepth> {
+    let model = scenario.build()?;
+    let mut ws = model.workspace();
+    let end = model.grid().times().last().unwrap_or(0.0);
+    let mut at = |t: f64| -> Result<Option<f64>> {
+        let loads = model.loads_at(&mut ws, t)?;
+        Ok(match equilibrium_region(model.problem(), &loads)? {
+            Region::Polygon { region } => Some(region.depth(loads.center_of_mass)),
+            _ => None,
+        })
+    };
+    Ok(ComDepth {
+        before: at(0.0)?,
+        after: at(end)?,
+    })
 }

@@ -18,7 +18,7 @@ use steadfast::motion::MotionScenario;
 use crate::certify::{certify, motion_scenario, MoveSettings, StabilitySummary};
 use crate::constraints::{has_cube, has_section};
 use crate::lattice::{CanonicalKey, Cell, Configuration, Terrain};
-use crate::margins::Margins;
+use crate::margins::{ComDepth, Margins};
 use crate::moves::{Move, Rotation};
 use crate::problem::{Goal, Objective, PlanProblem};
 
@@ -40,6 +40,10 @@ pub struct PlannedMove {
     /// The motion analysis (rotations only).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stability: Option<StabilitySummary>,
+    /// How deep the robot's CoM lies in its equilibrium region before and
+    /// after the rotation (an executable plan's rotations only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub com_depth: Option<ComDepth>,
     /// The configuration after the move.
     pub after: Configuration,
     /// The motion scenario of a rotation, as `steadfast analyze` reads it.
@@ -417,6 +421,7 @@ pub(crate) fn planned_move(
         rotations: m.rotations(),
         duration: t * m.rotations() as f64,
         stability,
+        com_depth: None,
         after,
         scenario,
     }

@@ -617,3 +617,81 @@ fn height_heuristic_never_exceeds_the_brute_force_optimum() {
     let p = load("4l4c-step-2d.toml");
     assert_eq!(height_heuristic(&p.start, &p, 2.0), 2.0);
 }
+
+/// Distance from q to the nearest edge of the convex hull of `points`
+/// (positive inside), by a hull of the test's own (monotone chain).
+fn hull_depth(points: &[[f64; 2]], q: [f64; 2]) -> f64 {
+    let mut p: Vec<[f64; 2]> = points.to_vec();
+    p.sort_by(|a, b| a.partial_cmp(b).unwrap());
+    p.dedup();
+    let turn = |o: [f64; 2], a: [f64; 2], b: [f64; 2]| {
+        (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+    };
+    let mut hull: Vec<[f64; 2]> = Vec::new();
+    for pass in 0..2 {
+        let start = hull.len();
+        let iter: Box<dyn Iterator<Item = &[f64; 2]>> = if pass == 0 {
+            Box::new(p.iter())
+        } else {
+            Box::new(p.iter().rev())
+        };
+        for &x in iter {
+            while hull.len() >= start + 2
+                && turn(hull[hull.len() - 2], hull[hull.len() - 1], x) <= 1e-15
+            {
+                hull.pop();
+            }
+            hull.push(x);
+        }
+        hull.pop();
+    }
+    (0..hull.len())
+        .map(|k| {
+            let (a, b) = (hull[k], hull[(k + 1) % hull.len()]);
+            let len = (b[0] - a[0]).hypot(b[1] - a[1]);
+            turn(a, b, q) / len
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Between moves the joints are at rest and nothing pushes sideways, so the
+/// equilibrium region of each state is its support polygon: the CoM depth
+/// the plan reports is the CoM's distance to that polygon's nearest edge.
+#[test]
+fn com_depth_of_each_state_is_its_distance_to_the_support_polygon_edge() {
+    let p = load("3l3c-detour.toml");
+    let r = plan(&p).unwrap();
+    assert!(r.executable);
+    let mut states = 0;
+    for m in &r.moves {
+        let (Some(d), Some(sc)) = (m.com_depth, &m.scenario) else {
+            assert!(m.scenario.is_none(), "a rotation without its CoM depth");
+            continue;
+        };
+        let model = sc.build().unwrap();
+        let mut ws = model.workspace();
+        let end = model.grid().times().last().unwrap();
+        for (t, depth) in [(0.0, d.before), (end, d.after)] {
+            let loads = model.loads_at(&mut ws, t).unwrap();
+            let frames = model.problem().contacts().frames();
+            assert!(frames.iter().all(|f| f.normal == [0.0, 0.0, 1.0]));
+            let points: Vec<[f64; 2]> = frames
+                .iter()
+                .map(|f| [f.position[0], f.position[1]])
+                .collect();
+            let c = loads.center_of_mass;
+            let want = hull_depth(&points, [c[0], c[1]]);
+            let got = depth.expect("a polygon region at a resting state");
+            assert!(
+                got > 0.0,
+                "a resting state's CoM on or beyond its region's edge"
+            );
+            assert!(
+                (got - want).abs() <= 1e-9 * model.problem().contacts().length(),
+                "depth {got} m, support polygon says {want} m"
+            );
+            states += 1;
+        }
+    }
+    assert!(states >= 8, "only {states} states");
+}

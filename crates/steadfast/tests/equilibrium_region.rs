@@ -45,6 +45,36 @@ fn a_square_under_its_weight_alone_has_the_square_as_its_region() {
     }
 }
 
+/// The depth of a CoM in the square's region is its distance to the nearest
+/// side inside and minus its distance beyond a side outside, and it does not
+/// change when the whole scene moves 10 km away.
+#[test]
+fn depth_in_the_square_region_is_the_distance_to_its_nearest_side() {
+    let d = 0.06;
+    for shift in [0.0, 1e4] {
+        let corners = [[0.0, 0.0, 0.0], [d, 0.0, 0.0], [d, d, 0.0], [0.0, d, 0.0]]
+            .map(|c| [c[0] + shift, c[1] - shift, c[2]]);
+        let set = ContactSet::on_ground(&corners, 0.5).unwrap();
+        let problem = ContactProblem::new(set, "pyramid:4".parse().unwrap());
+        let at = |x: f64, y: f64| [x + shift, y - shift, 0.04];
+        let loads = Loads::weight(1.0, at(0.02, 0.03));
+        let r = polygon(equilibrium_region(&problem, &loads).unwrap());
+        for (x, y, want) in [
+            (0.02, 0.03, 0.02),
+            (0.03, 0.03, 0.03),
+            (0.05, 0.055, 0.005),
+            (0.07, 0.03, -0.01),
+            (0.03, -0.002, -0.002),
+        ] {
+            let got = r.depth(at(x, y));
+            assert!(
+                (got - want).abs() <= 1e-9 * (1.0 + shift / d) * d,
+                "shift {shift}: depth at ({x}, {y}) is {got}, want {want}"
+            );
+        }
+    }
+}
+
 /// Whether p (plane coordinates, m, relative to the given CoM) lies inside
 /// the polygon by more than `margin` (> 0), outside by more (< 0), or near
 /// an edge (0).

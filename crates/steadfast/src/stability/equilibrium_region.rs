@@ -84,6 +84,35 @@ pub struct EquilibriumRegion {
     pub lps: usize,
 }
 
+impl EquilibriumRegion {
+    /// How deep `com` lies in the region, m, measured in its plane (the
+    /// point projected along gravity): inside, the distance to the nearest
+    /// edge; outside, minus the largest distance beyond an edge's line (a
+    /// lower bound on minus the distance to the polygon). A stability margin
+    /// in metres: how far the CoM may move before the body can tip or slide.
+    pub fn depth(&self, com: [f64; 3]) -> f64 {
+        let [u, v] = self.axes;
+        let at = |p: [f64; 3]| [dot(p, u), dot(p, v)];
+        let q = at(com);
+        if self.edges.is_empty() {
+            // One vertex: the region is a point.
+            return self.vertices.first().map_or(f64::NEG_INFINITY, |w| {
+                let a = at(w.com);
+                -(a[0] - q[0]).hypot(a[1] - q[1])
+            });
+        }
+        let n = self.vertices.len();
+        self.edges
+            .iter()
+            .enumerate()
+            .map(|(k, e)| {
+                let a = at(self.vertices[k % n].com);
+                e.normal[0] * (a[0] - q[0]) + e.normal[1] * (a[1] - q[1])
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+}
+
 /// What [`equilibrium_region`] found.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
