@@ -14,7 +14,7 @@ use std::path::PathBuf;
 use crate::motion_support::{scenario, CASES};
 use crate::urdf_support::chain_urdf;
 use steadfast::dynamics::TrajectorySpec;
-use steadfast::motion::{AnalysisOptions, MotionScenario, PotentialOnly};
+use steadfast::motion::{AnalysisOptions, MotionModel, MotionScenario, PotentialOnly};
 use steadfast::urdf::{UrdfContactsSpec, UrdfMotionScenario, UrdfRobotSpec};
 
 fn stem(name: &str) -> &str {
@@ -111,15 +111,22 @@ fn scenario_toml(sc: &MotionScenario, name: &str) -> String {
     s
 }
 
+/// A thesis case's built-in I-Cubes model and the same robot read from the
+/// URDF written for it.
+fn both_models(name: &str) -> (MotionModel, MotionModel) {
+    let sc = scenario(name);
+    let urdf = chain_urdf(stem(name), &sc.robot);
+    let builtin = sc.build().unwrap();
+    let tree = urdf_scenario(&sc, name, UrdfContactsSpec::Geometry)
+        .build(&urdf)
+        .unwrap_or_else(|e| panic!("{name}: {e}"));
+    (builtin, tree)
+}
+
 #[test]
 fn icubes_cases_as_urdf_give_the_built_in_loads_to_1e_9() {
     for name in CASES {
-        let sc = scenario(name);
-        let urdf = chain_urdf(stem(name), &sc.robot);
-        let builtin = sc.build().unwrap();
-        let tree = urdf_scenario(&sc, name, UrdfContactsSpec::Geometry)
-            .build(&urdf)
-            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        let (builtin, tree) = both_models(name);
         assert_eq!(tree.joint_names(), ["joint_1"]);
         let (mut wa, mut wb) = (builtin.workspace(), tree.workspace());
         let mut worst = 0.0_f64;
@@ -213,12 +220,7 @@ fn shipped_icubes_urdf_files_are_the_generated_ones() {
 fn the_load_at_an_instant_gives_back_the_ground_reaction_at_the_mass_centre_of_both_models() {
     use steadfast::motion::GROUND_ORIGIN;
     for name in CASES {
-        let sc = scenario(name);
-        let urdf = chain_urdf(stem(name), &sc.robot);
-        let builtin = sc.build().unwrap();
-        let tree = urdf_scenario(&sc, name, UrdfContactsSpec::Geometry)
-            .build(&urdf)
-            .unwrap();
+        let (builtin, tree) = both_models(name);
         let (mut wa, mut wb) = (builtin.workspace(), tree.workspace());
         for i in 0..=40 {
             let t = 10.0 * i as f64 / 40.0;
