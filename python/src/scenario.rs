@@ -455,17 +455,10 @@ impl Scenario {
         let model = friction.map(|f| parse_model(py, f)).transpose()?;
         match (&self.kind, at) {
             (ScenarioKind::Static(s), None) => {
-                let Some(spec) = &s.loads else {
-                    return Err(invalid(
-                        py,
-                        "loads",
-                        "the region moves the centre of mass, so the scenario must give `loads`, not `reaction`",
-                    ));
-                };
+                let loads = s.movable_loads().map_err(|e| lib_err(py, e))?;
                 let problem = s
                     .problem_with(model.unwrap_or(s.friction))
                     .map_err(|e| lib_err(py, e))?;
-                let loads = spec.to_loads().map_err(|e| lib_err(py, e))?;
                 Ok((problem, loads))
             }
             (ScenarioKind::Static(_), Some(_)) => Err(invalid(

@@ -124,12 +124,7 @@ fn problem_and_loads(
     match (&input.doc, at) {
         (Document::Static(_), None) => {
             let (sc, problem, _) = load(input, friction, "region")?;
-            let Some(spec) = &sc.loads else {
-                return Err(Failure::Input(
-                    "loads: the region moves the centre of mass, so the scenario must give `loads` (mass and centre of mass), not `reaction`".into(),
-                ));
-            };
-            Ok((sc.name.clone(), problem, spec.to_loads()?))
+            Ok((sc.name.clone(), problem, sc.movable_loads()?))
         }
         (Document::Static(_), Some(_)) => Err(Failure::Input(format!(
             "--at: {}: a static scenario has no instants; --at T takes a motion scenario (one with `[robot]`)",
@@ -271,12 +266,13 @@ fn region_picture(
     picture.guaranteed = out
         .guaranteed
         .as_ref()
-        .map(|g| svg::GuaranteedPicture::new(region, *com, g));
+        .map(|g| svg::GuaranteedPicture::new(region, g));
     if let Some(RobustRegion::Polygon {
         margin, vertices, ..
     }) = &out.robust
     {
-        picture.robust = Some((*margin, picture_points(region, vertices)));
+        let points = vertices.iter().map(|&p| svg::project(&region.axes, p));
+        picture.robust = Some((*margin, points.collect()));
     }
     Ok(svg::region_svg(&picture))
 }
@@ -379,16 +375,6 @@ fn guaranteed_line(g: &GuaranteedRegion) -> String {
             }
         }
     }
-}
-
-/// CoMs in the plane of `region`.
-fn picture_points(
-    region: &steadfast::stability::EquilibriumRegion,
-    pts: &[[f64; 3]],
-) -> Vec<[f64; 2]> {
-    let [u, v] = region.axes;
-    let d = |a: [f64; 3], p: [f64; 3]| a[0] * p[0] + a[1] * p[1] + a[2] * p[2];
-    pts.iter().map(|&p| [d(u, p), d(v, p)]).collect()
 }
 
 /// The table's lines on the robust region.

@@ -134,7 +134,7 @@ pub struct ComDepth {
 pub fn com_depth(scenario: &MotionScenario) -> Result<ComDepth> {
     let model = scenario.build()?;
     let mut ws = model.workspace();
-    let end = model.grid().times().last().unwrap_or(0.0);
+    let end = model.grid().t_f();
     let mut at = |t: f64| -> Result<Option<f64>> {
         let loads = model.loads_at(&mut ws, t)?;
         Ok(match equilibrium_region(model.problem(), &loads)? {

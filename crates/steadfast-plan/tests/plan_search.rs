@@ -670,7 +670,7 @@ fn com_depth_of_each_state_is_its_distance_to_the_support_polygon_edge() {
         };
         let model = sc.build().unwrap();
         let mut ws = model.workspace();
-        let end = model.grid().times().last().unwrap();
+        let end = model.grid().t_f();
         for (t, depth) in [(0.0, d.before), (end, d.after)] {
             let loads = model.loads_at(&mut ws, t).unwrap();
             let frames = model.problem().contacts().frames();

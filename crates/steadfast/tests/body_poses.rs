@@ -58,7 +58,7 @@ fn posed_bodies_reproduce_each_systems_mass_centre() {
     for name in motion_support::CASES {
         let model = motion_support::scenario(name).build().unwrap();
         let mut ws = model.workspace();
-        let t_f = model.grid().times().last().unwrap();
+        let t_f = model.grid().t_f();
         for i in 0..=20 {
             check_instant(name, &model, &mut ws, t_f * i as f64 / 20.0);
         }
@@ -72,7 +72,7 @@ fn case3_link_bodies_turn_rigidly_about_the_joint_axis() {
     // that angle about that axis; the passive bodies stay put.
     let model = motion_support::scenario("case3-2c1l.toml").build().unwrap();
     let mut ws = model.workspace();
-    let t_f = model.grid().times().last().unwrap();
+    let t_f = model.grid().t_f();
     let turn = model.trajectories()[0].eval(t_f).q - model.trajectories()[0].eval(0.0).q;
     let start = model.body_poses(&mut ws, 0.0).unwrap();
     let end = model.body_poses(&mut ws, t_f).unwrap();

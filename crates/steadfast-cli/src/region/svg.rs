@@ -48,7 +48,7 @@ pub enum GuaranteedPicture {
 
 impl GuaranteedPicture {
     /// `g` in the plane of `region`.
-    pub fn new(region: &EquilibriumRegion, _com: [f64; 3], g: &GuaranteedRegion) -> Self {
+    pub fn new(region: &EquilibriumRegion, g: &GuaranteedRegion) -> Self {
         let axes = &region.axes;
         match g {
             GuaranteedRegion::Equilibrium => Self::Equilibrium,
@@ -66,7 +66,7 @@ impl GuaranteedPicture {
 }
 
 /// p in the plane (u, v).
-fn project(axes: &[[f64; 3]; 2], p: [f64; 3]) -> [f64; 2] {
+pub(crate) fn project(axes: &[[f64; 3]; 2], p: [f64; 3]) -> [f64; 2] {
     let d = |a: [f64; 3]| a[0] * p[0] + a[1] * p[1] + a[2] * p[2];
     [d(axes[0]), d(axes[1])]
 }

@@ -77,6 +77,11 @@ impl TimeGrid {
         }
     }
 
+    /// t_f, s: the grid's last instant.
+    pub fn t_f(&self) -> f64 {
+        self.t_f
+    }
+
     /// N_d, the number of intervals.
     pub fn intervals(&self) -> usize {
         self.n_d

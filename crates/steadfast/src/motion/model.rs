@@ -231,7 +231,7 @@ impl MotionModel {
     /// t outside [0, t_f] (field `t`), a massless robot (field `robot`), and
     /// those of [`Self::ground_reaction`].
     pub fn loads_at(&self, ws: &mut MotionWorkspace, t: f64) -> Result<Loads> {
-        let t_f = self.grid.time(self.grid.intervals()).unwrap_or(0.0);
+        let t_f = self.grid.t_f();
         if !(0.0..=t_f).contains(&t) {
             return Err(Error::invalid(
                 "t",

@@ -165,6 +165,20 @@ impl Scenario {
         }
     }
 
+    /// The loads, for the questions that move the centre of mass (the
+    /// equilibrium, guaranteed and robust regions): a scenario that gives
+    /// the ground reaction instead has no centre of mass to move (field
+    /// `loads`).
+    pub fn movable_loads(&self) -> Result<Loads> {
+        match &self.loads {
+            Some(spec) => spec.to_loads(),
+            None => Err(Error::invalid(
+                "loads",
+                "the region moves the centre of mass, so the scenario must give `loads` (mass and centre of mass), not `reaction`",
+            )),
+        }
+    }
+
     /// The ground reaction about the problem's reference point.
     pub fn reaction(&self, problem: &ContactProblem) -> Result<GroundReaction> {
         match (&self.loads, &self.reaction) {

@@ -91,26 +91,62 @@ impl EquilibriumRegion {
     /// lower bound on minus the distance to the polygon). A stability margin
     /// in metres: how far the CoM may move before the body can tip or slide.
     pub fn depth(&self, com: [f64; 3]) -> f64 {
-        let [u, v] = self.axes;
-        let at = |p: [f64; 3]| [dot(p, u), dot(p, v)];
-        let q = at(com);
+        let at = |p: [f64; 3]| plane_coordinates(&self.axes, com, p);
         if self.edges.is_empty() {
             // One vertex: the region is a point.
             return self.vertices.first().map_or(f64::NEG_INFINITY, |w| {
                 let a = at(w.com);
-                -(a[0] - q[0]).hypot(a[1] - q[1])
+                -a[0].hypot(a[1])
             });
         }
         let n = self.vertices.len();
         self.edges
             .iter()
             .enumerate()
-            .map(|(k, e)| {
-                let a = at(self.vertices[k % n].com);
-                e.normal[0] * (a[0] - q[0]) + e.normal[1] * (a[1] - q[1])
-            })
+            .map(|(k, e)| dot2(e.normal, at(self.vertices[k % n].com)))
             .fold(f64::INFINITY, f64::min)
     }
+
+    /// The box of the vertices in plane coordinates about `from`
+    /// ([`plane_coordinates`]): (lowest, highest) along u and along v.
+    pub(crate) fn bounds(&self, from: [f64; 3]) -> ([f64; 2], [f64; 2]) {
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for vx in &self.vertices {
+            let q = plane_coordinates(&self.axes, from, vx.com);
+            for k in 0..2 {
+                lo[k] = lo[k].min(q[k]);
+                hi[k] = hi[k].max(q[k]);
+            }
+        }
+        (lo, hi)
+    }
+}
+
+/// `p`'s coordinates along a region's axes u, v about `from`, m (taken as
+/// differences first, so that a scene far from the origin loses nothing).
+pub(crate) fn plane_coordinates(axes: &[[f64; 3]; 2], from: [f64; 3], p: [f64; 3]) -> [f64; 2] {
+    let d = sub(p, from);
+    [dot(d, axes[0]), dot(d, axes[1])]
+}
+
+/// The point at plane coordinates `q` about `from`: from + q_u u + q_v v.
+pub(crate) fn plane_point(axes: &[[f64; 3]; 2], from: [f64; 3], q: [f64; 2]) -> [f64; 3] {
+    let [u, v] = axes;
+    std::array::from_fn(|k| from[k] + q[0] * u[k] + q[1] * v[k])
+}
+
+/// The ground reaction of `loads` with the CoM moved to `com`, everything
+/// else held, denoised as the problem's checks take it.
+pub(crate) fn reaction_with_com(
+    problem: &ContactProblem,
+    loads: &Loads,
+    com: [f64; 3],
+) -> Result<GroundReaction> {
+    let moved = Loads {
+        center_of_mass: com,
+        ..loads.clone()
+    };
+    Ok(problem.denoised(moved.ground_reaction(problem.origin())?))
 }
 
 /// What [`equilibrium_region`] found.
@@ -189,13 +225,7 @@ impl Projection<'_> {
     }
 
     fn reaction(&self, p: [f64; 2]) -> Result<GroundReaction> {
-        let moved = Loads {
-            center_of_mass: self.com(p),
-            ..self.loads.clone()
-        };
-        Ok(self
-            .problem
-            .denoised(moved.ground_reaction(self.problem.origin())?))
+        reaction_with_com(self.problem, self.loads, self.com(p))
     }
 
     /// The support LP in direction d: the point maximising d·(a, b) and its
@@ -536,37 +566,20 @@ pub fn percentage_map(
             format!("a map needs 2 to {MAX_MAP_SIDE} points per axis, got {side}"),
         ));
     }
-    let [u, v] = region.axes;
     let c0 = loads.center_of_mass;
-    let along = |p: [f64; 3], a: [f64; 3]| dot(sub(p, c0), a);
-    let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-    for vx in &region.vertices {
-        let q = [along(vx.com, u), along(vx.com, v)];
-        for k in 0..2 {
-            lo[k] = lo[k].min(q[k]);
-            hi[k] = hi[k].max(q[k]);
-        }
-    }
+    let (lo, hi) = region.bounds(c0);
     let step = [
         (hi[0] - lo[0]) / (side - 1) as f64,
         (hi[1] - lo[1]) / (side - 1) as f64,
     ];
     let at = |i: usize, j: usize| {
-        let (a, b) = (lo[0] + i as f64 * step[0], lo[1] + j as f64 * step[1]);
-        [
-            c0[0] + a * u[0] + b * v[0],
-            c0[1] + a * u[1] + b * v[1],
-            c0[2] + a * u[2] + b * v[2],
-        ]
+        let q = [lo[0] + i as f64 * step[0], lo[1] + j as f64 * step[1]];
+        plane_point(&region.axes, c0, q)
     };
     let mut values = Vec::with_capacity(side * side);
     for j in 0..side {
         for i in 0..side {
-            let moved = Loads {
-                center_of_mass: at(i, j),
-                ..loads.clone()
-            };
-            let r = problem.denoised(moved.ground_reaction(problem.origin())?);
+            let r = reaction_with_com(problem, loads, at(i, j))?;
             let ps = crate::stability::percentage_stability(problem, &r, options)?;
             values.push(ps.unknown.is_none().then_some(ps.value).flatten());
         }

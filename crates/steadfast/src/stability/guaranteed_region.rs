@@ -30,8 +30,10 @@ use serde::Serialize;
 use crate::contact::ContactProblem;
 use crate::error::Result;
 use crate::ground::GroundProblem;
-use crate::loads::{GroundReaction, Loads};
-use crate::stability::equilibrium_region::EquilibriumRegion;
+use crate::loads::Loads;
+use crate::stability::equilibrium_region::{
+    plane_coordinates, plane_point, reaction_with_com, EquilibriumRegion,
+};
 use crate::stability::guaranteed::{guaranteed_stability, Counterexample, Guaranteed};
 
 /// How close, per contact radius L, each ray's inside and outside CoMs are.
@@ -99,22 +101,14 @@ pub enum GuaranteedRegion {
 
 /// Is the CoM at `com` guaranteed? The load moved there.
 fn test_at(problem: &ContactProblem, loads: &Loads, com: [f64; 3]) -> Result<Guaranteed> {
-    let r = reaction_at(problem, loads, com)?;
+    let r = reaction_with_com(problem, loads, com)?;
     guaranteed_stability(problem, &r)
-}
-
-fn reaction_at(problem: &ContactProblem, loads: &Loads, com: [f64; 3]) -> Result<GroundReaction> {
-    let moved = Loads {
-        center_of_mass: com,
-        ..loads.clone()
-    };
-    Ok(problem.denoised(moved.ground_reaction(problem.origin())?))
 }
 
 /// Whether the tangential load (F_Rx, F_Ry, M_Oz in the contacts' plane)
 /// is zero at `com`, per unit of the load's scale.
 fn no_tangential(problem: &ContactProblem, loads: &Loads, com: [f64; 3]) -> Result<bool> {
-    let g = GroundProblem::new(problem, &reaction_at(problem, loads, com)?)?;
+    let g = GroundProblem::new(problem, &reaction_with_com(problem, loads, com)?)?;
     let t = g.tangential_load();
     let n = g.normal_load();
     let size = |v: [f64; 3]| v.iter().map(|x| x.abs()).fold(0.0, f64::max);
@@ -140,18 +134,13 @@ pub fn guaranteed_region(
         return Err(crate::error::Error::invalid("rays", "at least 3"));
     }
     let l = problem.contacts().length();
-    let [u, v] = region.axes;
     let c0 = loads.center_of_mass;
-    let at =
-        |p: [f64; 2]| -> [f64; 3] { std::array::from_fn(|k| c0[k] + p[0] * u[k] + p[1] * v[k]) };
-    let plane = |c: [f64; 3]| -> [f64; 2] {
-        let d: [f64; 3] = std::array::from_fn(|k| c[k] - c0[k]);
-        [
-            d[0] * u[0] + d[1] * u[1] + d[2] * u[2],
-            d[0] * v[0] + d[1] * v[1] + d[2] * v[2],
-        ]
-    };
-    let verts: Vec<[f64; 2]> = region.vertices.iter().map(|x| plane(x.com)).collect();
+    let at = |p: [f64; 2]| plane_point(&region.axes, c0, p);
+    let verts: Vec<[f64; 2]> = region
+        .vertices
+        .iter()
+        .map(|x| plane_coordinates(&region.axes, c0, x.com))
+        .collect();
     // The tangential load is affine in the CoM: zero at three points not on
     // a line is zero everywhere.
     let zero = [[0.0, 0.0], [l, 0.0], [0.0, l]]
@@ -184,7 +173,7 @@ pub fn guaranteed_region(
         // The grid point deepest in the guaranteed ones found: farthest (in
         // grid steps) from every grid point that is not guaranteed or not
         // in E, so that the rays see as much of the region as they can.
-        let (lo, hi) = bounds(&verts);
+        let (lo, hi) = region.bounds(c0);
         let f = |k: usize, a: usize| lo[k] + (hi[k] - lo[k]) * (a as f64 + 0.5) / SEED_GRID as f64;
         let mut good = Vec::with_capacity(SEED_GRID * SEED_GRID);
         for j in 0..SEED_GRID {
@@ -273,18 +262,6 @@ pub fn guaranteed_region(
         gap,
         tests,
     })
-}
-
-fn bounds(verts: &[[f64; 2]]) -> ([f64; 2], [f64; 2]) {
-    let mut lo = [f64::INFINITY; 2];
-    let mut hi = [f64::NEG_INFINITY; 2];
-    for p in verts {
-        for k in 0..2 {
-            lo[k] = lo[k].min(p[k]);
-            hi[k] = hi[k].max(p[k]);
-        }
-    }
-    (lo, hi)
 }
 
 /// Whether p is inside (or on) the region's polygon: on the inner side of

@@ -23,7 +23,9 @@ use crate::contact::ContactProblem;
 use crate::error::{Error, Result};
 use crate::loads::{Loads, PointForce};
 use crate::numerics::vec3::norm;
-use crate::stability::equilibrium_region::{equilibrium_region, Region};
+use crate::stability::equilibrium_region::{
+    equilibrium_region, plane_coordinates, plane_point, Region,
+};
 use crate::stability::unknown::UnknownReason;
 
 /// Vertices closer than this, per contact radius, are one.
@@ -115,16 +117,12 @@ pub fn robust_region(problem: &ContactProblem, loads: &Loads, margin: f64) -> Re
             Region::Unknown { reason } => return Ok(RobustRegion::Unknown { reason }),
         };
         lps += region.lps;
-        let [u, vv] = region.axes;
         axes = Some(region.axes);
-        let plane = |p: [f64; 3]| -> [f64; 2] {
-            let d: [f64; 3] = std::array::from_fn(|k| p[k] - loads.center_of_mass[k]);
-            [
-                d[0] * u[0] + d[1] * u[1] + d[2] * u[2],
-                d[0] * vv[0] + d[1] * vv[1] + d[2] * vv[2],
-            ]
-        };
-        let pts: Vec<[f64; 2]> = region.vertices.iter().map(|x| plane(x.com)).collect();
+        let pts: Vec<[f64; 2]> = region
+            .vertices
+            .iter()
+            .map(|x| plane_coordinates(&region.axes, loads.center_of_mass, x.com))
+            .collect();
         clip = Some(match clip {
             None => pts,
             Some(subject) => {
@@ -145,13 +143,12 @@ pub fn robust_region(problem: &ContactProblem, loads: &Loads, margin: f64) -> Re
             });
         }
     }
-    let (Some(poly), Some([u, v])) = (clip, axes) else {
+    let (Some(poly), Some(axes)) = (clip, axes) else {
         unreachable!("64 corners were clipped")
     };
     let mut vertices: Vec<[f64; 3]> = Vec::with_capacity(poly.len());
     for p in poly {
-        let x: [f64; 3] =
-            std::array::from_fn(|k| loads.center_of_mass[k] + p[0] * u[k] + p[1] * v[k]);
+        let x = plane_point(&axes, loads.center_of_mass, p);
         let same = |a: &[f64; 3]| norm(std::array::from_fn(|k| a[k] - x[k])) <= SAME_POINT * l;
         if !vertices.last().is_some_and(same) {
             vertices.push(x);
