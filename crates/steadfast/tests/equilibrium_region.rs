@@ -9,13 +9,7 @@ use steadfast::loads::{Loads, PointForce};
 use steadfast::stability::{equilibrium_region, potential_stability, Region};
 
 use crate::common::rng;
-
-fn polygon(r: Region) -> steadfast::stability::EquilibriumRegion {
-    match r {
-        Region::Polygon { region } => region,
-        other => panic!("expected a polygon, got {other:?}"),
-    }
-}
+use crate::region_support::polygon;
 
 #[test]
 fn a_square_under_its_weight_alone_has_the_square_as_its_region() {
@@ -213,7 +207,7 @@ fn the_ps_map_of_case1_equals_the_static_analysis_at_its_points() {
     use steadfast::stability::{percentage_map, PercentageOptions};
     let sc: Scenario = toml::from_str(&crate::motion_support::text("case1-torque.toml")).unwrap();
     let problem = sc.problem().unwrap();
-    let loads = sc.loads.as_ref().unwrap().to_loads().unwrap();
+    let loads = sc.movable_loads().unwrap();
     let r = polygon(equilibrium_region(&problem, &loads).unwrap());
     let map = percentage_map(&problem, &loads, &r, 7, &PercentageOptions::default()).unwrap();
     assert_eq!(map.values.len(), 49);

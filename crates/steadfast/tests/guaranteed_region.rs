@@ -10,16 +10,10 @@ use steadfast::contact::{ContactProblem, ContactSet};
 use steadfast::ground::GroundProblem;
 use steadfast::loads::{Loads, PointForce};
 use steadfast::stability::{
-    equilibrium_region, guaranteed_region, guaranteed_stability, Counterexample, EquilibriumRegion,
-    GuaranteedRegion, Region,
+    equilibrium_region, guaranteed_region, guaranteed_stability, Counterexample, GuaranteedRegion,
 };
 
-fn polygon(r: Region) -> EquilibriumRegion {
-    match r {
-        Region::Polygon { region } => region,
-        other => panic!("expected a polygon, got {other:?}"),
-    }
-}
+use crate::region_support::{polygon, shipped_case1};
 
 fn moved(loads: &Loads, com: [f64; 3]) -> Loads {
     Loads {
@@ -135,11 +129,8 @@ fn with_no_tangential_load_the_guaranteed_region_is_the_equilibrium_region() {
 
 #[test]
 fn under_case1_torque_no_com_is_found_guaranteed_as_its_ps_map_says() {
-    use steadfast::scenario::Scenario;
     use steadfast::stability::{percentage_map, PercentageOptions};
-    let sc: Scenario = toml::from_str(&crate::motion_support::text("case1-torque.toml")).unwrap();
-    let p = sc.problem().unwrap();
-    let loads = sc.loads.as_ref().unwrap().to_loads().unwrap();
+    let (p, loads) = shipped_case1(None);
     let e = polygon(equilibrium_region(&p, &loads).unwrap());
     let g = guaranteed_region(&p, &loads, &e, 16).unwrap();
     let GuaranteedRegion::NoneFound { tried } = g else {
@@ -154,14 +145,9 @@ fn under_case1_torque_no_com_is_found_guaranteed_as_its_ps_map_says() {
 
 #[test]
 fn under_case1_torque_with_more_friction_each_ray_brackets_the_region_with_re_checked_evidence() {
-    use steadfast::scenario::Scenario;
-    let mut sc: Scenario =
-        toml::from_str(&crate::motion_support::text("case1-torque.toml")).unwrap();
     // μ = 0.3 leaves no CoM guaranteed (above); at 0.5 part of the region
     // is, and some rays leave it inside the equilibrium region.
-    sc.mu = 0.5;
-    let p = sc.problem().unwrap();
-    let loads = sc.loads.as_ref().unwrap().to_loads().unwrap();
+    let (p, loads) = shipped_case1(Some(0.5));
     let cut = check_rays(&p, &loads, 24);
     assert!(cut >= 4, "{cut}");
 }

@@ -5,6 +5,7 @@
 mod common;
 mod dynamics_support;
 mod motion_support;
+mod region_support;
 mod urdf_support;
 
 mod body_poses;

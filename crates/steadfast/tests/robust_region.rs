@@ -9,6 +9,8 @@ use steadfast::stability::{
     equilibrium_region, measured_margin, robust_region, Region, RobustRegion,
 };
 
+use crate::region_support::shipped_case1;
+
 fn margin_at(p: &ContactProblem, loads: &Loads, com: [f64; 3]) -> f64 {
     let moved = Loads {
         center_of_mass: com,
@@ -42,18 +44,9 @@ fn check(p: &ContactProblem, loads: &Loads, eps: f64) -> usize {
     vs.len()
 }
 
-fn case1() -> (ContactProblem, Loads) {
-    use steadfast::scenario::Scenario;
-    let sc: Scenario = toml::from_str(&crate::motion_support::text("case1-torque.toml")).unwrap();
-    (
-        sc.problem().unwrap(),
-        sc.loads.as_ref().unwrap().to_loads().unwrap(),
-    )
-}
-
 #[test]
 fn case1_robust_region_has_margin_eps_on_its_vertices_more_inside_less_outside() {
-    let (p, loads) = case1();
+    let (p, loads) = shipped_case1(None);
     // The CoM as given has margin 0.0205 (`check`): inside for ε = 0.01.
     for eps in [0.005, 0.01, 0.02] {
         assert!(check(&p, &loads, eps) >= 3);
@@ -78,7 +71,7 @@ fn a_pushed_square_robust_region_has_margin_eps_on_its_vertices() {
 
 #[test]
 fn at_zero_margin_it_is_the_equilibrium_region_and_too_much_margin_is_empty() {
-    let (p, loads) = case1();
+    let (p, loads) = shipped_case1(None);
     let Region::Polygon { region } = equilibrium_region(&p, &loads).unwrap() else {
         panic!()
     };
@@ -104,7 +97,7 @@ fn at_zero_margin_it_is_the_equilibrium_region_and_too_much_margin_is_empty() {
 #[test]
 fn translating_the_scene_moves_the_robust_region_rigidly() {
     use steadfast::contact::Contact;
-    let (p, loads) = case1();
+    let (p, loads) = shipped_case1(None);
     let shift = [1.5, -2.0, 0.7];
     let add = |a: [f64; 3]| -> [f64; 3] { std::array::from_fn(|k| a[k] + shift[k]) };
     let moved_contacts: Vec<Contact> = p
