@@ -15,7 +15,7 @@ export RUSTFLAGS="-Cllvm-args=-max-loads-per-memcmp=0"
 export CARGO_PROFILE_RELEASE_DEBUG=1
 for t in "${targets[@]}"; do
   mkdir -p corpus/"$t"
-  cargo fuzz run --sanitizer none "$t" corpus/"$t" seeds/"$t" -- \
+  cargo fuzz run --features libfuzzer --sanitizer none "$t" corpus/"$t" seeds/"$t" -- \
     -dict=scenario.dict -timeout=1 -rss_limit_mb=1024 \
     -max_total_time="${FUZZ_SECONDS:-60}" -jobs=1 -workers=1
 done

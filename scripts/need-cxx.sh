@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# libfuzzer-sys (the fuzz targets, a workspace member) compiles libFuzzer,
-# which is C++: any build of the workspace, clippy's included, needs c++.
+# libfuzzer-sys compiles libFuzzer, which is C++: real fuzzing
+# (scripts/fuzz.sh, the fuzz crate's `libfuzzer` feature) needs c++.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v c++ >/dev/null 2>&1 || scripts/apt-install.sh g++

@@ -9,7 +9,6 @@ cd "$(dirname "$0")/.."
 # One from-scratch build per run: incremental caches would double target/
 # (3 GB of 7 in a measured run) and save nothing here.
 export CARGO_INCREMENTAL="${CARGO_INCREMENTAL:-0}"
-scripts/need-cxx.sh
 # Every test, the CLI with its `simulate` command (rapier) included …
 start=$SECONDS
 cargo test --workspace --locked --features steadfast-cli/simulate

@@ -1,13 +1,13 @@
 //! `analyze`: a parsed motion scenario built and analyzed instant by
 //! instant (potential stability; the complete assessor on short grids), on
 //! inputs bounded to fit the time limit.
-#![no_main]
+#![cfg_attr(feature = "libfuzzer", no_main)]
 
-use libfuzzer_sys::fuzz_target;
 use steadfast::motion::{AnalysisOptions, Complete, PotentialOnly};
 use steadfast::scenario::Document;
 use steadfast::stability::{Method, PercentageOptions};
 use steadfast_fuzz::alloc_limit::{report_at_exit, LimitedAlloc};
+use steadfast_fuzz::fuzz_target;
 use steadfast_fuzz::{input, split, MAX_FACES, MAX_INSTANTS};
 
 /// Any single allocation over 1 GiB aborts (a crash to libFuzzer).

@@ -1,15 +1,15 @@
 //! `check`: a parsed static scenario through every verdict the command
 //! reports (potential with its evidence, margin, μ_min, guaranteed and
 //! percentage stability), on inputs bounded to fit the time limit.
-#![no_main]
+#![cfg_attr(feature = "libfuzzer", no_main)]
 
-use libfuzzer_sys::fuzz_target;
 use steadfast::scenario::Document;
 use steadfast::stability::{
     guaranteed_stability, mu_min, percentage_stability, potential_stability, robustness_margin,
     Method, PercentageOptions,
 };
 use steadfast_fuzz::alloc_limit::{report_at_exit, LimitedAlloc};
+use steadfast_fuzz::fuzz_target;
 use steadfast_fuzz::{input, split, MAX_CONTACTS, MAX_FACES};
 
 /// Any single allocation over 1 GiB aborts (a crash to libFuzzer).

@@ -3,11 +3,11 @@
 //! lowered to a few nodes, so that the lattice, the moves, the constraints,
 //! the parity certificate, the searches, the motion check of each move and
 //! the margins all run within the time limit.
-#![no_main]
+#![cfg_attr(feature = "libfuzzer", no_main)]
 
-use libfuzzer_sys::fuzz_target;
 use steadfast::scenario::Document;
 use steadfast_fuzz::alloc_limit::{report_at_exit, LimitedAlloc};
+use steadfast_fuzz::fuzz_target;
 use steadfast_fuzz::{input, split, PLAN_MAX_NODES, PLAN_MAX_OPEN, PLAN_MAX_STEPS};
 use steadfast_plan::{plan, PlanProblem};
 

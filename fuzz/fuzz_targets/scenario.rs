@@ -1,10 +1,10 @@
 //! Scenario parsing (TOML and JSON) into the CLI's one document (static,
 //! motion, URDF motion or plan, by its keys), then each kind's validation. Any input must give a value or an error, never a panic.
-#![no_main]
+#![cfg_attr(feature = "libfuzzer", no_main)]
 
-use libfuzzer_sys::fuzz_target;
 use steadfast::scenario::Document;
 use steadfast_fuzz::alloc_limit::{report_at_exit, LimitedAlloc};
+use steadfast_fuzz::fuzz_target;
 use steadfast_fuzz::{input, split};
 use steadfast_plan::PlanProblem;
 

@@ -1,11 +1,11 @@
 //! The trajectory CSV reader, then the sampled trajectory it feeds: rows
 //! that pass the reader must build, and evaluate to finite values.
-#![no_main]
+#![cfg_attr(feature = "libfuzzer", no_main)]
 
-use libfuzzer_sys::fuzz_target;
 use steadfast::dynamics::{Interpolation, SampledTrajectory};
 use steadfast::scenario::csv;
 use steadfast_fuzz::alloc_limit::{report_at_exit, LimitedAlloc};
+use steadfast_fuzz::fuzz_target;
 
 /// Any single allocation over 1 GiB aborts (a crash to libFuzzer).
 #[global_allocator]

@@ -3,11 +3,10 @@
 //! 0.5), into a motion model whose ground loads (the recursive
 //! Newton–Euler of §5.2–5.3 over the tree) are evaluated and analyzed at a
 //! few instants, on trees bounded to fit the time limit.
-#![no_main]
+#![cfg_attr(feature = "libfuzzer", no_main)]
 
 use std::collections::BTreeMap;
 
-use libfuzzer_sys::fuzz_target;
 use steadfast::contact::{Contact, FrictionModel};
 use steadfast::dynamics::TrajectorySpec;
 use steadfast::motion::{assess_instant, AnalysisOptions, DiscretisationSpec, PotentialOnly};
@@ -15,6 +14,7 @@ use steadfast::urdf::{
     UrdfContactsSpec, UrdfMotionScenario, UrdfRobotSpec, DEFAULT_CONTACT_TOLERANCE,
 };
 use steadfast_fuzz::alloc_limit::{report_at_exit, LimitedAlloc};
+use steadfast_fuzz::fuzz_target;
 use steadfast_fuzz::MAX_LINKS;
 
 /// Any single allocation over 1 GiB aborts (a crash to libFuzzer).

@@ -1,8 +1,27 @@
 //! Shared pieces of the fuzz targets: the CLI's own scenario and CSV reader
 //! (compiled from its source, so the fuzzed code is the shipped code) and
-//! the bounds that keep one input under libFuzzer's time limit.
+//! the bounds that keep one input under libFuzzer's time limit, and the
+//! entry point that runs a target with or without libFuzzer.
 
 pub mod alloc_limit;
+pub mod replay;
+
+/// A target's entry point: libFuzzer's (`libfuzzer_sys::fuzz_target!`) with
+/// the `libfuzzer` feature, which `cargo fuzz` builds (scripts/fuzz.sh);
+/// otherwise a `main` that replays the files it is given ([`replay::run`]),
+/// which the test command builds without compiling libFuzzer's C++.
+#[macro_export]
+macro_rules! fuzz_target {
+    (init: $init:expr, |$data:ident: &[u8]| $body:block) => {
+        #[cfg(feature = "libfuzzer")]
+        libfuzzer_sys::fuzz_target!(init: $init, |$data: &[u8]| $body);
+        #[cfg(not(feature = "libfuzzer"))]
+        fn main() {
+            $init;
+            $crate::replay::run(|$data: &[u8]| $body);
+        }
+    };
+}
 
 /// The CLI's failure type, which its reader returns.
 pub enum Failure {

@@ -1,10 +1,10 @@
-//! Every fuzz target, built by the test command as a plain libFuzzer runner
-//! (no coverage instrumentation, no cargo-fuzz), runs every input of its seed
+//! Every fuzz target, built by the test command as its own replay runner
+//! (src/replay.rs: no libFuzzer, no coverage instrumentation), runs every input of its seed
 //! corpus (`fuzz/seeds/TARGET`: the thesis scenarios, the shipped URDF robots
 //! and planning problems) and of its regression inputs
 //! (`fuzz/regressions/TARGET`). A panic, an input over 1 s, over 1 GB
 //! resident or a single allocation over 1 GiB (the targets' allocator
-//! aborts) fails the test. Real fuzzing: `FUZZ_SECONDS=N scripts/fuzz.sh`
+//! aborts) fails the test, as in a fuzzing run. Real fuzzing: `FUZZ_SECONDS=N scripts/fuzz.sh`
 //! (docs/reliability.md, "Fuzzing").
 
 use std::path::{Path, PathBuf};
@@ -49,7 +49,6 @@ fn replay(target: &str) {
     );
     inputs.extend(files_in(&fuzz_dir().join("regressions").join(target)));
     let out = Command::new(runner)
-        .args(["-timeout=1", "-rss_limit_mb=1024"])
         .args(&inputs)
         .env("RAYON_NUM_THREADS", "1")
         .output()

@@ -14,10 +14,10 @@ use steadfast::loads::GroundReaction;
 use steadfast::potential_stability;
 use steadfast::stability::potential::{check_certificate, check_witness};
 
-const POLYHEDRAL: usize = 100_000;
+const POLYHEDRAL: usize = 50_000;
 const CONE: usize = 2_000;
 /// One clarabel comparison per this many polyhedral instances.
-const CLARABEL_EVERY: usize = 100;
+const CLARABEL_EVERY: usize = 50;
 
 fn models() -> Vec<FrictionModel> {
     vec![

@@ -30,9 +30,15 @@ fn moved(p: ContactProblem, far: f64) -> ContactProblem {
 /// Loads about O: the instance's load scaled by 10^±12, random loads, and
 /// loads put onto a face of the face matrix (about C) then offset along it
 /// by a multiple of TOLERANCE·s — at, inside and outside the band.
-fn loads(rng: &mut rand::rngs::StdRng, p: &ContactProblem, r: &GroundReaction) -> Vec<[f64; 6]> {
+/// `rc` is `p`'s checker, passed in because its face matrix is most of an
+/// instance's cost.
+fn loads(
+    rng: &mut rand::rngs::StdRng,
+    p: &ContactProblem,
+    r: &GroundReaction,
+    rc: &RepeatedChecker,
+) -> Vec<[f64; 6]> {
     let mut out = Vec::new();
-    let rc = RepeatedChecker::new(p);
     let d = {
         let (o, c) = (p.origin(), p.pivot());
         [o[0] - c[0], o[1] - c[1], o[2] - c[2]]
@@ -104,7 +110,7 @@ fn stable_into_equals_query_many_on_every_load() {
             1 => moved(p, 20.0),
             _ => p,
         };
-        let w = loads(&mut rng, &p, &r);
+        let w = loads(&mut rng, &p, &r, &RepeatedChecker::new(&p));
         let reactions: Vec<GroundReaction> = w.iter().map(reaction).collect();
         let want = query_many(&p, &reactions);
         let batch = BatchQuery::new(&p);
@@ -168,7 +174,7 @@ fn stable_into_agrees_with_clarabel_and_the_evidence() {
         let mut rc = RepeatedChecker::new(&p);
         if rc.face_matrix().is_ok() {
             // One load in the band of a face as well.
-            let mut all = loads(&mut rng, &p, &r);
+            let mut all = loads(&mut rng, &p, &r, &rc);
             let pick = rng.random_range(40..all.len() - 4);
             batch_loads.push(all.swap_remove(pick));
         }
