@@ -918,10 +918,13 @@ def guaranteed_region(
     -------
     dict or None
         ``kind`` ``"equilibrium"`` (no tangential load: the equilibrium
-        region itself), ``"rays"`` (``seed``, ``rays`` each with
-        ``direction``, ``inside``, ``outside`` and ``counterexample``,
-        ``gap``, ``tests``) or ``"none_found"`` (``tried``); ``None`` when
-        the equilibrium region is not a polygon.
+        region itself), ``"exact"`` (a pyramid model and a tangential load
+        the CoM does not move: ``pieces``, convex polygons of CoMs, none
+        when the region is empty, ``area``, ``cells``), ``"rays"``
+        (otherwise: ``seed``, ``rays`` each with ``direction``, ``inside``,
+        ``outside`` and ``counterexample``, ``gap``, ``tests``) or
+        ``"none_found"`` (``tried``); ``None`` when the equilibrium region
+        is not a polygon.
 
     Raises
     ------

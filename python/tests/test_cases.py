@@ -116,7 +116,9 @@ def test_regions_of_a_motion_instant_and_the_guaranteed_and_robust_ones_equal_th
     case1 = "scenarios/thesis/case1-torque.toml"
     want = cli("region", case1, "--what", "guaranteed", "--margin", "0.01")
     sc = sf.load_scenario(str(root / case1))
-    assert sf.guaranteed_region(sc)["kind"] == want["guaranteed"]["kind"] == "none_found"
+    got = sf.guaranteed_region(sc)
+    assert got == want["guaranteed"]
+    assert got["kind"] == "exact" and got["pieces"] == []
     assert sf.robust_region(sc, 0.01) == want["robust"]
     with pytest.raises(sf.InvalidInput) as e:
         sf.robust_region(sc, -1.0)

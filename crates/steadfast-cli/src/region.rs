@@ -350,6 +350,14 @@ fn guaranteed_line(g: &GuaranteedRegion) -> String {
         GuaranteedRegion::NoneFound { tried } => format!(
             "guaranteed region (PS = 100 %): no guaranteed centre of mass found among {tried} tried (the CoM as given, the region's vertex mean, a grid over it); not a proof that there is none\n"
         ),
+        GuaranteedRegion::Exact { pieces, area, cells } if pieces.is_empty() => format!(
+            "guaranteed region (PS = 100 %): empty, exactly: no centre of mass is guaranteed in any of the {cells} cells of the equilibrium region cut by the lines through two contacts\n"
+        ),
+        GuaranteedRegion::Exact { pieces, area, cells } => format!(
+            "guaranteed region (PS = 100 %): exact, {} convex pieces of {cells} cells (the equilibrium region cut by the lines through two contacts), {} m² in all\n",
+            pieces.len(),
+            crate::output::num(*area)
+        ),
         GuaranteedRegion::Rays {
             seed,
             rays,

@@ -292,7 +292,7 @@ fn the_case1_picture_has_the_square_footprint_the_diamond_and_contours_inside_it
 }
 
 #[test]
-fn what_guaranteed_is_the_equilibrium_region_none_found_or_rays_with_counterexamples() {
+fn what_guaranteed_is_the_equilibrium_region_exact_pieces_or_rays_with_counterexamples() {
     // Case 3 at rest (t = 0): the weight alone, no tangential load.
     let out = json(&[
         "region",
@@ -317,13 +317,40 @@ fn what_guaranteed_is_the_equilibrium_region_none_found_or_rays_with_counterexam
         "--format",
         "json",
     ]);
-    assert_eq!(out["guaranteed"]["kind"], "none_found");
+    // (exactly: the weight and torque do not move with the CoM, and S under
+    // pyramid:4 is a polyhedron).
+    assert_eq!(out["guaranteed"]["kind"], "exact");
+    assert_eq!(out["guaranteed"]["pieces"].as_array().unwrap().len(), 0);
+    assert!(out["guaranteed"]["cells"].as_u64().unwrap() > 1);
     assert_eq!(out["ps_map"]["side"], 12);
-    // With μ = 0.5 part of the region is guaranteed; each ray cut inside it
-    // has its counterexample, at most `gap` beyond its inside CoM.
+    // With μ = 0.5 part of the region is guaranteed: exact convex pieces
+    // under the pyramid, …
     let out = json(&[
         "region",
         "docs/img/regions/case1-mu0.5.toml",
+        "--what",
+        "guaranteed",
+        "--format",
+        "json",
+    ]);
+    let g = &out["guaranteed"];
+    assert_eq!(g["kind"], "exact");
+    assert!(!g["pieces"].as_array().unwrap().is_empty());
+    assert!(f(&g["area"]) > 0.0);
+    // … and with gravity 10° off the contacts' normal (the CoM then moves
+    // the tangential load, so S moves), bracketed along rays: each ray cut
+    // inside it has its counterexample, at most `gap` beyond its inside CoM.
+    let text = std::fs::read_to_string("../../docs/img/regions/case1-mu0.5.toml")
+        .unwrap()
+        .replace("[loads]\n", "[loads]\ngravity = [1.7035, 0.0, -9.6609]\n");
+    let tilted = std::env::temp_dir().join(format!(
+        "steadfast-region-tilted-{}.toml",
+        std::process::id()
+    ));
+    std::fs::write(&tilted, text).unwrap();
+    let out = json(&[
+        "region",
+        tilted.to_str().unwrap(),
         "--what",
         "guaranteed",
         "--rays",
@@ -331,6 +358,7 @@ fn what_guaranteed_is_the_equilibrium_region_none_found_or_rays_with_counterexam
         "--format",
         "json",
     ]);
+    std::fs::remove_file(&tilted).unwrap();
     let g = &out["guaranteed"];
     assert_eq!(g["kind"], "rays");
     let rays = g["rays"].as_array().unwrap();

@@ -1,7 +1,9 @@
 //! The guaranteed region (PS = 100 %): the equilibrium region itself when
-//! there is no tangential load; none found under Case 1's torque (its PS
-//! map stays below 100 %); with more friction, under a lateral push and a
-//! motion's inertial load (Case 3 at t = 8 s), every ray's inside CoM
+//! there is no tangential load; under a pyramid model and a tangential load
+//! the CoM does not move, exact convex pieces, checked against the exact
+//! vertex test on grids (a CoM inside a piece is guaranteed, one outside
+//! every piece is not), empty under Case 1's torque (its PS map stays below
+//! 100 %); with gravity off the contacts' normal, bracketed along rays: every ray's inside CoM
 //! passes the exact guaranteed test and its outside CoM, at most `gap`
 //! farther, carries a counterexample re-checked here: normal forces in V_N
 //! and a direction along which friction falls short of the tangential load.
@@ -14,6 +16,8 @@ use steadfast::stability::{
 };
 
 use crate::region_support::{polygon, shipped_case1};
+use steadfast::contact::FrictionModel;
+use steadfast::stability::EquilibriumRegion;
 
 fn moved(loads: &Loads, com: [f64; 3]) -> Loads {
     Loads {
@@ -100,6 +104,146 @@ fn check_rays(p: &ContactProblem, loads: &Loads, rays: usize) -> usize {
     cut
 }
 
+/// `loads` with gravity `deg` degrees off the contacts' normal (about y):
+/// moving the CoM then changes the tangential load, so S moves and the
+/// region is bracketed along rays.
+fn tilted(loads: &Loads, deg: f64) -> Loads {
+    let (s, c) = deg.to_radians().sin_cos();
+    let g = steadfast::loads::STANDARD_GRAVITY;
+    Loads {
+        gravity: [g * s, 0.0, -g * c],
+        ..loads.clone()
+    }
+}
+
+/// (u, v) of `x` about `c0` in the region's plane.
+fn uv(e: &EquilibriumRegion, c0: [f64; 3], x: [f64; 3]) -> [f64; 2] {
+    let d = [x[0] - c0[0], x[1] - c0[1], x[2] - c0[2]];
+    let dot = |a: [f64; 3]| a[0] * d[0] + a[1] * d[1] + a[2] * d[2];
+    [dot(e.axes[0]), dot(e.axes[1])]
+}
+
+/// The signed distance from q to the convex polygon `poly` (counter-
+/// clockwise): negative inside.
+fn signed_distance(poly: &[[f64; 2]], q: [f64; 2]) -> f64 {
+    let n = poly.len();
+    let mut inside = f64::NEG_INFINITY;
+    let mut outside: f64 = f64::INFINITY;
+    let mut all_in = true;
+    for k in 0..n {
+        let (a, b) = (poly[k], poly[(k + 1) % n]);
+        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+        let len = dx.hypot(dy);
+        if len == 0.0 {
+            continue; // a vertex repeated by rounding
+        }
+        // Outward side: right of a→b for a counter-clockwise polygon.
+        let s = (dy * (q[0] - a[0]) - dx * (q[1] - a[1])) / len;
+        inside = inside.max(s);
+        all_in &= s <= 0.0;
+        let t = (((q[0] - a[0]) * dx + (q[1] - a[1]) * dy) / (len * len)).clamp(0.0, 1.0);
+        outside = outside.min((q[0] - a[0] - t * dx).hypot(q[1] - a[1] - t * dy));
+    }
+    if all_in {
+        inside
+    } else {
+        outside
+    }
+}
+
+/// The exact region of `loads` checked on a `side` × `side` grid over the
+/// equilibrium region's box: every grid point farther than 1e-6 L inside a
+/// piece passes the exact vertex test, every point of E farther than that
+/// from every piece fails it (with a re-checked counterexample, or V_N
+/// empty); each piece is convex, counter-clockwise and its mean passes.
+/// Returns (pieces, area, grid points inside, points outside).
+fn check_exact(p: &ContactProblem, loads: &Loads, side: usize) -> (usize, f64, usize, usize) {
+    let e = polygon(equilibrium_region(p, loads).unwrap());
+    let g = guaranteed_region(p, loads, &e, 16).unwrap();
+    let GuaranteedRegion::Exact {
+        pieces,
+        area,
+        cells,
+    } = g
+    else {
+        panic!("expected the exact region, got {g:?}");
+    };
+    assert!(cells >= pieces.len());
+    let c0 = loads.center_of_mass;
+    let l = p.contacts().length();
+    let test = |c: [f64; 3]| guaranteed_stability(p, &reaction(p, &moved(loads, c))).unwrap();
+    let flat: Vec<Vec<[f64; 2]>> = pieces
+        .iter()
+        .map(|q| q.iter().map(|&x| uv(&e, c0, x)).collect())
+        .collect();
+    let mut sum = 0.0;
+    for q in &flat {
+        let n = q.len();
+        let a: f64 = 0.5
+            * (0..n)
+                .map(|k| q[k][0] * q[(k + 1) % n][1] - q[k][1] * q[(k + 1) % n][0])
+                .sum::<f64>();
+        assert!(a > 0.0, "a piece not counter-clockwise: {q:?}");
+        sum += a;
+    }
+    assert!(
+        (sum - area).abs() <= 1e-9 * area.max(l * l),
+        "{sum} vs {area}"
+    );
+    for piece in &pieces {
+        let n = piece.len() as f64;
+        let m: [f64; 3] = std::array::from_fn(|k| piece.iter().map(|x| x[k]).sum::<f64>() / n);
+        assert!(test(m).is_guaranteed(), "a piece's mean {m:?}");
+    }
+    let ev: Vec<[f64; 2]> = e.vertices.iter().map(|v| uv(&e, c0, v.com)).collect();
+    let (lo, hi) = ev.iter().fold(
+        ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
+        |(lo, hi), q| {
+            (
+                [lo[0].min(q[0]), lo[1].min(q[1])],
+                [hi[0].max(q[0]), hi[1].max(q[1])],
+            )
+        },
+    );
+    let tol = 1e-6 * l;
+    let (mut inside, mut outside) = (0, 0);
+    for i in 0..side {
+        for j in 0..side {
+            let q = [
+                lo[0] + (hi[0] - lo[0]) * (i as f64 + 0.5) / side as f64,
+                lo[1] + (hi[1] - lo[1]) * (j as f64 + 0.5) / side as f64,
+            ];
+            if signed_distance(&ev, q) > -tol {
+                continue; // on or outside E's edge: E's own tests cover it
+            }
+            let d = flat
+                .iter()
+                .map(|piece| signed_distance(piece, q))
+                .fold(f64::INFINITY, f64::min);
+            if d.abs() <= tol {
+                continue;
+            }
+            let c: [f64; 3] =
+                std::array::from_fn(|k| c0[k] + q[0] * e.axes[0][k] + q[1] * e.axes[1][k]);
+            let verdict = test(c);
+            if d < 0.0 {
+                assert!(verdict.is_guaranteed(), "{c:?} inside a piece: {verdict:?}");
+                inside += 1;
+            } else {
+                assert!(
+                    !verdict.is_guaranteed(),
+                    "{c:?} outside every piece is guaranteed"
+                );
+                if let Some(ce) = verdict.counterexample() {
+                    recheck(p, &moved(loads, c), ce);
+                }
+                outside += 1;
+            }
+        }
+    }
+    (pieces.len(), area, inside, outside)
+}
+
 fn square(d: f64, mu: f64) -> ContactProblem {
     let corners = [[0.0, 0.0, 0.0], [d, 0.0, 0.0], [d, d, 0.0], [0.0, d, 0.0]];
     ContactProblem::new(
@@ -128,15 +272,13 @@ fn with_no_tangential_load_the_guaranteed_region_is_the_equilibrium_region() {
 }
 
 #[test]
-fn under_case1_torque_no_com_is_found_guaranteed_as_its_ps_map_says() {
+fn under_case1_torque_the_guaranteed_region_is_exactly_empty_as_its_ps_map_says() {
     use steadfast::stability::{percentage_map, PercentageOptions};
     let (p, loads) = shipped_case1(None);
     let e = polygon(equilibrium_region(&p, &loads).unwrap());
-    let g = guaranteed_region(&p, &loads, &e, 16).unwrap();
-    let GuaranteedRegion::NoneFound { tried } = g else {
-        panic!("{g:?}");
-    };
-    assert!(tried > 100, "{tried}");
+    let (pieces, area, inside, outside) = check_exact(&p, &loads, 25);
+    assert_eq!((pieces, area, inside), (0, 0.0, 0));
+    assert!(outside > 300, "{outside}");
     // The torque of 0.01 N·m needs more friction than any CoM leaves to
     // every distribution: PS stays below 100 % over the whole region.
     let map = percentage_map(&p, &loads, &e, 25, &PercentageOptions::default()).unwrap();
@@ -144,34 +286,146 @@ fn under_case1_torque_no_com_is_found_guaranteed_as_its_ps_map_says() {
 }
 
 #[test]
-fn under_case1_torque_with_more_friction_each_ray_brackets_the_region_with_re_checked_evidence() {
-    // μ = 0.3 leaves no CoM guaranteed (above); at 0.5 part of the region
-    // is, and some rays leave it inside the equilibrium region.
-    let (p, loads) = shipped_case1(Some(0.5));
-    let cut = check_rays(&p, &loads, 24);
-    assert!(cut >= 4, "{cut}");
+fn tilted_case1_torque_leaves_no_com_found_guaranteed() {
+    let (p, loads) = shipped_case1(None);
+    let loads = tilted(&loads, 3.0);
+    let e = polygon(equilibrium_region(&p, &loads).unwrap());
+    let g = guaranteed_region(&p, &loads, &e, 16).unwrap();
+    let GuaranteedRegion::NoneFound { tried } = g else {
+        panic!("{g:?}");
+    };
+    assert!(tried > 100, "{tried}");
 }
 
 #[test]
-fn under_a_lateral_push_friction_holds_everywhere_each_ray_reaches_the_edge_guaranteed() {
+fn under_case1_torque_with_more_friction_the_exact_region_has_a_hole_and_matches_the_vertex_test() {
+    // At μ = 0.5 part of the region is guaranteed, but not over the centre
+    // contact, where one distribution puts all the weight on it and its
+    // friction has no moment about its own point (docs/regions.md).
+    let (p, loads) = shipped_case1(Some(0.5));
+    let (pieces, area, inside, outside) = check_exact(&p, &loads, 40);
+    assert!(pieces >= 4 && area > 0.0, "{pieces} {area}");
+    assert!(inside > 50 && outside > 50, "{inside} {outside}");
+    let centre = p.contacts().frames()[4].position;
+    let g = guaranteed_stability(
+        &p,
+        &reaction(
+            &p,
+            &moved(&loads, [centre[0], centre[1], loads.center_of_mass[2]]),
+        ),
+    )
+    .unwrap();
+    assert!(!g.is_guaranteed());
+}
+
+#[test]
+fn tilted_case1_with_more_friction_each_ray_brackets_the_region_with_re_checked_evidence() {
+    let (p, loads) = shipped_case1(Some(0.5));
+    let cut = check_rays(&p, &tilted(&loads, 10.0), 24);
+    assert!(cut >= 4, "{cut}");
+}
+
+/// A square with a lateral push that friction holds everywhere.
+fn pushed_square() -> (ContactProblem, Loads) {
     let p = square(0.1, 0.4);
     let mut loads = Loads::weight(2.0, [0.05, 0.05, 0.08]);
     loads.forces.push(PointForce {
         force: [4.0, 1.5, 0.0],
         point: [0.05, 0.05, 0.08],
     });
-    // 4.3 N against μ·W = 7.8 N: every sample of every ray is guaranteed,
-    // out to the equilibrium region's edge.
-    assert_eq!(check_rays(&p, &loads, 16), 0);
+    (p, loads)
 }
 
 #[test]
-fn a_motion_instant_brackets_its_guaranteed_region_too() {
+fn under_a_lateral_push_friction_holds_everywhere_the_exact_region_is_the_equilibrium_region() {
+    // 4.3 N against μ·W = 7.8 N: the pieces fill E.
+    let (p, loads) = pushed_square();
+    let (_, area, inside, outside) = check_exact(&p, &loads, 20);
+    let e = polygon(equilibrium_region(&p, &loads).unwrap());
+    let ev: Vec<[f64; 2]> = e
+        .vertices
+        .iter()
+        .map(|v| uv(&e, loads.center_of_mass, v.com))
+        .collect();
+    let n = ev.len();
+    let e_area: f64 = 0.5
+        * (0..n)
+            .map(|k| ev[k][0] * ev[(k + 1) % n][1] - ev[k][1] * ev[(k + 1) % n][0])
+            .sum::<f64>();
+    assert!(
+        (area - e_area.abs()).abs() <= 1e-9 * e_area.abs(),
+        "{area} vs {e_area}"
+    );
+    assert!(inside > 200 && outside == 0, "{inside} {outside}");
+}
+
+#[test]
+fn tilted_under_a_lateral_push_each_ray_reaches_the_edge_guaranteed() {
+    let (p, loads) = pushed_square();
+    assert_eq!(check_rays(&p, &tilted(&loads, 2.0), 16), 0);
+}
+
+#[test]
+fn a_motion_instant_has_its_exact_region_and_tilted_its_rays() {
     let sc = crate::motion_support::scenario("case3-2c1l.toml");
     let model = sc.build().unwrap();
     let mut ws = model.workspace();
     let loads = model.loads_at(&mut ws, 8.0).unwrap();
-    check_rays(model.problem(), &loads, 12);
+    check_exact(model.problem(), &loads, 20);
+    check_rays(model.problem(), &tilted(&loads, 5.0), 12);
+}
+
+#[test]
+fn random_contacts_and_loads_give_exact_regions_the_vertex_test_agrees_with() {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand::rngs::StdRng::seed_from_u64(11);
+    let (mut nonempty, mut runs) = (0, 0);
+    while runs < 100 {
+        let n = rng.random_range(3..=7);
+        let scale = 10f64.powf(rng.random_range(-2.0..2.0));
+        let far = 10f64.powf(rng.random_range(0.0..4.0)) * scale;
+        let pts: Vec<[f64; 3]> = (0..n)
+            .map(|_| {
+                [
+                    far + scale * rng.random_range(-1.0..1.0),
+                    -far + scale * rng.random_range(-1.0..1.0),
+                    0.0,
+                ]
+            })
+            .collect();
+        let mu = rng.random_range(0.2..1.0);
+        let faces = [4, 6, 8][rng.random_range(0..3)];
+        let Ok(set) = ContactSet::on_ground(&pts, mu) else {
+            continue;
+        };
+        let p = ContactProblem::new(set, FrictionModel::pyramid(faces).unwrap());
+        let m = 10f64.powf(rng.random_range(-2.0..3.0));
+        let c = p.contacts().centroid();
+        let com = [c[0], c[1], scale * rng.random_range(0.1..1.0)];
+        let mut loads = Loads::weight(m, com);
+        let w = m * 9.81 * mu;
+        loads.forces.push(PointForce {
+            force: [
+                w * rng.random_range(-0.4..0.4),
+                w * rng.random_range(-0.4..0.4),
+                0.0,
+            ],
+            point: [c[0], c[1], com[2]],
+        });
+        loads
+            .moments
+            .push([0.0, 0.0, w * scale * rng.random_range(-0.1..0.1)]);
+        let Ok(region) = equilibrium_region(&p, &loads) else {
+            continue;
+        };
+        if !matches!(region, steadfast::stability::Region::Polygon { .. }) {
+            continue;
+        }
+        runs += 1;
+        let (pieces, _, inside, _) = check_exact(&p, &loads, 20);
+        nonempty += usize::from(pieces > 0 && inside > 0);
+    }
+    assert!(nonempty >= 30, "{nonempty} of 100 with a guaranteed part");
 }
 
 #[test]

@@ -35,6 +35,8 @@ pub enum GuaranteedPicture {
     Equilibrium,
     /// None found.
     NoneFound,
+    /// Exactly: convex pieces (none when it is empty).
+    Pieces(Vec<Vec<[f64; 2]>>),
     /// Rays: the seed, each ray's inside CoM, and the outside CoMs.
     Rays {
         /// The seed.
@@ -53,6 +55,12 @@ impl GuaranteedPicture {
         match g {
             GuaranteedRegion::Equilibrium => Self::Equilibrium,
             GuaranteedRegion::NoneFound { .. } => Self::NoneFound,
+            GuaranteedRegion::Exact { pieces, .. } => Self::Pieces(
+                pieces
+                    .iter()
+                    .map(|q| q.iter().map(|&x| project(axes, x)).collect())
+                    .collect(),
+            ),
             GuaranteedRegion::Rays { seed, rays, .. } => Self::Rays {
                 seed: project(axes, *seed),
                 inside: rays.iter().map(|r| project(axes, r.inside)).collect(),
@@ -281,6 +289,21 @@ pub fn region_svg(p: &RegionPicture) -> String {
             );
         }
     }
+    if let Some(GuaranteedPicture::Pieces(pieces)) = &p.guaranteed {
+        // One path of all pieces: their union filled, no inner edges.
+        let mut d = String::new();
+        for q in pieces {
+            for (k, &v) in q.iter().enumerate() {
+                let (x, y) = px(v);
+                let _ = write!(d, "{}{x:.2} {y:.2}", if k == 0 { "M" } else { "L" });
+            }
+            d.push('Z');
+        }
+        let _ = writeln!(
+            s,
+            r##"<path class="guaranteed" d="{d}" fill="#00441B" fill-opacity="0.35" stroke="none"/>"##
+        );
+    }
     if let Some(GuaranteedPicture::Rays {
         seed,
         inside,
@@ -366,6 +389,14 @@ pub fn region_svg(p: &RegionPicture) -> String {
         Some(GuaranteedPicture::NoneFound) => caption(
             &mut s,
             "guaranteed region (PS = 100 %): no guaranteed centre of mass found",
+        ),
+        Some(GuaranteedPicture::Pieces(pieces)) if pieces.is_empty() => caption(
+            &mut s,
+            "guaranteed region (PS = 100 %): empty, exactly",
+        ),
+        Some(GuaranteedPicture::Pieces(_)) => caption(
+            &mut s,
+            "dark green: guaranteed region (PS = 100 %), exact",
         ),
         Some(GuaranteedPicture::Rays { .. }) => caption(
             &mut s,
