@@ -179,10 +179,15 @@ test('static Case 1: five contact markers, drawn where the contacts are', async 
       at: v.data.contacts.map((c) => v.project(c.position)),
       w: v.canvas.width, h: v.canvas.height,
       witness: v.data.witness && v.data.witness.length,
+      region: v.state.regionVertices,
+      guaranteed: v.state.guaranteedPieces,
     };
   });
   assert.equal(s.markers, 5);
   assert.equal(s.witness, 5);
+  // Case 1's CoM region: a diamond, and no guaranteed piece (docs/regions.md).
+  assert.equal(s.region, 4);
+  assert.equal(s.guaranteed, 0);
   for (const p of s.at) {
     assert.ok(p.px > 0 && p.px < s.w && p.py > 0 && p.py < s.h, JSON.stringify(p));
     const c = await patch(page, p.px, p.py, 1);

@@ -317,6 +317,25 @@
     scene.add(body);
     if (S.ground_z !== null) groundAndPolygon(S.ground_z, size, S.support_polygon);
     contactMarkers(S.contacts.map(function (c) { return c.position; }), size * 0.6);
+    // Where the CoM may go, at its own height (docs/regions.md): the
+    // equilibrium region's outline and the guaranteed region's pieces.
+    state.regionVertices = 0;
+    state.guaranteedPieces = null;
+    if (S.region) {
+      var ring = S.region.equilibrium.concat([S.region.equilibrium[0]]);
+      scene.add(line(ring, 0x1b7837));
+      state.regionVertices = S.region.equilibrium.length;
+      if (S.region.guaranteed) {
+        state.guaranteedPieces = S.region.guaranteed.length;
+        var mat = new T.MeshBasicMaterial({ color: 0x00441b, transparent: true, opacity: 0.35, depthWrite: false, side: T.DoubleSide });
+        S.region.guaranteed.forEach(function (piece) {
+          var shape = new T.Shape(piece.map(function (p) { return new T.Vector2(p[0], p[1]); }));
+          var m = new T.Mesh(new T.ShapeGeometry(shape), mat);
+          m.position.z = piece[0][2];
+          scene.add(m);
+        });
+      }
+    }
     if (S.center_of_mass) {
       var g = new T.Mesh(new T.SphereGeometry(0.02 * size, 16, 12), new T.MeshBasicMaterial({ color: 0x000000 }));
       g.position.set(S.center_of_mass[0], S.center_of_mass[1], S.center_of_mass[2]);
@@ -335,6 +354,10 @@
     });
     var rows = classLegend.slice();
     rows.push(['#202020', 'contact points P_i']);
+    if (S.region) {
+      rows.push(['#1b7837', 'equilibrium region of the CoM (at its height)']);
+      if (S.region.guaranteed) rows.push(['#00441b', S.region.guaranteed.length ? 'guaranteed region (PS = 100 %)' : 'guaranteed region (PS = 100 %): empty']);
+    }
     rows.push(['#3b6fb6', (S.cone ? 'friction cones' : 'friction pyramids') + ' (' + S.friction + ', μ = ' + S.contacts[0].mu + ')']);
     var lines = ['verdict ' + S.class, 'F_R     ' + fmtv(S.F_R, 3) + ' N', 'M_O     ' + fmtv(S.M_O, 4) + ' N·m',
       'PS      ' + (S.report.percentage && S.report.percentage.value !== null ? fmt(S.report.percentage.value, 2) + ' %' : '–')];

@@ -303,6 +303,46 @@ pub(crate) struct StaticView<'a> {
     witness: Option<Vec<[f64; 3]>>,
     /// The certificate's wrench direction (c_F; c_M), when unstable.
     certificate: Option<[f64; 6]>,
+    /// Where the CoM may go (docs/regions.md), when the scenario has a CoM
+    /// to move and a pyramid model: the equilibrium region's vertices and
+    /// the exact guaranteed region's pieces, CoM positions (m).
+    region: Option<RegionView>,
+}
+
+#[derive(Serialize)]
+struct RegionView {
+    equilibrium: Vec<[f64; 3]>,
+    /// None when the guaranteed region is not exact here (a tilted plane).
+    guaranteed: Option<Vec<Vec<[f64; 3]>>>,
+}
+
+/// The regions of the CoM for the page: a layer over the verdict, so none
+/// where `steadfast region` would have none to draw or would refuse (no
+/// loads, the cone, a region that is not a polygon); that command says why.
+fn region_view(sc: &Scenario, problem: &ContactProblem) -> Option<RegionView> {
+    use steadfast::stability::{equilibrium_region, guaranteed_region, GuaranteedRegion, Region};
+    let loads = sc.movable_loads().ok()?;
+    if !problem.model().is_polyhedral() {
+        return None;
+    }
+    let Region::Polygon { region } = equilibrium_region(problem, &loads).ok()? else {
+        return None;
+    };
+    let guaranteed = if problem.contacts().is_planar_ground() {
+        match guaranteed_region(problem, &loads, &region, 16).ok()? {
+            GuaranteedRegion::Exact { pieces, .. } => Some(pieces),
+            GuaranteedRegion::Equilibrium => {
+                Some(vec![region.vertices.iter().map(|v| v.com).collect()])
+            }
+            _ => None,
+        }
+    } else {
+        None
+    };
+    Some(RegionView {
+        equilibrium: region.vertices.iter().map(|v| v.com).collect(),
+        guaranteed,
+    })
 }
 
 /// The centre of pressure: the point p on the plane z = `plane_z` where the
@@ -489,6 +529,7 @@ fn static_data<'a>(
         body: body_box(frames, com),
         witness,
         certificate,
+        region: region_view(sc, problem),
     })
 }
 
