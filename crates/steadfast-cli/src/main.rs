@@ -92,6 +92,16 @@ enum Command {
         /// the CoM moves.
         #[arg(long, value_name = "T", allow_negative_numbers = true)]
         at: Option<f64>,
+        /// The equilibrium region at these CoM heights as well (m, along
+        /// −g, comma separated; at most 64): it depends on the height only
+        /// when a load moves with the CoM (`loads.com_acceleration`).
+        #[arg(
+            long,
+            value_name = "H",
+            value_delimiter = ',',
+            allow_negative_numbers = true
+        )]
+        heights: Vec<f64>,
         /// Output format.
         #[arg(long, value_enum, default_value_t = region::RegionFormat::Table)]
         format: region::RegionFormat,
@@ -307,6 +317,7 @@ fn main() -> ExitCode {
             rays,
             margin,
             at,
+            heights,
             format,
             out,
         } => region::run(
@@ -318,6 +329,7 @@ fn main() -> ExitCode {
                 rays,
                 margin,
                 at,
+                heights: &heights,
                 format,
             },
             out.as_deref(),

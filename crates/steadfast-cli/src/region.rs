@@ -51,7 +51,22 @@ pub struct RegionOut {
     /// bounding box.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub ps_map: Option<PercentageMap>,
+    /// With --heights: the equilibrium region with the CoM at each height.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub heights: Vec<HeightRegion>,
 }
+
+/// The equilibrium region with the CoM at one height.
+#[derive(Serialize, schemars::JsonSchema)]
+pub struct HeightRegion {
+    /// The CoM's coordinate along −g, m.
+    pub height: f64,
+    /// The region there (its vertices at that height).
+    pub equilibrium: Region,
+}
+
+/// Most heights one run takes.
+pub const MAX_HEIGHTS: usize = 64;
 
 /// What `region` computes (`--what`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -83,6 +98,8 @@ pub struct RegionRequest<'a> {
     pub margin: Option<f64>,
     /// A motion scenario's instant, s.
     pub at: Option<f64>,
+    /// CoM heights (along −g, m) to take the equilibrium region at too.
+    pub heights: &'a [f64],
     /// Output format.
     pub format: RegionFormat,
 }
@@ -228,6 +245,7 @@ fn render(file: &str, req: &RegionRequest) -> Result<String, Failure> {
             ))
         }
     };
+    let heights = heights(&problem, &loads, req.heights)?;
     let loads_com = loads.center_of_mass;
     let out = RegionOut {
         scenario: name,
@@ -237,12 +255,53 @@ fn render(file: &str, req: &RegionRequest) -> Result<String, Failure> {
         guaranteed,
         robust,
         ps_map,
+        heights,
     };
     match req.format {
         RegionFormat::Json => json(&out),
         RegionFormat::Table => Ok(region_table(&out)),
         RegionFormat::Svg => region_picture(&out, &problem, &loads_com),
     }
+}
+
+/// The equilibrium region with the CoM moved along gravity to each height.
+fn heights(
+    problem: &ContactProblem,
+    loads: &Loads,
+    heights: &[f64],
+) -> Result<Vec<HeightRegion>, Failure> {
+    if heights.len() > MAX_HEIGHTS {
+        return Err(Failure::Input(format!(
+            "--heights: at most {MAX_HEIGHTS} heights, got {}",
+            heights.len()
+        )));
+    }
+    let g = loads.gravity;
+    let gn = (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt();
+    if !heights.is_empty() && !(gn > 0.0) {
+        return Err(Failure::Input(
+            "--heights: gravity is zero, so there is no height".into(),
+        ));
+    }
+    let up = g.map(|x| -x / gn);
+    let c = loads.center_of_mass;
+    let now = up[0] * c[0] + up[1] * c[1] + up[2] * c[2];
+    heights
+        .iter()
+        .map(|&h| {
+            if !h.is_finite() {
+                return Err(Failure::Input(format!("--heights: {h} is not a number")));
+            }
+            let moved = Loads {
+                center_of_mass: std::array::from_fn(|k| c[k] + (h - now) * up[k]),
+                ..loads.clone()
+            };
+            Ok(HeightRegion {
+                height: h,
+                equilibrium: equilibrium_region(problem, &moved)?,
+            })
+        })
+        .collect()
 }
 
 /// The SVG of a polygon region; another kind is said in words, exit 2.
@@ -290,7 +349,7 @@ fn region_table(out: &RegionOut) -> String {
             out.friction
         ),
     };
-    match &out.equilibrium {
+    let main = match &out.equilibrium {
         Region::Empty { .. } => {
             head + "empty: no position of the centre of mass lets the body stand\n"
         }
@@ -340,7 +399,39 @@ fn region_table(out: &RegionOut) -> String {
             }
             s
         }
+    };
+    main + &height_lines(&out.heights)
+}
+
+/// One line per height of --heights: the region's shape and area there.
+fn height_lines(heights: &[HeightRegion]) -> String {
+    let mut s = String::new();
+    for h in heights {
+        let what = match &h.equilibrium {
+            Region::Polygon { region } => {
+                let q: Vec<[f64; 2]> = region
+                    .vertices
+                    .iter()
+                    .map(|v| svg::project(&region.axes, v.com))
+                    .collect();
+                let n = q.len();
+                let area = 0.5
+                    * (0..n)
+                        .map(|k| q[k][0] * q[(k + 1) % n][1] - q[k][1] * q[(k + 1) % n][0])
+                        .sum::<f64>()
+                        .abs();
+                format!("a polygon of {n} vertices, {} m²", crate::output::num(area))
+            }
+            Region::Empty { .. } => "empty".into(),
+            Region::Unbounded => "unbounded".into(),
+            Region::Unknown { reason } => format!("unknown: {reason}"),
+        };
+        s += &format!(
+            "with the CoM at height {} m: equilibrium region {what}\n",
+            crate::output::num(h.height)
+        );
     }
+    s
 }
 
 /// The table's line on the guaranteed region.

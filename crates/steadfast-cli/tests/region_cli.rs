@@ -440,3 +440,51 @@ fn margin_gives_the_robust_region_inside_the_equilibrium_region_and_contains_the
     let e = refused(&["region", file, "--margin", "-0.1"]);
     assert!(e.starts_with("error: --margin:"), "{e}");
 }
+
+#[test]
+fn under_a_com_acceleration_the_region_moves_with_the_height_as_the_zmp_does() {
+    // Case 1 held in motion, a = 1 m/s² along x: its d'Alembert force −m a
+    // acts at the CoM, so raising the CoM by Δh moves the region by
+    // Δh·a/g along x (the zero-moment point p = c − h a/g), unchanged in
+    // shape; at rest the height changes nothing.
+    let text = std::fs::read_to_string("../../scenarios/thesis/case1-torque.toml").unwrap();
+    let moving = text.replace(
+        "moments = [[0.0, 0.0, 0.01]]",
+        "moments = [[0.0, 0.0, 0.01]]\ncom_acceleration = [1.0, 0.0, 0.0]",
+    );
+    assert_ne!(moving, text);
+    let file = std::env::temp_dir().join(format!(
+        "steadfast-region-accel-{}.toml",
+        std::process::id()
+    ));
+    for (body, shift) in [(&moving, 0.07 / 9.80665), (&text, 0.0)] {
+        std::fs::write(&file, body).unwrap();
+        let out = json(&[
+            "region",
+            file.to_str().unwrap(),
+            "--heights",
+            "0.03,0.1",
+            "--format",
+            "json",
+        ]);
+        let h = out["heights"].as_array().unwrap();
+        assert_eq!(h.len(), 2);
+        assert_eq!(f(&h[1]["height"]), 0.1);
+        let a = h[0]["equilibrium"]["vertices"].as_array().unwrap();
+        let b = h[1]["equilibrium"]["vertices"].as_array().unwrap();
+        assert_eq!(a.len(), b.len());
+        for (p, q) in a.iter().zip(b) {
+            let d: Vec<f64> = (0..3).map(|k| f(&q["com"][k]) - f(&p["com"][k])).collect();
+            assert!((d[0] - shift).abs() < 1e-9, "{d:?} vs {shift}");
+            assert!(d[1].abs() < 1e-9 && (d[2] - 0.07).abs() < 1e-12, "{d:?}");
+        }
+    }
+    std::fs::remove_file(&file).unwrap();
+    let e = refused(&[
+        "region",
+        "scenarios/thesis/case1-torque.toml",
+        "--heights",
+        "nan",
+    ]);
+    assert!(e.starts_with("error: --heights:"), "{e}");
+}

@@ -68,6 +68,8 @@ impl Case {
                     ],
                 }],
                 moments: vec![[0.0, 0.0, self.torque * load_scale]],
+                com_acceleration: None,
+                angular_momentum_rate: None,
             }),
             reaction: None,
         }

@@ -96,6 +96,15 @@ pub struct Loads {
     pub forces: Vec<PointForce>,
     /// External free moments M_ex, N·m.
     pub moments: Vec<[f64; 3]>,
+    /// a, the centre of mass's acceleration, m/s² (zero at rest): the body
+    /// is then held in motion, its d'Alembert force −m a acting at the CoM
+    /// and moving with it (eqs. 5.24–5.25 for one body).
+    #[serde(default)]
+    pub com_acceleration: [f64; 3],
+    /// L̇, the rate of the angular momentum about the CoM, N·m (zero at
+    /// rest): −L̇ adds to the free moments (eqs. 5.26–5.27 for one body).
+    #[serde(default)]
+    pub angular_momentum_rate: [f64; 3],
 }
 
 impl Loads {
@@ -108,6 +117,8 @@ impl Loads {
             gravity: [0.0, 0.0, -STANDARD_GRAVITY],
             forces: Vec::new(),
             moments: Vec::new(),
+            com_acceleration: [0.0; 3],
+            angular_momentum_rate: [0.0; 3],
         }
     }
 
@@ -131,9 +142,28 @@ impl Loads {
                 format!("the weight m·g exceeds the supported {MAX_FORCE:e} N"),
             ));
         }
-        let weight = scale(g, m);
+        let a = bounded3(
+            "loads.com_acceleration",
+            self.com_acceleration,
+            MAX_GRAVITY,
+            " m/s²",
+        )?;
+        let rate = bounded3(
+            "loads.angular_momentum_rate",
+            self.angular_momentum_rate,
+            MAX_MOMENT,
+            " N·m",
+        )?;
+        if m * norm(a) > MAX_FORCE {
+            return Err(Error::invalid(
+                "loads.com_acceleration",
+                format!("the inertial force m·a exceeds the supported {MAX_FORCE:e} N"),
+            ));
+        }
+        // The weight and the d'Alembert force at the CoM: m (g − a).
+        let weight = scale(sub(g, a), m);
         let mut f = weight;
-        let mut mom = cross(sub(c, o), weight);
+        let mut mom = sub(cross(sub(c, o), weight), rate);
         for (k, pf) in self.forces.iter().enumerate() {
             let fe = bounded3(
                 &format!("loads.forces[{k}].force"),

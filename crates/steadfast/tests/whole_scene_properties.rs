@@ -87,6 +87,8 @@ fn moved(sc: &Scenario, r: &Mat, t: [f64; 3]) -> Scenario {
             f.point = add(apply(r, f.point), t);
         }
         l.moments = l.moments.iter().map(|v| apply(r, *v)).collect();
+        l.com_acceleration = l.com_acceleration.map(|v| apply(r, v));
+        l.angular_momentum_rate = l.angular_momentum_rate.map(|v| apply(r, v));
     }
     if let Some(re) = &mut m.reaction {
         re.force = apply(r, re.force);
@@ -292,6 +294,14 @@ fn random_loads(g: &mut StdRng) -> LoadsSpec {
         moments: (0..g.random_range(0..2))
             .map(|_| [0; 3].map(|_| g.random_range(-0.1..0.1)))
             .collect(),
+        // Half of them held in motion: a CoM acceleration and an angular
+        // momentum rate.
+        com_acceleration: g
+            .random_bool(0.5)
+            .then(|| [0; 3].map(|_| g.random_range(-3.0..3.0))),
+        angular_momentum_rate: g
+            .random_bool(0.5)
+            .then(|| [0; 3].map(|_| g.random_range(-0.1..0.1))),
     }
 }
 
@@ -331,7 +341,12 @@ fn the_same_load_as_loads_or_as_a_reaction_about_any_point_gives_the_same_verdic
         };
         // The wrench typed in by hand about O: F_R = −Σ F, M_O = −Σ (x − O) × F − Σ τ.
         let m = loads.mass.unwrap();
-        let mut forces = vec![([0.0, 0.0, -m * STANDARD_GRAVITY], loads.center_of_mass)];
+        // The d'Alembert force −m a at the CoM, with the weight.
+        let a = loads.com_acceleration.unwrap_or([0.0; 3]);
+        let mut forces = vec![(
+            [-m * a[0], -m * a[1], -m * (STANDARD_GRAVITY + a[2])],
+            loads.center_of_mass,
+        )];
         forces.extend(loads.forces.iter().map(|f| (f.force, f.point)));
         let (mut fr, mut mo) = ([0.0; 3], [0.0; 3]);
         for (f, x) in forces {
@@ -350,6 +365,15 @@ fn the_same_load_as_loads_or_as_a_reaction_about_any_point_gives_the_same_verdic
             for i in 0..3 {
                 mo[i] -= t[i];
             }
+        }
+        // M_O = L̇ − Σ moments of the loads.
+        for (i, l) in loads
+            .angular_momentum_rate
+            .unwrap_or([0.0; 3])
+            .iter()
+            .enumerate()
+        {
+            mo[i] += l;
         }
         let mut with_reaction = with_loads.clone();
         with_reaction.loads = None;

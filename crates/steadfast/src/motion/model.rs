@@ -265,6 +265,8 @@ impl MotionModel {
             gravity,
             forces: vec![PointForce { force, point: com }],
             moments: vec![moment],
+            com_acceleration: [0.0; 3],
+            angular_momentum_rate: [0.0; 3],
         })
     }
 

@@ -65,6 +65,13 @@ pub struct LoadsSpec {
     /// External free moments M_ex, N·m.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub moments: Vec<[f64; 3]>,
+    /// a, the centre of mass's acceleration, m/s² (default 0: at rest);
+    /// its d'Alembert force −m a acts at the CoM and moves with it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub com_acceleration: Option<[f64; 3]>,
+    /// L̇, the rate of angular momentum about the CoM, N·m (default 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub angular_momentum_rate: Option<[f64; 3]>,
 }
 
 /// F_R and M_O given directly.
@@ -130,12 +137,18 @@ impl LoadsSpec {
         if mass < 0.0 {
             return Err(Error::invalid("loads.mass", "must be non-negative"));
         }
+        let opt3 = |field: &str, v: Option<[f64; 3]>| match v {
+            Some(v) => finite3(field, v),
+            None => Ok([0.0; 3]),
+        };
         Ok(Loads {
             mass,
             center_of_mass: self.center_of_mass,
             gravity: g,
             forces: self.forces.clone(),
             moments: self.moments.clone(),
+            com_acceleration: opt3("loads.com_acceleration", self.com_acceleration)?,
+            angular_momentum_rate: opt3("loads.angular_momentum_rate", self.angular_momentum_rate)?,
         })
     }
 }

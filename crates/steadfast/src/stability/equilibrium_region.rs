@@ -272,12 +272,13 @@ pub fn equilibrium_region(problem: &ContactProblem, loads: &Loads) -> Result<Reg
         ));
     }
     let reaction = problem.denoised(loads.ground_reaction(problem.origin())?);
-    let weight = scale(loads.gravity, loads.mass);
-    // Finite: `ground_reaction` has bounded the mass and g.
+    // What moves with the CoM: the weight and the d'Alembert force,
+    // m (g − a). Finite: `ground_reaction` has bounded m, g and a.
+    let weight = scale(sub(loads.gravity, loads.com_acceleration), loads.mass);
     if norm(weight) <= 0.0 {
         return Err(Error::invalid(
             "loads.mass",
-            "the equilibrium region needs a weight (m·g > 0): without one the CoM's position does not matter",
+            "the equilibrium region needs a weight (m·(g − a) ≠ 0): without one the CoM's position does not matter",
         ));
     }
     let (l, s) = (problem.lever(), load_scale(problem, &reaction));
