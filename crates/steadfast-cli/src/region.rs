@@ -278,7 +278,7 @@ fn heights(
     }
     let g = loads.gravity;
     let gn = (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt();
-    if !heights.is_empty() && !(gn > 0.0) {
+    if !heights.is_empty() && (gn.is_nan() || gn <= 0.0) {
         return Err(Failure::Input(
             "--heights: gravity is zero, so there is no height".into(),
         ));
