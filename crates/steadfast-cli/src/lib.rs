@@ -17,6 +17,7 @@ pub mod region;
 pub mod report;
 pub mod schema;
 pub mod simulate;
+pub mod studio;
 pub mod view;
 
 pub use failure::Failure;

@@ -8,7 +8,7 @@ use steadfast::FrictionModel;
 use steadfast_cli::output::{self, Format};
 use steadfast_cli::{
     analyze, bench, check, parse_model, percentage, plan, plot, region, report, schema, simulate,
-    view, Failure,
+    studio, view, Failure,
 };
 
 /// Does a modular robot stay put on the ground, and how sure is that?
@@ -172,6 +172,30 @@ enum Command {
         )
     )]
     Simulate(simulate::SimulateArgs),
+    /// One self-contained HTML page, the studio: the engine compiled to
+    /// WebAssembly, to build a static scene (contacts, μ, friction model,
+    /// mass, centre of mass, external loads) and see its stability live.
+    #[cfg_attr(
+        not(feature = "studio"),
+        command(
+            about = "The studio: build a static scene and see its stability live (not in this build: see --help)",
+            long_about = format!(
+                "One self-contained HTML page, the studio: the engine compiled to \
+                 WebAssembly, to build a static scene and see its stability live.\n\n\
+                 This build has no studio command (the WebAssembly build is left out \
+                 to keep the build short); rebuild with `{}`.",
+                studio::REBUILD
+            )
+        )
+    )]
+    Studio {
+        /// Static scenario to start from (.toml, or .json; - reads standard
+        /// input); without it, a box on 4 contacts.
+        file: Option<String>,
+        /// Output file.
+        #[arg(short, long, default_value = "studio.html")]
+        out: String,
+    },
     /// JSON Schemas of every JSON output and of the scenario formats (the
     /// files of docs/schema/): without arguments, their names.
     Schema {
@@ -373,6 +397,7 @@ fn main() -> ExitCode {
             friction,
         } => view::view(&file, Some(&out), step, friction),
         Command::Simulate(args) => return simulate::main(&args),
+        Command::Studio { file, out } => studio::studio(file.as_deref(), &out),
         Command::Schema { name, out } => schema::run(name.as_deref(), out.as_deref()),
     };
     // A failing stderr cannot be reported anywhere; the exit code still is.

@@ -28,6 +28,27 @@ pub struct GroundReaction {
 }
 
 impl GroundReaction {
+    /// The centre of pressure, with M_O taken about `origin`: the point p on
+    /// the plane z = `plane_z` where the ground reaction acts as F_R plus a
+    /// free moment about z. With r = p − O,
+    /// M_O = r × F_R + τ e_z, so M_x = r_y F_z − r_z F_y and
+    /// M_y = r_z F_x − r_x F_z:
+    /// r_x = (r_z F_x − M_y)/F_z, r_y = (M_x + r_z F_y)/F_z (for O = O_0 and
+    /// the ground z = 0: x = −M_Oy/F_Rz, y = M_Ox/F_Rz). Only where the ground
+    /// pushes (F_Rz > 0); a pulling or vanishing F_Rz has no such point.
+    pub fn centre_of_pressure(&self, origin: [f64; 3], plane_z: f64) -> Option<[f64; 3]> {
+        let ([fx, fy, fz], moment) = (self.force, self.moment);
+        let scale = fx.abs().max(fy.abs()).max(fz.abs());
+        if !(fz > 1e-9 * scale && fz > 0.0) {
+            return None;
+        }
+        let rz = plane_z - origin[2];
+        let rx = (rz * fx - moment[1]) / fz;
+        let ry = (moment[0] + rz * fy) / fz;
+        let p = [origin[0] + rx, origin[1] + ry, plane_z];
+        p.iter().all(|x| x.is_finite()).then_some(p)
+    }
+
     /// A ground reaction given directly (as the thesis often does).
     pub fn new(force: [f64; 3], moment: [f64; 3]) -> Result<Self> {
         Ok(Self {

@@ -8,27 +8,14 @@ use steadfast::FrictionModel;
 use super::digits::round3;
 use crate::Failure;
 
-/// The support polygon: the convex hull of the contacts, when they all lie
-/// on one ground plane z = const (empty otherwise).
+/// The support polygon (the library's, which the studio shares).
 pub(super) fn support_polygon(frames: &[ContactFrame]) -> Result<Vec<[f64; 2]>, Failure> {
-    if ground_z(frames).is_none() {
-        return Ok(Vec::new());
-    }
-    let pts: Vec<[f64; 2]> = frames
-        .iter()
-        .map(|c| [c.position[0], c.position[1]])
-        .collect();
-    Ok(steadfast::icubes::convex_hull(&pts)?)
+    Ok(steadfast::contact::support_polygon(frames)?)
 }
 
-/// z of the ground when every contact lies on one horizontal plane with an
-/// upward inward normal.
+/// z of the ground (the library's [`steadfast::contact::ground_plane`]).
 pub(super) fn ground_z(frames: &[ContactFrame]) -> Option<f64> {
-    let z0 = frames.first()?.position[2];
-    frames
-        .iter()
-        .all(|c| (c.position[2] - z0).abs() < 1e-9 && (c.normal[2] - 1.0).abs() < 1e-9)
-        .then_some(z0)
+    steadfast::contact::ground_plane(frames)
 }
 
 /// The friction set's edge directions at a contact, world frame.

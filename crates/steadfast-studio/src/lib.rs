@@ -1,0 +1,277 @@
+//! The engine of `steadfast studio` (docs/studio.md): JSON in, JSON out,
+//! compiled to WebAssembly and inlined in the page. Every answer comes from
+//! the same library calls as the CLI's `check` (and `region` for the
+//! equilibrium region), with the CLI's default options, so the page and
+//! `steadfast check --format json` on its export agree.
+//!
+//! Each function takes and returns text and never fails across the
+//! boundary: bad input comes back as `{"ok": false, "error": {"field",
+//! "reason", "message"}}` naming the field, a result as `{"ok": true, …}`.
+//! Ordinary Rust functions on the host (their tests, clippy); the
+//! `#[wasm_bindgen]` exports exist only in the wasm32 build.
+
+use serde::Serialize;
+use serde_json::{json, Value};
+use steadfast::analysis::{analyze_static, StaticOptions, StaticReport};
+use steadfast::contact::{ground_plane, support_polygon};
+use steadfast::scenario::{Document, Scenario};
+use steadfast::stability::equilibrium_region;
+use steadfast::stability::{MethodName, PercentageOptions, Sampling};
+use steadfast::text::{Format, TextError};
+
+/// The page's answer for one scenario: what `check --format json` prints,
+/// plus what the page draws.
+#[derive(Serialize)]
+struct Answer {
+    ok: bool,
+    /// The static report, serialised exactly as `check --format json`.
+    report: StaticReport,
+    /// The contacts' convex hull (x, y) when they lie on one ground plane.
+    support_polygon: Vec<[f64; 2]>,
+    /// z of that ground plane.
+    ground_z: Option<f64>,
+    /// Where F_R acts on the ground plane (with a free moment about z).
+    centre_of_pressure: Option<[f64; 3]>,
+    /// The equilibrium region of the CoM (`steadfast region`), or why there
+    /// is none (`{"kind": "unavailable", "field", "reason"}`).
+    region: Value,
+}
+
+/// An error naming the field, as the page shows it.
+fn error(field: &str, reason: &str) -> String {
+    let message = if field.is_empty() {
+        reason.to_string()
+    } else {
+        format!("{field}: {reason}")
+    };
+    json!({"ok": false, "error": {"field": field, "reason": reason, "message": message}})
+        .to_string()
+}
+
+fn text_error(e: &TextError) -> String {
+    let reason = match e.location {
+        Some((l, c)) => format!("{} (line {l}, column {c})", e.reason),
+        None => e.reason.clone(),
+    };
+    error(&e.field, &reason)
+}
+
+fn engine_error(e: &steadfast::Error) -> String {
+    match e {
+        steadfast::Error::Invalid { field, reason } => error(field, reason),
+    }
+}
+
+/// The scenario of the page's state (a static scenario as JSON, the schema
+/// of scenario files), read by the library's own reader.
+fn scenario_of(state: &str) -> Result<Scenario, String> {
+    steadfast::text::parse::<Scenario>(state, Format::Json).map_err(|e| text_error(&e))
+}
+
+/// The options of `steadfast check` with no flags (percentage::PercentageArgs's
+/// defaults in the CLI): automatic method, 100 000 Monte Carlo samples,
+/// seed 0, cone width 1e-6, no bounds.
+fn check_options() -> Result<StaticOptions, steadfast::Error> {
+    Ok(StaticOptions {
+        percentage: PercentageOptions::builder()
+            .method(MethodName::Auto)
+            .hs(None)
+            .samples(100_000)
+            .seed(0)
+            .sampler(Sampling::Auto)
+            .cone_width(1e-6)
+            .independent(None)
+            .build()?,
+        bounds: false,
+    })
+}
+
+/// The full answer for the page's state: see [`Answer`].
+pub fn analyze(state: &str) -> String {
+    let sc = match scenario_of(state) {
+        Ok(sc) => sc,
+        Err(e) => return e,
+    };
+    match answer(&sc) {
+        Ok(a) => serde_json::to_string(&a).unwrap_or_else(|e| error("", &e.to_string())),
+        Err(e) => engine_error(&e),
+    }
+}
+
+fn answer(sc: &Scenario) -> Result<Answer, steadfast::Error> {
+    let problem = sc.problem()?;
+    let reaction = sc.reaction(&problem)?;
+    let mut report = analyze_static(&problem, &reaction, &check_options()?)?;
+    report.scenario = sc.name.clone();
+    let frames = problem.contacts().frames();
+    let ground_z = ground_plane(frames);
+    let region = match sc
+        .movable_loads()
+        .and_then(|loads| equilibrium_region(&problem, &loads))
+    {
+        Ok(r) => json!(r),
+        Err(steadfast::Error::Invalid { field, reason }) => {
+            json!({"kind": "unavailable", "field": field, "reason": reason})
+        }
+    };
+    Ok(Answer {
+        ok: true,
+        support_polygon: support_polygon(frames)?,
+        ground_z,
+        centre_of_pressure: ground_z.and_then(|z| reaction.centre_of_pressure(problem.origin(), z)),
+        report,
+        region,
+    })
+}
+
+/// A scenario file's text (TOML, or JSON when `name` ends in `.json` or
+/// the text starts with `{`) as the page's state: `{"ok": true,
+/// "scenario": …}`. Only static scenarios (the studio's static mode).
+pub fn parse(text: &str, name: &str) -> String {
+    let doc = match Document::parse(text, Format::of(name, text)) {
+        Ok(d) => d,
+        Err(e) => return text_error(&e),
+    };
+    match doc {
+        Document::Static(sc) => json!({"ok": true, "scenario": sc}).to_string(),
+        other => error(
+            "",
+            &format!(
+                "a {} (it has {}): the studio opens static scenarios only",
+                other.kind().label(),
+                other.kind().mark()
+            ),
+        ),
+    }
+}
+
+/// The page's state as a scenario file, `format` `toml` or `json`:
+/// `{"ok": true, "text": …}`. The state is read and validated as `check`
+/// validates it first, so an export always reads back.
+pub fn export(state: &str, format: &str) -> String {
+    let sc = match scenario_of(state) {
+        Ok(sc) => sc,
+        Err(e) => return e,
+    };
+    // What the engine would refuse (μ < 0, a bad friction model) is refused
+    // here too, so that an export is a file `check` reads.
+    if let Err(e) = sc.problem().and_then(|p| sc.reaction(&p)) {
+        return engine_error(&e);
+    }
+    let text = match format {
+        "toml" => toml::to_string(&sc).map_err(|e| e.to_string()),
+        "json" => serde_json::to_string_pretty(&sc).map_err(|e| e.to_string()),
+        _ => return error("format", "must be `toml` or `json`"),
+    };
+    match text {
+        Ok(text) => json!({"ok": true, "text": text}).to_string(),
+        Err(e) => error("", &e),
+    }
+}
+
+/// The exports of the WebAssembly module (wasm-bindgen's glue calls them).
+#[cfg(target_arch = "wasm32")]
+mod bindings {
+    use wasm_bindgen::prelude::wasm_bindgen;
+
+    /// [`super::analyze`].
+    #[wasm_bindgen]
+    pub fn analyze(state: &str) -> String {
+        super::analyze(state)
+    }
+
+    /// [`super::parse`].
+    #[wasm_bindgen]
+    pub fn parse_scenario(text: &str, name: &str) -> String {
+        super::parse(text, name)
+    }
+
+    /// [`super::export`] (`export` is a JavaScript keyword).
+    #[wasm_bindgen]
+    pub fn export_scenario(state: &str, format: &str) -> String {
+        super::export(state, format)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const CASE1: &str = include_str!("../../../scenarios/thesis/case1-torque.toml");
+
+    fn state_of(text: &str, name: &str) -> String {
+        let v: Value = serde_json::from_str(&parse(text, name)).unwrap();
+        assert_eq!(v["ok"], true, "{v}");
+        v["scenario"].to_string()
+    }
+
+    #[test]
+    fn case1_answer_is_the_thesis_figures_with_the_region_and_the_centre_of_pressure() {
+        let a: Value = serde_json::from_str(&analyze(&state_of(CASE1, "case1.toml"))).unwrap();
+        assert_eq!(a["ok"], true, "{a}");
+        let r = &a["report"];
+        assert_eq!(r["potential"]["verdict"], "stable");
+        assert!((r["percentage"]["value"].as_f64().unwrap() - 38.2716049382716).abs() < 1e-9);
+        assert!((r["mu_min"].as_f64().unwrap() - 0.2357022606312182).abs() < 1e-9);
+        let cop = a["centre_of_pressure"].as_array().unwrap();
+        assert!((cop[0].as_f64().unwrap() - 0.03).abs() < 1e-12);
+        assert_eq!(a["support_polygon"].as_array().unwrap().len(), 4);
+        assert_eq!(a["region"]["kind"], "polygon");
+    }
+
+    #[test]
+    fn a_bad_field_comes_back_as_an_error_naming_it() {
+        let mut s: Value = serde_json::from_str(&state_of(CASE1, "case1.toml")).unwrap();
+        s["contacts"][2]["mu"] = json!(-1.0);
+        let a: Value = serde_json::from_str(&analyze(&s.to_string())).unwrap();
+        assert_eq!(a["ok"], false);
+        assert_eq!(a["error"]["field"], "contacts[2].mu", "{a}");
+        s["contacts"][2]["mu"] = Value::Null;
+        s["contacts"][2]["position"][0] = json!("x");
+        let a: Value = serde_json::from_str(&analyze(&s.to_string())).unwrap();
+        assert_eq!(a["ok"], false);
+        assert!(
+            a["error"]["field"]
+                .as_str()
+                .unwrap()
+                .starts_with("contacts[2].position"),
+            "{a}"
+        );
+        let e: Value = serde_json::from_str(&export(&s.to_string(), "toml")).unwrap();
+        assert!(
+            e["error"]["field"]
+                .as_str()
+                .unwrap()
+                .starts_with("contacts[2].position"),
+            "{e}"
+        );
+        s["contacts"][2]["position"][0] = json!(0.06);
+        s["mu"] = json!(-0.1);
+        let e: Value = serde_json::from_str(&export(&s.to_string(), "toml")).unwrap();
+        assert_eq!(e["error"]["field"], "mu", "{e}");
+        s["mu"] = json!(0.3);
+        let e: Value = serde_json::from_str(&export(&s.to_string(), "yaml")).unwrap();
+        assert_eq!(e["error"]["field"], "format");
+    }
+
+    #[test]
+    fn an_export_reads_back_as_the_same_scenario_in_both_formats() {
+        let state = state_of(CASE1, "case1.toml");
+        for (format, name) in [("toml", "x.toml"), ("json", "x.json")] {
+            let e: Value = serde_json::from_str(&export(&state, format)).unwrap();
+            let text = e["text"].as_str().unwrap();
+            assert_eq!(state_of(text, name), state, "{format}: {text}");
+        }
+    }
+
+    #[test]
+    fn a_motion_scenario_is_refused_in_words() {
+        let text = include_str!("../../../scenarios/thesis/case3-2c1l.toml");
+        let v: Value = serde_json::from_str(&parse(text, "case3.toml")).unwrap();
+        assert_eq!(v["ok"], false);
+        assert!(v["error"]["message"]
+            .as_str()
+            .unwrap()
+            .contains("static scenarios only"));
+    }
+}

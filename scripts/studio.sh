@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Browser tests of `steadfast studio` (docs/studio.md): installs what they
+# need (the wasm32 target, Debian's chromium, the npm lock of studio-tests/),
+# builds the CLI with the `studio` feature (its build script compiles the
+# engine to WebAssembly), writes the pages from scratch and runs `node
+# --test` in studio-tests/. Idempotent.
+# STS_SHOTS=DIR saves the screenshot of docs/img there; STS_TIMING=FILE
+# writes the edit → answer figures.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+rustup target list --installed | grep -qx wasm32-unknown-unknown ||
+  rustup target add wasm32-unknown-unknown
+need=()
+command -v chromium >/dev/null 2>&1 || need+=(chromium)
+command -v npm >/dev/null 2>&1 || need+=(nodejs npm)
+[ "${#need[@]}" -eq 0 ] || scripts/apt-install.sh "${need[@]}"
+(cd studio-tests && npm ci --no-audit --no-fund --loglevel=error)
+# The test profile, as `cargo test --workspace` builds it (its dependencies
+# are reused; the engine optimised for the CLI's checks of the exports).
+target=${CARGO_TARGET_DIR:-$PWD/target}
+cargo build --locked --profile test -p steadfast-cli --features studio
+bin=$target/debug/steadfast
+out="$target/studio-tests"
+rm -rf "$out"
+mkdir -p "$out"
+"$bin" studio scenarios/thesis/case1-torque.toml -o "$out/case1.html"
+"$bin" studio -o "$out/blank.html"
+cd studio-tests
+STS_BIN="$bin" STS_CASE1="$out/case1.html" STS_BLANK="$out/blank.html" node --test
