@@ -6,16 +6,14 @@
 //! build takes minutes); a build without it keeps the command and refuses
 //! to run it, saying how to rebuild, as `simulate` does.
 
-use crate::Failure;
-
 /// How to get a build with the studio, as the command and its help say it.
 pub const REBUILD: &str = "cargo install --locked --path crates/steadfast-cli --features studio";
 
 /// Without the `studio` feature: refused (exit 2), naming the build that
 /// has it.
 #[cfg(not(feature = "studio"))]
-pub fn studio(_file: Option<&str>, _out: &str) -> Result<String, Failure> {
-    Err(Failure::Input(format!(
+pub fn studio(_file: Option<&str>, _out: &str) -> Result<String, crate::Failure> {
+    Err(crate::Failure::Input(format!(
         "this build has no studio command; rebuild with `{REBUILD}`"
     )))
 }

@@ -13,7 +13,7 @@
 use serde::Serialize;
 use serde_json::{json, Value};
 use steadfast::analysis::{analyze_static, StaticOptions, StaticReport};
-use steadfast::contact::{ground_plane, support_polygon};
+use steadfast::icubes::{ground_plane, support_polygon};
 use steadfast::scenario::{Document, Scenario};
 use steadfast::stability::equilibrium_region;
 use steadfast::stability::{MethodName, PercentageOptions, Sampling};

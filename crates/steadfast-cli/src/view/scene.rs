@@ -10,12 +10,12 @@ use crate::Failure;
 
 /// The support polygon (the library's, which the studio shares).
 pub(super) fn support_polygon(frames: &[ContactFrame]) -> Result<Vec<[f64; 2]>, Failure> {
-    Ok(steadfast::contact::support_polygon(frames)?)
+    Ok(steadfast::icubes::support_polygon(frames)?)
 }
 
-/// z of the ground (the library's [`steadfast::contact::ground_plane`]).
+/// z of the ground (the library's [`steadfast::icubes::ground_plane`]).
 pub(super) fn ground_z(frames: &[ContactFrame]) -> Option<f64> {
-    steadfast::contact::ground_plane(frames)
+    steadfast::icubes::ground_plane(frames)
 }
 
 /// The friction set's edge directions at a contact, world frame.

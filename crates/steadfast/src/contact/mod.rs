@@ -399,28 +399,3 @@ fn coordinate_noise(frames: &[ContactFrame]) -> f64 {
         .fold(0.0_f64, |m, x| m.max(x.abs()));
     16.0 * f64::EPSILON * far
 }
-
-/// z of the ground when every contact lies on one horizontal plane with an
-/// upward inward normal (where a support polygon and a centre of pressure
-/// mean something).
-pub fn ground_plane(frames: &[ContactFrame]) -> Option<f64> {
-    let z0 = frames.first()?.position[2];
-    frames
-        .iter()
-        .all(|c| (c.position[2] - z0).abs() < 1e-9 && (c.normal[2] - 1.0).abs() < 1e-9)
-        .then_some(z0)
-}
-
-/// The support polygon: the convex hull of the contacts (x, y,
-/// counter-clockwise), when they all lie on one ground plane
-/// ([`ground_plane`]); empty otherwise.
-pub fn support_polygon(frames: &[ContactFrame]) -> Result<Vec<[f64; 2]>> {
-    if ground_plane(frames).is_none() {
-        return Ok(Vec::new());
-    }
-    let pts: Vec<[f64; 2]> = frames
-        .iter()
-        .map(|c| [c.position[0], c.position[1]])
-        .collect();
-    crate::icubes::convex_hull(&pts)
-}

@@ -1,6 +1,7 @@
 //! Contact point selection, thesis §5.6: the vertices of the convex hull of
 //! the bottom corners of the passive cubes that lie on the ground.
 
+use crate::contact::ContactFrame;
 use crate::error::{finite, finite3, Error, Result};
 
 /// The contact points r_i^(0) of §5.6: of the cubes with centres
@@ -62,4 +63,29 @@ pub fn convex_hull(points: &[[f64; 2]]) -> Result<Vec<[f64; 2]>> {
         .into_iter()
         .map(|i| points[i])
         .collect())
+}
+
+/// z of the ground when every contact lies on one horizontal plane with an
+/// upward inward normal (where a support polygon and a centre of pressure
+/// mean something).
+pub fn ground_plane(frames: &[ContactFrame]) -> Option<f64> {
+    let z0 = frames.first()?.position[2];
+    frames
+        .iter()
+        .all(|c| (c.position[2] - z0).abs() < 1e-9 && (c.normal[2] - 1.0).abs() < 1e-9)
+        .then_some(z0)
+}
+
+/// The support polygon: the convex hull of the contacts (x, y,
+/// counter-clockwise), when they all lie on one ground plane
+/// ([`ground_plane`]); empty otherwise.
+pub fn support_polygon(frames: &[ContactFrame]) -> Result<Vec<[f64; 2]>> {
+    if ground_plane(frames).is_none() {
+        return Ok(Vec::new());
+    }
+    let pts: Vec<[f64; 2]> = frames
+        .iter()
+        .map(|c| [c.position[0], c.position[1]])
+        .collect();
+    convex_hull(&pts)
 }

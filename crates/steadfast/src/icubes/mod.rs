@@ -11,7 +11,9 @@ pub mod link;
 
 pub use body::{Body, BodyInertia};
 pub use body_system::RigidBody;
-pub use contact_selection::{contact_points, contact_points_turned, convex_hull};
+pub use contact_selection::{
+    contact_points, contact_points_turned, convex_hull, ground_plane, support_polygon,
+};
 pub use cube::{cube_inertia, CUBE_EDGE, CUBE_MASS};
 pub use homogeneous_box::box_centroidal_inertia;
 pub use link::{sub_link_inertia, LINK_MASS, SUB_LINK_DIMS, SUB_LINK_MASS};
