@@ -24,6 +24,8 @@ mod schema;
 mod simulate_cli;
 #[cfg(not(feature = "simulate"))]
 mod simulate_refused_without_the_feature;
+// `studio`: refused without its feature, the page with it.
+mod studio;
 mod support;
 mod trust_io;
 mod urdf;
