@@ -15,12 +15,13 @@ command -v chromium >/dev/null 2>&1 || need+=(chromium)
 command -v npm >/dev/null 2>&1 || need+=(nodejs npm)
 [ "${#need[@]}" -eq 0 ] || scripts/apt-install.sh "${need[@]}"
 (cd studio-tests && npm ci --no-audit --no-fund --loglevel=error)
-# The CLI as `cargo test --workspace` builds it (same profile and features,
-# so its dependencies are reused; the engine optimised for the CLI's checks
-# of the exports), plus the studio feature: only the CLI's own units and the
-# WebAssembly build (cached in the build script's OUT_DIR) are new.
+# The CLI as scripts/test.sh builds it (`cargo test --workspace`, same
+# profile and features, so its dependencies are reused; the engine optimised
+# for the CLI's checks of the exports), plus the studio feature: only the
+# CLI's own units and the WebAssembly build (cached in the build script's
+# OUT_DIR) are new.
 target=${CARGO_TARGET_DIR:-$PWD/target}
-cargo test --locked --workspace --no-run --features steadfast-cli/studio
+cargo test --locked --workspace --no-run --features steadfast-cli/simulate,steadfast-cli/studio
 bin=$target/debug/steadfast
 out="$target/studio-tests"
 rm -rf "$out"

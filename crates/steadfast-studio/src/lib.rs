@@ -86,7 +86,7 @@ fn check_options() -> Result<StaticOptions, steadfast::Error> {
     })
 }
 
-/// The full answer for the page's state: see [`Answer`].
+/// The full answer for the page's state (the `Answer` fields).
 pub fn analyze(state: &str) -> String {
     let sc = match scenario_of(state) {
         Ok(sc) => sc,
