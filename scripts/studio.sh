@@ -22,6 +22,9 @@ command -v npm >/dev/null 2>&1 || need+=(nodejs npm)
 # OUT_DIR) are new.
 target=${CARGO_TARGET_DIR:-$PWD/target}
 cargo test --locked --workspace --no-run --features steadfast-cli/simulate,steadfast-cli/studio
+# The CLI's tests of the page itself (crates/steadfast-cli/tests/studio.rs),
+# which need the feature; the filter selects none of the other binaries'.
+cargo test --locked --workspace --features steadfast-cli/simulate,steadfast-cli/studio --test integration -- studio::
 bin=$target/debug/steadfast
 out="$target/studio-tests"
 rm -rf "$out"
