@@ -3,19 +3,9 @@
 //! inside the region must be exactly `analyze`'s potential verdict), and
 //! the errors that name `--at`.
 
-use assert_cmd::Command;
 use serde_json::Value;
 
-use crate::support::{root, shipped};
-
-fn steadfast(args: &[&str]) -> std::process::Output {
-    Command::cargo_bin("steadfast")
-        .unwrap()
-        .args(args)
-        .current_dir(root())
-        .output()
-        .unwrap()
-}
+use crate::support::{root, shipped, steadfast};
 
 fn json(args: &[&str]) -> Value {
     let out = steadfast(args);
@@ -25,6 +15,21 @@ fn json(args: &[&str]) -> Value {
         String::from_utf8_lossy(&out.stderr)
     );
     serde_json::from_slice(&out.stdout).unwrap()
+}
+
+/// `steadfast region FILE ARGS…` as JSON, FILE a temporary scenario of
+/// `text` (removed after the run).
+fn region_json_of(tag: &str, text: &str, args: &[&str]) -> Value {
+    let file = std::env::temp_dir().join(format!(
+        "steadfast-region-{tag}-{}.toml",
+        std::process::id()
+    ));
+    std::fs::write(&file, text).unwrap();
+    let mut all = vec!["region", file.to_str().unwrap()];
+    all.extend_from_slice(args);
+    let out = json(&all);
+    std::fs::remove_file(&file).unwrap();
+    out
 }
 
 fn refused(args: &[&str]) -> String {
@@ -343,22 +348,11 @@ fn what_guaranteed_is_the_equilibrium_region_exact_pieces_or_rays_with_counterex
     let text = std::fs::read_to_string("../../docs/img/regions/case1-mu0.5.toml")
         .unwrap()
         .replace("[loads]\n", "[loads]\ngravity = [1.7035, 0.0, -9.6609]\n");
-    let tilted = std::env::temp_dir().join(format!(
-        "steadfast-region-tilted-{}.toml",
-        std::process::id()
-    ));
-    std::fs::write(&tilted, text).unwrap();
-    let out = json(&[
-        "region",
-        tilted.to_str().unwrap(),
-        "--what",
-        "guaranteed",
-        "--rays",
-        "12",
-        "--format",
-        "json",
-    ]);
-    std::fs::remove_file(&tilted).unwrap();
+    let out = region_json_of(
+        "tilted",
+        &text,
+        &["--what", "guaranteed", "--rays", "12", "--format", "json"],
+    );
     let g = &out["guaranteed"];
     assert_eq!(g["kind"], "rays");
     let rays = g["rays"].as_array().unwrap();
@@ -453,20 +447,12 @@ fn under_a_com_acceleration_the_region_moves_with_the_height_as_the_zmp_does() {
         "moments = [[0.0, 0.0, 0.01]]\ncom_acceleration = [1.0, 0.0, 0.0]",
     );
     assert_ne!(moving, text);
-    let file = std::env::temp_dir().join(format!(
-        "steadfast-region-accel-{}.toml",
-        std::process::id()
-    ));
     for (body, shift) in [(&moving, 0.07 / 9.80665), (&text, 0.0)] {
-        std::fs::write(&file, body).unwrap();
-        let out = json(&[
-            "region",
-            file.to_str().unwrap(),
-            "--heights",
-            "0.03,0.1",
-            "--format",
-            "json",
-        ]);
+        let out = region_json_of(
+            "accel",
+            body,
+            &["--heights", "0.03,0.1", "--format", "json"],
+        );
         let h = out["heights"].as_array().unwrap();
         assert_eq!(h.len(), 2);
         assert_eq!(f(&h[1]["height"]), 0.1);
@@ -479,7 +465,6 @@ fn under_a_com_acceleration_the_region_moves_with_the_height_as_the_zmp_does() {
             assert!(d[1].abs() < 1e-9 && (d[2] - 0.07).abs() < 1e-12, "{d:?}");
         }
     }
-    std::fs::remove_file(&file).unwrap();
     let e = refused(&[
         "region",
         "scenarios/thesis/case1-torque.toml",

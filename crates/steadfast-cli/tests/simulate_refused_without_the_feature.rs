@@ -2,18 +2,7 @@
 //! compiled) keeps `steadfast simulate` in its help and refuses to run it,
 //! exit 2, naming the command that builds one with the engine.
 
-use std::path::PathBuf;
-
-use assert_cmd::Command;
-
-fn steadfast(args: &[&str]) -> std::process::Output {
-    Command::cargo_bin("steadfast")
-        .unwrap()
-        .current_dir(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../.."))
-        .args(args)
-        .output()
-        .unwrap()
-}
+use crate::support::steadfast;
 
 const REBUILD: &str =
     "rebuild with `cargo install --locked --path crates/steadfast-cli --features simulate`";

@@ -3,18 +3,7 @@
 //! and holds the start state, and what the studio cannot open is refused in
 //! words. The browser side is tested in studio-tests/ (scripts/studio.sh).
 
-use std::path::PathBuf;
-
-use assert_cmd::Command;
-
-fn steadfast(args: &[&str]) -> std::process::Output {
-    Command::cargo_bin("steadfast")
-        .unwrap()
-        .current_dir(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../.."))
-        .args(args)
-        .output()
-        .unwrap()
-}
+use crate::support::steadfast;
 
 #[cfg(not(feature = "studio"))]
 #[test]

@@ -1,7 +1,19 @@
-//! What several test modules read: the repository root and the shipped
-//! scenarios.
+//! What several test modules share: the repository root, the shipped
+//! scenarios and the CLI run from the root.
 
 use std::path::{Path, PathBuf};
+
+use assert_cmd::Command;
+
+/// `steadfast ARGS…` run from the repository root, its output captured.
+pub fn steadfast(args: &[&str]) -> std::process::Output {
+    Command::cargo_bin("steadfast")
+        .unwrap()
+        .current_dir(root())
+        .args(args)
+        .output()
+        .unwrap()
+}
 
 /// The repository root.
 pub fn root() -> PathBuf {
