@@ -1,75 +1,13 @@
-// Browser tests of `steadfast studio` (docs/studio.md): Debian's chromium
-// driven by playwright-core, pages opened from file:// with every other
-// request refused and recorded. The pages and the CLI binary come from
-// scripts/studio.sh (STS_CASE1, STS_BLANK, STS_BIN); STS_SHOTS=DIR saves the
-// screenshot of docs/img there, STS_TIMING=FILE writes the timing figures.
+// Browser tests of `steadfast studio`'s static mode (docs/studio.md), with
+// the harness of support.js. STS_SHOTS=DIR saves the screenshot of docs/img
+// there, STS_TIMING=FILE writes the timing figures.
 'use strict';
-const { test, before, after } = require('node:test');
+const { test } = require('node:test');
 const assert = require('node:assert/strict');
 const fs = require('node:fs');
-const os = require('node:os');
 const path = require('node:path');
-const { spawnSync } = require('node:child_process');
-const { chromium } = require('playwright-core');
-
-const ROOT = path.resolve(__dirname, '..');
-const OUT = path.join(ROOT, 'target/studio-tests');
-const CASE1 = process.env.STS_CASE1 || path.join(OUT, 'case1.html');
-const BLANK = process.env.STS_BLANK || path.join(OUT, 'blank.html');
-const BIN = process.env.STS_BIN || path.join(ROOT, 'target/debug/steadfast');
-const SHOTS = process.env.STS_SHOTS;
-const TIMING = process.env.STS_TIMING;
-
-let context, profile, work;
-before(async () => {
-  profile = fs.mkdtempSync(path.join(os.tmpdir(), 'sts-chromium-'));
-  work = fs.mkdtempSync(path.join(os.tmpdir(), 'sts-exports-'));
-  context = await chromium.launchPersistentContext(profile, {
-    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-    headless: true,
-    viewport: { width: 1280, height: 800 },
-    args: ['--headless', '--no-sandbox', '--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-      '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
-  });
-});
-after(async () => {
-  if (context) await context.close();
-  for (const d of [profile, work]) if (d) fs.rmSync(d, { recursive: true, force: true });
-});
-
-// Opens a page with the network shut: the page, its console errors and the
-// requests it attempted beyond file:, data: and blob:.
-async function open(file, hash) {
-  assert.ok(fs.existsSync(file), file + ' missing: run scripts/studio.sh');
-  const page = await context.newPage();
-  const errors = [];
-  const attempted = [];
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-  page.on('pageerror', (e) => errors.push(String(e)));
-  await page.route('**', (route) => {
-    const url = route.request().url();
-    if (/^(file|data|blob):/.test(url)) return route.continue();
-    attempted.push(url);
-    return route.abort();
-  });
-  await page.goto('file://' + file + (hash || ''));
-  await page.waitForFunction(() => window.studio && window.studio.ready, null, { timeout: 30000 });
-  await page.evaluate(() => window.studio.ready);
-  return { page, errors, attempted };
-}
-
-// `steadfast check --format json` on the page's export (TOML or JSON).
-let exported = 0;
-async function cliCheck(page, format) {
-  const text = await page.evaluate((f) => window.studio.export(f), format);
-  const file = path.join(work, 'scene-' + (exported++) + '.' + format);
-  fs.writeFileSync(file, text);
-  const r = spawnSync(BIN, ['check', file, '--format', 'json'], { encoding: 'utf8' });
-  assert.equal(r.status, 0, 'check ' + file + ': ' + r.stderr);
-  return JSON.parse(r.stdout);
-}
-
-const close = (a, b, tol) => (a == null && b == null) || (a != null && b != null && Math.abs(a - b) <= tol * Math.max(1, Math.abs(b)));
+const { env, open, cliCheck, close, median } = require('./support');
+const { ROOT, CASE1, BLANK, SHOTS, TIMING } = env;
 
 test('the page works offline: no request, no console error, a drawn scene and the default box', async () => {
   const { page, errors, attempted } = await open(BLANK);
@@ -261,7 +199,6 @@ test('edit → drawn answer: the median time of 40 CoM moves on Case 1, on 10 an
       await page.evaluate((dx) => window.studio.edit((s) => { s.loads.center_of_mass[0] += dx; }), k % 2 ? 0.0005 : -0.0005);
     }
     const t = (await page.evaluate(() => window.studio.timings())).slice(from);
-    const median = (xs) => { const v = xs.slice().sort((a, b) => a - b); return v[v.length >> 1]; };
     figures[label] = { contacts: n, edits: t.length };
     for (const k of ['wait_ms', 'analyze_ms', 'draw_ms', 'total_ms']) figures[label]['median_' + k] = median(t.map((x) => x[k]));
     assert.equal(t.length, 40);

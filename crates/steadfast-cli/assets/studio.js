@@ -1,9 +1,10 @@
 // steadfast studio (docs/studio.md). Runs inside the module script after
-// wasm-bindgen's glue, whose initSync, analyze, parse_scenario and
-// export_scenario are in scope. The page computes nothing about stability:
-// every answer is the engine's (crates/steadfast-studio), in WebAssembly.
-// The state is a static scenario (the schema of scenario files), so an
-// export is a real scenario file.
+// wasm-bindgen's glue, whose initSync, analyze, analyze_motion,
+// parse_scenario and export_scenario are in scope. The page computes
+// nothing about stability: every answer is the engine's
+// (crates/steadfast-studio), in WebAssembly. The state is a scenario (the
+// schema of scenario files): static, or an I-Cubes motion when it has a
+// `robot` table (the motion mode), so an export is a real scenario file.
 const T = window.THREE;
 const $ = (id) => document.getElementById(id);
 
@@ -24,6 +25,7 @@ let last = null; // the last answer
 let selected = -1; // selected contact
 const timings = []; // { analyze_ms, total_ms } per answer
 let waiters = [];
+let refit = true; // fit the camera to the next answer (the first, a file opened)
 
 function readHash() {
   const m = /^#state=(.*)$/.exec(location.hash);
@@ -61,14 +63,27 @@ function schedule(editAt, perFrame) {
   return p;
 }
 
+const isMotion = (s) => s != null && s.robot !== undefined;
 function compute(editAt) {
   const t0 = performance.now();
-  const res = JSON.parse(analyze(JSON.stringify(state)));
+  const motion = isMotion(state);
+  const res = JSON.parse((motion ? analyze_motion : analyze)(JSON.stringify(state)));
   const t1 = performance.now();
   last = res;
-  panel();
-  drawScene(res);
-  answerText(res);
+  $('sts-static-panel').hidden = motion;
+  $('sts-motion-panel').hidden = !motion;
+  $('sts-tl-box').hidden = !(motion && res.ok);
+  $('sts-help-static').hidden = motion;
+  $('sts-help-motion').hidden = !motion;
+  if (motion) {
+    motionPanel(res);
+    drawMotion(res);
+  } else {
+    stopPlaying();
+    panel();
+    drawScene(res);
+    answerText(res);
+  }
   renderer.render(scene, camera);
   const t2 = performance.now();
   // wait: edit to the frame that draws it; analyze: the engine (JSON in and
@@ -104,10 +119,15 @@ function vec3Inputs(v, onchange, label) {
   return span;
 }
 
-function panel() {
+function commonPanel() {
   $('sts-name').value = state.name || '';
   $('sts-friction').value = state.friction || 'pyramid:4';
   $('sts-mu').value = state.mu;
+  $('sts-undo').disabled = hpos === 0;
+  $('sts-redo').disabled = hpos >= hist.length - 1;
+}
+function panel() {
+  commonPanel();
   const loads = state.loads;
   $('sts-mass').value = loads && loads.mass != null ? loads.mass : '';
   $('sts-weight').value = loads && loads.weight != null ? loads.weight : '';
@@ -141,8 +161,6 @@ function panel() {
     cell(tr, button('×', () => edit((s) => { s.loads.moments.splice(i, 1); }), 'delete moment ' + (i + 1)));
     mb.append(tr);
   });
-  $('sts-undo').disabled = hpos === 0;
-  $('sts-redo').disabled = hpos >= hist.length - 1;
 }
 
 function ensureLoads(s) {
@@ -185,18 +203,23 @@ $('sts-undo').addEventListener('click', undo);
 $('sts-redo').addEventListener('click', redo);
 $('sts-export-toml').addEventListener('click', () => download('toml'));
 $('sts-export-json').addEventListener('click', () => download('json'));
-$('sts-open').addEventListener('change', (e) => { const f = e.target.files[0]; if (f) f.text().then((t) => openText(t, f.name).catch(showError)); });
+function openFiles(list) {
+  // A plan's export folder also holds its marker file: scenario files only.
+  const files = Array.from(list || []).filter((f) => /\.(toml|json)$/i.test(f.name));
+  if (!files.length) { showError(new Error('no .toml or .json file among those opened')); return; }
+  Promise.all(files.map((f) => f.text().then((text) => ({ text, name: f.name }))))
+    .then((fs) => (fs.length === 1 ? openText(fs[0].text, fs[0].name) : openMany(fs)))
+    .catch(showError);
+}
+$('sts-open').addEventListener('change', (e) => openFiles(e.target.files));
 document.addEventListener('dragover', (e) => e.preventDefault());
-document.addEventListener('drop', (e) => {
-  e.preventDefault();
-  const f = e.dataTransfer.files[0];
-  if (f) f.text().then((t) => openText(t, f.name).catch(showError));
-});
+document.addEventListener('drop', (e) => { e.preventDefault(); openFiles(e.dataTransfer.files); });
 document.addEventListener('keydown', (e) => {
   if (e.target.tagName === 'INPUT') return;
   if ((e.ctrlKey || e.metaKey) && e.key === 'z') { e.preventDefault(); undo(); }
   if ((e.ctrlKey || e.metaKey) && (e.key === 'y' || e.key === 'Z')) { e.preventDefault(); redo(); }
-  if ((e.key === 'Delete' || e.key === 'Backspace') && selected >= 0) removeContact(selected);
+  if ((e.key === 'Delete' || e.key === 'Backspace') && selected >= 0 && !isMotion(state)) removeContact(selected);
+  if (e.key === ' ' && isMotion(state)) { e.preventDefault(); togglePlay(); }
 });
 
 function exportText(format) {
@@ -213,14 +236,37 @@ function download(format) {
   a.click();
   setTimeout(() => URL.revokeObjectURL(a.href), 1000);
 }
-function openText(text, name) {
+function parsed(text, name) {
   const r = JSON.parse(parse_scenario(text, name || 'scenario.toml'));
-  if (!r.ok) return Promise.reject(new Error(r.error.message));
+  if (!r.ok) throw new Error((name ? name + ': ' : '') + r.error.message);
+  return r;
+}
+function openText(text, name) {
+  let r;
+  try { r = parsed(text, name); } catch (e) { return Promise.reject(e); }
+  setMoves([]);
+  return openState(r.scenario);
+}
+function openState(s) {
   selected = -1;
+  frameIndex = 0;
   $('sts-status').textContent = '';
-  const p = apply(r.scenario, true);
-  fitCamera();
+  const p = apply(s, true);
+  refit = true;
   return p;
+}
+// Several motions (a plan's exported moves, PLAN-move-NN.toml): played in
+// the order of their names, one after the other.
+function openMany(files) {
+  let ms;
+  try {
+    ms = files.slice().sort((a, b) => a.name.localeCompare(b.name, undefined, { numeric: true }))
+      .map((f) => ({ name: f.name, r: parsed(f.text, f.name) }));
+  } catch (e) { return Promise.reject(e); }
+  const bad = ms.find((m) => m.r.kind !== 'motion');
+  if (bad) return Promise.reject(new Error(bad.name + ': several files open as a sequence of motions; this one is a ' + bad.r.kind + ' scenario'));
+  setMoves(ms.map((m) => ({ name: m.name, scenario: m.r.scenario })));
+  return openState(clone(moves[0].scenario));
 }
 function showError(e) { $('sts-status').textContent = String(e.message || e); }
 
@@ -293,7 +339,7 @@ let dynamic = new T.Group(); scene.add(dynamic);
 let extent = 0.1; // the scene's size, for markers, arrows and the camera
 
 function bounds() {
-  const pts = state.contacts.map((c) => c.position);
+  const pts = Array.isArray(state.contacts) ? state.contacts.map((c) => c.position) : [];
   if (state.loads && state.loads.center_of_mass) pts.push(state.loads.center_of_mass);
   if (!pts.length) pts.push([0, 0, 0]);
   const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
@@ -302,7 +348,7 @@ function bounds() {
   return { lo, hi };
 }
 function fitCamera() {
-  const { lo, hi } = bounds();
+  const { lo, hi } = isMotion(state) ? motionBounds() : bounds();
   extent = Math.max(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 0.02);
   const c = new T.Vector3((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2);
   controls.target.copy(c);
@@ -334,21 +380,27 @@ function lineLoop(pts2, z, hex) {
 }
 function groundZ(res) {
   if (res && res.ok && res.ground_z != null) return res.ground_z;
+  if (isMotion(state)) return 0;
   const c = state.contacts[0];
   return c && isFinite(c.position[2]) ? c.position[2] : 0;
 }
 
 let pickables = []; // meshes a drag can move: { mesh, what: 'contact'|'com', index }
-function drawScene(res) {
+// Empties the scene's dynamic group and draws the ground grid at z0.
+function clearScene(z0) {
   scene.remove(dynamic);
   dynamic.traverse((o) => { if (o.geometry) o.geometry.dispose(); });
   dynamic = new T.Group(); scene.add(dynamic);
   pickables = [];
-  const z0 = groundZ(res);
-  const r = extent * 0.035;
   const grid = new T.GridHelper(extent * 6, 30, 0xbbbbbb, 0xdddddd);
   grid.rotation.x = Math.PI / 2; grid.position.set(controls.target.x, controls.target.y, z0 - 1e-4 * extent);
   dynamic.add(grid);
+}
+function drawScene(res) {
+  if (refit) { refit = false; fitCamera(); }
+  const z0 = groundZ(res);
+  clearScene(z0);
+  const r = extent * 0.035;
   const cls = classOf(res);
   // The body: the box of the contacts and the CoM (scenarios have no
   // geometry; as the viewer draws it), coloured by the class.
@@ -420,7 +472,7 @@ function onPlane(z) {
   return ray.ray.intersectPlane(new T.Plane(new T.Vector3(0, 0, 1), -z), hit) ? hit : null;
 }
 canvas.addEventListener('pointerdown', (e) => {
-  if (e.button !== 0) return;
+  if (e.button !== 0 || isMotion(state)) return;
   pointerRay(e);
   const hits = ray.intersectObjects(pickables.map((p) => p.mesh), false);
   if (hits.length) {
@@ -462,6 +514,281 @@ function endDrag(e) {
 canvas.addEventListener('pointerup', endDrag);
 canvas.addEventListener('pointercancel', endDrag);
 
+// ---------- the motion mode (an I-Cubes motion, as `analyze` runs it) ----------
+let frameIndex = 0; // the drawn frame of the last motion answer
+let playing = null; // { start, t0 } while playing
+let moves = []; // a sequence of motions: { name, scenario }
+let moveIndex = 0;
+let bodyMeshes = []; // per body of the answer
+let motionDyn = null; // { cop, arrow, z0 }
+const DEG = 180 / Math.PI;
+
+function setMoves(list) {
+  moves = list;
+  moveIndex = 0;
+  const sel = $('sts-moves');
+  sel.replaceChildren();
+  moves.forEach((m, k) => { const o = document.createElement('option'); o.value = String(k); o.textContent = (k + 1) + ': ' + m.name; sel.append(o); });
+  $('sts-moves-row').hidden = moves.length < 2;
+}
+function selectMove(k) {
+  if (!(k >= 0 && k < moves.length)) return Promise.reject(new Error('move ' + k + ': there are ' + moves.length));
+  moveIndex = k;
+  $('sts-moves').value = String(k);
+  return openState(clone(moves[k].scenario));
+}
+$('sts-moves').addEventListener('change', (e) => { stopPlaying(); selectMove(Number(e.target.value)).catch(showError); });
+
+function motionBounds() {
+  const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
+  const grow = (p, r) => { for (let k = 0; k < 3; k++) { lo[k] = Math.min(lo[k], p[k] - r); hi[k] = Math.max(hi[k], p[k] + r); } };
+  if (last && last.ok && last.kind === 'motion') {
+    last.contacts.forEach((p) => grow(p, 0));
+    const f = last.frames;
+    [f[0], f[Math.floor(f.length / 2)], f[f.length - 1]].forEach((fr) => fr.poses.forEach((p, i) => {
+      const d = last.bodies[i].dims || [0, 0, 0];
+      grow(p, Math.max(...d) / 2);
+    }));
+  } else if (Array.isArray(state.contacts)) state.contacts.forEach((c) => grow(c.position, 0));
+  for (let k = 0; k < 3; k++) if (!isFinite(lo[k])) { lo[k] = 0; hi[k] = 0.1; }
+  return { lo, hi };
+}
+
+// The class of the drawn instant (the answer's own word for it).
+function motionClass(res) {
+  if (!res || !res.ok) return 'error';
+  const f = res.frames[Math.min(frameIndex, res.frames.length - 1)];
+  return f ? f.class : 'unknown';
+}
+
+function motionPanel(res) {
+  commonPanel();
+  const d = state.discretisation || {};
+  $('sts-h').value = d.h != null ? d.h : '';
+  $('sts-h').placeholder = d.n_d != null ? 'n_d = ' + d.n_d : '';
+  $('sts-instants').textContent = res.ok ? res.report.instants + ' instants' : '';
+  const tb = $('sts-joints').tBodies[0];
+  tb.replaceChildren();
+  (state.motion || []).forEach((m, k) => {
+    const tr = document.createElement('tr');
+    cell(tr).textContent = 'θ_' + (k + 2);
+    if (m.kind !== 'quintic') {
+      const td = cell(tr); td.colSpan = 3; td.textContent = m.kind + ' (edit the file)';
+      tb.append(tr); return;
+    }
+    ['q0', 'qf'].forEach((q) => {
+      const td = cell(tr, numInput(m[q] * DEG, (x) => edit((s) => { s.motion[k][q] = num(x) / DEG; }), 'θ_' + (k + 2) + ' ' + q + ' (°)', '1'));
+      // A slider within a turn either way (J1 and J3 are continuous, J2
+      // spans 270°, §3.1): the move's end angle, re-analysed when released.
+      const r = document.createElement('input');
+      r.type = 'range'; r.min = '-180'; r.max = '180'; r.step = '1'; r.value = String(m[q] * DEG);
+      r.setAttribute('aria-label', 'θ_' + (k + 2) + ' ' + q + ' slider');
+      r.addEventListener('change', () => edit((s) => { s.motion[k][q] = Number(r.value) / DEG; }));
+      td.append(r);
+    });
+    cell(tr, numInput(m.t_f, (x) => edit((s) => { s.motion[k].t_f = num(x); }), 'θ_' + (k + 2) + ' t_f', '0.5'));
+    tb.append(tr);
+  });
+  const c = state.contacts;
+  $('sts-motion-contacts').textContent = Array.isArray(c)
+    ? c.map((p, i) => 'P' + (i + 1) + ' ' + vecText(p.position, 3)).join(' · ')
+    : 'the convex hull of the passive bodies\u2019 bottom faces (' + JSON.stringify(c) + ')';
+}
+$('sts-h').addEventListener('change', (e) => edit((s) => {
+  s.discretisation = s.discretisation || {};
+  if (e.target.value === '') delete s.discretisation.h;
+  else { s.discretisation.h = num(e.target.value); delete s.discretisation.n_d; }
+}));
+
+function poseMatrix(p) {
+  return new T.Matrix4().set(p[3], p[4], p[5], p[0], p[6], p[7], p[8], p[1], p[9], p[10], p[11], p[2], 0, 0, 0, 1);
+}
+
+function drawMotion(res) {
+  if (refit && res.ok) { refit = false; fitCamera(); }
+  clearScene(0);
+  bodyMeshes = [];
+  motionDyn = null;
+  if (!res.ok) { stopPlaying(); motionText(res); renderer.render(scene, camera); return; }
+  frameIndex = Math.min(frameIndex, res.frames.length - 1);
+  const r = extent * 0.02;
+  res.bodies.forEach((b) => {
+    const d = b.dims || [r, r, r];
+    const m = new T.Mesh(new T.BoxGeometry(d[0], d[1], d[2]), new T.MeshLambertMaterial({ color: 0x888888, transparent: true, opacity: 0.75 }));
+    m.matrixAutoUpdate = false;
+    const edges = new T.LineSegments(new T.EdgesGeometry(m.geometry), new T.LineBasicMaterial({ color: b.system === 'passive' ? 0x333333 : 0x1d4ed8 }));
+    m.add(edges);
+    dynamic.add(m);
+    bodyMeshes.push(m);
+  });
+  const cg = new T.SphereGeometry(r, 12, 8);
+  res.contacts.forEach((p) => { const m = new T.Mesh(cg, new T.MeshLambertMaterial({ color: 0x222222 })); m.position.copy(v3(p)); dynamic.add(m); });
+  lineLoop(res.support_polygon, 3e-4 * extent, 0x333333);
+  const cop = new T.Mesh(new T.SphereGeometry(r * 0.9, 12, 8), new T.MeshBasicMaterial({ color: 0xe63946 }));
+  dynamic.add(cop);
+  const fr = new T.ArrowHelper(new T.Vector3(0, 0, 1), new T.Vector3(), extent * 0.5, 0xe63946, extent * 0.08, extent * 0.04);
+  dynamic.add(fr);
+  motionDyn = { cop, arrow: fr };
+  const tr = $('sts-time');
+  tr.max = String(res.frames.length - 1);
+  showFrame(frameIndex);
+}
+
+function showFrame(i) {
+  const res = last;
+  if (!res || !res.ok || res.kind !== 'motion') return;
+  frameIndex = Math.max(0, Math.min(i, res.frames.length - 1));
+  const f = res.frames[frameIndex];
+  const colour = COLOURS[f.class] || COLOURS.unknown;
+  f.poses.forEach((p, k) => {
+    const m = bodyMeshes[k];
+    m.matrix.copy(poseMatrix(p));
+    m.matrixWorldNeedsUpdate = true;
+    m.material.color.setHex(colour);
+  });
+  if (f.cop) {
+    motionDyn.cop.visible = true; motionDyn.arrow.visible = true;
+    motionDyn.cop.position.copy(v3(f.cop));
+    motionDyn.arrow.position.copy(v3(f.cop));
+    const n = Math.hypot(...f.F_R);
+    if (n > 0) {
+      motionDyn.arrow.setDirection(v3(f.F_R).normalize());
+      const len = extent * 0.6 * n / Math.max(res.max_force, 1e-12);
+      motionDyn.arrow.setLength(len, 0.25 * len, 0.12 * len);
+    }
+  } else { motionDyn.cop.visible = false; motionDyn.arrow.visible = false; }
+  $('sts-time').value = String(frameIndex);
+  $('sts-t').textContent = 't = ' + fmt(f.t, 3) + ' s';
+  motionText(res);
+  drawTimeline(res);
+  renderer.render(scene, camera);
+}
+$('sts-time').addEventListener('input', (e) => { stopPlaying(); showFrame(Number(e.target.value)); });
+
+function motionText(res) {
+  const el = $('sts-answer');
+  el.replaceChildren();
+  const line = (k, v, cls) => {
+    const d = document.createElement('div');
+    const b = document.createElement('b'); b.textContent = k + ' ';
+    const s = document.createElement('span'); s.textContent = v; if (cls) s.className = cls;
+    d.append(b, s); el.append(d); return s;
+  };
+  if (!res.ok) { line('error', res.error.message, 'sts-error').dataset.field = res.error.field; return; }
+  const r = res.report;
+  if (moves.length > 1) line('move', (moveIndex + 1) + ' of ' + moves.length + ': ' + moves[moveIndex].name);
+  line('motion', r.executable ? 'executable: never unstable' : 'NOT executable', r.executable ? 'sts-class-guaranteed' : 'sts-class-unstable').id = 'sts-verdict';
+  r.intervals.forEach((iv) => line(iv.class, fmt(iv.from, 5) + ' – ' + fmt(iv.to, 5) + ' s', 'sts-class-' + iv.class));
+  const f = res.frames[frameIndex];
+  line('at t', fmt(f.t, 4) + ' s: ' + f.class + (f.ps != null ? ', PS ' + fmt(f.ps, 2) + ' %' : ''), 'sts-class-' + f.class);
+  line('θ', f.theta.map((q, k) => 'θ_' + (k + 2) + ' = ' + fmt(q * DEG, 2) + '°').join(', '));
+  line('F_R', vecText(f.F_R) + ' N');
+  line('CoP', f.cop ? vecText(f.cop) + ' m' : '—');
+  line('instants', r.instants + ' (h = ' + fmt(r.h, 4) + ' s, ' + r.friction + ', μ = ' + r.mu + ')');
+  const t = timings.length ? timings[timings.length - 1] : null;
+  if (t) line('engine', fmt(t.analyze_ms, 1) + ' ms');
+}
+
+// The class intervals as bands and PS(t) as a line, with the drawn instant.
+const TL = { left: 34, right: 8, top: 6, bottom: 16 };
+function drawTimeline(res) {
+  const c = $('sts-timeline');
+  const w0 = c.clientWidth || 900, h0 = c.clientHeight || 90;
+  if (c.width !== w0) c.width = w0;
+  if (c.height !== h0) c.height = h0;
+  const g = c.getContext('2d');
+  g.clearRect(0, 0, w0, h0);
+  const w = w0 - TL.left - TL.right, h = h0 - TL.top - TL.bottom;
+  const f = res.frames;
+  const t0 = f[0].t, t1 = f[f.length - 1].t || 1;
+  const X = (t) => TL.left + (t - t0) / Math.max(t1 - t0, 1e-12) * w;
+  const Y = (ps) => TL.top + (1 - ps / 100) * h;
+  const css = { unstable: '#d62828', partial: '#f08c00', guaranteed: '#2b9348', unknown: '#888888' };
+  res.report.intervals.forEach((iv) => {
+    g.fillStyle = css[iv.class] || css.unknown; g.globalAlpha = 0.25;
+    g.fillRect(X(iv.from), TL.top, Math.max(X(iv.to) - X(iv.from), 1), h);
+  });
+  g.globalAlpha = 1;
+  g.strokeStyle = '#1d1d1f'; g.lineWidth = 1.5; g.beginPath();
+  let on = false;
+  f.forEach((fr) => { if (fr.ps == null) { on = false; return; } if (on) g.lineTo(X(fr.t), Y(fr.ps)); else g.moveTo(X(fr.t), Y(fr.ps)); on = true; });
+  g.stroke();
+  g.fillStyle = '#555'; g.font = '10px system-ui'; g.textAlign = 'right'; g.textBaseline = 'middle';
+  [0, 100].forEach((p) => g.fillText(p + ' %', TL.left - 3, Y(p)));
+  g.textAlign = 'center'; g.textBaseline = 'top';
+  [t0, (t0 + t1) / 2, t1].forEach((t) => g.fillText(fmt(t, 2) + ' s', X(t), TL.top + h + 2));
+  g.strokeStyle = '#1d4ed8'; g.lineWidth = 2; g.beginPath();
+  const x = X(f[frameIndex].t); g.moveTo(x, TL.top); g.lineTo(x, TL.top + h); g.stroke();
+}
+function timelineAt(e) {
+  const res = last;
+  if (!res || !res.ok || res.kind !== 'motion') return;
+  const c = $('sts-timeline'); const rect = c.getBoundingClientRect();
+  const f = res.frames; const t0 = f[0].t, t1 = f[f.length - 1].t;
+  const t = t0 + (e.clientX - rect.left - TL.left) / Math.max(rect.width - TL.left - TL.right, 1) * (t1 - t0);
+  stopPlaying();
+  showFrame(frameAt(t));
+}
+let tlDrag = false;
+$('sts-timeline').addEventListener('pointerdown', (e) => { tlDrag = true; timelineAt(e); });
+$('sts-timeline').addEventListener('pointermove', (e) => { if (tlDrag) timelineAt(e); });
+window.addEventListener('pointerup', () => { tlDrag = false; });
+
+// The last frame at or before t.
+function frameAt(t) {
+  const f = last.frames;
+  let lo = 0, hi = f.length - 1;
+  while (lo < hi) { const mid = (lo + hi + 1) >> 1; if (f[mid].t <= t) lo = mid; else hi = mid - 1; }
+  return lo;
+}
+
+// Plays in real time (the motion's own seconds); with several moves and
+// "play all", on into the next. Resolves when it stops, with the frames
+// shown: [{ move, t, class }].
+function play() {
+  if (!last || !last.ok || last.kind !== 'motion') return Promise.resolve([]);
+  if (playing) return playing.promise;
+  let resolve;
+  const promise = new Promise((r) => { resolve = r; });
+  if (frameIndex >= last.frames.length - 1) frameIndex = 0;
+  playing = { start: performance.now(), t0: last.frames[frameIndex].t, shown: [], promise, resolve, speed: 1 };
+  $('sts-play').textContent = '❚❚ pause';
+  requestAnimationFrame(tick);
+  return promise;
+}
+function tick(now) {
+  if (!playing) return;
+  const res = last;
+  if (!res || !res.ok || res.kind !== 'motion') { stopPlaying(); return; }
+  const t = playing.t0 + (now - playing.start) / 1000 * playing.speed;
+  showFrame(frameAt(t));
+  const f = res.frames[frameIndex];
+  playing.shown.push({ move: moveIndex, t: f.t, class: f.class });
+  if (frameIndex >= res.frames.length - 1) {
+    if (moves.length > 1 && moveIndex < moves.length - 1 && $('sts-play-all').checked) {
+      const p = playing;
+      selectMove(moveIndex + 1).then(() => {
+        if (playing !== p) return;
+        p.start = performance.now(); p.t0 = last.frames[0].t;
+        requestAnimationFrame(tick);
+      });
+      return;
+    }
+    stopPlaying();
+    return;
+  }
+  requestAnimationFrame(tick);
+}
+function stopPlaying() {
+  if (!playing) return;
+  const p = playing;
+  playing = null;
+  $('sts-play').textContent = '▶ play';
+  p.resolve(p.shown);
+}
+function togglePlay() { if (playing) stopPlaying(); else play(); }
+$('sts-play').addEventListener('click', togglePlay);
+
 // ---------- the scripting API (docs/studio.md) ----------
 window.studio = {
   /** The current state: a static scenario object (the scenario file schema). */
@@ -480,8 +807,24 @@ window.studio = {
   open: (text, name) => openText(text, name),
   undo: () => undo(),
   redo: () => redo(),
-  /** The class of the last answer: unstable, partial, guaranteed, unknown or error. */
-  verdictClass: () => classOf(last),
+  /** The class of the last answer (motion mode: of the drawn instant): unstable, partial, guaranteed, unknown or error. */
+  verdictClass: () => (isMotion(state) ? motionClass(last) : classOf(last)),
+  /** 'static' or 'motion'. */
+  mode: () => (isMotion(state) ? 'motion' : 'static'),
+  /** Motion mode: draws frame i of the answer's `frames` (clamped); returns the frame drawn. */
+  showFrame: (i) => { stopPlaying(); showFrame(i); return last && last.ok && last.frames ? clone(last.frames[frameIndex]) : null; },
+  /** Motion mode: the index of the drawn frame. */
+  frameIndex: () => frameIndex,
+  /** Motion mode: plays from the drawn frame in real time (times `speed`); resolves, once stopped, to the frames drawn: [{ move, t, class }]. */
+  play: (speed) => { const p = play(); if (playing) playing.speed = speed > 0 ? speed : 1; return p; },
+  /** Stops playing. */
+  stop: () => stopPlaying(),
+  /** Opens several motion files ([{ text, name }], e.g. a plan's exported moves) as a sequence, in the order of their names. */
+  openMany: (files) => openMany(files),
+  /** The sequence of motions opened: [{ name, scenario }] (empty for one file). */
+  moves: () => clone(moves),
+  /** Motion sequence: opens move k (0-based); a promise of its answer. */
+  selectMove: (k) => selectMove(k),
   /** Per answer, ms: wait (edit to its frame), analyze (the engine), draw, total (edit to drawn answer). */
   timings: () => timings.slice(),
   /** Where a world point is drawn, in client pixels. */

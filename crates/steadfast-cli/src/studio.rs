@@ -23,6 +23,7 @@ pub use page::studio;
 
 #[cfg(feature = "studio")]
 mod page {
+    use steadfast::motion::MotionScenario;
     use steadfast::scenario::{Document, Scenario};
 
     use crate::input::Input;
@@ -38,16 +39,23 @@ mod page {
     const WASM: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/steadfast_studio_bg.wasm"));
     const GLUE: &str = include_str!(concat!(env!("OUT_DIR"), "/steadfast_studio.js"));
 
+    /// The page's start: a static scene or an I-Cubes motion, as JSON.
+    enum Start {
+        Static(Box<Scenario>),
+        Motion(Box<MotionScenario>),
+    }
+
     /// `steadfast studio [FILE]`: writes the page to `out`.
     pub fn studio(file: Option<&str>, out: &str) -> Result<String, Failure> {
-        let sc = match file {
+        let start = match file {
             Some(f) => {
                 let input = Input::read(f)?;
                 match &input.doc {
-                    Document::Static(sc) => (**sc).clone(),
+                    Document::Static(sc) => Start::Static(sc.clone()),
+                    Document::Motion(sc) => Start::Motion(sc.clone()),
                     _ => {
                         return Err(Failure::Input(format!(
-                            "{}: a {} (it has {}): the studio opens static scenarios only (I-Cubes mode is not built yet)",
+                            "{}: a {} (it has {}): the studio opens static scenarios and I-Cubes motions",
                             input.name,
                             input.kind().label(),
                             input.kind().mark()
@@ -55,13 +63,29 @@ mod page {
                     }
                 }
             }
-            None => default_scene()?,
+            None => Start::Static(Box::new(default_scene()?)),
         };
         // The start state is checked as the page will check it, so a
         // scenario the engine refuses is refused here, naming the field.
-        let problem = sc.problem()?;
-        sc.reaction(&problem)?;
-        let page = render(&sc)?;
+        let (state, title) = match &start {
+            Start::Static(sc) => {
+                let problem = sc.problem()?;
+                sc.reaction(&problem)?;
+                (serde_json::to_string(sc), sc.name.clone())
+            }
+            Start::Motion(sc) => {
+                let n = sc.build()?.grid().len();
+                if n > steadfast_studio::MAX_INSTANTS {
+                    return Err(Failure::Input(format!(
+                        "discretisation.h: {n} instants: the studio analyses at most {} (use a larger h)",
+                        steadfast_studio::MAX_INSTANTS
+                    )));
+                }
+                (serde_json::to_string(sc), sc.name.clone())
+            }
+        };
+        let state = state.map_err(|e| Failure::Internal(format!("start state: {e}")))?;
+        let page = render(&state, title.as_deref().unwrap_or("steadfast studio"))?;
         crate::output::write_atomic(std::path::Path::new(out), page.as_bytes())?;
         Ok(format!(
             "wrote {out} ({} bytes; open it in a browser with WebGL)\n",
@@ -76,10 +100,7 @@ mod page {
         }
     }
 
-    fn render(sc: &Scenario) -> Result<String, Failure> {
-        let state = serde_json::to_string(sc)
-            .map_err(|e| Failure::Internal(format!("start state: {e}")))?;
-        let title = sc.name.as_deref().unwrap_or("steadfast studio");
+    fn render(state: &str, title: &str) -> Result<String, Failure> {
         // Replaced in one pass, so that no inserted text is searched again.
         let mut out = String::with_capacity(WASM.len() * 4 / 3 + THREE.len() + 100_000);
         let mut rest = HTML;
@@ -94,7 +115,7 @@ mod page {
                 "THREE_LICENSE" => out.push_str(&THREE_LICENSE.replace("*/", "* /")),
                 "THREE" => out.push_str(&script_safe(THREE)),
                 "WASM" => base64(WASM, &mut out),
-                "STATE" => out.push_str(&script_safe(&state)),
+                "STATE" => out.push_str(&script_safe(state)),
                 "GLUE" => out.push_str(&script_safe(GLUE)),
                 "JS" => out.push_str(&script_safe(JS)),
                 other => {

@@ -51,16 +51,19 @@ fn studio_page_is_self_contained_and_starts_from_the_file() {
 
 #[cfg(feature = "studio")]
 #[test]
-fn studio_refuses_a_motion_and_a_bad_field_in_words_with_exit_2() {
+fn studio_refuses_a_planning_problem_and_a_bad_field_in_words_with_exit_2() {
     let r = steadfast(&[
         "studio",
-        "scenarios/thesis/case3-2c1l.toml",
+        "scenarios/planning/3l3c-translate.toml",
         "-o",
         "/dev/null",
     ]);
     let err = String::from_utf8_lossy(&r.stderr);
     assert_eq!(r.status.code(), Some(2), "{err}");
-    assert!(err.contains("static scenarios only"), "{err}");
+    assert!(
+        err.contains("static scenarios and I-Cubes motions"),
+        "{err}"
+    );
     let bad = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("studio-bad.toml");
     std::fs::write(
         &bad,
@@ -71,4 +74,31 @@ fn studio_refuses_a_motion_and_a_bad_field_in_words_with_exit_2() {
     let err = String::from_utf8_lossy(&r.stderr);
     assert_eq!(r.status.code(), Some(2), "{err}");
     assert!(err.contains("mu"), "{err}");
+}
+
+#[cfg(feature = "studio")]
+#[test]
+fn studio_opens_an_icubes_motion_and_refuses_one_with_too_many_instants() {
+    let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("studio-case3.html");
+    let o = out.to_str().unwrap();
+    let r = steadfast(&["studio", "scenarios/thesis/case3-2c1l.toml", "-o", o]);
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let html = std::fs::read_to_string(&out).unwrap();
+    assert!(
+        html.contains("\"robot\":{"),
+        "the motion as the start state"
+    );
+    let fine = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("studio-fine.toml");
+    let text =
+        std::fs::read_to_string(crate::support::root().join("scenarios/thesis/case3-2c1l.toml"))
+            .unwrap()
+            .replace("h = 2.0 ", "h = 0.00005 ");
+    std::fs::write(&fine, text).unwrap();
+    let r = steadfast(&["studio", fine.to_str().unwrap(), "-o", "/dev/null"]);
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert_eq!(r.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("discretisation.h") && err.contains("at most 100001"),
+        "{err}"
+    );
 }

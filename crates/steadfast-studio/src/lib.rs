@@ -14,10 +14,17 @@ use serde::Serialize;
 use serde_json::{json, Value};
 use steadfast::analysis::{analyze_static, StaticOptions, StaticReport};
 use steadfast::icubes::{ground_plane, support_polygon};
+use steadfast::motion::{
+    AnalysisOptions, AssessorKind, Complete, MotionReport, MotionScenario, DEFAULT_TOLERANCE,
+};
 use steadfast::scenario::{Document, Scenario};
 use steadfast::stability::equilibrium_region;
 use steadfast::stability::{MethodName, PercentageOptions, Sampling};
 use steadfast::text::{Format, TextError};
+
+mod motion;
+pub use motion::{analyze_motion, MAX_FRAMES, MAX_INSTANTS};
+use motion::{is_motion, motion_of};
 
 /// The page's answer for one scenario: what `check --format json` prints,
 /// plus what the page draws.
@@ -125,19 +132,22 @@ fn answer(sc: &Scenario) -> Result<Answer, steadfast::Error> {
 }
 
 /// A scenario file's text (TOML, or JSON when `name` ends in `.json` or
-/// the text starts with `{`) as the page's state: `{"ok": true,
-/// "scenario": …}`. Only static scenarios (the studio's static mode).
+/// the text starts with `{`) as the page's state: `{"ok": true, "kind":
+/// "static" | "motion", "scenario": …}`. Static scenarios open in the
+/// static mode, I-Cubes motions in the motion mode; other kinds are refused
+/// in words.
 pub fn parse(text: &str, name: &str) -> String {
     let doc = match Document::parse(text, Format::of(name, text)) {
         Ok(d) => d,
         Err(e) => return text_error(&e),
     };
     match doc {
-        Document::Static(sc) => json!({"ok": true, "scenario": sc}).to_string(),
+        Document::Static(sc) => json!({"ok": true, "kind": "static", "scenario": sc}).to_string(),
+        Document::Motion(sc) => json!({"ok": true, "kind": "motion", "scenario": sc}).to_string(),
         other => error(
             "",
             &format!(
-                "a {} (it has {}): the studio opens static scenarios only",
+                "a {} (it has {}): the studio opens static scenarios and I-Cubes motions",
                 other.kind().label(),
                 other.kind().mark()
             ),
@@ -146,9 +156,20 @@ pub fn parse(text: &str, name: &str) -> String {
 }
 
 /// The page's state as a scenario file, `format` `toml` or `json`:
-/// `{"ok": true, "text": …}`. The state is read and validated as `check`
-/// validates it first, so an export always reads back.
+/// `{"ok": true, "text": …}`. The state (static, or a motion when it has a
+/// `robot` table) is read and validated as `check` or `analyze` validates
+/// it first, so an export always reads back.
 pub fn export(state: &str, format: &str) -> String {
+    if is_motion(state) {
+        let sc = match motion_of(state) {
+            Ok(sc) => sc,
+            Err(e) => return e,
+        };
+        if let Err(e) = sc.build() {
+            return engine_error(&e);
+        }
+        return written(&sc, format);
+    }
     let sc = match scenario_of(state) {
         Ok(sc) => sc,
         Err(e) => return e,
@@ -158,9 +179,13 @@ pub fn export(state: &str, format: &str) -> String {
     if let Err(e) = sc.problem().and_then(|p| sc.reaction(&p)) {
         return engine_error(&e);
     }
+    written(&sc, format)
+}
+
+fn written<T: Serialize>(sc: &T, format: &str) -> String {
     let text = match format {
-        "toml" => toml::to_string(&sc).map_err(|e| e.to_string()),
-        "json" => serde_json::to_string_pretty(&sc).map_err(|e| e.to_string()),
+        "toml" => toml::to_string(sc).map_err(|e| e.to_string()),
+        "json" => serde_json::to_string_pretty(sc).map_err(|e| e.to_string()),
         _ => return error("format", "must be `toml` or `json`"),
     };
     match text {
@@ -184,6 +209,12 @@ mod bindings {
     #[wasm_bindgen]
     pub fn parse_scenario(text: &str, name: &str) -> String {
         super::parse(text, name)
+    }
+
+    /// [`super::analyze_motion`].
+    #[wasm_bindgen]
+    pub fn analyze_motion(state: &str) -> String {
+        super::analyze_motion(state)
     }
 
     /// [`super::export`] (`export` is a JavaScript keyword).
@@ -265,13 +296,13 @@ mod tests {
     }
 
     #[test]
-    fn a_motion_scenario_is_refused_in_words() {
-        let text = include_str!("../../../scenarios/thesis/case3-2c1l.toml");
-        let v: Value = serde_json::from_str(&parse(text, "case3.toml")).unwrap();
+    fn a_planning_problem_is_refused_in_words() {
+        let text = include_str!("../../../scenarios/planning/3l3c-translate.toml");
+        let v: Value = serde_json::from_str(&parse(text, "p.toml")).unwrap();
         assert_eq!(v["ok"], false);
         assert!(v["error"]["message"]
             .as_str()
             .unwrap()
-            .contains("static scenarios only"));
+            .contains("static scenarios and I-Cubes motions"));
     }
 }
