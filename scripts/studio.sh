@@ -32,8 +32,10 @@ mkdir -p "$out"
 "$bin" studio scenarios/thesis/case1-torque.toml -o "$out/case1.html"
 "$bin" studio -o "$out/blank.html"
 "$bin" studio scenarios/thesis/case3-2c1l.toml -o "$out/case3.html"
+"$bin" studio scenarios/planning/3l3c-translate.toml -o "$out/lattice.html"
 # A plan's rotations as motion scenarios (the motion mode plays them in turn).
 "$bin" plan scenarios/planning/3l3c-translate.toml --export "$out/moves" >/dev/null
 cd studio-tests
 STS_BIN="$bin" STS_CASE1="$out/case1.html" STS_BLANK="$out/blank.html" STS_CASE3="$out/case3.html" \
+  STS_LATTICE="$out/lattice.html" \
   STS_MOVES="$out/moves" node --test --test-concurrency=1

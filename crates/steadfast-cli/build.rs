@@ -27,6 +27,8 @@ mod studio {
             "Cargo.lock",
             "crates/steadfast/src",
             "crates/steadfast/Cargo.toml",
+            "crates/steadfast-plan/src",
+            "crates/steadfast-plan/Cargo.toml",
             "crates/steadfast-studio",
         ] {
             println!("cargo::rerun-if-changed={}", root.join(p).display());
@@ -46,6 +48,20 @@ mod studio {
         if let Err(e) = bindgen.generate(&out) {
             panic!("wasm-bindgen on {}: {e:#}", wasm.display());
         }
+        gzip(&out.join("steadfast_studio_bg.wasm"));
+    }
+
+    /// The page carries the wasm gzipped (about a third of its size; the
+    /// browser's DecompressionStream inflates it), so that it stays well
+    /// under 3 MB as base64 with three.js beside it.
+    fn gzip(wasm: &Path) {
+        use std::io::Write;
+        let bytes = std::fs::read(wasm).unwrap_or_else(|e| panic!("{}: {e}", wasm.display()));
+        let mut z = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
+        z.write_all(&bytes).expect("gzip in memory");
+        let gz = z.finish().expect("gzip in memory");
+        let to = wasm.with_extension("wasm.gz");
+        std::fs::write(&to, gz).unwrap_or_else(|e| panic!("{}: {e}", to.display()));
     }
 
     /// A nested cargo builds the cdylib for wasm32 in its own target folder

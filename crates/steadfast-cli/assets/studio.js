@@ -8,8 +8,10 @@
 const T = window.THREE;
 const $ = (id) => document.getElementById(id);
 
+// The engine's wasm, gzipped and base64-encoded in the page.
 const wasmText = $('sts-wasm').textContent.trim();
-initSync({ module: Uint8Array.from(atob(wasmText), (c) => c.charCodeAt(0)) });
+const gz = new Blob([Uint8Array.from(atob(wasmText), (c) => c.charCodeAt(0))]);
+initSync({ module: await new Response(gz.stream().pipeThrough(new DecompressionStream('gzip'))).arrayBuffer() });
 
 const clone = (o) => JSON.parse(JSON.stringify(o));
 const fmt = (x, d) => (x == null || !isFinite(x) ? '—' : Number(x).toFixed(d === undefined ? 6 : d));
@@ -66,16 +68,24 @@ function schedule(editAt, perFrame) {
 const isMotion = (s) => s != null && s.robot !== undefined;
 function compute(editAt) {
   const t0 = performance.now();
-  const motion = isMotion(state);
-  const res = JSON.parse((motion ? analyze_motion : analyze)(JSON.stringify(state)));
+  const lattice = isLattice(state);
+  const motion = !lattice && isMotion(state);
+  const text = JSON.stringify(state);
+  // A lattice preview lasts while the group is the one it was made for.
+  if (!lattice || (preview && preview.state !== text)) preview = null;
+  const res = JSON.parse((lattice ? analyze_lattice : motion ? analyze_motion : analyze)(text));
   const t1 = performance.now();
   last = res;
-  $('sts-static-panel').hidden = motion;
+  $('sts-static-panel').hidden = motion || lattice;
   $('sts-motion-panel').hidden = !motion;
-  $('sts-tl-box').hidden = !(motion && res.ok);
-  $('sts-help-static').hidden = motion;
-  $('sts-help-motion').hidden = !motion;
-  if (motion) {
+  $('sts-lattice-panel').hidden = !lattice;
+  $('sts-tl-box').hidden = !((motion && res.ok) || (lattice && preview));
+  $('sts-help-static').hidden = motion || lattice;
+  $('sts-help-motion').hidden = !(motion || lattice);
+  if (lattice) {
+    latticePanel(res);
+    drawLattice(res);
+  } else if (motion) {
     motionPanel(res);
     drawMotion(res);
   } else {
@@ -218,8 +228,8 @@ document.addEventListener('keydown', (e) => {
   if (e.target.tagName === 'INPUT') return;
   if ((e.ctrlKey || e.metaKey) && e.key === 'z') { e.preventDefault(); undo(); }
   if ((e.ctrlKey || e.metaKey) && (e.key === 'y' || e.key === 'Z')) { e.preventDefault(); redo(); }
-  if ((e.key === 'Delete' || e.key === 'Backspace') && selected >= 0 && !isMotion(state)) removeContact(selected);
-  if (e.key === ' ' && isMotion(state)) { e.preventDefault(); togglePlay(); }
+  if ((e.key === 'Delete' || e.key === 'Backspace') && selected >= 0 && !isMotion(state) && !isLattice(state)) removeContact(selected);
+  if (e.key === ' ' && mres()) { e.preventDefault(); togglePlay(); }
 });
 
 function exportText(format) {
@@ -247,11 +257,13 @@ function openText(text, name) {
   setMoves([]);
   return openState(r.scenario);
 }
-function openState(s) {
+// Opens a state; `record` false for a move of an open sequence (the
+// sequence is one undo step: undo goes back to before it opened).
+function openState(s, record = true) {
   selected = -1;
   frameIndex = 0;
   $('sts-status').textContent = '';
-  const p = apply(s, true);
+  const p = apply(s, record);
   refit = true;
   return p;
 }
@@ -348,7 +360,7 @@ function bounds() {
   return { lo, hi };
 }
 function fitCamera() {
-  const { lo, hi } = isMotion(state) ? motionBounds() : bounds();
+  const { lo, hi } = isMotion(state) || isLattice(state) ? motionBounds() : bounds();
   extent = Math.max(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], 0.02);
   const c = new T.Vector3((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2);
   controls.target.copy(c);
@@ -472,7 +484,7 @@ function onPlane(z) {
   return ray.ray.intersectPlane(new T.Plane(new T.Vector3(0, 0, 1), -z), hit) ? hit : null;
 }
 canvas.addEventListener('pointerdown', (e) => {
-  if (e.button !== 0 || isMotion(state)) return;
+  if (e.button !== 0 || isMotion(state) || isLattice(state)) return;
   pointerRay(e);
   const hits = ray.intersectObjects(pickables.map((p) => p.mesh), false);
   if (hits.length) {
@@ -520,7 +532,13 @@ let playing = null; // { start, t0 } while playing
 let moves = []; // a sequence of motions: { name, scenario }
 let moveIndex = 0;
 let bodyMeshes = []; // per body of the answer
-let motionDyn = null; // { cop, arrow, z0 }
+let motionDyn = null; // { cop, arrow }
+let preview = null; // lattice mode: { index, res } of the rotation drawn
+// The motion answer drawn: the motion mode's, or a lattice move's preview.
+function mres() {
+  if (last && last.ok && last.kind === 'motion') return last;
+  return preview && preview.res.ok ? preview.res : null;
+}
 const DEG = 180 / Math.PI;
 
 function setMoves(list) {
@@ -535,20 +553,23 @@ function selectMove(k) {
   if (!(k >= 0 && k < moves.length)) return Promise.reject(new Error('move ' + k + ': there are ' + moves.length));
   moveIndex = k;
   $('sts-moves').value = String(k);
-  return openState(clone(moves[k].scenario));
+  return openState(clone(moves[k].scenario), false);
 }
 $('sts-moves').addEventListener('change', (e) => { stopPlaying(); selectMove(Number(e.target.value)).catch(showError); });
 
 function motionBounds() {
   const lo = [Infinity, Infinity, Infinity], hi = [-Infinity, -Infinity, -Infinity];
   const grow = (p, r) => { for (let k = 0; k < 3; k++) { lo[k] = Math.min(lo[k], p[k] - r); hi[k] = Math.max(hi[k], p[k] + r); } };
-  if (last && last.ok && last.kind === 'motion') {
-    last.contacts.forEach((p) => grow(p, 0));
-    const f = last.frames;
+  const res = mres();
+  if (res) {
+    res.contacts.forEach((p) => grow(p, 0));
+    const f = res.frames;
     [f[0], f[Math.floor(f.length / 2)], f[f.length - 1]].forEach((fr) => fr.poses.forEach((p, i) => {
-      const d = last.bodies[i].dims || [0, 0, 0];
+      const d = res.bodies[i].dims || [0, 0, 0];
       grow(p, Math.max(...d) / 2);
     }));
+  } else if (last && last.ok && last.kind === 'lattice') {
+    last.parts.forEach((p) => grow(p.pose, Math.max(...p.dims) / 2));
   } else if (Array.isArray(state.contacts)) state.contacts.forEach((c) => grow(c.position, 0));
   for (let k = 0; k < 3; k++) if (!isFinite(lo[k])) { lo[k] = 0; hi[k] = 0.1; }
   return { lo, hi };
@@ -635,8 +656,8 @@ function drawMotion(res) {
 }
 
 function showFrame(i) {
-  const res = last;
-  if (!res || !res.ok || res.kind !== 'motion') return;
+  const res = mres();
+  if (!res) return;
   frameIndex = Math.max(0, Math.min(i, res.frames.length - 1));
   const f = res.frames[frameIndex];
   const colour = COLOURS[f.class] || COLOURS.unknown;
@@ -659,24 +680,29 @@ function showFrame(i) {
   } else { motionDyn.cop.visible = false; motionDyn.arrow.visible = false; }
   $('sts-time').value = String(frameIndex);
   $('sts-t').textContent = 't = ' + fmt(f.t, 3) + ' s';
-  motionText(res);
+  if (preview && res === preview.res) motionText(res, preview.label); else motionText(res);
   drawTimeline(res);
   renderer.render(scene, camera);
 }
 $('sts-time').addEventListener('input', (e) => { stopPlaying(); showFrame(Number(e.target.value)); });
 
-function motionText(res) {
-  const el = $('sts-answer');
-  el.replaceChildren();
-  const line = (k, v, cls) => {
+// A function adding `key value` lines to the answer box `el`.
+function answerLine(el) {
+  return (k, v, cls) => {
     const d = document.createElement('div');
     const b = document.createElement('b'); b.textContent = k + ' ';
     const s = document.createElement('span'); s.textContent = v; if (cls) s.className = cls;
     d.append(b, s); el.append(d); return s;
   };
+}
+function motionText(res, title) {
+  const el = $('sts-answer');
+  el.replaceChildren();
+  const line = answerLine(el);
   if (!res.ok) { line('error', res.error.message, 'sts-error').dataset.field = res.error.field; return; }
   const r = res.report;
-  if (moves.length > 1) line('move', (moveIndex + 1) + ' of ' + moves.length + ': ' + moves[moveIndex].name);
+  if (title) line('move', title + ' (apply it, or ▶ another)');
+  else if (moves.length > 1) line('move', (moveIndex + 1) + ' of ' + moves.length + ': ' + moves[moveIndex].name);
   line('motion', r.executable ? 'executable: never unstable' : 'NOT executable', r.executable ? 'sts-class-guaranteed' : 'sts-class-unstable').id = 'sts-verdict';
   r.intervals.forEach((iv) => line(iv.class, fmt(iv.from, 5) + ' – ' + fmt(iv.to, 5) + ' s', 'sts-class-' + iv.class));
   const f = res.frames[frameIndex];
@@ -721,8 +747,8 @@ function drawTimeline(res) {
   const x = X(f[frameIndex].t); g.moveTo(x, TL.top); g.lineTo(x, TL.top + h); g.stroke();
 }
 function timelineAt(e) {
-  const res = last;
-  if (!res || !res.ok || res.kind !== 'motion') return;
+  const res = mres();
+  if (!res) return;
   const c = $('sts-timeline'); const rect = c.getBoundingClientRect();
   const f = res.frames; const t0 = f[0].t, t1 = f[f.length - 1].t;
   const t = t0 + (e.clientX - rect.left - TL.left) / Math.max(rect.width - TL.left - TL.right, 1) * (t1 - t0);
@@ -736,7 +762,7 @@ window.addEventListener('pointerup', () => { tlDrag = false; });
 
 // The last frame at or before t.
 function frameAt(t) {
-  const f = last.frames;
+  const f = mres().frames;
   let lo = 0, hi = f.length - 1;
   while (lo < hi) { const mid = (lo + hi + 1) >> 1; if (f[mid].t <= t) lo = mid; else hi = mid - 1; }
   return lo;
@@ -746,20 +772,21 @@ function frameAt(t) {
 // "play all", on into the next. Resolves when it stops, with the frames
 // shown: [{ move, t, class }].
 function play() {
-  if (!last || !last.ok || last.kind !== 'motion') return Promise.resolve([]);
+  const res = mres();
+  if (!res) return Promise.resolve([]);
   if (playing) return playing.promise;
   let resolve;
   const promise = new Promise((r) => { resolve = r; });
-  if (frameIndex >= last.frames.length - 1) frameIndex = 0;
-  playing = { start: performance.now(), t0: last.frames[frameIndex].t, shown: [], promise, resolve, speed: 1 };
+  if (frameIndex >= res.frames.length - 1) frameIndex = 0;
+  playing = { start: performance.now(), t0: res.frames[frameIndex].t, shown: [], promise, resolve, speed: 1 };
   $('sts-play').textContent = '❚❚ pause';
   requestAnimationFrame(tick);
   return promise;
 }
 function tick(now) {
   if (!playing) return;
-  const res = last;
-  if (!res || !res.ok || res.kind !== 'motion') { stopPlaying(); return; }
+  const res = mres();
+  if (!res) { stopPlaying(); return; }
   const t = playing.t0 + (now - playing.start) / 1000 * playing.speed;
   showFrame(frameAt(t));
   const f = res.frames[frameIndex];
@@ -769,7 +796,7 @@ function tick(now) {
       const p = playing;
       selectMove(moveIndex + 1).then(() => {
         if (playing !== p) return;
-        p.start = performance.now(); p.t0 = last.frames[0].t;
+        p.start = performance.now(); p.t0 = mres().frames[0].t;
         requestAnimationFrame(tick);
       });
       return;
@@ -788,6 +815,184 @@ function stopPlaying() {
 }
 function togglePlay() { if (playing) stopPlaying(); else play(); }
 $('sts-play').addEventListener('click', togglePlay);
+
+// ---------- the lattice mode (an I-Cubes group as the planner models it) ----------
+const isLattice = (s) => s != null && s.start !== undefined;
+const CELL = 0.06; // d, m: the lattice's cell (the cube's edge, §5.1.2)
+const cellsText = (v) => v.join(' ');
+function cellsOf(text) {
+  const v = String(text).trim().split(/[\s,]+/).map(Number);
+  return v.length === 3 && v.every(Number.isInteger) ? v : null;
+}
+
+function latticePanel(res) {
+  commonPanel();
+  $('sts-duration').value = state.duration != null ? state.duration : '';
+  $('sts-steps').value = state.steps_per_turn != null ? state.steps_per_turn : 8;
+  const cb = $('sts-cubes').tBodies[0];
+  cb.replaceChildren();
+  state.start.cubes.forEach((q, i) => {
+    const tr = document.createElement('tr');
+    cell(tr).textContent = 'C' + (i + 1);
+    [0, 1, 2].forEach((k) => cell(tr, numInput(q[k], (x) => edit((s) => { s.start.cubes[i][k] = num(x); }), 'cube ' + (i + 1) + ' ' + 'xyz'[k], '1')));
+    cell(tr, button('×', () => edit((s) => { s.start.cubes.splice(i, 1); }), 'delete cube ' + (i + 1)));
+    cb.append(tr);
+  });
+  const lb = $('sts-links').tBodies[0];
+  lb.replaceChildren();
+  state.start.links.forEach((l, i) => {
+    const tr = document.createElement('tr');
+    cell(tr).textContent = 'L' + (i + 1);
+    ['a', 'j2', 'b', 'na', 'nb'].forEach((key) => {
+      const inp = document.createElement('input');
+      inp.type = 'text'; inp.value = cellsText(l[key]);
+      inp.setAttribute('aria-label', 'link ' + (i + 1) + ' ' + key);
+      inp.title = 'three integers';
+      inp.addEventListener('change', () => {
+        const v = cellsOf(inp.value);
+        if (!v) { showError(new Error('start.links[' + i + '].' + key + ': three integers, e.g. 1 0 1')); return; }
+        edit((s) => { s.start.links[i][key] = v; });
+      });
+      cell(tr, inp);
+    });
+    const att = document.createElement('span');
+    [0, 1].forEach((e) => {
+      const c = document.createElement('input');
+      c.type = 'checkbox'; c.checked = l.attached ? l.attached[e] : true;
+      c.title = 'end ' + ['a', 'b'][e] + ' attached'; c.setAttribute('aria-label', c.title + ', link ' + (i + 1));
+      c.addEventListener('change', () => edit((s) => { const k = s.start.links[i]; k.attached = (k.attached || [true, true]).slice(); k.attached[e] = c.checked; }));
+      att.append(c);
+    });
+    cell(tr, att);
+    cell(tr, button('×', () => edit((s) => { s.start.links.splice(i, 1); }), 'delete link ' + (i + 1)));
+    lb.append(tr);
+  });
+  const list = $('sts-lattice-moves');
+  list.replaceChildren();
+  if (!res.ok) return;
+  res.moves.forEach((m, k) => {
+    const row = document.createElement('div');
+    if (preview && preview.index === k) row.className = 'sts-previewed';
+    const rot = m.move.kind === 'rotate';
+    row.append(rot ? button('▶', () => previewMove(k), 'preview ' + m.label) : document.createElement('i'));
+    const t = document.createElement('span'); t.textContent = m.label; row.append(t);
+    if (rot) {
+      const ok = document.createElement('b');
+      ok.textContent = m.stability.executable ? '✓' : '✗';
+      ok.className = m.stability.executable ? 'sts-class-guaranteed' : 'sts-class-unstable';
+      ok.title = m.stability.executable ? 'executable: potentially stable at every instant' : m.stability.unstable_instants + ' unstable instants';
+      row.append(ok);
+    }
+    row.append(button('apply', () => applyMove(k), 'apply ' + m.label));
+    list.append(row);
+  });
+}
+$('sts-duration').addEventListener('change', (e) => edit((s) => { if (e.target.value === '') delete s.duration; else s.duration = num(e.target.value); }));
+$('sts-steps').addEventListener('change', (e) => edit((s) => { s.steps_per_turn = num(e.target.value); }));
+$('sts-add-cube').addEventListener('click', () => edit((s) => {
+  const c = s.start.cubes;
+  const x = c.length ? Math.max(...c.map((q) => q[0])) + 2 : 0;
+  c.push([x, 0, 0]);
+}));
+// A link lying on the last cube's top face, end b free (edit its cells).
+$('sts-add-link').addEventListener('click', () => edit((s) => {
+  const q = s.start.cubes.length ? s.start.cubes[s.start.cubes.length - 1] : [0, 0, 0];
+  const a = [q[0], q[1], q[2] + 1];
+  s.start.links.push({ a, j2: [a[0] + 1, a[1], a[2]], b: [a[0] + 2, a[1], a[2]], na: [0, 0, -1], nb: [0, 0, -1], attached: [true, false] });
+}));
+
+function drawTerrain() {
+  const step = state.terrain && state.terrain.step;
+  if (!step) return;
+  const { lo, hi } = motionBounds();
+  const x0 = step.x * CELL, x1 = Math.max(hi[0], x0) + 4 * CELL;
+  const y0 = lo[1] - 3 * CELL, y1 = hi[1] + 3 * CELL, h = step.height * CELL;
+  const m = new T.Mesh(new T.BoxGeometry(x1 - x0, y1 - y0, h), new T.MeshLambertMaterial({ color: 0xb8b0a0 }));
+  m.position.set((x0 + x1) / 2, (y0 + y1) / 2, h / 2);
+  dynamic.add(m);
+}
+
+function drawLattice(res) {
+  if (preview) { drawMotion(preview.res); drawTerrain(); latticeText(res); renderer.render(scene, camera); return; }
+  if (refit && res.ok) { refit = false; fitCamera(); }
+  clearScene(0);
+  bodyMeshes = []; motionDyn = null;
+  if (res.ok) {
+    res.parts.forEach((p) => {
+      const m = new T.Mesh(new T.BoxGeometry(p.dims[0], p.dims[1], p.dims[2]), new T.MeshLambertMaterial({ color: p.name.startsWith('cube') ? 0x9aa5b1 : 0x6c8ebf, transparent: true, opacity: 0.85 }));
+      m.matrixAutoUpdate = false; m.matrix.copy(poseMatrix(p.pose));
+      m.add(new T.LineSegments(new T.EdgesGeometry(m.geometry), new T.LineBasicMaterial({ color: 0x333333 })));
+      dynamic.add(m);
+    });
+    const r = extent * 0.015;
+    const cg = new T.SphereGeometry(r, 12, 8);
+    res.contacts.forEach((p) => { const m = new T.Mesh(cg, new T.MeshLambertMaterial({ color: 0x222222 })); m.position.copy(v3(p)); dynamic.add(m); });
+    lineLoop(res.support_polygon, 3e-4 * extent, 0x333333);
+  }
+  drawTerrain();
+  latticeText(res);
+  renderer.render(scene, camera);
+}
+
+function latticeText(res) {
+  if (!res.ok) { motionText(res); return; }
+  if (preview) { motionText(preview.res, preview.label); return; }
+  const el = $('sts-answer');
+  el.replaceChildren();
+  const line = answerLine(el);
+  const s = state.start;
+  line('group', s.cubes.length + ' cubes, ' + s.links.length + ' links (' + CELL + ' m cells)').id = 'sts-verdict';
+  const rot = res.moves.filter((m) => m.move.kind === 'rotate');
+  line('moves', res.moves.length + ' allowed: ' + rot.length + ' rotations (' + rot.filter((m) => m.stability.executable).length + ' executable at T = ' + res.duration + ' s per 90°), ' + (res.moves.length - rot.length) + ' attach or detach');
+  line('contacts', res.contacts.length + ' (the hull of the resting cubes\u2019 bottom corners)');
+  if (lastPlan) line('plan', lastPlan);
+  const t = timings.length ? timings[timings.length - 1] : null;
+  if (t) line('engine', fmt(t.analyze_ms, 1) + ' ms');
+}
+
+function previewMove(k) {
+  const m = last.moves[k];
+  const r = JSON.parse(lattice_move(JSON.stringify(state), k));
+  if (!r.ok) { showError(new Error(r.error.message)); return Promise.resolve(null); }
+  const t0 = performance.now();
+  const res = JSON.parse(analyze_motion(JSON.stringify(r.scenario)));
+  timings.push({ wait_ms: 0, analyze_ms: performance.now() - t0, draw_ms: 0, total_ms: performance.now() - t0 });
+  stopPlaying();
+  preview = { index: k, label: m.label, res, scenario: r.scenario, state: JSON.stringify(state) };
+  frameIndex = 0;
+  $('sts-tl-box').hidden = !res.ok;
+  latticePanel(last);
+  drawLattice(last);
+  return Promise.resolve(clone(res));
+}
+function applyMove(k) {
+  const m = last.moves[k];
+  preview = null;
+  return edit((s) => { s.start = m.after; });
+}
+
+let lastPlan = null; // the last plan's summary, in words
+function runPlan() {
+  $('sts-status').textContent = 'planning…';
+  return new Promise((resolve) => setTimeout(resolve, 20)).then(() => {
+    const t0 = performance.now();
+    const r = JSON.parse(plan_lattice(JSON.stringify(state)));
+    const ms = performance.now() - t0;
+    $('sts-status').textContent = '';
+    if (!r.ok) throw new Error(r.error.message);
+    const p = r.result;
+    lastPlan = p.outcome + ': ' + p.moves.length + ' moves, ' + p.total_rotations + ' rotations, ' + fmt(p.total_duration, 1) + ' s' + (p.executable ? ', every rotation executable' : '') + ' (' + fmt(ms / 1000, 1) + ' s to plan)';
+    if (p.certificate) lastPlan += '; ' + p.certificate;
+    const rots = p.moves.filter((m) => m.kind === 'rotate');
+    if (r.scenarios.length) {
+      setMoves(r.scenarios.map((sc, k) => ({ name: 'move ' + (p.moves.indexOf(rots[k]) + 1) + ': ' + rots[k].module + ' ' + rots[k].joint + ' ' + (rots[k].angle > 0 ? '+' : '') + rots[k].angle + '°', scenario: sc })));
+      return openState(clone(moves[0].scenario)).then(() => ({ result: p, plan_ms: ms }));
+    }
+    schedule(performance.now());
+    return { result: p, plan_ms: ms };
+  });
+}
+$('sts-plan').addEventListener('click', () => { stopPlaying(); runPlan().catch(showError); });
 
 // ---------- the scripting API (docs/studio.md) ----------
 window.studio = {
@@ -808,11 +1013,19 @@ window.studio = {
   undo: () => undo(),
   redo: () => redo(),
   /** The class of the last answer (motion mode: of the drawn instant): unstable, partial, guaranteed, unknown or error. */
-  verdictClass: () => (isMotion(state) ? motionClass(last) : classOf(last)),
-  /** 'static' or 'motion'. */
-  mode: () => (isMotion(state) ? 'motion' : 'static'),
+  verdictClass: () => (isLattice(state) ? (preview ? motionClass(preview.res) : last.ok ? 'unknown' : 'error') : isMotion(state) ? motionClass(last) : classOf(last)),
+  /** 'static', 'motion' or 'lattice'. */
+  mode: () => (isLattice(state) ? 'lattice' : isMotion(state) ? 'motion' : 'static'),
+  /** Lattice mode: draws rotation k of the answer's `moves` as a motion; a promise of its motion answer. */
+  previewMove: (k) => previewMove(k),
+  /** Lattice mode: the motion scenario of the rotation previewed (as `plan --export` writes it), or null. */
+  previewScenario: () => (preview ? clone(preview.scenario) : null),
+  /** Lattice mode: applies move k (the group becomes its `after`); a promise of the new answer. */
+  applyMove: (k) => applyMove(k),
+  /** Lattice mode: runs the planner on the problem; resolves to { result (as `plan --format json`), plan_ms } and opens its rotations as a sequence. */
+  plan: () => runPlan(),
   /** Motion mode: draws frame i of the answer's `frames` (clamped); returns the frame drawn. */
-  showFrame: (i) => { stopPlaying(); showFrame(i); return last && last.ok && last.frames ? clone(last.frames[frameIndex]) : null; },
+  showFrame: (i) => { stopPlaying(); showFrame(i); const r = mres(); return r ? clone(r.frames[frameIndex]) : null; },
   /** Motion mode: the index of the drawn frame. */
   frameIndex: () => frameIndex,
   /** Motion mode: plays from the drawn frame in real time (times `speed`); resolves, once stopped, to the frames drawn: [{ move, t, class }]. */

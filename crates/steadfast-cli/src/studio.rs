@@ -35,14 +35,16 @@ mod page {
     const CSS: &str = include_str!("../assets/studio.css");
     const JS: &str = include_str!("../assets/studio.js");
     const DEFAULT: &str = include_str!("../assets/studio-default.toml");
-    /// The engine and its wasm-bindgen glue (`--target web`), from build.rs.
-    const WASM: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/steadfast_studio_bg.wasm"));
+    /// The engine, gzipped, and its wasm-bindgen glue (`--target web`),
+    /// from build.rs.
+    const WASM: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/steadfast_studio_bg.wasm.gz"));
     const GLUE: &str = include_str!(concat!(env!("OUT_DIR"), "/steadfast_studio.js"));
 
     /// The page's start: a static scene or an I-Cubes motion, as JSON.
     enum Start {
         Static(Box<Scenario>),
         Motion(Box<MotionScenario>),
+        Lattice(Box<steadfast_plan::PlanProblem>),
     }
 
     /// `steadfast studio [FILE]`: writes the page to `out`.
@@ -53,9 +55,13 @@ mod page {
                 match &input.doc {
                     Document::Static(sc) => Start::Static(sc.clone()),
                     Document::Motion(sc) => Start::Motion(sc.clone()),
+                    Document::Plan(doc) => Start::Lattice(Box::new(
+                        doc.parse()
+                            .map_err(|e| Failure::Input(e.in_file(&input.name)))?,
+                    )),
                     _ => {
                         return Err(Failure::Input(format!(
-                            "{}: a {} (it has {}): the studio opens static scenarios and I-Cubes motions",
+                            "{}: a {} (it has {}): the studio opens static scenarios, I-Cubes motions and planning problems",
                             input.name,
                             input.kind().label(),
                             input.kind().mark()
@@ -82,6 +88,10 @@ mod page {
                     )));
                 }
                 (serde_json::to_string(sc), sc.name.clone())
+            }
+            Start::Lattice(p) => {
+                p.validate()?;
+                (serde_json::to_string(p), p.name.clone())
             }
         };
         let state = state.map_err(|e| Failure::Internal(format!("start state: {e}")))?;

@@ -43,25 +43,25 @@ fn studio_page_is_self_contained_and_starts_from_the_file() {
     }
     assert!(html.contains("\"weight\":1.0"), "the start state");
     assert!(
-        html.contains("id=\"sts-wasm\">AGFzbQ"),
-        "the wasm (\\0asm) inlined"
+        html.contains("id=\"sts-wasm\">H4sI"),
+        "the wasm inlined, gzipped (1f 8b 08)"
     );
     assert!(html.len() < 3_000_000, "{} bytes", html.len());
 }
 
 #[cfg(feature = "studio")]
 #[test]
-fn studio_refuses_a_planning_problem_and_a_bad_field_in_words_with_exit_2() {
+fn studio_refuses_a_urdf_robot_and_a_bad_field_in_words_with_exit_2() {
     let r = steadfast(&[
         "studio",
-        "scenarios/planning/3l3c-translate.toml",
+        "scenarios/urdf/arm/reach-and-lift.toml",
         "-o",
         "/dev/null",
     ]);
     let err = String::from_utf8_lossy(&r.stderr);
     assert_eq!(r.status.code(), Some(2), "{err}");
     assert!(
-        err.contains("static scenarios and I-Cubes motions"),
+        err.contains("static scenarios, I-Cubes motions and planning problems"),
         "{err}"
     );
     let bad = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("studio-bad.toml");

@@ -19,7 +19,7 @@
 //! it (attach and detach cost 0, so ε = 0).
 
 use std::collections::{BTreeMap, BinaryHeap, HashMap};
-use std::time::Instant;
+use web_time::Instant;
 
 use steadfast::error::Result;
 

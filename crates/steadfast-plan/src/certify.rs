@@ -80,6 +80,18 @@ fn sub_link(p: Cell, r: Cell, n: Cell) -> Body {
     Body::sub_link(std::array::from_fn(|i| (wp[i] + wr[i]) / 2.0), rows)
 }
 
+/// The bodies of configuration `c` in the world frame, by part: cube i at
+/// index i, then sub-link s of link l at n_cubes + 2l + s (the order of
+/// [`scenario_parts`]).
+pub fn configuration_bodies(c: &Configuration) -> Vec<Body> {
+    let cubes = c.cubes.iter().map(|&q| Body::cube(world(q)));
+    let sections = c
+        .links
+        .iter()
+        .flat_map(|k| [sub_link(k.a, k.j2, k.na), sub_link(k.j2, k.b, k.nb)]);
+    cubes.chain(sections).collect()
+}
+
 /// §5.6 on a terrain with a step: on each supporting level, the hull of the
 /// bottom corners of the passive cubes resting there (a corner inside the
 /// hull adds no wrench a hull vertex cannot give).
@@ -127,25 +139,17 @@ pub fn motion_scenario(
     let frame = c01(theta, alpha);
     let mut passive = Vec::new();
     let mut active = Vec::new();
-    for (i, &q) in c.cubes.iter().enumerate() {
-        let b = Body::cube(world(q));
-        if has_cube(&r.moving, i) {
+    let n = c.cubes.len();
+    for (part, b) in configuration_bodies(c).into_iter().enumerate() {
+        let moving = if part < n {
+            has_cube(&r.moving, part)
+        } else {
+            has_section(c, &r.moving, (part - n) / 2, (part - n) % 2)
+        };
+        if moving {
             active.push(b);
         } else {
             passive.push(b);
-        }
-    }
-    for (l, k) in c.links.iter().enumerate() {
-        for (s, (p, q, n)) in [(k.a, k.j2, k.na), (k.j2, k.b, k.nb)]
-            .into_iter()
-            .enumerate()
-        {
-            let b = sub_link(p, q, n);
-            if has_section(c, &r.moving, l, s) {
-                active.push(b);
-            } else {
-                passive.push(b);
-            }
         }
     }
     let active = active

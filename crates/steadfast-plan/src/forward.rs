@@ -21,7 +21,7 @@
 //!    proved lower bound.
 
 use std::collections::{BinaryHeap, HashSet};
-use std::time::Instant;
+use web_time::Instant;
 
 use steadfast::error::Result;
 

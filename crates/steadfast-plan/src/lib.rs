@@ -27,7 +27,9 @@ pub mod parity;
 pub mod problem;
 pub mod search;
 
-pub use certify::{certify, motion_scenario, scenario_parts, MoveSettings, StabilitySummary};
+pub use certify::{
+    certify, configuration_bodies, motion_scenario, scenario_parts, MoveSettings, StabilitySummary,
+};
 pub use constraints::Joint;
 pub use lattice::{Cell, Configuration, Link, Step, Terrain};
 pub use margins::{com_depth, margins, ComDepth, Margins};

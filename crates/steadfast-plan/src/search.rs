@@ -9,7 +9,7 @@
 
 use std::cmp::Ordering;
 use std::collections::HashMap;
-use std::time::Instant;
+use web_time::Instant;
 
 use serde::Serialize;
 use steadfast::error::Result;

@@ -22,7 +22,10 @@ use steadfast::stability::equilibrium_region;
 use steadfast::stability::{MethodName, PercentageOptions, Sampling};
 use steadfast::text::{Format, TextError};
 
+mod lattice;
 mod motion;
+pub use lattice::{analyze_lattice, lattice_move, plan_lattice};
+use lattice::{is_lattice, problem_of};
 pub use motion::{analyze_motion, MAX_FRAMES, MAX_INSTANTS};
 use motion::{is_motion, motion_of};
 
@@ -144,10 +147,16 @@ pub fn parse(text: &str, name: &str) -> String {
     match doc {
         Document::Static(sc) => json!({"ok": true, "kind": "static", "scenario": sc}).to_string(),
         Document::Motion(sc) => json!({"ok": true, "kind": "motion", "scenario": sc}).to_string(),
+        Document::Plan(doc) => match doc.parse::<steadfast_plan::PlanProblem>() {
+            Ok(p) => json!({"ok": true, "kind": "lattice", "scenario": p}).to_string(),
+            Err(e) => text_error(&e),
+        },
+        // Reachable when the library is built with `urdf` (a URDF robot).
+        #[allow(unreachable_patterns)]
         other => error(
             "",
             &format!(
-                "a {} (it has {}): the studio opens static scenarios and I-Cubes motions",
+                "a {} (it has {}): the studio opens static scenarios, I-Cubes motions and planning problems",
                 other.kind().label(),
                 other.kind().mark()
             ),
@@ -160,6 +169,12 @@ pub fn parse(text: &str, name: &str) -> String {
 /// `robot` table) is read and validated as `check` or `analyze` validates
 /// it first, so an export always reads back.
 pub fn export(state: &str, format: &str) -> String {
+    if is_lattice(state) {
+        return match problem_of(state) {
+            Ok(p) => written(&p, format),
+            Err(e) => e,
+        };
+    }
     if is_motion(state) {
         let sc = match motion_of(state) {
             Ok(sc) => sc,
@@ -215,6 +230,24 @@ mod bindings {
     #[wasm_bindgen]
     pub fn analyze_motion(state: &str) -> String {
         super::analyze_motion(state)
+    }
+
+    /// [`super::analyze_lattice`].
+    #[wasm_bindgen]
+    pub fn analyze_lattice(state: &str) -> String {
+        super::analyze_lattice(state)
+    }
+
+    /// [`super::lattice_move`].
+    #[wasm_bindgen]
+    pub fn lattice_move(state: &str, index: usize) -> String {
+        super::lattice_move(state, index)
+    }
+
+    /// [`super::plan_lattice`].
+    #[wasm_bindgen]
+    pub fn plan_lattice(state: &str) -> String {
+        super::plan_lattice(state)
     }
 
     /// [`super::export`] (`export` is a JavaScript keyword).
@@ -296,13 +329,13 @@ mod tests {
     }
 
     #[test]
-    fn a_planning_problem_is_refused_in_words() {
-        let text = include_str!("../../../scenarios/planning/3l3c-translate.toml");
-        let v: Value = serde_json::from_str(&parse(text, "p.toml")).unwrap();
-        assert_eq!(v["ok"], false);
-        assert!(v["error"]["message"]
-            .as_str()
-            .unwrap()
-            .contains("static scenarios and I-Cubes motions"));
+    fn a_urdf_robot_is_refused_in_words() {
+        let text = include_str!("../../../scenarios/urdf/arm/reach-and-lift.toml");
+        let v: Value = serde_json::from_str(&parse(text, "arm.toml")).unwrap();
+        assert_eq!(v["ok"], false, "{v}");
+        assert!(
+            v["error"]["message"].as_str().unwrap().contains("URDF"),
+            "{v}"
+        );
     }
 }
