@@ -6,8 +6,9 @@ const { test } = require('node:test');
 const assert = require('node:assert/strict');
 const fs = require('node:fs');
 const path = require('node:path');
+const { spawnSync } = require('node:child_process');
 const { env, open, cliCheck, close, median } = require('./support');
-const { ROOT, CASE1, BLANK, SHOTS, TIMING } = env;
+const { ROOT, CASE1, BLANK, BIN, SHOTS, TIMING } = env;
 
 test('the page works offline: no request, no console error, a drawn scene and the default box', async () => {
   const { page, errors, attempted } = await open(BLANK);
@@ -200,7 +201,7 @@ test('edit → drawn answer: the median time of 40 CoM moves on Case 1, on 10 an
     }
     const t = (await page.evaluate(() => window.studio.timings())).slice(from);
     figures[label] = { contacts: n, edits: t.length };
-    for (const k of ['wait_ms', 'analyze_ms', 'draw_ms', 'total_ms']) figures[label]['median_' + k] = median(t.map((x) => x[k]));
+    for (const k of ['wait_ms', 'analyze_ms', 'layers_ms', 'draw_ms', 'total_ms']) figures[label]['median_' + k] = median(t.map((x) => x[k]));
     assert.equal(t.length, 40);
   }
   const size = fs.statSync(BLANK).size;
@@ -208,5 +209,34 @@ test('edit → drawn answer: the median time of 40 CoM moves on Case 1, on 10 an
   console.log('studio timing ' + JSON.stringify(figures));
   if (TIMING) fs.writeFileSync(TIMING, JSON.stringify(figures, null, 2) + '\n');
   assert.ok(size <= 3e6, 'page ' + size + ' bytes');
+  await page.close();
+});
+
+test('the layers on the ground: the guaranteed pieces are `steadfast region`\'s, and the PS contours are drawn at the levels PS reaches', async () => {
+  const { page, errors } = await open(CASE1);
+  const file = path.join(ROOT, 'docs/img/regions/case1-mu0.5.toml');
+  const region = JSON.parse(spawnSync(BIN, ['region', file, '--what', 'guaranteed,ps', '--grid', '24', '--format', 'json'], { encoding: 'utf8' }).stdout);
+  await page.evaluate((t) => window.studio.open(t, 'case1-mu0.5.toml'), fs.readFileSync(file, 'utf8'));
+  const a = await page.evaluate(() => window.studio.setLayers({ guaranteed: true, contours: true, grid: 24 }));
+  assert.equal(a.layers.ok, true, JSON.stringify(a.layers));
+  assert.equal(a.layers.guaranteed.kind, region.guaranteed.kind);
+  assert.equal(a.layers.guaranteed.pieces.length, region.guaranteed.pieces.length);
+  a.layers.guaranteed.pieces.forEach((q, k) => q.forEach((v, j) => v.forEach((x, c) => assert.ok(Math.abs(x - region.guaranteed.pieces[k][j][c]) < 1e-12))));
+  // A level is crossed on the map exactly when some grid value is on each
+  // side of it; the page draws a contour then, and none otherwise.
+  const vals = region.ps_map.values.filter((x) => x != null);
+  for (const c of a.layers.contours) {
+    const crossed = vals.some((x) => x >= c.level) && vals.some((x) => x < c.level);
+    assert.equal(c.segments.length > 0, crossed, 'level ' + c.level);
+  }
+  // Case 1 as printed (μ = 0.3): PS below 47 % everywhere, the guaranteed
+  // region empty, exactly.
+  await page.evaluate((t) => window.studio.open(t, 'case1.toml'), fs.readFileSync(path.join(ROOT, 'scenarios/thesis/case1-torque.toml'), 'utf8'));
+  const b = await page.evaluate(() => window.studio.answer());
+  assert.equal(b.layers.guaranteed.kind, 'exact');
+  assert.equal(b.layers.guaranteed.pieces.length, 0);
+  assert.deepEqual(b.layers.contours.map((c) => c.segments.length > 0), [true, false, false, false]);
+  await page.evaluate(() => window.studio.setLayers({ contours: false }));
+  assert.deepEqual(errors, []);
   await page.close();
 });

@@ -75,6 +75,7 @@ function compute(editAt) {
   if (!lattice || (preview && preview.state !== text)) preview = null;
   const res = JSON.parse((lattice ? analyze_lattice : motion ? analyze_motion : analyze)(text));
   const t1 = performance.now();
+  res.engine_ms = t1 - t0;
   last = res;
   $('sts-static-panel').hidden = motion || lattice;
   $('sts-motion-panel').hidden = !motion;
@@ -90,6 +91,7 @@ function compute(editAt) {
     drawMotion(res);
   } else {
     stopPlaying();
+    if (res.ok) res.layers = layersOf();
     panel();
     drawScene(res);
     answerText(res);
@@ -98,7 +100,8 @@ function compute(editAt) {
   const t2 = performance.now();
   // wait: edit to the frame that draws it; analyze: the engine (JSON in and
   // out included); draw: panel, scene and WebGL calls.
-  timings.push({ wait_ms: t0 - editAt, analyze_ms: t1 - t0, draw_ms: t2 - t1, total_ms: t2 - editAt });
+  const layers_ms = res.layers ? res.layers.layers_ms : 0;
+  timings.push({ wait_ms: t0 - editAt, analyze_ms: t1 - t0, layers_ms, draw_ms: t2 - t1 - layers_ms, total_ms: t2 - editAt });
   const w = waiters; waiters = [];
   w.forEach((r) => r(res));
 }
@@ -331,8 +334,15 @@ function answerText(res) {
   line('CoP', res.centre_of_pressure ? vecText(res.centre_of_pressure) + ' m' : '—');
   const reg = res.region;
   line('CoM region', reg.kind === 'polygon' ? reg.vertices.length + ' vertices (blue)' : reg.kind === 'unavailable' ? reg.field + ': ' + reg.reason : reg.kind);
-  const t = timings.length ? timings[timings.length - 1] : null;
-  if (t) line('engine', fmt(t.analyze_ms, 1) + ' ms');
+  const L = res.layers;
+  if (L && !L.ok) line('layers', L.error.message, 'sts-error');
+  else if (L && L.guaranteed === null) line('layers', L.why);
+  else if (L && layerOpts.guaranteed) {
+    const g = L.guaranteed;
+    line('guaranteed region', g.kind === 'exact' ? (g.pieces.length ? g.pieces.length + ' pieces, ' + fmt(g.area * 1e4, 3) + ' cm², exact (dark green)' : 'empty, exactly') : g.kind === 'equilibrium' ? 'the whole equilibrium region (no tangential load)' : g.kind + ' (not drawn: `steadfast region --what guaranteed`)');
+  }
+  if (L && L.ok && layerOpts.contours) line('PS contours', L.contours.filter((c) => c.segments.length).map((c) => c.level + ' %').join(', ') || 'none: PS stays below 25 %');
+  if (res.engine_ms != null) line('engine', fmt(res.engine_ms, 1) + ' ms' + (res.layers ? ' + layers ' + fmt(res.layers.layers_ms, 1) + ' ms' : ''));
 }
 
 // ---------- the 3-D scene ----------
@@ -450,6 +460,7 @@ function drawScene(res) {
     m.position.z = z0 + 5e-4 * extent; dynamic.add(m);
     lineLoop(reg.vertices.map((v) => v.com), z0 + 6e-4 * extent, 0x3a86ff);
   }
+  drawLayers(res, z0);
   const rep = res.report;
   const fscale = Math.max(Math.hypot(...rep.loads.F_R), 1e-12);
   if (rep.potential.verdict === 'stable' && rep.potential.forces) {
@@ -471,6 +482,42 @@ function drawScene(res) {
   }
   ((state.loads && state.loads.forces) || []).forEach((f) => arrow(f.point, f.force, extent * 0.4, 0xff7b00));
 }
+
+// ---------- the layers on the ground (guaranteed region, PS contours) ----------
+const layerOpts = { guaranteed: true, contours: false, grid: 24 };
+// The engine's layers for the state, when any is on (the timing of the
+// answer includes them: layers_ms).
+function layersOf() {
+  if (!layerOpts.guaranteed && !layerOpts.contours) return null;
+  const t0 = performance.now();
+  const r = JSON.parse(layers(JSON.stringify(state), layerOpts.contours ? layerOpts.grid : 0));
+  r.layers_ms = performance.now() - t0;
+  return r;
+}
+function drawLayers(res, z0) {
+  const L = res.layers;
+  if (!L || !L.ok) return;
+  if (layerOpts.guaranteed && L.guaranteed && L.guaranteed.pieces) {
+    L.guaranteed.pieces.forEach((q) => {
+      if (q.length < 3) return;
+      const shape = new T.Shape(q.map((v) => new T.Vector2(v[0], v[1])));
+      const m = new T.Mesh(new T.ShapeGeometry(shape), new T.MeshBasicMaterial({ color: 0x1b5e20, transparent: true, opacity: 0.45, side: T.DoubleSide, depthWrite: false }));
+      m.position.z = z0 + 7e-4 * extent; dynamic.add(m);
+    });
+  }
+  if (layerOpts.contours) {
+    L.contours.forEach((c, k) => {
+      if (!c.segments.length) return;
+      const pts = [];
+      c.segments.forEach((s) => { pts.push(new T.Vector3(s[0][0], s[0][1], z0 + 9e-4 * extent), new T.Vector3(s[1][0], s[1][1], z0 + 9e-4 * extent)); });
+      const g = new T.BufferGeometry().setFromPoints(pts);
+      dynamic.add(new T.LineSegments(g, new T.LineBasicMaterial({ color: [0x9ecae1, 0x4292c6, 0x2171b5, 0x08306b][k] || 0x2166ac })));
+    });
+  }
+}
+$('sts-layer-guaranteed').addEventListener('change', (e) => { layerOpts.guaranteed = e.target.checked; schedule(performance.now()); });
+$('sts-layer-contours').addEventListener('change', (e) => { layerOpts.contours = e.target.checked; schedule(performance.now()); });
+$('sts-layer-grid').addEventListener('change', (e) => { layerOpts.grid = Math.round(num(e.target.value)); schedule(performance.now()); });
 
 // ---------- dragging ----------
 const ray = new T.Raycaster();
@@ -711,8 +758,7 @@ function motionText(res, title) {
   line('F_R', vecText(f.F_R) + ' N');
   line('CoP', f.cop ? vecText(f.cop) + ' m' : '—');
   line('instants', r.instants + ' (h = ' + fmt(r.h, 4) + ' s, ' + r.friction + ', μ = ' + r.mu + ')');
-  const t = timings.length ? timings[timings.length - 1] : null;
-  if (t) line('engine', fmt(t.analyze_ms, 1) + ' ms');
+  if (res.engine_ms != null) line('engine', fmt(res.engine_ms, 1) + ' ms' + (res.layers ? ' + layers ' + fmt(res.layers.layers_ms, 1) + ' ms' : ''));
 }
 
 // The class intervals as bands and PS(t) as a line, with the drawn instant.
@@ -946,8 +992,7 @@ function latticeText(res) {
   line('moves', res.moves.length + ' allowed: ' + rot.length + ' rotations (' + rot.filter((m) => m.stability.executable).length + ' executable at T = ' + res.duration + ' s per 90°), ' + (res.moves.length - rot.length) + ' attach or detach');
   line('contacts', res.contacts.length + ' (the hull of the resting cubes\u2019 bottom corners)');
   if (lastPlan) line('plan', lastPlan);
-  const t = timings.length ? timings[timings.length - 1] : null;
-  if (t) line('engine', fmt(t.analyze_ms, 1) + ' ms');
+  if (res.engine_ms != null) line('engine', fmt(res.engine_ms, 1) + ' ms' + (res.layers ? ' + layers ' + fmt(res.layers.layers_ms, 1) + ' ms' : ''));
 }
 
 function previewMove(k) {
@@ -956,6 +1001,7 @@ function previewMove(k) {
   if (!r.ok) { showError(new Error(r.error.message)); return Promise.resolve(null); }
   const t0 = performance.now();
   const res = JSON.parse(analyze_motion(JSON.stringify(r.scenario)));
+  res.engine_ms = performance.now() - t0;
   timings.push({ wait_ms: 0, analyze_ms: performance.now() - t0, draw_ms: 0, total_ms: performance.now() - t0 });
   stopPlaying();
   preview = { index: k, label: m.label, res, scenario: r.scenario, state: JSON.stringify(state) };
@@ -1014,6 +1060,8 @@ window.studio = {
   redo: () => redo(),
   /** The class of the last answer (motion mode: of the drawn instant): unstable, partial, guaranteed, unknown or error. */
   verdictClass: () => (isLattice(state) ? (preview ? motionClass(preview.res) : last.ok ? 'unknown' : 'error') : isMotion(state) ? motionClass(last) : classOf(last)),
+  /** Static mode: the layers drawn, { guaranteed, contours, grid }; a promise of the answer (its `layers`) once drawn. */
+  setLayers: (o) => { Object.assign(layerOpts, o || {}); $('sts-layer-guaranteed').checked = layerOpts.guaranteed; $('sts-layer-contours').checked = layerOpts.contours; $('sts-layer-grid').value = String(layerOpts.grid); return schedule(performance.now()); },
   /** 'static', 'motion' or 'lattice'. */
   mode: () => (isLattice(state) ? 'lattice' : isMotion(state) ? 'motion' : 'static'),
   /** Lattice mode: draws rotation k of the answer's `moves` as a motion; a promise of its motion answer. */

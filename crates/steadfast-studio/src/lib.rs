@@ -23,9 +23,11 @@ use steadfast::stability::{MethodName, PercentageOptions, Sampling};
 use steadfast::text::{Format, TextError};
 
 mod lattice;
+mod layers;
 mod motion;
 pub use lattice::{analyze_lattice, lattice_move, plan_lattice};
 use lattice::{is_lattice, problem_of};
+pub use layers::{layers, MAX_LAYER_GRID};
 pub use motion::{analyze_motion, MAX_FRAMES, MAX_INSTANTS};
 use motion::{is_motion, motion_of};
 
@@ -230,6 +232,12 @@ mod bindings {
     #[wasm_bindgen]
     pub fn analyze_motion(state: &str) -> String {
         super::analyze_motion(state)
+    }
+
+    /// [`super::layers`].
+    #[wasm_bindgen]
+    pub fn layers(state: &str, grid: usize) -> String {
+        super::layers(state, grid)
     }
 
     /// [`super::analyze_lattice`].

@@ -24,6 +24,7 @@ pub mod margin;
 pub mod mu_min;
 pub mod percentage;
 pub mod potential;
+pub mod ps_contours;
 pub mod robust_region;
 pub mod statical_equivalence;
 pub mod unknown;
@@ -44,5 +45,6 @@ pub use potential::{
     potential_stability, potential_stability_with, Certificate, Clarabel, PotentialSolver,
     RawOutcome, Verdict, TOLERANCE,
 };
+pub use ps_contours::ps_contour;
 pub use robust_region::{robust_region, RobustRegion};
 pub use unknown::UnknownReason;
