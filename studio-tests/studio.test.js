@@ -183,7 +183,7 @@ test('undo, redo and the URL fragment give back the states; a bad field is named
   await page.close();
 });
 
-test('edit → drawn answer: the median time of 40 CoM moves on Case 1, on 10 and on 16 contacts', async () => {
+test('edit → drawn answer: the median time of 40 CoM moves on Case 1, on 10 and on 16 contacts, as edits and as drag frames', async () => {
   const { page } = await open(BLANK);
   const figures = {};
   for (const [label, n, side] of [['case1', 5], ['grid10', 10, [5, 2]], ['grid16', 16, [4, 4]]]) {
@@ -195,14 +195,20 @@ test('edit → drawn answer: the median time of 40 CoM moves on Case 1, on 10 an
       const com = [0.015 * (side[0] - 1), 0.015 * (side[1] - 1), 0.05];
       await page.evaluate(([c, m]) => window.studio.setState({ name: 'contacts on a grid', mu: 0.5, friction: 'pyramid:4', contacts: c, loads: { mass: 1, center_of_mass: m } }), [contacts, com]);
     }
-    const from = (await page.evaluate(() => window.studio.timings())).length;
-    for (let k = 0; k < 40; k++) {
-      await page.evaluate((dx) => window.studio.edit((s) => { s.loads.center_of_mass[0] += dx; }), k % 2 ? 0.0005 : -0.0005);
+    // Edits (each an undo step, drawn at once), then a drag's intermediate
+    // frames (drawn at the next animation frame: their wait is the
+    // browser's frame clock, headless here).
+    for (const how of ['edit', 'dragFrame']) {
+      const from = (await page.evaluate(() => window.studio.timings())).length;
+      for (let k = 0; k < 40; k++) {
+        await page.evaluate(([dx, h]) => window.studio[h]((s) => { s.loads.center_of_mass[0] += dx; }), [k % 2 ? 0.0005 : -0.0005, how]);
+      }
+      const t = (await page.evaluate(() => window.studio.timings())).slice(from);
+      const key = how === 'edit' ? label : label + ' drag';
+      figures[key] = { contacts: n, edits: t.length };
+      for (const k of ['wait_ms', 'analyze_ms', 'layers_ms', 'draw_ms', 'total_ms']) figures[key]['median_' + k] = median(t.map((x) => x[k]));
+      assert.equal(t.length, 40);
     }
-    const t = (await page.evaluate(() => window.studio.timings())).slice(from);
-    figures[label] = { contacts: n, edits: t.length };
-    for (const k of ['wait_ms', 'analyze_ms', 'layers_ms', 'draw_ms', 'total_ms']) figures[label]['median_' + k] = median(t.map((x) => x[k]));
-    assert.equal(t.length, 40);
   }
   const size = fs.statSync(BLANK).size;
   figures.page_bytes = size;

@@ -314,7 +314,8 @@ function answerText(res) {
   const verdict = { stable: 'potentially stable', unstable: 'NOT potentially stable', unknown: 'unknown' }[r.potential.verdict] || r.potential.verdict;
   line('verdict', verdict + ' under ' + r.potential.friction + (cls === 'guaranteed' ? ' · guaranteed' : cls === 'partial' ? ' · partial' : ''), 'sts-class-' + cls).id = 'sts-verdict';
   const p = r.percentage;
-  line('PS', p ? (p.value == null ? 'unknown' : fmt(p.value, 4) + ' % (' + p.method + ', n_z = ' + p.dimension + ')') : (r.percentage_unavailable || '—'));
+  const mc = p && p.method === 'monte_carlo' && p.interval;
+  line('PS', p ? (p.value == null ? 'unknown' : (mc ? '≈ ' : '') + fmt(p.value, 4) + ' % (' + p.method + ', n_z = ' + p.dimension + (mc ? ', 95 % interval ' + fmt(p.interval[0], 2) + '–' + fmt(p.interval[1], 2) + ' %' : '') + ')') : (r.percentage_unavailable || '—'));
   const g = r.guaranteed;
   let gt = '—';
   if (g) {
@@ -1062,6 +1063,8 @@ window.studio = {
   verdictClass: () => (isLattice(state) ? (preview ? motionClass(preview.res) : last.ok ? 'unknown' : 'error') : isMotion(state) ? motionClass(last) : classOf(last)),
   /** Static mode: the layers drawn, { guaranteed, contours, grid }; a promise of the answer (its `layers`) once drawn. */
   setLayers: (o) => { Object.assign(layerOpts, o || {}); $('sts-layer-guaranteed').checked = layerOpts.guaranteed; $('sts-layer-contours').checked = layerOpts.contours; $('sts-layer-grid').value = String(layerOpts.grid); return schedule(performance.now()); },
+  /** Edits a copy of the state as a drag's intermediate frame does (no undo step; drawn at the next animation frame); a promise of the answer once drawn. */
+  dragFrame: (f) => { const s = clone(state); f(s); return apply(s, false, true); },
   /** 'static', 'motion' or 'lattice'. */
   mode: () => (isLattice(state) ? 'lattice' : isMotion(state) ? 'motion' : 'static'),
   /** Lattice mode: draws rotation k of the answer's `moves` as a motion; a promise of its motion answer. */
