@@ -33,9 +33,10 @@ mkdir -p "$out"
 "$bin" studio -o "$out/blank.html"
 "$bin" studio scenarios/thesis/case3-2c1l.toml -o "$out/case3.html"
 "$bin" studio scenarios/planning/3l3c-translate.toml -o "$out/lattice.html"
+"$bin" studio scenarios/urdf/arm/reach-and-lift.toml -o "$out/arm.html"
 # A plan's rotations as motion scenarios (the motion mode plays them in turn).
 "$bin" plan scenarios/planning/3l3c-translate.toml --export "$out/moves" >/dev/null
 cd studio-tests
 STS_BIN="$bin" STS_CASE1="$out/case1.html" STS_BLANK="$out/blank.html" STS_CASE3="$out/case3.html" \
-  STS_LATTICE="$out/lattice.html" \
+  STS_LATTICE="$out/lattice.html" STS_ARM="$out/arm.html" \
   STS_MOVES="$out/moves" node --test --test-concurrency=1

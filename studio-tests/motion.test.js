@@ -138,3 +138,34 @@ test('a plan\'s exported moves open as a sequence: each move\'s verdict is the C
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('a URDF robot opens with its URDF file: the page\'s answer is `steadfast analyze`\'s, and without the file the field is named', async () => {
+  const dir = fs.mkdtempSync(path.join(require('node:os').tmpdir(), 'sts-urdf-'));
+  const ARM = process.env.STS_ARM || path.join(env.ROOT, 'target/studio-tests/arm.html');
+  const { page, errors } = await open(ARM);
+  assert.equal(await page.evaluate(() => window.studio.mode()), 'motion');
+  const a = await page.evaluate(() => window.studio.answer());
+  assert.equal(a.ok, true, JSON.stringify(a.error));
+  // The export beside a copy of the URDF it names, for the CLI to read.
+  fs.copyFileSync(path.join(env.ROOT, 'scenarios/urdf/arm/box-arm.urdf'), path.join(dir, 'box-arm.urdf'));
+  for (const format of ['toml', 'json']) {
+    const file = path.join(dir, 'arm.' + format);
+    fs.writeFileSync(file, await page.evaluate((f) => window.studio.export(f), format));
+    const r = spawnSync(BIN, ['analyze', file, '--format', 'json'], { encoding: 'utf8', maxBuffer: 1 << 26 });
+    assert.equal(r.status, 0, r.stderr);
+    sameAnalysis(a, JSON.parse(r.stdout), 'the arm, ' + format);
+  }
+  const b = await page.evaluate(() => window.studio.edit((s) => { s.motion.elbow.qf = 0.4; }));
+  const file = path.join(dir, 'arm-edited.json');
+  fs.writeFileSync(file, await page.evaluate(() => window.studio.export('json')));
+  const r = spawnSync(BIN, ['analyze', file, '--format', 'json'], { encoding: 'utf8', maxBuffer: 1 << 26 });
+  sameAnalysis(b, JSON.parse(r.stdout), 'the arm, elbow edited');
+  const none = await page.evaluate(() => window.studio.setUrdf(null));
+  assert.equal(none.ok, false);
+  assert.equal(none.error.field, 'robot.urdf');
+  const back = await page.evaluate((t) => window.studio.setUrdf({ name: 'box-arm.urdf', text: t }), fs.readFileSync(path.join(dir, 'box-arm.urdf'), 'utf8'));
+  assert.equal(back.ok, true);
+  fs.rmSync(dir, { recursive: true, force: true });
+  assert.deepEqual(errors, []);
+  await page.close();
+});

@@ -19,6 +19,9 @@ const vecText = (v, d) => '(' + v.map((x) => fmt(x, d === undefined ? 4 : d)).jo
 
 // ---------- state, history, URL fragment ----------
 let state = clone(JSON.parse($('sts-start').textContent));
+// A URDF robot's file, beside its scenario: { name, text } (from the CLI,
+// or opened on the page with the scenario); not part of the state.
+let urdf = JSON.parse($('sts-urdf').textContent);
 const fromHash = readHash();
 if (fromHash) state = fromHash;
 const hist = [JSON.stringify(state)];
@@ -73,7 +76,7 @@ function compute(editAt) {
   const text = JSON.stringify(state);
   // A lattice preview lasts while the group is the one it was made for.
   if (!lattice || (preview && preview.state !== text)) preview = null;
-  const res = JSON.parse((lattice ? analyze_lattice : motion ? analyze_motion : analyze)(text));
+  const res = JSON.parse(lattice ? analyze_lattice(text) : motion ? motionAnswer(text) : analyze(text));
   const t1 = performance.now();
   res.engine_ms = t1 - t0;
   last = res;
@@ -132,6 +135,18 @@ function vec3Inputs(v, onchange, label) {
   return span;
 }
 
+// The engine's answer for a motion: an I-Cubes one, or a URDF robot's with
+// the URDF file it names (which must have been opened with it).
+function motionAnswer(text) {
+  const file = state.robot.urdf;
+  if (file === undefined) return analyze_motion(text);
+  const base = (p) => String(p).split(/[\\/]/).pop();
+  if (!urdf || base(urdf.name) !== base(file)) {
+    const reason = 'open the URDF file ' + file + ' with the scenario (both files at once)';
+    return JSON.stringify({ ok: false, error: { field: 'robot.urdf', reason, message: 'robot.urdf: ' + reason } });
+  }
+  return analyze_urdf(text, urdf.text);
+}
 function commonPanel() {
   $('sts-name').value = state.name || '';
   $('sts-friction').value = state.friction || 'pyramid:4';
@@ -218,10 +233,16 @@ $('sts-export-toml').addEventListener('click', () => download('toml'));
 $('sts-export-json').addEventListener('click', () => download('json'));
 function openFiles(list) {
   // A plan's export folder also holds its marker file: scenario files only.
-  const files = Array.from(list || []).filter((f) => /\.(toml|json)$/i.test(f.name));
-  if (!files.length) { showError(new Error('no .toml or .json file among those opened')); return; }
-  Promise.all(files.map((f) => f.text().then((text) => ({ text, name: f.name }))))
-    .then((fs) => (fs.length === 1 ? openText(fs[0].text, fs[0].name) : openMany(fs)))
+  const all = Array.from(list || []);
+  const files = all.filter((f) => /\.(toml|json)$/i.test(f.name));
+  const robot = all.find((f) => /\.urdf$/i.test(f.name));
+  if (!files.length && !robot) { showError(new Error('no .toml, .json or .urdf file among those opened')); return; }
+  Promise.all([robot ? robot.text() : null, ...files.map((f) => f.text().then((text) => ({ text, name: f.name })))])
+    .then(([u, ...fs]) => {
+      if (u !== null) urdf = { name: robot.name, text: u };
+      if (!fs.length) return schedule(performance.now());
+      return fs.length === 1 ? openText(fs[0].text, fs[0].name) : openMany(fs);
+    })
     .catch(showError);
 }
 $('sts-open').addEventListener('change', (e) => openFiles(e.target.files));
@@ -638,30 +659,39 @@ function motionPanel(res) {
   $('sts-instants').textContent = res.ok ? res.report.instants + ' instants' : '';
   const tb = $('sts-joints').tBodies[0];
   tb.replaceChildren();
-  (state.motion || []).forEach((m, k) => {
+  // I-Cubes: a list, θ_2, θ_3, …; a URDF robot: a map by joint name.
+  const list = Array.isArray(state.motion) ? state.motion.map((m, k) => [k, 'θ_' + (k + 2), m]) : Object.entries(state.motion || {}).map(([n, m]) => [n, n, m]);
+  // Degrees for the I-Cubes' revolute joints; a URDF joint in its own unit
+  // (rad, or m for a prismatic one), as the scenario file has it.
+  const unit = Array.isArray(state.motion) ? DEG : 1;
+  $('sts-joints').tHead.rows[0].cells[1].textContent = unit === DEG ? 'q0 (°)' : 'q0';
+  $('sts-joints').tHead.rows[0].cells[2].textContent = unit === DEG ? 'qf (°)' : 'qf';
+  list.forEach(([k, name, m]) => {
     const tr = document.createElement('tr');
-    cell(tr).textContent = 'θ_' + (k + 2);
+    cell(tr).textContent = name;
     if (m.kind !== 'quintic') {
       const td = cell(tr); td.colSpan = 3; td.textContent = m.kind + ' (edit the file)';
       tb.append(tr); return;
     }
     ['q0', 'qf'].forEach((q) => {
-      const td = cell(tr, numInput(m[q] * DEG, (x) => edit((s) => { s.motion[k][q] = num(x) / DEG; }), 'θ_' + (k + 2) + ' ' + q + ' (°)', '1'));
+      const td = cell(tr, numInput(m[q] * unit, (x) => edit((s) => { s.motion[k][q] = num(x) / unit; }), name + ' ' + q, unit === DEG ? '1' : '0.01'));
+      if (unit !== DEG) return;
       // A slider within a turn either way (J1 and J3 are continuous, J2
       // spans 270°, §3.1): the move's end angle, re-analysed when released.
       const r = document.createElement('input');
       r.type = 'range'; r.min = '-180'; r.max = '180'; r.step = '1'; r.value = String(m[q] * DEG);
-      r.setAttribute('aria-label', 'θ_' + (k + 2) + ' ' + q + ' slider');
+      r.setAttribute('aria-label', name + ' ' + q + ' slider');
       r.addEventListener('change', () => edit((s) => { s.motion[k][q] = Number(r.value) / DEG; }));
       td.append(r);
     });
-    cell(tr, numInput(m.t_f, (x) => edit((s) => { s.motion[k].t_f = num(x); }), 'θ_' + (k + 2) + ' t_f', '0.5'));
+    cell(tr, numInput(m.t_f, (x) => edit((s) => { s.motion[k].t_f = num(x); }), name + ' t_f', '0.5'));
     tb.append(tr);
   });
   const c = state.contacts;
   $('sts-motion-contacts').textContent = Array.isArray(c)
     ? c.map((p, i) => 'P' + (i + 1) + ' ' + vecText(p.position, 3)).join(' · ')
-    : 'the convex hull of the passive bodies\u2019 bottom faces (' + JSON.stringify(c) + ')';
+    : state.robot.urdf !== undefined ? 'from the robot\u2019s collision geometry on the ground (' + JSON.stringify(c) + ')'
+      : 'the convex hull of the passive bodies\u2019 bottom faces (' + JSON.stringify(c) + ')';
 }
 $('sts-h').addEventListener('change', (e) => edit((s) => {
   s.discretisation = s.discretisation || {};
@@ -681,9 +711,13 @@ function drawMotion(res) {
   if (!res.ok) { stopPlaying(); motionText(res); renderer.render(scene, camera); return; }
   frameIndex = Math.min(frameIndex, res.frames.length - 1);
   const r = extent * 0.02;
+  const heaviest = Math.max(...res.bodies.map((b) => b.mass), 1e-12);
   res.bodies.forEach((b) => {
-    const d = b.dims || [r, r, r];
-    const m = new T.Mesh(new T.BoxGeometry(d[0], d[1], d[2]), new T.MeshLambertMaterial({ color: 0x888888, transparent: true, opacity: 0.75 }));
+    const d = b.dims;
+    // A URDF link (no geometry kept): a sphere at its mass centre, its
+    // volume in proportion to its mass.
+    const geo = d ? new T.BoxGeometry(d[0], d[1], d[2]) : new T.SphereGeometry(extent * 0.06 * Math.cbrt(b.mass / heaviest), 16, 12);
+    const m = new T.Mesh(geo, new T.MeshLambertMaterial({ color: 0x888888, transparent: true, opacity: 0.75 }));
     m.matrixAutoUpdate = false;
     const edges = new T.LineSegments(new T.EdgesGeometry(m.geometry), new T.LineBasicMaterial({ color: b.system === 'passive' ? 0x333333 : 0x1d4ed8 }));
     m.add(edges);
@@ -755,7 +789,7 @@ function motionText(res, title) {
   r.intervals.forEach((iv) => line(iv.class, fmt(iv.from, 5) + ' – ' + fmt(iv.to, 5) + ' s', 'sts-class-' + iv.class));
   const f = res.frames[frameIndex];
   line('at t', fmt(f.t, 4) + ' s: ' + f.class + (f.ps != null ? ', PS ' + fmt(f.ps, 2) + ' %' : ''), 'sts-class-' + f.class);
-  line('θ', f.theta.map((q, k) => 'θ_' + (k + 2) + ' = ' + fmt(q * DEG, 2) + '°').join(', '));
+  line(r.joints ? 'q' : 'θ', f.theta.map((q, k) => (r.joints ? r.joints[k] + ' = ' + fmt(q, 4) : 'θ_' + (k + 2) + ' = ' + fmt(q * DEG, 2) + '°')).join(', '));
   line('F_R', vecText(f.F_R) + ' N');
   line('CoP', f.cop ? vecText(f.cop) + ' m' : '—');
   line('instants', r.instants + ' (h = ' + fmt(r.h, 4) + ' s, ' + r.friction + ', μ = ' + r.mu + ')');
@@ -1065,6 +1099,8 @@ window.studio = {
   setLayers: (o) => { Object.assign(layerOpts, o || {}); $('sts-layer-guaranteed').checked = layerOpts.guaranteed; $('sts-layer-contours').checked = layerOpts.contours; $('sts-layer-grid').value = String(layerOpts.grid); return schedule(performance.now()); },
   /** Edits a copy of the state as a drag's intermediate frame does (no undo step; drawn at the next animation frame); a promise of the answer once drawn. */
   dragFrame: (f) => { const s = clone(state); f(s); return apply(s, false, true); },
+  /** Sets the URDF file beside a URDF robot's scenario ({ name, text }); a promise of the answer. */
+  setUrdf: (u) => { urdf = u ? { name: String(u.name), text: String(u.text) } : null; return schedule(performance.now()); },
   /** 'static', 'motion' or 'lattice'. */
   mode: () => (isLattice(state) ? 'lattice' : isMotion(state) ? 'motion' : 'static'),
   /** Lattice mode: draws rotation k of the answer's `moves` as a motion; a promise of its motion answer. */

@@ -44,6 +44,8 @@ mod page {
     enum Start {
         Static(Box<Scenario>),
         Motion(Box<MotionScenario>),
+        /// With the text of the URDF file it names.
+        Urdf(Box<steadfast::urdf::UrdfMotionScenario>, String),
         Lattice(Box<steadfast_plan::PlanProblem>),
     }
 
@@ -55,18 +57,11 @@ mod page {
                 match &input.doc {
                     Document::Static(sc) => Start::Static(sc.clone()),
                     Document::Motion(sc) => Start::Motion(sc.clone()),
+                    Document::UrdfMotion(sc) => Start::Urdf(sc.clone(), input.urdf()?),
                     Document::Plan(doc) => Start::Lattice(Box::new(
                         doc.parse()
                             .map_err(|e| Failure::Input(e.in_file(&input.name)))?,
                     )),
-                    _ => {
-                        return Err(Failure::Input(format!(
-                            "{}: a {} (it has {}): the studio opens static scenarios, I-Cubes motions and planning problems",
-                            input.name,
-                            input.kind().label(),
-                            input.kind().mark()
-                        )))
-                    }
                 }
             }
             None => Start::Static(Box::new(default_scene()?)),
@@ -80,13 +75,11 @@ mod page {
                 (serde_json::to_string(sc), sc.name.clone())
             }
             Start::Motion(sc) => {
-                let n = sc.build()?.grid().len();
-                if n > steadfast_studio::MAX_INSTANTS {
-                    return Err(Failure::Input(format!(
-                        "discretisation.h: {n} instants: the studio analyses at most {} (use a larger h)",
-                        steadfast_studio::MAX_INSTANTS
-                    )));
-                }
+                motion_limit(sc.build()?.grid().len())?;
+                (serde_json::to_string(sc), sc.name.clone())
+            }
+            Start::Urdf(sc, urdf) => {
+                motion_limit(sc.build(urdf)?.grid().len())?;
                 (serde_json::to_string(sc), sc.name.clone())
             }
             Start::Lattice(p) => {
@@ -94,8 +87,18 @@ mod page {
                 (serde_json::to_string(p), p.name.clone())
             }
         };
+        // The URDF file beside a URDF robot's scenario: its name as the
+        // scenario gives it, and its text.
+        let urdf = match &start {
+            Start::Urdf(sc, text) => serde_json::json!({"name": sc.robot.urdf, "text": text}),
+            _ => serde_json::Value::Null,
+        };
         let state = state.map_err(|e| Failure::Internal(format!("start state: {e}")))?;
-        let page = render(&state, title.as_deref().unwrap_or("steadfast studio"))?;
+        let page = render(
+            &state,
+            &urdf.to_string(),
+            title.as_deref().unwrap_or("steadfast studio"),
+        )?;
         crate::output::write_atomic(std::path::Path::new(out), page.as_bytes())?;
         Ok(format!(
             "wrote {out} ({} bytes; open it in a browser with WebGL)\n",
@@ -110,7 +113,19 @@ mod page {
         }
     }
 
-    fn render(state: &str, title: &str) -> Result<String, Failure> {
+    /// The page refuses a motion of more instants than it analyses; so
+    /// does this command, first.
+    fn motion_limit(n: usize) -> Result<(), Failure> {
+        if n > steadfast_studio::MAX_INSTANTS {
+            return Err(Failure::Input(format!(
+                "discretisation.h: {n} instants: the studio analyses at most {} (use a larger h)",
+                steadfast_studio::MAX_INSTANTS
+            )));
+        }
+        Ok(())
+    }
+
+    fn render(state: &str, urdf: &str, title: &str) -> Result<String, Failure> {
         // Replaced in one pass, so that no inserted text is searched again.
         let mut out = String::with_capacity(WASM.len() * 4 / 3 + THREE.len() + 100_000);
         let mut rest = HTML;
@@ -126,6 +141,7 @@ mod page {
                 "THREE" => out.push_str(&script_safe(THREE)),
                 "WASM" => base64(WASM, &mut out),
                 "STATE" => out.push_str(&script_safe(state)),
+                "URDF" => out.push_str(&script_safe(urdf)),
                 "GLUE" => out.push_str(&script_safe(GLUE)),
                 "JS" => out.push_str(&script_safe(JS)),
                 other => {

@@ -51,18 +51,19 @@ fn studio_page_is_self_contained_and_starts_from_the_file() {
 
 #[cfg(feature = "studio")]
 #[test]
-fn studio_refuses_a_urdf_robot_and_a_bad_field_in_words_with_exit_2() {
+fn studio_opens_a_urdf_robot_with_its_urdf_and_refuses_a_bad_field_with_exit_2() {
+    let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("studio-arm.html");
     let r = steadfast(&[
         "studio",
         "scenarios/urdf/arm/reach-and-lift.toml",
         "-o",
-        "/dev/null",
+        out.to_str().unwrap(),
     ]);
-    let err = String::from_utf8_lossy(&r.stderr);
-    assert_eq!(r.status.code(), Some(2), "{err}");
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let html = std::fs::read_to_string(&out).unwrap();
     assert!(
-        err.contains("static scenarios, I-Cubes motions and planning problems"),
-        "{err}"
+        html.contains("{\"name\":\"box-arm.urdf\",\"text\":\"<?xml"),
+        "the URDF beside the state"
     );
     let bad = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("studio-bad.toml");
     std::fs::write(

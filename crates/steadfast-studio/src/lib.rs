@@ -28,8 +28,8 @@ mod motion;
 pub use lattice::{analyze_lattice, lattice_move, plan_lattice};
 use lattice::{is_lattice, problem_of};
 pub use layers::{layers, MAX_LAYER_GRID};
-pub use motion::{analyze_motion, MAX_FRAMES, MAX_INSTANTS};
-use motion::{is_motion, motion_of};
+pub use motion::{analyze_motion, analyze_urdf, MAX_FRAMES, MAX_INSTANTS};
+use motion::{is_motion, is_urdf, motion_of};
 
 /// The page's answer for one scenario: what `check --format json` prints,
 /// plus what the page draws.
@@ -149,20 +149,14 @@ pub fn parse(text: &str, name: &str) -> String {
     match doc {
         Document::Static(sc) => json!({"ok": true, "kind": "static", "scenario": sc}).to_string(),
         Document::Motion(sc) => json!({"ok": true, "kind": "motion", "scenario": sc}).to_string(),
+        Document::UrdfMotion(sc) => json!({
+            "ok": true, "kind": "urdf", "urdf": sc.robot.urdf, "scenario": sc
+        })
+        .to_string(),
         Document::Plan(doc) => match doc.parse::<steadfast_plan::PlanProblem>() {
             Ok(p) => json!({"ok": true, "kind": "lattice", "scenario": p}).to_string(),
             Err(e) => text_error(&e),
         },
-        // Reachable when the library is built with `urdf` (a URDF robot).
-        #[allow(unreachable_patterns)]
-        other => error(
-            "",
-            &format!(
-                "a {} (it has {}): the studio opens static scenarios, I-Cubes motions and planning problems",
-                other.kind().label(),
-                other.kind().mark()
-            ),
-        ),
     }
 }
 
@@ -175,6 +169,16 @@ pub fn export(state: &str, format: &str) -> String {
         return match problem_of(state) {
             Ok(p) => written(&p, format),
             Err(e) => e,
+        };
+    }
+    if is_urdf(state) {
+        // The URDF file is the user's, beside the scenario: not checked here.
+        return match steadfast::text::parse::<steadfast::urdf::UrdfMotionScenario>(
+            state,
+            Format::Json,
+        ) {
+            Ok(sc) => written(&sc, format),
+            Err(e) => text_error(&e),
         };
     }
     if is_motion(state) {
@@ -226,6 +230,12 @@ mod bindings {
     #[wasm_bindgen]
     pub fn parse_scenario(text: &str, name: &str) -> String {
         super::parse(text, name)
+    }
+
+    /// [`super::analyze_urdf`].
+    #[wasm_bindgen]
+    pub fn analyze_urdf(state: &str, urdf: &str) -> String {
+        super::analyze_urdf(state, urdf)
     }
 
     /// [`super::analyze_motion`].
@@ -334,16 +344,5 @@ mod tests {
             let text = e["text"].as_str().unwrap();
             assert_eq!(state_of(text, name), state, "{format}: {text}");
         }
-    }
-
-    #[test]
-    fn a_urdf_robot_is_refused_in_words() {
-        let text = include_str!("../../../scenarios/urdf/arm/reach-and-lift.toml");
-        let v: Value = serde_json::from_str(&parse(text, "arm.toml")).unwrap();
-        assert_eq!(v["ok"], false, "{v}");
-        assert!(
-            v["error"]["message"].as_str().unwrap().contains("URDF"),
-            "{v}"
-        );
     }
 }

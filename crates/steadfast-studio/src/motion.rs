@@ -8,7 +8,8 @@
 
 use serde::Serialize;
 use steadfast::icubes::support_polygon;
-use steadfast::motion::{MotionAnalysis, MotionModel};
+use steadfast::motion::{MotionAnalysis, MotionModel, MotionWorkspace, RobotDynamics};
+use steadfast::urdf::UrdfMotionScenario;
 
 use super::*;
 
@@ -62,6 +63,11 @@ struct MotionAnswer<'a> {
     frames: Vec<Frame>,
 }
 
+/// Whether the page's state is a URDF robot's motion (`robot.urdf`).
+pub(crate) fn is_urdf(state: &str) -> bool {
+    serde_json::from_str::<Value>(state).is_ok_and(|v| v["robot"].get("urdf").is_some())
+}
+
 /// Whether the page's state is a motion (it has a `robot` table).
 pub(crate) fn is_motion(state: &str) -> bool {
     serde_json::from_str::<Value>(state).is_ok_and(|v| v.get("robot").is_some())
@@ -85,8 +91,29 @@ pub fn analyze_motion(state: &str) -> String {
     }
 }
 
+/// The analysis of a URDF robot's motion (the page's state, a URDF motion
+/// scenario) with `urdf`, the text of the file its `robot.urdf` names: as
+/// [`analyze_motion`], the links with mass drawn as spheres at their mass
+/// centres (the tree keeps no link geometry), as the viewer draws them.
+pub fn analyze_urdf(state: &str, urdf: &str) -> String {
+    let sc: UrdfMotionScenario = match steadfast::text::parse(state, Format::Json) {
+        Ok(sc) => sc,
+        Err(e) => return text_error(&e),
+    };
+    match sc
+        .build(urdf)
+        .and_then(|model| answer_of(&model, sc.name.as_deref(), sc.mu))
+    {
+        Ok(text) => text,
+        Err(e) => engine_error(&e),
+    }
+}
+
 fn motion_answer(sc: &MotionScenario) -> Result<String, steadfast::Error> {
-    let model = sc.build()?;
+    answer_of(&sc.build()?, sc.name.as_deref(), sc.mu)
+}
+
+fn answer_of(model: &MotionModel, name: Option<&str>, mu: f64) -> Result<String, steadfast::Error> {
     let n = model.grid().len();
     if n > MAX_INSTANTS {
         return Err(steadfast::Error::invalid(
@@ -103,8 +130,8 @@ fn motion_answer(sc: &MotionScenario) -> Result<String, steadfast::Error> {
         tolerance: DEFAULT_TOLERANCE,
     };
     let analysis = model.analyze(&complete, &options)?;
-    let frames = frames(&model, &analysis)?;
-    let (bodies, _) = posed(&model, &mut model.workspace(), 0.0)?;
+    let frames = frames(model, &analysis)?;
+    let (bodies, _) = posed(model, &mut model.workspace(), 0.0)?;
     let max_force = frames
         .iter()
         .map(|f| f.F_R.iter().map(|x| x * x).sum::<f64>().sqrt())
@@ -113,14 +140,7 @@ fn motion_answer(sc: &MotionScenario) -> Result<String, steadfast::Error> {
     let answer = MotionAnswer {
         ok: true,
         kind: "motion",
-        report: MotionReport::new(
-            sc.name.as_deref(),
-            sc.mu,
-            &model,
-            &analysis,
-            &options,
-            AssessorKind::Complete,
-        ),
+        report: MotionReport::new(name, mu, model, &analysis, &options, AssessorKind::Complete),
         contacts: contact_frames.iter().map(|c| c.position).collect(),
         support_polygon: support_polygon(contact_frames)?,
         max_force,
@@ -170,12 +190,46 @@ fn frames(model: &MotionModel, analysis: &MotionAnalysis) -> Result<Vec<Frame>, 
         .collect()
 }
 
-/// The bodies at t and their poses (G, then Ĉ row by row).
+/// The bodies at t and their poses (G, then Ĉ row by row): the I-Cubes'
+/// bodies by the library's kinematics (§5.2.1), a URDF robot's links with
+/// mass from the forward recursion of the instant's Newton–Euler
+/// evaluation.
 fn posed(
     model: &MotionModel,
-    ws: &mut steadfast::motion::MotionWorkspace,
+    ws: &mut MotionWorkspace,
     t: f64,
 ) -> Result<(Vec<BodyInfo>, Vec<[f64; 12]>), steadfast::Error> {
+    if let RobotDynamics::Tree(tree) = model.robot() {
+        model.ground_reaction(ws, t)?;
+        let MotionWorkspace::Tree(w) = ws else {
+            return Err(steadfast::Error::invalid(
+                "robot",
+                "a tree without its workspace",
+            ));
+        };
+        let mut info = Vec::new();
+        let mut placed = Vec::new();
+        for (k, l) in tree.links().iter().enumerate() {
+            let Some(s) = w.link(k).filter(|_| l.mass > 0.0) else {
+                continue;
+            };
+            info.push(BodyInfo {
+                system: format!("link {}", l.name),
+                body: k,
+                mass: l.mass,
+                dims: None,
+            });
+            let mut v = [0.0; 12];
+            for i in 0..3 {
+                v[i] = s.com[i];
+                for j in 0..3 {
+                    v[3 + 3 * i + j] = s.rotation[(i, j)];
+                }
+            }
+            placed.push(v);
+        }
+        return Ok((info, placed));
+    }
     let poses = model.body_poses(ws, t)?;
     let info = poses
         .iter()
@@ -250,6 +304,32 @@ mod tests {
         let a: Value = serde_json::from_str(&analyze_motion(&s.to_string())).unwrap();
         assert_eq!(a["ok"], false, "{a}");
         assert!(a["error"]["field"].as_str().unwrap().contains("h"), "{a}");
+    }
+
+    #[test]
+    fn a_urdf_robot_opens_with_its_urdf_and_is_named_without_it() {
+        let text = include_str!("../../../scenarios/urdf/arm/reach-and-lift.toml");
+        let urdf = include_str!("../../../scenarios/urdf/arm/box-arm.urdf");
+        let v: Value = serde_json::from_str(&parse(text, "arm.toml")).unwrap();
+        assert_eq!(v["kind"], "urdf", "{v}");
+        assert_eq!(v["urdf"], "box-arm.urdf");
+        let state = v["scenario"].to_string();
+        let a: Value = serde_json::from_str(&analyze_urdf(&state, urdf)).unwrap();
+        assert_eq!(a["ok"], true, "{a}");
+        assert!(!a["bodies"].as_array().unwrap().is_empty());
+        assert!(!a["report"]["intervals"].as_array().unwrap().is_empty());
+        let e: Value = serde_json::from_str(&analyze_urdf(&state, "<robot")).unwrap();
+        assert!(
+            e["error"]["field"]
+                .as_str()
+                .unwrap()
+                .starts_with("robot.urdf"),
+            "{e}"
+        );
+        let x: Value = serde_json::from_str(&export(&state, "toml")).unwrap();
+        let back: Value =
+            serde_json::from_str(&parse(x["text"].as_str().unwrap(), "x.toml")).unwrap();
+        assert_eq!(back["scenario"].to_string(), state);
     }
 
     #[test]
