@@ -34,6 +34,7 @@ fn scenario(motion: BTreeMap<String, TrajectorySpec>, geometry: bool) -> UrdfMot
             base_xyz: [0.0; 3],
             base_rpy: [0.0; 3],
             gravity: 9.81,
+            posture: Default::default(),
         },
         motion,
         discretisation: DiscretisationSpec {

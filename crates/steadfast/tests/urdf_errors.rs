@@ -58,6 +58,7 @@ fn scenario(motion: &[&str]) -> UrdfMotionScenario {
             base_xyz: [0.0; 3],
             base_rpy: [0.0; 3],
             gravity: 9.81,
+            posture: Default::default(),
         },
         motion,
         discretisation: DiscretisationSpec {
@@ -163,6 +164,74 @@ fn trajectories_must_match_the_moving_joints() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("motion.j1: is a fixed joint"), "{e}");
+}
+
+#[test]
+fn a_joint_held_by_the_posture_stands_still_and_its_entries_are_checked() {
+    let text = robot("revolute", "");
+    let mut held = scenario(&[]);
+    held.discretisation.t_f = Some(1.0);
+    held.robot.posture.insert("j1".into(), 0.7);
+    let m = held.build(&text).unwrap();
+    // The same robot moved by a quintic from 0.7 to 0.7: the same model.
+    let mut moved = scenario(&[]);
+    moved.discretisation.t_f = Some(1.0);
+    moved.motion.insert(
+        "j1".into(),
+        TrajectorySpec::Quintic {
+            q0: 0.7,
+            qf: 0.7,
+            t_f: 1.0,
+        },
+    );
+    let n = moved.build(&text).unwrap();
+    let (mut wm, mut wn) = (m.workspace(), n.workspace());
+    let weight = 1.2 * 9.81;
+    for k in 0..=10 {
+        let t = k as f64 / 10.0;
+        let (a, b) = (
+            m.ground_reaction(&mut wm, t).unwrap(),
+            n.ground_reaction(&mut wn, t).unwrap(),
+        );
+        assert_eq!(a, b, "t = {t}");
+        // Held still: the ground carries the weight, nothing else.
+        assert!((a.force[2] - weight).abs() < 1e-12 * weight, "{a:?}");
+        assert!(
+            a.force[0].abs() + a.force[1].abs() < 1e-12 * weight,
+            "{a:?}"
+        );
+    }
+    let named = |sc: &UrdfMotionScenario| sc.build(&text).unwrap_err().to_string();
+    let mut both = scenario(&["j1"]);
+    both.robot.posture.insert("j1".into(), 0.7);
+    let e = named(&both);
+    assert!(
+        e.contains("robot.posture.j1: the joint also has a trajectory")
+            && e.contains("URDF line 9"),
+        "{e}"
+    );
+    let mut stranger = held.clone();
+    stranger.robot.posture.insert("j9".into(), 0.0);
+    assert!(
+        named(&stranger).contains("robot.posture.j9: is not a joint"),
+        "{}",
+        named(&stranger)
+    );
+    let mut nan = held.clone();
+    nan.robot.posture.insert("j1".into(), f64::NAN);
+    assert!(
+        named(&nan).starts_with("robot.posture.j1"),
+        "{}",
+        named(&nan)
+    );
+    let e = named(&scenario(&[]));
+    assert!(
+        e.contains("motion.j1: missing") && e.contains("robot.posture"),
+        "{e}"
+    );
+    let fixed = robot("fixed", "");
+    let e = held.build(&fixed).unwrap_err().to_string();
+    assert!(e.contains("robot.posture.j1: is a fixed joint"), "{e}");
 }
 
 #[test]

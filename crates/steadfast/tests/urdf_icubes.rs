@@ -40,6 +40,7 @@ fn urdf_scenario(
             base_xyz: [0.0; 3],
             base_rpy: [0.0; 3],
             gravity: sc.robot.gravity,
+            posture: Default::default(),
         },
         motion,
         discretisation: sc.discretisation,

@@ -48,6 +48,11 @@ pub struct UrdfRobotSpec {
     /// g, m/s², along −z; 9.81 when omitted.
     #[serde(default = "thesis_gravity")]
     pub gravity: f64,
+    /// The standing posture: joint name → value (rad, or m for a prismatic
+    /// joint) of the joints that do not move. A moving joint has a
+    /// trajectory in `motion` instead; every joint has one or the other.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub posture: BTreeMap<String, f64>,
 }
 
 /// The contacts of a URDF motion scenario.
@@ -151,6 +156,7 @@ impl UrdfMotionScenario {
     pub fn build(&self, urdf: &str) -> Result<MotionModel> {
         let (robot, tree) = self.tree(urdf)?;
         let names = tree.joint_names().to_vec();
+        self.check_posture(urdf, &tree, &names)?;
         for name in self.motion.keys() {
             if !names.contains(name) {
                 let what = match tree
@@ -164,20 +170,39 @@ impl UrdfMotionScenario {
                 return Err(Error::invalid(format!("motion.{name}"), what));
             }
         }
-        let mut motion = Vec::with_capacity(names.len());
-        for name in &names {
-            let field = format!("motion.{name}");
-            let spec = self.motion.get(name).ok_or_else(|| {
-                let line = line_of(urdf, "joint", name)
-                    .map_or_else(String::new, |l| format!(" (URDF line {l})"));
-                Error::invalid(
-                    &field,
-                    format!("missing: every moving joint needs a trajectory{line}"),
-                )
-            })?;
-            motion.push(trajectory(&field, spec)?);
+        if let Some(name) = names
+            .iter()
+            .find(|n| !self.motion.contains_key(*n) && !self.robot.posture.contains_key(*n))
+        {
+            let line = line_of(urdf, "joint", name)
+                .map_or_else(String::new, |l| format!(" (URDF line {l})"));
+            return Err(Error::invalid(
+                format!("motion.{name}"),
+                format!(
+                    "missing: every joint needs a trajectory, or a value in `robot.posture` \
+                     if it is held still{line}"
+                ),
+            ));
         }
         let grid = self.grid()?;
+        let mut motion = Vec::with_capacity(names.len());
+        for name in &names {
+            let (field, spec) = match self.motion.get(name) {
+                Some(spec) => (format!("motion.{name}"), spec.clone()),
+                // Held at its posture value over the whole grid: the quintic
+                // from q to q (eq. 5.32) is constant, with zero rates.
+                None => {
+                    let q = self.robot.posture[name];
+                    let spec = TrajectorySpec::Quintic {
+                        q0: q,
+                        qf: q,
+                        t_f: grid.t_f(),
+                    };
+                    (format!("robot.posture.{name}"), spec)
+                }
+            };
+            motion.push(trajectory(&field, &spec)?);
+        }
         // Before anything per instant: the work and the output grow as
         // joints × instants and links × instants (crate::limits).
         crate::limits::check_motion_size(
@@ -217,6 +242,38 @@ impl UrdfMotionScenario {
             set,
             self.friction,
         )
+    }
+
+    /// Every posture entry names a moving joint of the tree that has no
+    /// trajectory, and is finite.
+    fn check_posture(&self, urdf: &str, tree: &KinematicTree, names: &[String]) -> Result<()> {
+        for (name, &q) in &self.robot.posture {
+            let field = format!("robot.posture.{name}");
+            if !names.contains(name) {
+                let what = if tree
+                    .links()
+                    .iter()
+                    .any(|l| l.joint.as_ref().is_some_and(|j| &j.name == name))
+                {
+                    "is a fixed joint: it has no posture value"
+                } else {
+                    "is not a joint of the URDF robot"
+                };
+                return Err(Error::invalid(field, what));
+            }
+            if self.motion.contains_key(name) {
+                let line = line_of(urdf, "joint", name)
+                    .map_or_else(String::new, |l| format!(" (URDF line {l})"));
+                return Err(Error::invalid(
+                    field,
+                    format!(
+                        "the joint also has a trajectory in `motion`: give one or the other{line}"
+                    ),
+                ));
+            }
+            finite(&field, q)?;
+        }
+        Ok(())
     }
 
     /// The end of the longest joint motion, s.
