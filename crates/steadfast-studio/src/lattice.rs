@@ -15,7 +15,10 @@ use steadfast_plan::{
     PlanProblem, Rotation, StabilitySummary,
 };
 
-use super::*;
+use serde_json::Value;
+use steadfast::text::Format;
+
+use crate::boundary::{engine_error, error, text_error};
 
 /// One body of the group, posed in the world frame.
 #[derive(Serialize)]
@@ -226,6 +229,7 @@ pub fn plan_lattice(state: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::{analyze_motion, export, parse};
 
     const TRANSLATE: &str = include_str!("../../../scenarios/planning/3l3c-translate.toml");
 

@@ -9,7 +9,10 @@ use steadfast::stability::{
     equilibrium_region, guaranteed_region, percentage_map, ps_contour, GuaranteedRegion, Region,
 };
 
-use super::*;
+use serde_json::Value;
+use steadfast::scenario::Scenario;
+
+use crate::boundary::{check_options, engine_error, error, scenario_of};
 
 /// The most PS map points per axis the page asks for (64² evaluations).
 pub const MAX_LAYER_GRID: usize = 64;
@@ -86,6 +89,7 @@ fn layers_of(sc: &Scenario, grid: usize) -> Result<Value, steadfast::Error> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::parse;
 
     fn state_of(path_text: &str) -> String {
         let v: Value = serde_json::from_str(&parse(path_text, "s.toml")).unwrap();

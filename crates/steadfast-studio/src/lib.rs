@@ -10,210 +10,18 @@
 //! Ordinary Rust functions on the host (their tests, clippy); the
 //! `#[wasm_bindgen]` exports exist only in the wasm32 build.
 
-use serde::Serialize;
-use serde_json::{json, Value};
-use steadfast::analysis::{analyze_static, StaticOptions, StaticReport};
-use steadfast::icubes::{ground_plane, support_polygon};
-use steadfast::motion::{
-    AnalysisOptions, AssessorKind, Complete, MotionReport, MotionScenario, DEFAULT_TOLERANCE,
-};
-use steadfast::scenario::{Document, Scenario};
-use steadfast::stability::equilibrium_region;
-use steadfast::stability::{MethodName, PercentageOptions, Sampling};
-use steadfast::text::{Format, TextError};
-
+mod boundary;
+mod document;
 mod lattice;
 mod layers;
 mod motion;
+mod statics;
+
+pub use document::{export, parse};
 pub use lattice::{analyze_lattice, lattice_move, plan_lattice};
-use lattice::{is_lattice, problem_of};
 pub use layers::{layers, MAX_LAYER_GRID};
 pub use motion::{analyze_motion, analyze_urdf, MAX_FRAMES, MAX_INSTANTS};
-use motion::{is_motion, is_urdf, motion_of};
-
-/// The page's answer for one scenario: what `check --format json` prints,
-/// plus what the page draws.
-#[derive(Serialize)]
-struct Answer {
-    ok: bool,
-    /// The static report, serialised exactly as `check --format json`.
-    report: StaticReport,
-    /// The contacts' convex hull (x, y) when they lie on one ground plane.
-    support_polygon: Vec<[f64; 2]>,
-    /// z of that ground plane.
-    ground_z: Option<f64>,
-    /// Where F_R acts on the ground plane (with a free moment about z).
-    centre_of_pressure: Option<[f64; 3]>,
-    /// The equilibrium region of the CoM (`steadfast region`), or why there
-    /// is none (`{"kind": "unavailable", "field", "reason"}`).
-    region: Value,
-}
-
-/// An error naming the field, as the page shows it.
-fn error(field: &str, reason: &str) -> String {
-    let message = if field.is_empty() {
-        reason.to_string()
-    } else {
-        format!("{field}: {reason}")
-    };
-    json!({"ok": false, "error": {"field": field, "reason": reason, "message": message}})
-        .to_string()
-}
-
-fn text_error(e: &TextError) -> String {
-    let reason = match e.location {
-        Some((l, c)) => format!("{} (line {l}, column {c})", e.reason),
-        None => e.reason.clone(),
-    };
-    error(&e.field, &reason)
-}
-
-fn engine_error(e: &steadfast::Error) -> String {
-    match e {
-        steadfast::Error::Invalid { field, reason } => error(field, reason),
-    }
-}
-
-/// The scenario of the page's state (a static scenario as JSON, the schema
-/// of scenario files), read by the library's own reader.
-fn scenario_of(state: &str) -> Result<Scenario, String> {
-    steadfast::text::parse::<Scenario>(state, Format::Json).map_err(|e| text_error(&e))
-}
-
-/// The options of `steadfast check` with no flags (percentage::PercentageArgs's
-/// defaults in the CLI): automatic method, 100 000 Monte Carlo samples,
-/// seed 0, cone width 1e-6, no bounds.
-fn check_options() -> Result<StaticOptions, steadfast::Error> {
-    Ok(StaticOptions {
-        percentage: PercentageOptions::builder()
-            .method(MethodName::Auto)
-            .hs(None)
-            .samples(100_000)
-            .seed(0)
-            .sampler(Sampling::Auto)
-            .cone_width(1e-6)
-            .independent(None)
-            .build()?,
-        bounds: false,
-    })
-}
-
-/// The full answer for the page's state (the `Answer` fields).
-pub fn analyze(state: &str) -> String {
-    let sc = match scenario_of(state) {
-        Ok(sc) => sc,
-        Err(e) => return e,
-    };
-    match answer(&sc) {
-        Ok(a) => serde_json::to_string(&a).unwrap_or_else(|e| error("", &e.to_string())),
-        Err(e) => engine_error(&e),
-    }
-}
-
-fn answer(sc: &Scenario) -> Result<Answer, steadfast::Error> {
-    let problem = sc.problem()?;
-    let reaction = sc.reaction(&problem)?;
-    let mut report = analyze_static(&problem, &reaction, &check_options()?)?;
-    report.scenario = sc.name.clone();
-    let frames = problem.contacts().frames();
-    let ground_z = ground_plane(frames);
-    let region = match sc
-        .movable_loads()
-        .and_then(|loads| equilibrium_region(&problem, &loads))
-    {
-        Ok(r) => json!(r),
-        Err(steadfast::Error::Invalid { field, reason }) => {
-            json!({"kind": "unavailable", "field": field, "reason": reason})
-        }
-    };
-    Ok(Answer {
-        ok: true,
-        support_polygon: support_polygon(frames)?,
-        ground_z,
-        centre_of_pressure: ground_z.and_then(|z| reaction.centre_of_pressure(problem.origin(), z)),
-        report,
-        region,
-    })
-}
-
-/// A scenario file's text (TOML, or JSON when `name` ends in `.json` or
-/// the text starts with `{`) as the page's state: `{"ok": true, "kind":
-/// "static" | "motion", "scenario": …}`. Static scenarios open in the
-/// static mode, I-Cubes motions in the motion mode; other kinds are refused
-/// in words.
-pub fn parse(text: &str, name: &str) -> String {
-    let doc = match Document::parse(text, Format::of(name, text)) {
-        Ok(d) => d,
-        Err(e) => return text_error(&e),
-    };
-    match doc {
-        Document::Static(sc) => json!({"ok": true, "kind": "static", "scenario": sc}).to_string(),
-        Document::Motion(sc) => json!({"ok": true, "kind": "motion", "scenario": sc}).to_string(),
-        Document::UrdfMotion(sc) => json!({
-            "ok": true, "kind": "urdf", "urdf": sc.robot.urdf, "scenario": sc
-        })
-        .to_string(),
-        Document::Plan(doc) => match doc.parse::<steadfast_plan::PlanProblem>() {
-            Ok(p) => json!({"ok": true, "kind": "lattice", "scenario": p}).to_string(),
-            Err(e) => text_error(&e),
-        },
-    }
-}
-
-/// The page's state as a scenario file, `format` `toml` or `json`:
-/// `{"ok": true, "text": …}`. The state (static, or a motion when it has a
-/// `robot` table) is read and validated as `check` or `analyze` validates
-/// it first, so an export always reads back.
-pub fn export(state: &str, format: &str) -> String {
-    if is_lattice(state) {
-        return match problem_of(state) {
-            Ok(p) => written(&p, format),
-            Err(e) => e,
-        };
-    }
-    if is_urdf(state) {
-        // The URDF file is the user's, beside the scenario: not checked here.
-        return match steadfast::text::parse::<steadfast::urdf::UrdfMotionScenario>(
-            state,
-            Format::Json,
-        ) {
-            Ok(sc) => written(&sc, format),
-            Err(e) => text_error(&e),
-        };
-    }
-    if is_motion(state) {
-        let sc = match motion_of(state) {
-            Ok(sc) => sc,
-            Err(e) => return e,
-        };
-        if let Err(e) = sc.build() {
-            return engine_error(&e);
-        }
-        return written(&sc, format);
-    }
-    let sc = match scenario_of(state) {
-        Ok(sc) => sc,
-        Err(e) => return e,
-    };
-    // What the engine would refuse (μ < 0, a bad friction model) is refused
-    // here too, so that an export is a file `check` reads.
-    if let Err(e) = sc.problem().and_then(|p| sc.reaction(&p)) {
-        return engine_error(&e);
-    }
-    written(&sc, format)
-}
-
-fn written<T: Serialize>(sc: &T, format: &str) -> String {
-    let text = match format {
-        "toml" => toml::to_string(sc).map_err(|e| e.to_string()),
-        "json" => serde_json::to_string_pretty(sc).map_err(|e| e.to_string()),
-        _ => return error("format", "must be `toml` or `json`"),
-    };
-    match text {
-        Ok(text) => json!({"ok": true, "text": text}).to_string(),
-        Err(e) => error("", &e),
-    }
-}
+pub use statics::analyze;
 
 /// The exports of the WebAssembly module (wasm-bindgen's glue calls them).
 #[cfg(target_arch = "wasm32")]
@@ -278,6 +86,7 @@ mod bindings {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use serde_json::{json, Value};
 
     const CASE1: &str = include_str!("../../../scenarios/thesis/case1-torque.toml");
 

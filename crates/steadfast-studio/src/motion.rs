@@ -11,7 +11,13 @@ use steadfast::icubes::support_polygon;
 use steadfast::motion::{MotionAnalysis, MotionModel, MotionWorkspace, RobotDynamics};
 use steadfast::urdf::UrdfMotionScenario;
 
-use super::*;
+use serde_json::Value;
+use steadfast::motion::{
+    AnalysisOptions, AssessorKind, Complete, MotionReport, MotionScenario, DEFAULT_TOLERANCE,
+};
+use steadfast::text::Format;
+
+use crate::boundary::{check_options, engine_error, text_error};
 
 /// The most grid instants the page analyses: Case 3 at h = 1 ms is 10 001;
 /// more would keep the page busy for minutes, so it is refused first.
@@ -262,6 +268,8 @@ fn posed(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::{export, parse};
+    use serde_json::json;
 
     const CASE3: &str = include_str!("../../../scenarios/thesis/case3-2c1l.toml");
 
