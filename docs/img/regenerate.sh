@@ -12,6 +12,7 @@ run plot motion scenarios/thesis/case3-2c1l.toml --step 0.1 -o docs/img/motion-c
 # The CoM regions of the thesis cases (docs/regions.md).
 run region scenarios/thesis/case1-torque.toml --what ps --grid 40 --margin 0.01 --format svg -o docs/img/regions/case1-torque.svg
 run region docs/img/regions/case1-mu0.5.toml --what guaranteed,ps --grid 40 --format svg -o docs/img/regions/case1-mu0.5.svg
+run region docs/img/regions/case1-mu0.5-tilted.toml --what guaranteed,ps --grid 40 --format svg -o docs/img/regions/case1-mu0.5-tilted.svg
 run region scenarios/thesis/case6-two-face.toml --format svg -o docs/img/regions/case6-two-face.svg
 run region scenarios/thesis/case3-2c1l.toml --at 2 --what ps --grid 40 --format svg -o docs/img/regions/case3-t2.svg
 run region scenarios/thesis/case3-2c1l.toml --at 8 --what guaranteed,ps --grid 40 --format svg -o docs/img/regions/case3-t8.svg

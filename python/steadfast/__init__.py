@@ -912,16 +912,18 @@ def guaranteed_region(
     ``guaranteed`` (docs/regions.md).
 
     Parameters are those of :func:`equilibrium_region`, and ``rays``, the
-    number of rays (>= 3) bracketing the region under a tangential load.
+    number of rays (>= 3) bracketing the region where its exact pieces
+    would exceed their work bound.
 
     Returns
     -------
     dict or None
         ``kind`` ``"equilibrium"`` (no tangential load: the equilibrium
-        region itself), ``"exact"`` (a pyramid model and a tangential load
-        the CoM does not move: ``pieces``, convex polygons of CoMs, none
-        when the region is empty, ``area``, ``cells``), ``"rays"``
-        (otherwise: ``seed``, ``rays`` each with ``direction``, ``inside``,
+        region itself), ``"exact"`` (a pyramid model and a tangential load,
+        level or on a tilted plane: ``pieces``, convex polygons of CoMs,
+        none when the region is empty, ``area``, ``cells``), ``"rays"``
+        (beyond the exact pieces' work bound: ``seed``, ``rays`` each with
+        ``direction``, ``inside``,
         ``outside`` and ``counterexample``, ``gap``, ``tests``) or
         ``"none_found"`` (``tried``); ``None`` when the equilibrium region
         is not a polygon.

@@ -79,7 +79,8 @@ enum Command {
         /// box (implies --what ps; default 40 with --what ps).
         #[arg(long, value_name = "N", visible_alias = "ps-map")]
         grid: Option<usize>,
-        /// Rays bracketing the guaranteed region under a tangential load.
+        /// Rays bracketing the guaranteed region where its exact pieces are
+        /// beyond their work bound.
         #[arg(long, value_name = "N", default_value_t = 32)]
         rays: usize,
         /// The robust region: CoMs whose robustness margin (per unit

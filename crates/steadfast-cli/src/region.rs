@@ -37,9 +37,11 @@ pub struct RegionOut {
     pub equilibrium: Region,
     /// With `--what guaranteed`: the guaranteed region (PS = 100 %, thesis
     /// §4.3): the equilibrium region itself when there is no tangential
-    /// load, else bracketed along rays from a guaranteed CoM, each ray with
-    /// a CoM that passes the exact test and, where it leaves the region
-    /// inside the equilibrium region, one just beyond with a counterexample.
+    /// load, else its exact convex pieces under a pyramid (gravity along
+    /// the contacts' normal or not); beyond their work bound, bracketed
+    /// along rays from a guaranteed CoM, each ray with a CoM that passes
+    /// the exact test and, where it leaves the region inside the
+    /// equilibrium region, one just beyond with a counterexample.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub guaranteed: Option<GuaranteedRegion>,
     /// With --margin ε (`--what robust`): the robust region, the CoMs whose

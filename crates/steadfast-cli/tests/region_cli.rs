@@ -200,7 +200,7 @@ fn region_pictures() -> Vec<(Vec<String>, String)> {
 #[test]
 fn the_region_pictures_in_the_docs_are_what_the_command_draws_now() {
     let pictures = region_pictures();
-    assert_eq!(pictures.len(), 5);
+    assert_eq!(pictures.len(), 6);
     let guide = std::fs::read_to_string(root().join("docs/regions.md")).unwrap();
     for (args, file) in pictures {
         let args: Vec<&str> = args.iter().map(String::as_str).collect();
@@ -297,7 +297,7 @@ fn the_case1_picture_has_the_square_footprint_the_diamond_and_contours_inside_it
 }
 
 #[test]
-fn what_guaranteed_is_the_equilibrium_region_exact_pieces_or_rays_with_counterexamples() {
+fn what_guaranteed_is_the_equilibrium_region_or_exact_pieces_level_and_tilted() {
     // Case 3 at rest (t = 0): the weight alone, no tangential load.
     let out = json(&[
         "region",
@@ -343,8 +343,9 @@ fn what_guaranteed_is_the_equilibrium_region_exact_pieces_or_rays_with_counterex
     assert!(!g["pieces"].as_array().unwrap().is_empty());
     assert!(f(&g["area"]) > 0.0);
     // … and with gravity 10° off the contacts' normal (the CoM then moves
-    // the tangential load, so S moves), bracketed along rays: each ray cut
-    // inside it has its counterexample, at most `gap` beyond its inside CoM.
+    // the tangential load's moment about the normal, so S moves with it):
+    // exact pieces still, different ones, each inside the equilibrium
+    // region (their vertices within 1e-9 m of it).
     let text = std::fs::read_to_string("../../docs/img/regions/case1-mu0.5.toml")
         .unwrap()
         .replace("[loads]\n", "[loads]\ngravity = [1.7035, 0.0, -9.6609]\n");
@@ -353,24 +354,19 @@ fn what_guaranteed_is_the_equilibrium_region_exact_pieces_or_rays_with_counterex
         &text,
         &["--what", "guaranteed", "--rays", "12", "--format", "json"],
     );
-    let g = &out["guaranteed"];
-    assert_eq!(g["kind"], "rays");
-    let rays = g["rays"].as_array().unwrap();
-    assert_eq!(rays.len(), 12);
-    let mut cut = 0;
-    for r in rays {
-        if r["outside"].is_null() {
-            continue;
+    let tilted = &out["guaranteed"];
+    assert_eq!(tilted["kind"], "exact");
+    let pieces = tilted["pieces"].as_array().unwrap();
+    assert!(!pieces.is_empty());
+    assert!(f(&tilted["area"]) > 0.0);
+    assert!((f(&tilted["area"]) - f(&g["area"])).abs() > 1e-3 * f(&g["area"]));
+    for piece in pieces {
+        for v in piece.as_array().unwrap() {
+            let p = [f(&v[0]), f(&v[1]), f(&v[2])];
+            let d = depth_inside(&out["equilibrium"], p);
+            assert!(d.is_some_and(|d| d > -1e-9), "{p:?}: {d:?}");
         }
-        cut += 1;
-        assert!(r["counterexample"]["normal_forces"].is_array(), "{r}");
-        let d: f64 = (0..3)
-            .map(|k| (f(&r["outside"][k]) - f(&r["inside"][k])).powi(2))
-            .sum::<f64>()
-            .sqrt();
-        assert!(d <= f(&g["gap"]) * (1.0 + 1e-9));
     }
-    assert!(cut >= 2, "{cut}");
     // Non-coplanar contacts have no guaranteed stability to ask about.
     let e = refused(&[
         "region",

@@ -1,18 +1,22 @@
 //! The guaranteed region (PS = 100 %): the equilibrium region itself when
-//! there is no tangential load; under a pyramid model and a tangential load
-//! the CoM does not move, exact convex pieces, checked against the exact
-//! vertex test on grids (a CoM inside a piece is guaranteed, one outside
-//! every piece is not), empty under Case 1's torque (its PS map stays below
-//! 100 %); with gravity off the contacts' normal, bracketed along rays: every ray's inside CoM
-//! passes the exact guaranteed test and its outside CoM, at most `gap`
-//! farther, carries a counterexample re-checked here: normal forces in V_N
-//! and a direction along which friction falls short of the tangential load.
+//! there is no tangential load; under a pyramid model and a tangential
+//! load, exact convex pieces, whether the CoM leaves that load as it is
+//! (gravity along the contacts' normal) or moves it (a tilted plane),
+//! checked against the exact vertex test on grids (a CoM inside a piece is
+//! guaranteed, one outside every piece is not), empty under Case 1's torque
+//! (its PS map stays below 100 %). The ray bracketing (`guaranteed_rays`,
+//! the fallback beyond the exact construction's work bound): every ray's
+//! inside CoM passes the exact guaranteed test and its outside CoM, at most
+//! `gap` farther, carries a counterexample re-checked here: normal forces in
+//! V_N and a direction along which friction falls short of the tangential
+//! load.
 
 use steadfast::contact::{ContactProblem, ContactSet};
 use steadfast::ground::GroundProblem;
 use steadfast::loads::{Loads, PointForce};
 use steadfast::stability::{
-    equilibrium_region, guaranteed_region, guaranteed_stability, Counterexample, GuaranteedRegion,
+    equilibrium_region, guaranteed_rays, guaranteed_region, guaranteed_stability, Counterexample,
+    GuaranteedRegion,
 };
 
 use crate::region_support::{polygon, shipped_case1};
@@ -67,7 +71,7 @@ fn recheck(p: &ContactProblem, loads: &Loads, c: &Counterexample) {
 /// rays end inside the equilibrium region (with a counterexample).
 fn check_rays(p: &ContactProblem, loads: &Loads, rays: usize) -> usize {
     let e = polygon(equilibrium_region(p, loads).unwrap());
-    let g = guaranteed_region(p, loads, &e, rays).unwrap();
+    let g = guaranteed_rays(p, loads, &e, rays).unwrap();
     let GuaranteedRegion::Rays {
         seed,
         rays: found,
@@ -105,8 +109,8 @@ fn check_rays(p: &ContactProblem, loads: &Loads, rays: usize) -> usize {
 }
 
 /// `loads` with gravity `deg` degrees off the contacts' normal (about y):
-/// moving the CoM then changes the tangential load, so S moves and the
-/// region is bracketed along rays.
+/// moving the CoM then changes the tangential load (its moment about the
+/// normal), so S moves with it.
 fn tilted(loads: &Loads, deg: f64) -> Loads {
     let (s, c) = deg.to_radians().sin_cos();
     let g = steadfast::loads::STANDARD_GRAVITY;
@@ -286,11 +290,14 @@ fn under_case1_torque_the_guaranteed_region_is_exactly_empty_as_its_ps_map_says(
 }
 
 #[test]
-fn tilted_case1_torque_leaves_no_com_found_guaranteed() {
+fn tilted_case1_torque_has_an_exactly_empty_region_and_the_rays_find_no_seed() {
     let (p, loads) = shipped_case1(None);
     let loads = tilted(&loads, 3.0);
+    let (pieces, area, inside, outside) = check_exact(&p, &loads, 25);
+    assert_eq!((pieces, area, inside), (0, 0.0, 0));
+    assert!(outside > 300, "{outside}");
     let e = polygon(equilibrium_region(&p, &loads).unwrap());
-    let g = guaranteed_region(&p, &loads, &e, 16).unwrap();
+    let g = guaranteed_rays(&p, &loads, &e, 16).unwrap();
     let GuaranteedRegion::NoneFound { tried } = g else {
         panic!("{g:?}");
     };
@@ -316,6 +323,21 @@ fn under_case1_torque_with_more_friction_the_exact_region_has_a_hole_and_matches
     )
     .unwrap();
     assert!(!g.is_guaranteed());
+}
+
+#[test]
+fn tilted_case1_with_more_friction_has_exact_pieces_the_vertex_test_agrees_with() {
+    let (p, loads) = shipped_case1(Some(0.5));
+    let loads = tilted(&loads, 10.0);
+    let (pieces, area, inside, outside) = check_exact(&p, &loads, 40);
+    assert!(pieces >= 1 && area > 0.0, "{pieces} {area}");
+    assert!(inside > 20 && outside > 20, "{inside} {outside}");
+    // Tilting moves the region: not the level one's pieces.
+    let (_, level_area, _, _) = check_exact(&p, &shipped_case1(Some(0.5)).1, 10);
+    assert!(
+        (area - level_area).abs() > 1e-3 * level_area,
+        "{area} {level_area}"
+    );
 }
 
 #[test]
@@ -363,24 +385,30 @@ fn under_a_lateral_push_friction_holds_everywhere_the_exact_region_is_the_equili
 fn tilted_under_a_lateral_push_each_ray_reaches_the_edge_guaranteed() {
     let (p, loads) = pushed_square();
     assert_eq!(check_rays(&p, &tilted(&loads, 2.0), 16), 0);
+    let (_, _, inside, outside) = check_exact(&p, &tilted(&loads, 2.0), 20);
+    assert!(inside > 200 && outside == 0, "{inside} {outside}");
 }
 
 #[test]
-fn a_motion_instant_has_its_exact_region_and_tilted_its_rays() {
+fn a_motion_instant_has_its_exact_region_level_and_tilted_and_its_rays() {
     let sc = crate::motion_support::scenario("case3-2c1l.toml");
     let model = sc.build().unwrap();
     let mut ws = model.workspace();
     let loads = model.loads_at(&mut ws, 8.0).unwrap();
     check_exact(model.problem(), &loads, 20);
+    check_exact(model.problem(), &tilted(&loads, 5.0), 20);
     check_rays(model.problem(), &tilted(&loads, 5.0), 12);
 }
 
-#[test]
-fn random_contacts_and_loads_give_exact_regions_the_vertex_test_agrees_with() {
+/// `runs` random contact sets and loads (3–7 contacts, pyramids of 4–8
+/// faces, a lateral push and a torque, scenes up to 10⁴ contact radii from
+/// the origin; gravity up to 25° off the normal when `tilt`), each region
+/// checked by [`check_exact`]; returns how many have a guaranteed part.
+fn random_exact_regions(seed: u64, runs_wanted: usize, tilt: bool) -> usize {
     use rand::{Rng, SeedableRng};
-    let mut rng = rand::rngs::StdRng::seed_from_u64(11);
+    let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
     let (mut nonempty, mut runs) = (0, 0);
-    while runs < 100 {
+    while runs < runs_wanted {
         let n = rng.random_range(3..=7);
         let scale = 10f64.powf(rng.random_range(-2.0..2.0));
         let far = 10f64.powf(rng.random_range(0.0..4.0)) * scale;
@@ -415,6 +443,18 @@ fn random_contacts_and_loads_give_exact_regions_the_vertex_test_agrees_with() {
         loads
             .moments
             .push([0.0, 0.0, w * scale * rng.random_range(-0.1..0.1)]);
+        if tilt {
+            let (off, about) = (
+                rng.random_range(0.0..25f64).to_radians(),
+                rng.random_range(0.0..std::f64::consts::TAU),
+            );
+            let g = steadfast::loads::STANDARD_GRAVITY;
+            loads.gravity = [
+                g * off.sin() * about.cos(),
+                g * off.sin() * about.sin(),
+                -g * off.cos(),
+            ];
+        }
         let Ok(region) = equilibrium_region(&p, &loads) else {
             continue;
         };
@@ -425,7 +465,19 @@ fn random_contacts_and_loads_give_exact_regions_the_vertex_test_agrees_with() {
         let (pieces, _, inside, _) = check_exact(&p, &loads, 20);
         nonempty += usize::from(pieces > 0 && inside > 0);
     }
+    nonempty
+}
+
+#[test]
+fn random_contacts_and_loads_give_exact_regions_the_vertex_test_agrees_with() {
+    let nonempty = random_exact_regions(11, 100, false);
     assert!(nonempty >= 30, "{nonempty} of 100 with a guaranteed part");
+}
+
+#[test]
+fn random_tilted_planes_give_exact_regions_the_vertex_test_agrees_with() {
+    let nonempty = random_exact_regions(12, 60, true);
+    assert!(nonempty >= 15, "{nonempty} of 60 with a guaranteed part");
 }
 
 #[test]

@@ -181,6 +181,12 @@ impl StableSet {
         true
     }
 
+    /// The rows' facet normals a (unit, in the tangential load's scaled
+    /// coordinates), in the order of [`halfspaces`](Self::halfspaces).
+    pub fn normals(&self) -> &[[f64; 3]] {
+        &self.normals
+    }
+
     /// The rows as halfspaces c·F_z ≥ r: (h_i(a))_i and |a·w_t|.
     pub fn halfspaces(&self) -> impl Iterator<Item = (&[f64], f64)> {
         self.h.chunks_exact(self.nc).zip(self.rhs.iter().copied())

@@ -16,13 +16,18 @@
 //! - With **no tangential load** (F_R along the normal, no moment about it,
 //!   wherever the CoM is) every valid distribution is held by zero friction
 //!   forces: G = E exactly ([`GuaranteedRegion::Equilibrium`]).
-//! - With a **pyramid model and a tangential load the CoM does not move**
-//!   (gravity along the contacts' normal), S is a polyhedron that stays
-//!   put and the centre of pressure moves with the CoM by an affine map:
-//!   in each cell the region is the cell cut by one half-plane per row of
-//!   S and containing triangle, so it is computed exactly, as those convex
-//!   pieces ([`GuaranteedRegion::Exact`]; each piece's mean re-checked).
-//! - Otherwise it is bracketed along rays from a guaranteed CoM (the seed):
+//! - With a **pyramid model and a tangential load**, S is a polyhedron
+//!   whose rows Σ_i F_zi h_i(a) ≥ |a·w_t| keep their normals a and
+//!   supports h_i(a) (the geometry's) wherever the CoM is; F_z is F_R's
+//!   and the CoM does not move it; the centre of pressure and w_t move with
+//!   the CoM by affine maps (w_t only when gravity is off the contacts'
+//!   normal, through M_Oz). So in each cell each row and containing
+//!   triangle is one half-plane (w_t fixed) or two (F_z Σ h β ∓ a·w_t ≥ 0,
+//!   w_t moving): the region is computed exactly, as convex pieces
+//!   ([`GuaranteedRegion::Exact`]; each piece's mean re-checked).
+//! - Beyond the exact construction's work bound ([`EXACT_WORK`]), or when a
+//!   piece's re-check fails, it is bracketed along rays from a guaranteed
+//!   CoM (the seed; [`guaranteed_rays`]):
 //!   along each, [`RAY_SAMPLES`] CoMs out to the edge of E are tested with
 //!   the exact vertex test; between the last that passes and the first that
 //!   fails, bisection gives a CoM that passes and one at most `gap` farther
@@ -85,8 +90,9 @@ pub enum GuaranteedRegion {
     /// equilibrium region, exactly (zero friction forces hold every valid
     /// distribution).
     Equilibrium,
-    /// Exactly, under a tangential load that the CoM does not change and a
-    /// pyramid model: convex pieces, one per cell of the arrangement of the
+    /// Exactly, under a tangential load and a pyramid model (whether the
+    /// CoM leaves that load as it is or, gravity off the contacts' normal,
+    /// moves it): convex pieces, one per cell of the arrangement of the
     /// lines through two contacts that the region meets (docs/regions.md
     /// proves the shape); no piece when no CoM is guaranteed.
     Exact {
@@ -99,7 +105,7 @@ pub enum GuaranteedRegion {
         /// Cells of the arrangement inside the equilibrium region.
         cells: usize,
     },
-    /// Otherwise (the cone, or a tangential load that moves with the CoM):
+    /// Otherwise (beyond [`EXACT_WORK`], or a piece whose re-check failed):
     /// the region's boundary bracketed along rays from a guaranteed CoM.
     Rays {
         /// The guaranteed CoM the rays start from, m.
@@ -182,6 +188,34 @@ pub fn guaranteed_region(
             cells,
         });
     }
+    guaranteed_rays(problem, loads, region, rays)
+}
+
+/// The guaranteed region bracketed along `rays` rays (≥ 3) from a
+/// guaranteed CoM, whatever its shape: what [`guaranteed_region`] answers
+/// when the exact construction does not apply (the work bound, or a piece
+/// whose re-check fails), and a check on it. [`GuaranteedRegion::Rays`], or
+/// [`GuaranteedRegion::NoneFound`] when no CoM tried is guaranteed.
+///
+/// # Errors
+/// As [`guaranteed_region`].
+pub fn guaranteed_rays(
+    problem: &ContactProblem,
+    loads: &Loads,
+    region: &EquilibriumRegion,
+    rays: usize,
+) -> Result<GuaranteedRegion> {
+    if rays < 3 {
+        return Err(crate::error::Error::invalid("rays", "at least 3"));
+    }
+    let l = problem.contacts().length();
+    let c0 = loads.center_of_mass;
+    let at = |p: [f64; 2]| plane_point(&region.axes, c0, p);
+    let verts: Vec<[f64; 2]> = region
+        .vertices
+        .iter()
+        .map(|x| plane_coordinates(&region.axes, c0, x.com))
+        .collect();
     // The seed.
     let mean = {
         let n = verts.len().max(1) as f64;
@@ -398,15 +432,16 @@ fn clip(p: &[[f64; 2]], c: f64, g: [f64; 2]) -> Poly {
     out
 }
 
-/// The exact region when it is a union of polygons (docs/regions.md, "The
-/// guaranteed region: its shape"): a pyramid model, so that S is a
-/// polyhedron, and a tangential load and total normal load that do not
-/// depend on the CoM (gravity along the contacts' normal), so that the
-/// centre of pressure p moves with the CoM by an affine map and S stays
-/// put. E, in p, is cut by every line through two contacts; in each cell
-/// the vertices of V_N are the distributions F_z β_T(p) of the triangles T
-/// that contain it, each affine in p, and every row of S on each is a
-/// half-plane: the cell clipped by them all is where the CoM is guaranteed.
+/// The exact region, a union of polygons (docs/regions.md, "The guaranteed
+/// region: its shape"): a pyramid model, so that S is a polyhedron, and a
+/// total normal load that does not depend on the CoM (F_R's), so that the
+/// centre of pressure p moves with the CoM by an affine map; the tangential
+/// load w_t is affine in p too (constant when gravity is along the
+/// contacts' normal). E, in p, is cut by every line through two contacts;
+/// in each cell the vertices of V_N are the distributions F_z β_T(p) of the
+/// triangles T that contain it, each affine in p, and every row of S on
+/// each is one half-plane (w_t fixed) or two (F_z Σ h β ∓ a·w_t(p) ≥ 0):
+/// the cell clipped by them all is where the CoM is guaranteed.
 /// Each kept piece's mean is re-checked by the exact vertex test; `None`
 /// when the conditions do not hold, the work would exceed [`EXACT_WORK`],
 /// or a re-check fails (the rays answer then).
@@ -434,13 +469,30 @@ fn exact_pieces(
     };
     let (b0, t0) = unscaled(&gs[0]);
     let size = b0.iter().chain(&t0).map(|x| x.abs()).fold(0.0, f64::max);
-    let fixed = gs[1..].iter().all(|g| {
-        let (b, t) = unscaled(g);
-        (b[0] - b0[0]).abs() <= FIXED_LOAD * size
-            && (0..3).all(|k| (t[k] - t0[k]).abs() <= FIXED_LOAD * size)
-    });
-    if !fixed || b0[0] <= 0.0 {
+    // F_z is F_R's normal part, which the CoM never moves; checked anyway,
+    // since the construction needs it.
+    let fz_fixed = gs[1..]
+        .iter()
+        .all(|g| (unscaled(g).0[0] - b0[0]).abs() <= FIXED_LOAD * size);
+    if !fz_fixed || b0[0] <= 0.0 {
         return Ok(None);
+    }
+    // w_t(q) = t0 + D q in gs[0]'s scaled units (D's columns per metre of
+    // u and v): zero when the CoM leaves the tangential load as it is.
+    let scale0 = gs[0].scale();
+    let mut d = [[0.0; 2]; 3];
+    let mut moves = false;
+    for (c, g) in gs[1..].iter().enumerate() {
+        let t = unscaled(g).1;
+        for k in 0..3 {
+            if (t[k] - t0[k]).abs() > FIXED_LOAD * size {
+                moves = true;
+            }
+            d[k][c] = (t[k] - t0[k]) / (l * scale0);
+        }
+    }
+    if !moves {
+        d = [[0.0; 2]; 3];
     }
     // p(q) = p0 + J q, in the ground problem's coordinates (per L, about P₁).
     let cop = |g: &GroundProblem| {
@@ -521,9 +573,12 @@ fn exact_pieces(
         }
     }
     let cells = 1 + lines.len() + lines.len() * lines.len().saturating_sub(1) / 2;
+    // A moving tangential load clips by both signs of each row.
+    let sides = if moves { 2 } else { 1 };
     if cells
         .saturating_mul(triangles.len().max(1))
         .saturating_mul(s.rows().max(1))
+        .saturating_mul(sides)
         > EXACT_WORK
     {
         return Ok(None);
@@ -547,6 +602,24 @@ fn exact_pieces(
     }
     let cells = pieces.len();
     let fz = g0.normal_load()[0];
+    // a·w_t(p) = ac + ag·p, with q = J⁻¹ (p − p0).
+    let t0s = g0.tangential_load();
+    let inv = [
+        [j[1][1] / det, -j[0][1] / det],
+        [-j[1][0] / det, j[0][0] / det],
+    ];
+    let wt_row = |a: &[f64; 3]| {
+        let ad = [
+            (0..3).map(|k| a[k] * d[k][0]).sum::<f64>(),
+            (0..3).map(|k| a[k] * d[k][1]).sum::<f64>(),
+        ];
+        let ag = [
+            ad[0] * inv[0][0] + ad[1] * inv[1][0],
+            ad[0] * inv[0][1] + ad[1] * inv[1][1],
+        ];
+        let at0 = (0..3).map(|k| a[k] * t0s[k]).sum::<f64>();
+        (at0 - ag[0] * p0[0] - ag[1] * p0[1], ag)
+    };
     let mut kept = Vec::new();
     for cell in pieces {
         let m = poly_mean(&cell);
@@ -562,18 +635,28 @@ fn exact_pieces(
                 continue;
             }
             contained = true;
-            for (h, rhs) in s.halfspaces() {
-                // F_z Σ_k h_k β_k(p) − |a·w_t| ≥ 0.
-                let mut c = -rhs;
+            'rows: for ((h, rhs), a) in s.halfspaces().zip(s.normals()) {
+                // F_z Σ_k h_k β_k(p) ≥ |a·w_t|: one half-plane when w_t
+                // stays put, else F_z Σ_k h_k β_k(p) ∓ a·w_t(p) ≥ 0, both
+                // affine in p.
+                let mut c = 0.0;
                 let mut g = [0.0, 0.0];
                 for (k, &i) in idx.iter().enumerate() {
                     c += fz * h[i] * beta[k][0];
                     g[0] += fz * h[i] * beta[k][1];
                     g[1] += fz * h[i] * beta[k][2];
                 }
-                piece = clip(&piece, c, g);
-                if piece.len() < 3 {
-                    break;
+                let rows = if moves {
+                    let (ac, ag) = wt_row(a);
+                    [(-ac, [-ag[0], -ag[1]]), (ac, ag)]
+                } else {
+                    [(-rhs, [0.0, 0.0]); 2]
+                };
+                for &(rc, rg) in &rows[..sides] {
+                    piece = clip(&piece, c + rc, [g[0] + rg[0], g[1] + rg[1]]);
+                    if piece.len() < 3 {
+                        break 'rows;
+                    }
                 }
             }
             if thin(&piece, SLIVER) {

@@ -32,7 +32,7 @@ pub use equilibrium_region::{
     equilibrium_region, percentage_map, EquilibriumRegion, PercentageMap, Region,
 };
 pub use guaranteed::{guaranteed_stability, Counterexample, Guaranteed, GuaranteedMethod};
-pub use guaranteed_region::{guaranteed_region, GuaranteedRay, GuaranteedRegion};
+pub use guaranteed_region::{guaranteed_rays, guaranteed_region, GuaranteedRay, GuaranteedRegion};
 pub use margin::{measured_margin, robustness_margin, Margin};
 pub use mu_min::{mu_min, mu_min_general, MuMin, MuMinStatus};
 pub use percentage::{
