@@ -390,12 +390,24 @@ fn region_table(out: &RegionOut) -> String {
             if let Some(m) = &out.ps_map {
                 let count =
                     |f: &dyn Fn(f64) -> bool| m.values.iter().filter(|v| v.is_some_and(f)).count();
+                let how: Vec<String> = m
+                    .methods
+                    .iter()
+                    .map(|x| match x.method {
+                        steadfast::stability::PercentageMethod::MonteCarlo => format!(
+                            "monte_carlo at {} (estimates, each with its 95 % interval)",
+                            x.points
+                        ),
+                        method => format!("{method} at {}", x.points),
+                    })
+                    .collect();
                 s += &format!(
-                    "PS map: {n} × {n} points over the region's bounding box: 100 % at {}, between 0 and 100 % at {}, 0 at {}, unknown at {}\n",
+                    "PS map: {n} × {n} points over the region's bounding box: 100 % at {}, between 0 and 100 % at {}, 0 at {}, unknown at {}; {}\n",
                     count(&|v| v >= 100.0),
                     count(&|v| v > 0.0 && v < 100.0),
                     count(&|v| v <= 0.0),
                     m.values.iter().filter(|v| v.is_none()).count(),
+                    how.join(", "),
                     n = m.side
                 );
             }

@@ -274,3 +274,66 @@ fn a_lateral_push_no_friction_can_hold_leaves_the_region_empty_with_a_certificat
         other => panic!("{other:?}"),
     }
 }
+
+#[test]
+fn a_monte_carlo_ps_map_brackets_the_exact_map_at_its_points() {
+    use steadfast::scenario::Scenario;
+    use steadfast::stability::{percentage_map, Method, PercentageMethod, PercentageOptions};
+    // Case 1 at μ = 0.5 (n_z = 2): exact by default, forced to Monte Carlo
+    // here, so that both maps exist on one grid.
+    let text = crate::motion_support::text("case1-torque.toml").replace("mu = 0.3", "mu = 0.5");
+    let sc: Scenario = toml::from_str(&text).unwrap();
+    let problem = sc.problem().unwrap();
+    let loads = sc.movable_loads().unwrap();
+    let r = polygon(equilibrium_region(&problem, &loads).unwrap());
+    let side = 12;
+    let exact = percentage_map(&problem, &loads, &r, side, &PercentageOptions::default()).unwrap();
+    assert_eq!(exact.methods.len(), 1);
+    assert_eq!(exact.methods[0].method, PercentageMethod::Exact);
+    assert_eq!(exact.methods[0].points, side * side);
+    for (v, i) in exact.values.iter().zip(&exact.intervals) {
+        assert_eq!(v.map(|v| [v, v]), *i);
+    }
+    let mc = PercentageOptions::with_method(Method::MonteCarlo {
+        samples: 20_000,
+        seed: 7,
+    });
+    let map = percentage_map(&problem, &loads, &r, side, &mc).unwrap();
+    assert_eq!(map.intervals.len(), side * side);
+    let sampled = map
+        .methods
+        .iter()
+        .find(|m| m.method == PercentageMethod::MonteCarlo)
+        .map_or(0, |m| m.points);
+    assert_eq!(
+        map.methods.iter().map(|m| m.points).sum::<usize>(),
+        side * side
+    );
+    // Where V_N has volume and PS lies strictly between 0 and 100 %, the
+    // estimate comes with a 95 % interval: the exact value should fall in
+    // about 95 % of them, and every estimate lies in its own.
+    let (mut inner, mut covered) = (0, 0);
+    for k in 0..side * side {
+        let (Some(want), Some(got), Some([lo, hi])) =
+            (exact.values[k], map.values[k], map.intervals[k])
+        else {
+            continue;
+        };
+        // (to rounding: a Wilson bound at 0 or 100 % is computed.)
+        let within = |x: f64| lo - 1e-9 <= x && x <= hi + 1e-9;
+        assert!(within(got), "point {k}: {got} outside [{lo}, {hi}]");
+        if want > 0.0 && want < 100.0 {
+            inner += 1;
+            assert!(hi - lo > 0.0 && hi - lo < 5.0, "point {k}: [{lo}, {hi}]");
+            covered += usize::from(within(want));
+        }
+    }
+    assert!(
+        sampled >= inner && inner > 30,
+        "{sampled} sampled, {inner} inner"
+    );
+    assert!(
+        covered as f64 >= 0.85 * inner as f64,
+        "{covered} of {inner} intervals hold the exact PS"
+    );
+}

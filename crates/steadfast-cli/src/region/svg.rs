@@ -6,7 +6,7 @@
 use std::fmt::Write;
 
 use steadfast::contact::ContactProblem;
-use steadfast::stability::{EquilibriumRegion, GuaranteedRegion, PercentageMap};
+use steadfast::stability::{EquilibriumRegion, GuaranteedRegion, PercentageMap, PercentageMethod};
 
 /// The PS levels drawn as contour lines, %.
 pub const CONTOUR_LEVELS: [f64; 4] = [25.0, 50.0, 75.0, 99.0];
@@ -23,6 +23,8 @@ pub struct RegionPicture {
     pub com: [f64; 2],
     /// Contour lines: (level %, segments).
     pub contours: Vec<(f64, Vec<[[f64; 2]; 2]>)>,
+    /// Whether some of the map's values are Monte Carlo estimates.
+    pub estimated: bool,
     /// The guaranteed region, when asked for.
     pub guaranteed: Option<GuaranteedPicture>,
     /// The robust region: (ε, its vertices).
@@ -109,6 +111,11 @@ impl RegionPicture {
                     .iter()
                     .map(|&l| (l, contour(m, axes, l)))
                     .collect()
+            }),
+            estimated: map.is_some_and(|m| {
+                m.methods
+                    .iter()
+                    .any(|x| x.method == PercentageMethod::MonteCarlo)
             }),
             guaranteed: None,
             robust: None,
@@ -416,6 +423,11 @@ pub fn region_svg(p: &RegionPicture) -> String {
         caption(
             &mut s,
             "red cross: the centre of mass as given; seen from above",
+        );
+    } else if p.estimated {
+        caption(
+            &mut s,
+            "blue: PS contours (25, 50, 75, 99 %) of Monte Carlo estimates; red cross: the centre of mass as given",
         );
     } else {
         caption(

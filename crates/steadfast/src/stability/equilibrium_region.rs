@@ -545,14 +545,35 @@ pub struct PercentageMap {
     /// Points per axis.
     pub side: usize,
     /// PS in % at point (i, j) (CoM at origin + i·step_u·u + j·step_v·v),
-    /// row j after row j − 1; `null` where it is unknown or undefined.
+    /// row j after row j − 1; `null` where it is unknown or undefined. A
+    /// Monte Carlo point's value is its estimate.
     pub values: Vec<Option<f64>>,
+    /// PS's interval at each point, in %, in the order of `values`: [PS,
+    /// PS] where it is exact, the cone's certified interval, the 95 %
+    /// Wilson interval of a Monte Carlo estimate; `null` where PS is
+    /// unknown or undefined, or the grid method gave it (no interval).
+    pub intervals: Vec<Option<[f64; 2]>>,
+    /// The methods that computed the points, each with how many points it
+    /// computed (unknown points included), in the order first met.
+    pub methods: Vec<MapMethod>,
+}
+
+/// One method of a [`PercentageMap`] and how many of its points it gave.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+pub struct MapMethod {
+    /// `exact`, `exact_bracket`, `grid` or `monte_carlo`.
+    pub method: crate::stability::PercentageMethod,
+    /// Grid points it computed.
+    pub points: usize,
 }
 
 /// PS at every point of a `side` × `side` grid over `region`'s bounding box
 /// (outside the region PS is 0: S is empty), computed as
 /// [`percentage_stability`](crate::stability::percentage_stability) computes
-/// it with `options`. Errors name `side` (2 … [`MAX_MAP_SIDE`]) and those of
+/// it with `options` (the default: exact for n_z ≤ 7, Monte Carlo with its
+/// 95 % interval beyond; every point with the same seed), each point with
+/// its interval and the map with the methods used. Errors name `side` (2 … [`MAX_MAP_SIDE`]) and those of
 /// percentage stability (contacts not on one plane, n_c < 4).
 pub fn percentage_map(
     problem: &ContactProblem,
@@ -578,11 +599,20 @@ pub fn percentage_map(
         plane_point(&region.axes, c0, q)
     };
     let mut values = Vec::with_capacity(side * side);
+    let mut intervals = Vec::with_capacity(side * side);
+    let mut methods: Vec<MapMethod> = Vec::new();
     for j in 0..side {
         for i in 0..side {
             let r = reaction_with_com(problem, loads, at(i, j))?;
             let ps = crate::stability::percentage_stability(problem, &r, options)?;
-            values.push(ps.unknown.is_none().then_some(ps.value).flatten());
+            let value = ps.unknown.is_none().then_some(ps.value).flatten();
+            values.push(value);
+            intervals.push(value.and(ps.interval));
+            let method = ps.method();
+            match methods.iter_mut().find(|m| m.method == method) {
+                Some(m) => m.points += 1,
+                None => methods.push(MapMethod { method, points: 1 }),
+            }
         }
     }
     Ok(PercentageMap {
@@ -591,5 +621,7 @@ pub fn percentage_map(
         step,
         side,
         values,
+        intervals,
+        methods,
     })
 }

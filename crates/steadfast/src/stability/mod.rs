@@ -29,7 +29,7 @@ pub mod statical_equivalence;
 pub mod unknown;
 
 pub use equilibrium_region::{
-    equilibrium_region, percentage_map, EquilibriumRegion, PercentageMap, Region,
+    equilibrium_region, percentage_map, EquilibriumRegion, MapMethod, PercentageMap, Region,
 };
 pub use guaranteed::{guaranteed_stability, Counterexample, Guaranteed, GuaranteedMethod};
 pub use guaranteed_region::{guaranteed_rays, guaranteed_region, GuaranteedRay, GuaranteedRegion};
