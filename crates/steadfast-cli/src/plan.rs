@@ -320,6 +320,29 @@ fn render(problem: &PlanProblem, r: &PlanResult) -> String {
             k + 1
         );
     }
+    // And in the guaranteed region (PS = 100 %), where it is measured.
+    let shallowest = r
+        .moves
+        .iter()
+        .enumerate()
+        .filter_map(|(k, m)| Some((k, m.com_depth?)))
+        .flat_map(|(k, d)| {
+            [
+                (k, "before", d.guaranteed_before),
+                (k, "after", d.guaranteed_after),
+            ]
+        })
+        .filter_map(|(k, when, d)| Some((k, when, d?)))
+        .min_by(|a, b| a.2.total_cmp(&b.2));
+    if let Some((k, when, d)) = shallowest {
+        let _ = writeln!(
+            out,
+            "CoM depth in the guaranteed region (PS = 100 %): {} m at the shallowest state measured ({} move {}; negative: outside it)",
+            num(d),
+            when,
+            k + 1
+        );
+    }
     if let Some(g) = &r.margins {
         let _ = writeln!(
             out,

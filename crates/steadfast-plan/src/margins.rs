@@ -18,13 +18,14 @@
 //! region (the CoM positions at which the group can stand, §4.1) before and
 //! after each rotation, where the joints are at rest (eq. 5.32 starts and
 //! ends with zero velocity and acceleration), so the region is the static
-//! one of that configuration.
+//! one of that configuration; and how deep it lies in the guaranteed region
+//! (PS = 100 %, §4.3) of that configuration too.
 
 use serde::Serialize;
 use steadfast::dynamics::TrajectorySpec;
 use steadfast::error::Result;
 use steadfast::motion::MotionScenario;
-use steadfast::stability::{equilibrium_region, Region};
+use steadfast::stability::{equilibrium_region, guaranteed_region, Region};
 
 use crate::certify::certify;
 
@@ -118,7 +119,8 @@ pub fn margins(scs: &[MotionScenario], mu: f64, t0: f64) -> Result<Option<Margin
 }
 
 /// How deep the robot's CoM lies in the equilibrium region of its contacts
-/// (`EquilibriumRegion::depth`, m), before and after one rotation.
+/// (`EquilibriumRegion::depth`, m) and in their guaranteed region
+/// (`GuaranteedRegion::depth`), before and after one rotation.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct ComDepth {
@@ -128,22 +130,49 @@ pub struct ComDepth {
     pub before: Option<f64>,
     /// At the end of the move, m, as `before`.
     pub after: Option<f64>,
+    /// At the start of the move, m: the distance from the CoM to the edge
+    /// of the guaranteed region (PS = 100 %), negative outside; null when
+    /// there is none to measure: the equilibrium region not a polygon, the
+    /// contacts not on one plane, the guaranteed region empty or not known
+    /// exactly.
+    pub guaranteed_before: Option<f64>,
+    /// At the end of the move, m, as `guaranteed_before`.
+    pub guaranteed_after: Option<f64>,
 }
+
+/// Rays asked of the guaranteed region: its depth is measured only where it
+/// is exact, so the bracketing fallback is kept as cheap as it can be.
+const FEWEST_RAYS: usize = 3;
 
 /// The CoM depths of one rotation's motion scenario, at t = 0 and t = t_f.
 pub fn com_depth(scenario: &MotionScenario) -> Result<ComDepth> {
     let model = scenario.build()?;
     let mut ws = model.workspace();
     let end = model.grid().t_f();
-    let mut at = |t: f64| -> Result<Option<f64>> {
+    let planar = model.problem().contacts().is_planar_ground();
+    // (equilibrium depth, guaranteed depth) at t.
+    let mut at = |t: f64| -> Result<(Option<f64>, Option<f64>)> {
         let loads = model.loads_at(&mut ws, t)?;
+        let com = loads.center_of_mass;
         Ok(match equilibrium_region(model.problem(), &loads)? {
-            Region::Polygon { region } => Some(region.depth(loads.center_of_mass)),
-            _ => None,
+            Region::Polygon { region } => {
+                let g = if planar {
+                    guaranteed_region(model.problem(), &loads, &region, FEWEST_RAYS)?
+                        .depth(&region, com)
+                } else {
+                    None
+                };
+                (Some(region.depth(com)), g)
+            }
+            _ => (None, None),
         })
     };
+    let (before, guaranteed_before) = at(0.0)?;
+    let (after, guaranteed_after) = at(end)?;
     Ok(ComDepth {
-        before: at(0.0)?,
-        after: at(end)?,
+        before,
+        after,
+        guaranteed_before,
+        guaranteed_after,
     })
 }

@@ -690,6 +690,15 @@ fn com_depth_of_each_state_is_its_distance_to_the_support_polygon_edge() {
                 (got - want).abs() <= 1e-9 * model.problem().contacts().length(),
                 "depth {got} m, support polygon says {want} m"
             );
+            // At rest on flat ground nothing loads the contacts sideways:
+            // the guaranteed region is the equilibrium region, and so is
+            // the CoM's depth in it.
+            let g = if t == 0.0 {
+                d.guaranteed_before
+            } else {
+                d.guaranteed_after
+            };
+            assert_eq!(g, Some(got), "guaranteed depth at t = {t}");
             states += 1;
         }
     }

@@ -490,3 +490,111 @@ fn fewer_than_three_rays_are_refused_by_name() {
         "rays"
     );
 }
+
+/// `c` moved by `d` along the region's axes.
+fn shifted(e: &EquilibriumRegion, c: [f64; 3], d: [f64; 2]) -> [f64; 3] {
+    std::array::from_fn(|k| c[k] + d[0] * e.axes[0][k] + d[1] * e.axes[1][k])
+}
+
+#[test]
+fn depth_in_the_guaranteed_region_is_how_far_the_com_may_move_and_stay_guaranteed() {
+    // Case 1 at μ = 0.5, level and tilted 10°: pieces with a hole. At each
+    // grid point of E with depth d, the CoMs 0.9 |d| away in 16 directions
+    // are all guaranteed (d > 0) or all not (d < 0), and one CoM 1.1 |d|
+    // away (scanning 720 directions) is on the other side.
+    for loads in [
+        shipped_case1(Some(0.5)).1,
+        tilted(&shipped_case1(Some(0.5)).1, 10.0),
+    ] {
+        let (p, _) = shipped_case1(Some(0.5));
+        let e = polygon(equilibrium_region(&p, &loads).unwrap());
+        let g = guaranteed_region(&p, &loads, &e, 16).unwrap();
+        assert!(matches!(g, GuaranteedRegion::Exact { .. }), "{g:?}");
+        let test = |c: [f64; 3]| {
+            guaranteed_stability(&p, &reaction(&p, &moved(&loads, c)))
+                .unwrap()
+                .is_guaranteed()
+        };
+        let c0 = loads.center_of_mass;
+        let ev: Vec<[f64; 2]> = e.vertices.iter().map(|v| uv(&e, c0, v.com)).collect();
+        let (lo, hi) = ev.iter().fold(
+            ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
+            |(lo, hi), q| {
+                (
+                    [lo[0].min(q[0]), lo[1].min(q[1])],
+                    [hi[0].max(q[0]), hi[1].max(q[1])],
+                )
+            },
+        );
+        let side = 9;
+        let (mut inside, mut outside) = (0, 0);
+        for i in 0..side {
+            for j in 0..side {
+                let q = [
+                    lo[0] + (hi[0] - lo[0]) * (i as f64 + 0.5) / side as f64,
+                    lo[1] + (hi[1] - lo[1]) * (j as f64 + 0.5) / side as f64,
+                ];
+                if signed_distance(&ev, q) > -1e-4 {
+                    continue;
+                }
+                let c = shifted(&e, c0, q);
+                let d = g.depth(&e, c).unwrap();
+                if d.abs() < 1e-6 {
+                    continue;
+                }
+                let ring = |r: f64, n: usize| {
+                    (0..n).map(move |k| {
+                        let a = std::f64::consts::TAU * k as f64 / n as f64;
+                        [r * a.cos(), r * a.sin()]
+                    })
+                };
+                let here = d > 0.0;
+                assert_eq!(test(c), here, "{c:?} at depth {d}");
+                for s in ring(0.9 * d.abs(), 16) {
+                    let x = shifted(&e, c, s);
+                    assert_eq!(test(x), here, "{x:?} within {d} of {c:?}");
+                }
+                // Beyond |d| the other side is near: the boundary point at
+                // distance |d| lies in one of the directions scanned.
+                let crossed = ring(1.1 * d.abs(), 720).any(|s| test(shifted(&e, c, s)) != here);
+                assert!(crossed, "nothing changes 1.1·{d} m from {c:?}");
+                if here {
+                    inside += 1;
+                } else {
+                    outside += 1;
+                }
+            }
+        }
+        assert!(inside >= 3 && outside >= 3, "{inside} {outside}");
+    }
+    // Without tangential load the guaranteed region is E and so is its depth.
+    let p = square(0.06, 0.5);
+    let loads = Loads::weight(1.0, [0.02, 0.03, 0.04]);
+    let e = polygon(equilibrium_region(&p, &loads).unwrap());
+    let g = guaranteed_region(&p, &loads, &e, 16).unwrap();
+    assert_eq!(
+        g.depth(&e, loads.center_of_mass),
+        Some(e.depth(loads.center_of_mass))
+    );
+    // Where friction holds everywhere the pieces fill E: across the lines
+    // between cells the depth is E's, not the distance to those lines.
+    let (p, loads) = pushed_square();
+    let e = polygon(equilibrium_region(&p, &loads).unwrap());
+    let g = guaranteed_region(&p, &loads, &e, 16).unwrap();
+    let GuaranteedRegion::Exact { pieces, .. } = &g else {
+        panic!("{g:?}");
+    };
+    assert!(pieces.len() >= 2, "{}", pieces.len());
+    for k in 0..20 {
+        let c = [0.01 + 0.004 * k as f64, 0.05 + 0.001 * k as f64, 0.08];
+        let (want, got) = (e.depth(c), g.depth(&e, c).unwrap());
+        if want > 0.0 {
+            assert!((got - want).abs() <= 1e-9, "{c:?}: {got} vs {want}");
+        }
+    }
+    // An empty region has no depth.
+    let (p, loads) = shipped_case1(None);
+    let e = polygon(equilibrium_region(&p, &loads).unwrap());
+    let g = guaranteed_region(&p, &loads, &e, 16).unwrap();
+    assert_eq!(g.depth(&e, loads.center_of_mass), None);
+}
