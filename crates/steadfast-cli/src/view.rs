@@ -312,7 +312,8 @@ pub(crate) struct StaticView<'a> {
 #[derive(Serialize)]
 struct RegionView {
     equilibrium: Vec<[f64; 3]>,
-    /// None when the guaranteed region is not exact here (a tilted plane).
+    /// None when the guaranteed region is not exact here (beyond the exact
+    /// pieces' work bound, where it is bracketed along rays).
     guaranteed: Option<Vec<Vec<[f64; 3]>>>,
 }
 

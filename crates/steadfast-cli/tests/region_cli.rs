@@ -328,6 +328,23 @@ fn what_guaranteed_is_the_equilibrium_region_or_exact_pieces_level_and_tilted() 
     assert_eq!(out["guaranteed"]["pieces"].as_array().unwrap().len(), 0);
     assert!(out["guaranteed"]["cells"].as_u64().unwrap() > 1);
     assert_eq!(out["ps_map"]["side"], 12);
+    // n_z = 2: every point exact, its interval [PS, PS].
+    let map = &out["ps_map"];
+    assert_eq!(
+        map["methods"],
+        serde_json::json!([{"method": "exact", "points": 144}])
+    );
+    let values = map["values"].as_array().unwrap();
+    let intervals = map["intervals"].as_array().unwrap();
+    assert_eq!(intervals.len(), 144);
+    for (v, i) in values.iter().zip(intervals) {
+        let want = if v.is_null() {
+            Value::Null
+        } else {
+            serde_json::json!([v, v])
+        };
+        assert_eq!(*i, want, "{v} {i}");
+    }
     // With μ = 0.5 part of the region is guaranteed: exact convex pieces
     // under the pyramid, …
     let out = json(&[
