@@ -382,7 +382,7 @@ fn under_a_lateral_push_friction_holds_everywhere_the_exact_region_is_the_equili
 }
 
 #[test]
-fn tilted_under_a_lateral_push_each_ray_reaches_the_edge_guaranteed() {
+fn tilted_under_a_lateral_push_the_exact_pieces_fill_the_region_and_each_ray_reaches_its_edge() {
     let (p, loads) = pushed_square();
     assert_eq!(check_rays(&p, &tilted(&loads, 2.0), 16), 0);
     let (_, _, inside, outside) = check_exact(&p, &tilted(&loads, 2.0), 20);
