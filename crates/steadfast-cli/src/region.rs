@@ -37,9 +37,11 @@ pub struct RegionOut {
     pub equilibrium: Region,
     /// With `--what guaranteed`: the guaranteed region (PS = 100 %, thesis
     /// §4.3): the equilibrium region itself when there is no tangential
-    /// load, else bracketed along rays from a guaranteed CoM, each ray with
-    /// a CoM that passes the exact test and, where it leaves the region
-    /// inside the equilibrium region, one just beyond with a counterexample.
+    /// load, else its exact convex pieces under a pyramid (gravity along
+    /// the contacts' normal or not); beyond their work bound, bracketed
+    /// along rays from a guaranteed CoM, each ray with a CoM that passes
+    /// the exact test and, where it leaves the region inside the
+    /// equilibrium region, one just beyond with a counterexample.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub guaranteed: Option<GuaranteedRegion>,
     /// With --margin ε (`--what robust`): the robust region, the CoMs whose
@@ -388,12 +390,24 @@ fn region_table(out: &RegionOut) -> String {
             if let Some(m) = &out.ps_map {
                 let count =
                     |f: &dyn Fn(f64) -> bool| m.values.iter().filter(|v| v.is_some_and(f)).count();
+                let how: Vec<String> = m
+                    .methods
+                    .iter()
+                    .map(|x| match x.method {
+                        steadfast::stability::PercentageMethod::MonteCarlo => format!(
+                            "monte_carlo at {} (estimates, each with its 95 % interval)",
+                            x.points
+                        ),
+                        method => format!("{method} at {}", x.points),
+                    })
+                    .collect();
                 s += &format!(
-                    "PS map: {n} × {n} points over the region's bounding box: 100 % at {}, between 0 and 100 % at {}, 0 at {}, unknown at {}\n",
+                    "PS map: {n} × {n} points over the region's bounding box: 100 % at {}, between 0 and 100 % at {}, 0 at {}, unknown at {}; {}\n",
                     count(&|v| v >= 100.0),
                     count(&|v| v > 0.0 && v < 100.0),
                     count(&|v| v <= 0.0),
                     m.values.iter().filter(|v| v.is_none()).count(),
+                    how.join(", "),
                     n = m.side
                 );
             }
