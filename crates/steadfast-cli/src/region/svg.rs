@@ -6,7 +6,9 @@
 use std::fmt::Write;
 
 use steadfast::contact::ContactProblem;
-use steadfast::stability::{EquilibriumRegion, GuaranteedRegion, PercentageMap, PercentageMethod};
+use steadfast::stability::{
+    ps_contour, EquilibriumRegion, GuaranteedRegion, PercentageMap, PercentageMethod,
+};
 
 /// The PS levels drawn as contour lines, %.
 pub const CONTOUR_LEVELS: [f64; 4] = [25.0, 50.0, 75.0, 99.0];
@@ -148,51 +150,13 @@ pub fn hull(pts: &[[f64; 2]]) -> Vec<[f64; 2]> {
     h
 }
 
-/// The segments of the level-`level` line of PS over `map` (marching
-/// squares on each grid cell with four known values; a saddle cell is
-/// split by its centre's mean).
-pub fn contour(map: &PercentageMap, axes: &[[f64; 3]; 2], level: f64) -> Vec<[[f64; 2]; 2]> {
-    let n = map.side;
-    let o = project(axes, map.origin);
-    let at = |i: usize, j: usize| [o[0] + i as f64 * map.step[0], o[1] + j as f64 * map.step[1]];
-    let mut out = Vec::new();
-    for j in 0..n.saturating_sub(1) {
-        for i in 0..n - 1 {
-            // Corners counter-clockwise from (i, j).
-            let idx = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)];
-            let vals: Option<Vec<f64>> = idx.iter().map(|&(a, b)| map.values[b * n + a]).collect();
-            let Some(v) = vals else { continue };
-            let p: Vec<[f64; 2]> = idx.iter().map(|&(a, b)| at(a, b)).collect();
-            // The crossing on edge k (corner k to k + 1).
-            let cross = |k: usize| {
-                let (a, b) = (k, (k + 1) % 4);
-                let s = (level - v[a]) / (v[b] - v[a]);
-                [
-                    p[a][0] + s * (p[b][0] - p[a][0]),
-                    p[a][1] + s * (p[b][1] - p[a][1]),
-                ]
-            };
-            let above: Vec<bool> = v.iter().map(|&x| x >= level).collect();
-            let edges: Vec<usize> = (0..4).filter(|&k| above[k] != above[(k + 1) % 4]).collect();
-            match edges.len() {
-                2 => out.push([cross(edges[0]), cross(edges[1])]),
-                4 => {
-                    // A saddle: pair the crossings around the corners whose
-                    // side the centre is not on.
-                    let centre = v.iter().sum::<f64>() / 4.0 >= level;
-                    if above[0] == centre {
-                        out.push([cross(0), cross(3)]);
-                        out.push([cross(1), cross(2)]);
-                    } else {
-                        out.push([cross(0), cross(1)]);
-                        out.push([cross(2), cross(3)]);
-                    }
-                }
-                _ => {}
-            }
-        }
-    }
-    out
+/// The level-`level` PS line over `map` ([`ps_contour`]), in the picture's
+/// plane coordinates.
+fn contour(map: &PercentageMap, axes: &[[f64; 3]; 2], level: f64) -> Vec<[[f64; 2]; 2]> {
+    ps_contour(map, level)
+        .into_iter()
+        .map(|[a, b]| [project(axes, a), project(axes, b)])
+        .collect()
 }
 
 const W: f64 = 640.0;

@@ -62,7 +62,7 @@ mod tests {
     /// PS = 100·x/2 on a 3 × 3 grid over [0, 2]²: the 50 % line is x = 1.
     #[test]
     fn a_linear_map_has_a_straight_contour_where_it_crosses_the_level() {
-        let values = (0..3)
+        let values: Vec<Option<f64>> = (0..3)
             .flat_map(|_| (0..3).map(|i| Some(50.0 * i as f64)))
             .collect();
         let map = PercentageMap {
@@ -70,7 +70,9 @@ mod tests {
             origin: [0.0, 0.0, 0.5],
             step: [1.0, 1.0],
             side: 3,
+            intervals: values.iter().map(|v| v.map(|x| [x, x])).collect(),
             values,
+            methods: Vec::new(),
         };
         let segs = ps_contour(&map, 25.0);
         assert_eq!(segs.len(), 2);
