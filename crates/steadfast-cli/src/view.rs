@@ -165,31 +165,25 @@ fn bodies_at(
     ws: &mut MotionWorkspace,
     t: f64,
 ) -> Result<(Vec<BodyInfo>, Vec<Placed>), Failure> {
-    if let RobotDynamics::Tree(tree) = model.robot() {
-        model.ground_reaction(ws, t)?;
-        let MotionWorkspace::Tree(w) = ws else {
-            return Err(Failure::Internal(
-                "a URDF model with another robot's workspace".into(),
-            ));
-        };
-        let mut info = Vec::new();
-        let mut placed = Vec::new();
-        for (k, l) in tree.links().iter().enumerate() {
-            let Some(s) = w.link(k).filter(|_| l.mass > 0.0) else {
-                continue;
-            };
-            info.push(BodyInfo {
+    if let RobotDynamics::Tree(_) = model.robot() {
+        let links = model.link_poses(ws, t)?;
+        let info = links
+            .iter()
+            .map(|l| BodyInfo {
                 system: None,
-                body: k,
+                body: l.link,
                 link: Some(l.name.clone()),
                 mass: l.mass,
                 dims: None,
-            });
-            placed.push(Placed {
-                center: std::array::from_fn(|i| s.com[i]),
-                rotation: std::array::from_fn(|i| std::array::from_fn(|j| s.rotation[(i, j)])),
-            });
-        }
+            })
+            .collect();
+        let placed = links
+            .iter()
+            .map(|l| Placed {
+                center: l.center,
+                rotation: l.rotation,
+            })
+            .collect();
         return Ok((info, placed));
     }
     let poses = model.body_poses(ws, t)?;

@@ -205,36 +205,24 @@ fn posed(
     ws: &mut MotionWorkspace,
     t: f64,
 ) -> Result<(Vec<BodyInfo>, Vec<[f64; 12]>), steadfast::Error> {
-    if let RobotDynamics::Tree(tree) = model.robot() {
-        model.ground_reaction(ws, t)?;
-        let MotionWorkspace::Tree(w) = ws else {
-            return Err(steadfast::Error::invalid(
-                "robot",
-                "a tree without its workspace",
-            ));
-        };
-        let mut info = Vec::new();
-        let mut placed = Vec::new();
-        for (k, l) in tree.links().iter().enumerate() {
-            let Some(s) = w.link(k).filter(|_| l.mass > 0.0) else {
-                continue;
-            };
-            info.push(BodyInfo {
+    if let RobotDynamics::Tree(_) = model.robot() {
+        let links = model.link_poses(ws, t)?;
+        let info = links
+            .iter()
+            .map(|l| BodyInfo {
                 system: format!("link {}", l.name),
-                body: k,
+                body: l.link,
                 mass: l.mass,
                 dims: None,
-            });
-            let mut v = [0.0; 12];
-            for i in 0..3 {
-                v[i] = s.com[i];
-                for j in 0..3 {
-                    v[3 + 3 * i + j] = s.rotation[(i, j)];
-                }
-            }
-            placed.push(v);
-        }
-        return Ok((info, placed));
+            })
+            .collect();
+        return Ok((
+            info,
+            links
+                .iter()
+                .map(|l| pose_row(l.center, &l.rotation))
+                .collect(),
+        ));
     }
     let poses = model.body_poses(ws, t)?;
     let info = poses
@@ -253,16 +241,19 @@ fn posed(
         .collect();
     let placed = poses
         .iter()
-        .map(|p| {
-            let mut v = [0.0; 12];
-            v[..3].copy_from_slice(&p.center);
-            for i in 0..3 {
-                v[3 + 3 * i..6 + 3 * i].copy_from_slice(&p.rotation[i]);
-            }
-            v
-        })
+        .map(|p| pose_row(p.center, &p.rotation))
         .collect();
     Ok((info, placed))
+}
+
+/// G (3) then the rotation row by row (9).
+fn pose_row(center: [f64; 3], rotation: &[[f64; 3]; 3]) -> [f64; 12] {
+    let mut v = [0.0; 12];
+    v[..3].copy_from_slice(&center);
+    for i in 0..3 {
+        v[3 + 3 * i..6 + 3 * i].copy_from_slice(&rotation[i]);
+    }
+    v
 }
 
 #[cfg(test)]

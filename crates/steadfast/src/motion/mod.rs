@@ -15,6 +15,8 @@ pub use assessment::{
     InstantClass, PotentialOnly,
 };
 pub use intervals::{class_intervals, refine_boundary, ClassInterval, DEFAULT_TOLERANCE};
+#[cfg(feature = "urdf")]
+pub use model::LinkPose;
 pub use model::{MotionModel, MotionWorkspace, RobotDynamics, GROUND_ORIGIN};
 pub use report::{InstantReport, IntervalReport, MotionReport};
 pub use scenario::{ContactsSpec, DiscretisationSpec, MotionScenario};

@@ -14,6 +14,22 @@ use crate::numerics::vec3::{add, cross, scale};
 /// (eqs. 5.28–5.31), so the contact problem takes its moments there too.
 pub const GROUND_ORIGIN: [f64; 3] = [0.0, 0.0, 0.0];
 
+/// One link of a URDF robot with mass, posed ([`MotionModel::link_poses`]).
+#[cfg(feature = "urdf")]
+#[derive(Clone, Debug, PartialEq)]
+pub struct LinkPose {
+    /// Its index in the tree's links.
+    pub link: usize,
+    /// Its URDF name.
+    pub name: String,
+    /// Its mass, kg.
+    pub mass: f64,
+    /// Its mass centre in F_0, m.
+    pub center: [f64; 3],
+    /// Its orientation in F_0, rows (column j is the link's axis j).
+    pub rotation: [[f64; 3]; 3],
+}
+
 /// What gives the ground reaction (F_R, M_O) at an instant: the seam
 /// between the motion analysis and the robot's dynamics.
 #[derive(Clone, Debug, PartialEq)]
@@ -284,6 +300,35 @@ impl MotionModel {
                 "body poses are available for I-Cubes body systems only",
             )),
         }
+    }
+
+    /// A URDF robot's links with mass, posed at time t by the forward
+    /// recursion of the instant's Newton–Euler evaluation (eqs. 5.10–5.23
+    /// as the tree generalises them): its mass centre and orientation in
+    /// F_0. The tree keeps no link geometry, so these are what a picture can
+    /// draw (the viewer and the studio: spheres at the mass centres).
+    #[cfg(feature = "urdf")]
+    pub fn link_poses(&self, ws: &mut MotionWorkspace, t: f64) -> Result<Vec<LinkPose>> {
+        self.ground_reaction(ws, t)?;
+        let (RobotDynamics::Tree(tree), MotionWorkspace::Tree(w)) = (&self.robot, ws) else {
+            return Err(Error::invalid(
+                "robot",
+                "link poses are available for URDF robots only (I-Cubes: body poses)",
+            ));
+        };
+        let mut out = Vec::new();
+        for (k, l) in tree.links().iter().enumerate() {
+            if let Some(s) = w.link(k).filter(|_| l.mass > 0.0) {
+                out.push(LinkPose {
+                    link: k,
+                    name: l.name.clone(),
+                    mass: l.mass,
+                    center: std::array::from_fn(|i| s.com[i]),
+                    rotation: std::array::from_fn(|i| std::array::from_fn(|j| s.rotation[(i, j)])),
+                });
+            }
+        }
+        Ok(out)
     }
 
     /// θ_k(t) of every moving joint into `out` (as many as joints).
