@@ -315,7 +315,7 @@ struct RegionView {
 /// where `steadfast region` would have none to draw or would refuse (no
 /// loads, the cone, a region that is not a polygon); that command says why.
 fn region_view(sc: &Scenario, problem: &ContactProblem) -> Option<RegionView> {
-    use steadfast::stability::{equilibrium_region, guaranteed_region, GuaranteedRegion, Region};
+    use steadfast::stability::{equilibrium_region, guaranteed_region, Region};
     let loads = sc.movable_loads().ok()?;
     if !problem.model().is_polyhedral() {
         return None;
@@ -324,13 +324,9 @@ fn region_view(sc: &Scenario, problem: &ContactProblem) -> Option<RegionView> {
         return None;
     };
     let guaranteed = if problem.contacts().is_planar_ground() {
-        match guaranteed_region(problem, &loads, &region, 16).ok()? {
-            GuaranteedRegion::Exact { pieces, .. } => Some(pieces),
-            GuaranteedRegion::Equilibrium => {
-                Some(vec![region.vertices.iter().map(|v| v.com).collect()])
-            }
-            _ => None,
-        }
+        guaranteed_region(problem, &loads, &region, 16)
+            .ok()?
+            .exact_pieces(&region)
     } else {
         None
     };

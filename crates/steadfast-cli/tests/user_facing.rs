@@ -3,22 +3,8 @@
 //! go, refused flags, legends and help texts.
 
 use std::path::{Path, PathBuf};
-use std::process::Output;
 
-use assert_cmd::Command;
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::cargo_bin("steadfast")
-        .unwrap()
-        .current_dir(root())
-        .args(args)
-        .output()
-        .unwrap()
-}
+use crate::support::steadfast as run;
 
 fn stdout(args: &[&str]) -> String {
     let out = run(args);

@@ -57,17 +57,18 @@ fn layers_of(sc: &Scenario, grid: usize) -> Result<Value, steadfast::Error> {
     let Region::Polygon { region } = equilibrium_region(&problem, &loads)? else {
         return Ok(none("the equilibrium region is not a polygon"));
     };
-    let guaranteed = match guaranteed_region(&problem, &loads, &region, RAYS)? {
-        GuaranteedRegion::Exact { pieces, area, .. } => {
-            json!({"kind": "exact", "pieces": pieces, "area": area})
-        }
-        GuaranteedRegion::Equilibrium => json!({
-            "kind": "equilibrium",
-            "pieces": [region.vertices.iter().map(|v| v.com).collect::<Vec<_>>()],
-        }),
-        other => json!({"kind": serde_json::to_value(&other).ok()
-            .and_then(|v| v.get("kind").cloned()).unwrap_or(Value::Null)}),
-    };
+    let g = guaranteed_region(&problem, &loads, &region, RAYS)?;
+    let kind = serde_json::to_value(&g)
+        .ok()
+        .and_then(|v| v.get("kind").cloned())
+        .unwrap_or(Value::Null);
+    let mut guaranteed = json!({ "kind": kind });
+    if let Some(pieces) = g.exact_pieces(&region) {
+        guaranteed["pieces"] = json!(pieces);
+    }
+    if let GuaranteedRegion::Exact { area, .. } = g {
+        guaranteed["area"] = json!(area);
+    }
     let contours: Vec<Value> = if grid == 0 {
         Vec::new()
     } else {

@@ -72,6 +72,19 @@ pub enum GuaranteedRegion {
 }
 
 impl GuaranteedRegion {
+    /// The region as convex pieces of CoM positions (m) when it is known
+    /// exactly: its pieces, or `equilibrium`'s polygon when it is the whole
+    /// equilibrium region. `None` when bracketed (rays) or none was found.
+    pub fn exact_pieces(&self, equilibrium: &EquilibriumRegion) -> Option<Vec<Vec<[f64; 3]>>> {
+        match self {
+            GuaranteedRegion::Exact { pieces, .. } => Some(pieces.clone()),
+            GuaranteedRegion::Equilibrium => {
+                Some(vec![equilibrium.vertices.iter().map(|v| v.com).collect()])
+            }
+            _ => None,
+        }
+    }
+
     /// How deep `com` lies in the guaranteed region, m, in the plane across
     /// gravity of `equilibrium` (the region it was computed in; the point
     /// projected along gravity): inside, the distance to the region's
