@@ -382,13 +382,50 @@ fn write_text(m: &Motion, out: &mut dyn std::io::Write) -> std::io::Result<()> {
                 .map(|i| vec![num(i.from), num(i.to), i.class.label_under(assessor).into()]),
         )
     })?;
+    if let Some(st) = report.stance() {
+        writeln!(
+            out,
+            "\nstance: {} contacts on {}; each may move {} m",
+            st.links.len(),
+            distinct(&st.links).join(", "),
+            num(st.tolerance)
+        )?;
+        match (st.slips.first(), st.slips.last()) {
+            (Some(f), Some(l)) => writeln!(
+                out,
+                "a stance contact moved at {} instants, {} s to {} s (first: {} by {} m, at height {} m)",
+                st.slips.len(),
+                num(f.t),
+                num(l.t),
+                f.link,
+                num(f.displacement),
+                num(f.height)
+            )?,
+            _ => writeln!(out, "every stance contact stayed put")?,
+        }
+    }
     writeln!(
         out,
         "\nexecutable: {}",
         if a.executable() {
-            "yes (never unstable or unknown)"
+            if report.stance().is_some() {
+                "yes (never unstable or unknown, the stance kept)"
+            } else {
+                "yes (never unstable or unknown)"
+            }
         } else {
             "no"
         }
     )
+}
+
+/// The names in order of first appearance, once each.
+fn distinct<'a>(names: &[&'a str]) -> Vec<&'a str> {
+    let mut out: Vec<&str> = Vec::new();
+    for n in names {
+        if !out.contains(n) {
+            out.push(n);
+        }
+    }
+    out
 }

@@ -59,6 +59,7 @@ fn scenario(motion: &[&str]) -> UrdfMotionScenario {
             base_rpy: [0.0; 3],
             gravity: 9.81,
             posture: Default::default(),
+            base: Default::default(),
         },
         motion,
         discretisation: DiscretisationSpec {
@@ -71,6 +72,7 @@ fn scenario(motion: &[&str]) -> UrdfMotionScenario {
         contacts: UrdfContactsSpec::Geometry,
         contact_tolerance: 1e-6,
         h_s: None,
+        stance_tolerance: None,
     }
 }
 

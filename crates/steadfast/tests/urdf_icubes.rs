@@ -41,6 +41,7 @@ fn urdf_scenario(
             base_rpy: [0.0; 3],
             gravity: sc.robot.gravity,
             posture: Default::default(),
+            base: Default::default(),
         },
         motion,
         discretisation: sc.discretisation,
@@ -49,6 +50,7 @@ fn urdf_scenario(
         contacts,
         contact_tolerance: 1e-9,
         h_s: sc.h_s,
+        stance_tolerance: None,
     }
 }
 

@@ -261,3 +261,97 @@ fn tree_newton_euler_matches_the_momentum_balance_on_random_trees() {
     }
     assert!(moving_kinds.iter().all(|&n| n > 500), "{moving_kinds:?}");
 }
+
+/// A rotation jet about the fixed unit axis `u` at angle q (rates qd, qdd).
+fn turn(u: &Vector3<f64>, q: f64, qd: f64, qdd: f64) -> Jet {
+    let r = exp_rot(u, q);
+    let k = skew(u);
+    Jet {
+        r: [r, k * r * qd, k * r * qdd + k * k * r * (qd * qd)],
+        p: [Vector3::zeros(); 3],
+    }
+}
+
+#[test]
+fn a_floating_base_matches_the_momentum_balance_of_the_moving_robot() {
+    use steadfast::urdf::{UrdfMotionScenario, BASE_COORDINATES};
+    let mut rng = StdRng::seed_from_u64(28);
+    let mut checked = 0;
+    for case in 0..500 {
+        let links = random_tree(&mut rng);
+        let text = urdf(&links);
+        let (base_xyz, base_rpy) = (v3(&mut rng, 1.0), v3(&mut rng, 3.0));
+        let offsets: Vec<JointState> = (0..6)
+            .map(|_| JointState {
+                q: rng.random_range(-1.0..1.0),
+                qd: rng.random_range(-2.0..2.0),
+                qdd: rng.random_range(-4.0..4.0),
+            })
+            .collect();
+        let doc = format!(
+            "{{\"robot\": {{\"urdf\": \"r.urdf\", \"base_xyz\": {base_xyz:?}, \"base_rpy\": {base_rpy:?}, \
+             \"base\": {{\"kind\": \"trajectory\"}}}}, \"motion\": {{}}, \"discretisation\": {{\"h\": 0.1, \"t_f\": 1.0}}, \
+             \"mu\": 0.5, \"contacts\": [{{\"position\": [0, 0, 0]}}]}}"
+        );
+        let sc: UrdfMotionScenario = serde_json::from_str(&doc).unwrap();
+        let Ok((_, tree)) = sc.tree(&text) else {
+            assert!(links.iter().all(|l| l.mass == 0.0), "case {case}");
+            continue;
+        };
+        assert_eq!(&tree.joint_names()[..6], BASE_COORDINATES);
+        let states: Vec<JointState> = tree
+            .joint_names()
+            .iter()
+            .enumerate()
+            .map(|(k, n)| match k {
+                0..6 => offsets[k],
+                _ => links[n[1..].parse::<usize>().unwrap()].state,
+            })
+            .collect();
+        // The base pose as F_0 sees it, built here from its definition:
+        // p = xyz + (dx, dy, dz), R = Rz(ψ + dψ) Ry(θ + dθ) Rx(φ + dφ).
+        let o = &offsets;
+        let shift = Jet {
+            r: [Matrix3::identity(), Matrix3::zeros(), Matrix3::zeros()],
+            p: [
+                Vector3::from(base_xyz) + Vector3::new(o[0].q, o[1].q, o[2].q),
+                Vector3::new(o[0].qd, o[1].qd, o[2].qd),
+                Vector3::new(o[0].qdd, o[1].qdd, o[2].qdd),
+            ],
+        };
+        let base = shift
+            .then(&turn(
+                &Vector3::z(),
+                base_rpy[2] + o[3].q,
+                o[3].qd,
+                o[3].qdd,
+            ))
+            .then(&turn(
+                &Vector3::y(),
+                base_rpy[1] + o[4].q,
+                o[4].qd,
+                o[4].qdd,
+            ))
+            .then(&turn(
+                &Vector3::x(),
+                base_rpy[0] + o[5].q,
+                o[5].qd,
+                o[5].qdd,
+            ));
+        let mut ws = tree.workspace();
+        let r = tree.ground_loads(&mut ws, &states).unwrap();
+        let (fw, mw) = balance(&links, &base);
+        let scale = 1.0 + fw.norm() + mw.norm();
+        for k in 0..3 {
+            assert!(
+                (r.force[k] - fw[k]).abs() < 1e-9 * scale
+                    && (r.moment[k] - mw[k]).abs() < 1e-9 * scale,
+                "case {case}: {:?} {:?} vs {fw:?} {mw:?}\n{text}",
+                r.force,
+                r.moment
+            );
+        }
+        checked += 1;
+    }
+    assert!(checked > 400, "{checked}");
+}

@@ -1,7 +1,8 @@
 //! Stability analysis of a motion, thesis Fig. 6.1: at each instant of the
 //! grid the ground load → contact problem → an [`Assessment`], then the
 //! maximal intervals of each class with refined boundaries. The motion is
-//! executable only if it is never unstable and never undecided.
+//! executable only if it is never unstable and never undecided, and, when
+//! it stands on moving links, no stance contact moves ([`crate::motion::stance`]).
 
 use serde::Serialize;
 
@@ -10,6 +11,7 @@ use crate::loads::GroundReaction;
 use crate::motion::assessment::{assess_instant, Assessment, InstantAssessor, InstantClass};
 use crate::motion::intervals::{class_intervals, ClassInterval, DEFAULT_TOLERANCE};
 use crate::motion::model::MotionModel;
+use crate::motion::stance::StanceSlip;
 
 /// Options of [`MotionModel::analyze`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -52,6 +54,7 @@ pub struct MotionAnalysis {
     theta: Vec<f64>,
     joints: usize,
     intervals: Vec<ClassInterval>,
+    slips: Vec<StanceSlip>,
 }
 
 impl MotionAnalysis {
@@ -72,10 +75,18 @@ impl MotionAnalysis {
         &self.intervals
     }
 
-    /// True when no interval is unstable or unknown: the motion may be
-    /// executed (at the resolution of the grid).
+    /// The grid instants at which a stance contact moved more than the
+    /// stance tolerance (the worst contact of each), in order; empty
+    /// without a stance.
+    pub fn stance_slips(&self) -> &[StanceSlip] {
+        &self.slips
+    }
+
+    /// True when no interval is unstable or unknown and every stance
+    /// contact stayed put: the motion may be executed (at the resolution of
+    /// the grid).
     pub fn executable(&self) -> bool {
-        self.intervals.iter().all(|i| i.class.is_executable())
+        self.slips.is_empty() && self.intervals.iter().all(|i| i.class.is_executable())
     }
 }
 
@@ -114,8 +125,10 @@ impl MotionModel {
         let mut theta = vec![0.0; n * joints];
         let mut times = Vec::with_capacity(n);
         let mut classes = Vec::with_capacity(n);
+        let mut slips = Vec::new();
         for (k, t) in grid.times().enumerate() {
             let reaction = self.ground_reaction(&mut ws, t)?;
+            slips.extend(self.stance_slip(&ws, t));
             let assessment = assess_instant(assessor, self.problem(), &reaction);
             self.joint_angles(t, &mut theta[k * joints..(k + 1) * joints]);
             times.push(t);
@@ -136,6 +149,7 @@ impl MotionModel {
             theta,
             joints,
             intervals,
+            slips,
         })
     }
 }

@@ -8,6 +8,7 @@ pub mod intervals;
 pub mod model;
 pub mod report;
 pub mod scenario;
+pub mod stance;
 
 pub use analysis::{AnalysisOptions, InstantRecord, MotionAnalysis};
 pub use assessment::{
@@ -18,5 +19,6 @@ pub use intervals::{class_intervals, refine_boundary, ClassInterval, DEFAULT_TOL
 #[cfg(feature = "urdf")]
 pub use model::LinkPose;
 pub use model::{MotionModel, MotionWorkspace, RobotDynamics, GROUND_ORIGIN};
-pub use report::{InstantReport, IntervalReport, MotionReport};
+pub use report::{InstantReport, IntervalReport, MotionReport, StanceReport};
 pub use scenario::{ContactsSpec, DiscretisationSpec, MotionScenario};
+pub use stance::{Stance, StanceContact, StanceFeature, StanceSlip, DEFAULT_STANCE_TOLERANCE};

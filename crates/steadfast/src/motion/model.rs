@@ -8,6 +8,7 @@ use crate::dynamics::{BodyPose, BodySystemChain, NewtonEulerWorkspace, TimeGrid,
 use crate::error::{Error, Result};
 use crate::loads::{GroundReaction, Loads, PointForce};
 use crate::motion::assessment::unjudgeable_load;
+use crate::motion::stance::{Stance, StanceSlip};
 use crate::numerics::vec3::{add, cross, scale};
 
 /// O_0, the origin of F_0: the Newton–Euler recursion gives M_O about it
@@ -92,6 +93,7 @@ pub struct MotionModel {
     motion: Vec<Trajectory>,
     grid: TimeGrid,
     problem: ContactProblem,
+    stance: Option<Stance>,
 }
 
 impl MotionModel {
@@ -156,7 +158,35 @@ impl MotionModel {
             motion,
             grid,
             problem,
+            stance: None,
         })
+    }
+
+    /// The same model whose contacts are `stance`'s, checked to stay where
+    /// they were at t = 0 at every instant ([`crate::motion::stance`]).
+    pub fn with_stance(self, stance: Stance) -> Self {
+        Self {
+            stance: Some(stance),
+            ..self
+        }
+    }
+
+    /// The stance contacts, when the contacts are points of moving links.
+    pub fn stance(&self) -> Option<&Stance> {
+        self.stance.as_ref()
+    }
+
+    /// The worst stance contact beyond the tolerance at time `t`, after
+    /// [`Self::ground_reaction`] at `t` has posed the links in `ws`.
+    pub(crate) fn stance_slip(&self, ws: &MotionWorkspace, t: f64) -> Option<StanceSlip> {
+        let stance = self.stance.as_ref()?;
+        match ws {
+            #[cfg(feature = "urdf")]
+            MotionWorkspace::Tree(w) => {
+                stance.slip(t, |k| w.link(k).map(|s| (s.rotation, s.origin)))
+            }
+            _ => None,
+        }
     }
 
     /// The robot's dynamics.

@@ -11,6 +11,7 @@
 
 use serde::{Serialize, Serializer};
 
+use crate::motion::stance::StanceSlip;
 use crate::motion::{AnalysisOptions, AssessorKind, MotionAnalysis, MotionModel, RobotDynamics};
 use crate::stability::{UnknownReason, Verdict};
 
@@ -192,10 +193,39 @@ impl<'a> MotionReport<'a> {
             })
     }
 
-    /// Whether the motion is executable: never unstable or unknown.
+    /// Whether the motion is executable: never unstable or unknown, and
+    /// no stance contact moved.
     pub fn executable(&self) -> bool {
         self.analysis.executable()
     }
+
+    /// The stance, when the contacts are points of moving links.
+    pub fn stance(&self) -> Option<StanceReport<'a>> {
+        let s = self.model.stance()?;
+        Some(StanceReport {
+            tolerance: s.tolerance(),
+            relative_tolerance: s.relative_tolerance(),
+            links: s.contacts().iter().map(|c| c.link_name.as_str()).collect(),
+            slips: self.analysis.stance_slips(),
+        })
+    }
+}
+
+/// The stance as reported: what each contact is and every instant at which
+/// one moved.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+pub struct StanceReport<'a> {
+    /// How far a stance contact may move, m.
+    pub tolerance: f64,
+    /// The same, relative to the stance's size (`stance_tolerance`).
+    pub relative_tolerance: f64,
+    /// The link of each contact, in the order of `contacts`.
+    pub links: Vec<&'a str>,
+    /// Every grid instant at which a stance contact moved more than the
+    /// tolerance (the worst one), in order; the motion is not executable
+    /// while one does.
+    pub slips: &'a [StanceSlip],
 }
 
 /// The instants, serialised one at a time.
@@ -262,6 +292,10 @@ struct Fields<'a> {
     mu: f64,
     /// The contact points r_i, m, in the base frame (P1 … Pn).
     contacts: Vec<[f64; 3]>,
+    /// The stance, when the contacts are points of moving links (a URDF
+    /// robot's `contacts = { links = [...] }`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    stance: Option<StanceReport<'a>>,
     /// h, s: the step of the grid of instants (§5.5).
     h: f64,
     /// The number of grid instants (the length of `steps`).
@@ -276,7 +310,8 @@ struct Fields<'a> {
     /// The intervals of each class, in order, boundaries refined to
     /// `tolerance`.
     intervals: Intervals<'a>,
-    /// Whether the motion is executable: never unstable or unknown.
+    /// Whether the motion is executable: never unstable or unknown, and no
+    /// stance contact moved.
     executable: bool,
 }
 
@@ -288,6 +323,7 @@ impl Serialize for MotionReport<'_> {
             friction: self.friction(),
             mu: self.mu,
             contacts: self.contacts(),
+            stance: self.stance(),
             h: self.step(),
             instants: self.instants(),
             tolerance: self.tolerance(),

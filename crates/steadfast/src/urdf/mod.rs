@@ -3,7 +3,8 @@
 //! slight modifications" (chapter 7). A URDF kinematic tree takes the place
 //! of the I-Cubes body systems of chapter 5: its ground loads by the
 //! recursive Newton–Euler formulation of §5.2–5.3 over the tree, its ground
-//! contacts from the base link's collision geometry (§5.6), and the same
+//! contacts from the base link's collision geometry (§5.6) or from the
+//! links it stands on, its base at rest or moving, and the same
 //! motion analysis of Fig. 6.1 ([`crate::motion`]).
 //!
 //! The tree's Newton–Euler dynamics live with the chain's in
@@ -21,8 +22,9 @@ pub mod scenario;
 pub use crate::dynamics::kinematic_tree::{
     rpy_rotation, JointKind, KinematicTree, TreeJoint, TreeLink, TreeWorkspace,
 };
-pub use ground_contacts::{ground_contacts, CIRCLE_VERTICES};
+pub use ground_contacts::{ground_contacts, ground_features, CIRCLE_VERTICES};
 pub use parse::{line_of, CollisionShape, Shape, UrdfRobot, MAX_LINKS, MAX_URDF_BYTES};
 pub use scenario::{
-    UrdfContactsSpec, UrdfMotionScenario, UrdfRobotSpec, DEFAULT_CONTACT_TOLERANCE,
+    BaseKind, BaseSpec, UrdfContactsSpec, UrdfMotionScenario, UrdfRobotSpec, BASE_COORDINATES,
+    DEFAULT_CONTACT_TOLERANCE,
 };

@@ -1,5 +1,5 @@
 //! A URDF robot description (text in, no file I/O) reduced to a
-//! [`KinematicTree`](crate::urdf::KinematicTree) and its base link's collision geometry.
+//! [`KinematicTree`](crate::urdf::KinematicTree) and its links' collision geometry.
 //!
 //! Parsing is by the urdf-rs crate. What it reads and this module does not
 //! support is an error naming the joint or link and its line in the text:
@@ -25,7 +25,7 @@ pub const MAX_LINKS: usize = 10_000;
 /// Largest URDF text accepted, bytes, checked before parsing.
 pub const MAX_URDF_BYTES: usize = 64 << 20;
 
-/// A collision shape of the base link, in the base link frame.
+/// A collision shape of a link, in the link's frame.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CollisionShape {
     /// Rotation of the shape frame in the link frame.
@@ -54,16 +54,16 @@ pub enum Shape {
     Other(&'static str),
 }
 
-/// A parsed URDF robot: its links in tree order and the base link's
-/// collision shapes.
+/// A parsed URDF robot: its links in tree order and their collision
+/// shapes.
 #[derive(Clone, Debug, PartialEq)]
 pub struct UrdfRobot {
     /// The robot's name.
     pub name: String,
     /// The links, base first, parents before children.
     pub links: Vec<TreeLink>,
-    /// The base link's collision shapes.
-    pub base_collisions: Vec<CollisionShape>,
+    /// Every link's collision shapes, in the order of `links`.
+    pub collisions: Vec<Vec<CollisionShape>>,
 }
 
 /// The 1-based line of the first `<tag ... name="name"` in `text`, if any.
@@ -418,52 +418,14 @@ impl UrdfRobot {
                 inertia: r * local * r.transpose(),
             });
         }
-        let b = &robot.links[base];
-        let mut base_collisions = Vec::with_capacity(b.collision.len());
-        for (ci, c) in b.collision.iter().enumerate() {
-            let field = format!("{}: collision[{ci}]", lines.at("link", &b.name));
-            bounded3(
-                &format!("{field}.origin.xyz"),
-                *c.origin.xyz,
-                MAX_LENGTH,
-                " m",
-            )?;
-            finite_all(&format!("{field}.origin.rpy"), &*c.origin.rpy)?;
-            let geometry = match &c.geometry {
-                urdf_rs::Geometry::Box { size } => Shape::Box(**size),
-                urdf_rs::Geometry::Cylinder { radius, length } => Shape::Cylinder {
-                    radius: *radius,
-                    length: *length,
-                },
-                urdf_rs::Geometry::Sphere { radius } => Shape::Sphere(*radius),
-                urdf_rs::Geometry::Capsule { .. } => Shape::Other("capsule"),
-                urdf_rs::Geometry::Mesh { .. } => Shape::Other("mesh"),
-            };
-            let dims: Vec<f64> = match geometry {
-                Shape::Box(d) => d.to_vec(),
-                Shape::Cylinder { radius, length } => vec![radius, length],
-                Shape::Sphere(r) => vec![r],
-                Shape::Other(_) => vec![],
-            };
-            if dims.iter().any(|d| !(d.is_finite() && *d > 0.0)) {
-                return Err(Error::invalid(
-                    format!("{field}.geometry"),
-                    "dimensions must be positive and finite",
-                ));
-            }
-            for d in &dims {
-                bounded(&format!("{field}.geometry"), *d, MAX_LENGTH, " m")?;
-            }
-            base_collisions.push(CollisionShape {
-                rotation: rpy_rotation(*c.origin.rpy),
-                translation: Vector3::from(*c.origin.xyz),
-                geometry,
-            });
-        }
+        let collisions = order
+            .iter()
+            .map(|&i| collision_shapes(&robot.links[i], &lines))
+            .collect::<Result<Vec<_>>>()?;
         Ok(Self {
             name: robot.name,
             links,
-            base_collisions,
+            collisions,
         })
     }
 
@@ -471,4 +433,56 @@ impl UrdfRobot {
     pub fn base(&self) -> &str {
         &self.links[0].name
     }
+
+    /// The base link's collision shapes.
+    pub fn base_collisions(&self) -> &[CollisionShape] {
+        &self.collisions[0]
+    }
+}
+
+/// A link's collision shapes, checked (finite origins, positive bounded
+/// dimensions); errors name the link's line and the collision's index.
+fn collision_shapes(l: &urdf_rs::Link, lines: &Lines) -> Result<Vec<CollisionShape>> {
+    let mut shapes = Vec::with_capacity(l.collision.len());
+    for (ci, c) in l.collision.iter().enumerate() {
+        let field = format!("{}: collision[{ci}]", lines.at("link", &l.name));
+        bounded3(
+            &format!("{field}.origin.xyz"),
+            *c.origin.xyz,
+            MAX_LENGTH,
+            " m",
+        )?;
+        finite_all(&format!("{field}.origin.rpy"), &*c.origin.rpy)?;
+        let geometry = match &c.geometry {
+            urdf_rs::Geometry::Box { size } => Shape::Box(**size),
+            urdf_rs::Geometry::Cylinder { radius, length } => Shape::Cylinder {
+                radius: *radius,
+                length: *length,
+            },
+            urdf_rs::Geometry::Sphere { radius } => Shape::Sphere(*radius),
+            urdf_rs::Geometry::Capsule { .. } => Shape::Other("capsule"),
+            urdf_rs::Geometry::Mesh { .. } => Shape::Other("mesh"),
+        };
+        let dims: Vec<f64> = match geometry {
+            Shape::Box(d) => d.to_vec(),
+            Shape::Cylinder { radius, length } => vec![radius, length],
+            Shape::Sphere(r) => vec![r],
+            Shape::Other(_) => vec![],
+        };
+        if dims.iter().any(|d| !(d.is_finite() && *d > 0.0)) {
+            return Err(Error::invalid(
+                format!("{field}.geometry"),
+                "dimensions must be positive and finite",
+            ));
+        }
+        for d in &dims {
+            bounded(&format!("{field}.geometry"), *d, MAX_LENGTH, " m")?;
+        }
+        shapes.push(CollisionShape {
+            rotation: rpy_rotation(*c.origin.rpy),
+            translation: Vector3::from(*c.origin.xyz),
+            geometry,
+        });
+    }
+    Ok(shapes)
 }

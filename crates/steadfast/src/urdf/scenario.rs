@@ -6,18 +6,21 @@
 
 use std::collections::BTreeMap;
 
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 use serde::de::Deserializer;
 use serde::ser::Serializer;
 use serde::{Deserialize, Serialize};
 
 use crate::contact::{Contact, ContactSet, FrictionModel};
-use crate::dynamics::kinematic_tree::{rpy_rotation, KinematicTree};
+use crate::dynamics::kinematic_tree::{
+    rpy_rotation, JointKind, KinematicTree, TreeJoint, TreeLink,
+};
 use crate::dynamics::{Discretisation, TimeGrid, Trajectory, TrajectorySpec, THESIS_GRAVITY};
 use crate::error::{bounded, bounded3, finite, finite3, Error, Result, MAX_GRAVITY, MAX_LENGTH};
-use crate::motion::scenario::keyword_or_contacts;
-use crate::motion::{DiscretisationSpec, MotionModel, RobotDynamics};
-use crate::urdf::ground_contacts::ground_contacts;
+use crate::motion::{
+    DiscretisationSpec, MotionModel, RobotDynamics, Stance, StanceContact, DEFAULT_STANCE_TOLERANCE,
+};
+use crate::urdf::ground_contacts::{ground_contacts, ground_features};
 use crate::urdf::parse::{line_of, UrdfRobot};
 
 /// Default height tolerance of the ground contacts from geometry, m.
@@ -53,7 +56,54 @@ pub struct UrdfRobotSpec {
     /// trajectory in `motion` instead; every joint has one or the other.
     #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
     pub posture: BTreeMap<String, f64>,
+    /// Whether the base rests on the ground (`fixed`, the default) or moves.
+    #[serde(default, skip_serializing_if = "BaseSpec::is_fixed")]
+    pub base: BaseSpec,
 }
+
+/// `[robot.base]`: how the base link moves.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
+pub struct BaseSpec {
+    /// `fixed` or `trajectory`.
+    pub kind: BaseKind,
+}
+
+impl BaseSpec {
+    fn is_fixed(&self) -> bool {
+        self.kind == BaseKind::Fixed
+    }
+}
+
+/// How the base link moves.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(rename_all = "lowercase")]
+pub enum BaseKind {
+    /// At rest at `base_xyz`, `base_rpy` (the thesis' passive body system
+    /// on the ground, §5.1).
+    #[default]
+    Fixed,
+    /// A floating base: its six coordinates [`BASE_COORDINATES`] move as
+    /// joints of `motion`, each an offset added to `base_xyz` / `base_rpy`
+    /// (held at zero when it has no trajectory). The ground reaction is then
+    /// the whole robot's rate of change of momentum minus gravity.
+    Trajectory,
+}
+
+/// The coordinates of a moving base, as `motion` names them, in the order
+/// of the virtual joints that carry the base: translations along x, y, z of
+/// F_0 (m), then the URDF roll–pitch–yaw angles applied as
+/// Rz(yaw) Ry(pitch) Rx(roll) (rad).
+pub const BASE_COORDINATES: [&str; 6] = [
+    "base_x",
+    "base_y",
+    "base_z",
+    "base_yaw",
+    "base_pitch",
+    "base_roll",
+];
 
 /// The contacts of a URDF motion scenario.
 #[derive(Clone, Debug, PartialEq)]
@@ -62,6 +112,10 @@ pub enum UrdfContactsSpec {
     Geometry,
     /// `[[contacts]]`, as in the static scenario.
     List(Vec<Contact>),
+    /// `contacts = { links = ["FL_foot", …] }`: the named links' collision
+    /// shapes where they touch the ground at t = 0, kept there for the
+    /// whole motion (a stance, [`crate::motion::stance`]).
+    Links(Vec<String>),
 }
 
 impl Serialize for UrdfContactsSpec {
@@ -69,16 +123,55 @@ impl Serialize for UrdfContactsSpec {
         match self {
             UrdfContactsSpec::Geometry => s.serialize_str("geometry"),
             UrdfContactsSpec::List(list) => list.serialize(s),
+            UrdfContactsSpec::Links(links) => LinksTable {
+                links: links.clone(),
+            }
+            .serialize(s),
         }
     }
 }
 
+/// `{ links = [...] }`.
+#[derive(Serialize, Deserialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(deny_unknown_fields)]
+struct LinksTable {
+    /// The links that stand on the ground, by URDF name.
+    links: Vec<String>,
+}
+
 impl<'de> Deserialize<'de> for UrdfContactsSpec {
     fn deserialize<D: Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
-        Ok(match keyword_or_contacts(d, "geometry")? {
-            None => UrdfContactsSpec::Geometry,
-            Some(list) => UrdfContactsSpec::List(list),
-        })
+        use serde::de::value::{MapAccessDeserializer, SeqAccessDeserializer};
+        use serde::de::{self, MapAccess, SeqAccess, Visitor};
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = UrdfContactsSpec;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str(r#""geometry", a list of contacts, or { links = [...] }"#)
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> std::result::Result<Self::Value, E> {
+                match v {
+                    "geometry" => Ok(UrdfContactsSpec::Geometry),
+                    _ => Err(E::invalid_value(de::Unexpected::Str(v), &self)),
+                }
+            }
+            fn visit_seq<A: SeqAccess<'de>>(
+                self,
+                seq: A,
+            ) -> std::result::Result<Self::Value, A::Error> {
+                Vec::<Contact>::deserialize(SeqAccessDeserializer::new(seq))
+                    .map(UrdfContactsSpec::List)
+            }
+            fn visit_map<A: MapAccess<'de>>(
+                self,
+                map: A,
+            ) -> std::result::Result<Self::Value, A::Error> {
+                let t = LinksTable::deserialize(MapAccessDeserializer::new(map))?;
+                Ok(UrdfContactsSpec::Links(t.links))
+            }
+        }
+        d.deserialize_any(V)
     }
 }
 
@@ -90,11 +183,13 @@ impl schemars::JsonSchema for UrdfContactsSpec {
     }
     fn json_schema(g: &mut schemars::SchemaGenerator) -> schemars::Schema {
         let list = g.subschema_for::<Vec<Contact>>();
+        let links = g.subschema_for::<LinksTable>();
         schemars::json_schema!({
-            "description": "The contacts: the keyword \"geometry\" or a list of contacts, as in the static scenario.",
+            "description": "The contacts: the keyword \"geometry\", a list of contacts as in the static scenario, or the links that stand on the ground.",
             "anyOf": [
                 { "const": "geometry", "description": "The base link's collision shapes' lowest points within contact_tolerance of the ground." },
-                list
+                list,
+                links
             ]
         })
     }
@@ -128,6 +223,11 @@ pub struct UrdfMotionScenario {
     /// Height tolerance of the contacts from geometry, m (default 1e-6).
     #[serde(default = "default_tolerance")]
     pub contact_tolerance: f64,
+    /// How far a stance contact (`contacts = { links = [...] }`) may move,
+    /// relative to the stance's size ([`crate::motion::Stance::new`];
+    /// default 1e-3).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stance_tolerance: Option<f64>,
     /// h_s: the grid spacing of the percentage-stability computation.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub h_s: Option<f64>,
@@ -135,20 +235,39 @@ pub struct UrdfMotionScenario {
 
 impl UrdfMotionScenario {
     /// The robot of `urdf` (the text of the file `robot.urdf`) as a tree.
+    /// A moving base is carried by six massless virtual links from F_0, one
+    /// joint per base coordinate ([`BASE_COORDINATES`]), so the tree's
+    /// Newton–Euler recursion (§5.2–5.3) runs unchanged from a root at rest
+    /// and its root wrench is the ground reaction. The URDF links follow
+    /// them, from index [`Self::link_offset`].
     pub fn tree(&self, urdf: &str) -> Result<(UrdfRobot, KinematicTree)> {
         let robot = UrdfRobot::parse(urdf).map_err(|e| under("robot.urdf: ", e))?;
         let r = &self.robot;
         let xyz = bounded3("robot.base_xyz", r.base_xyz, MAX_LENGTH, " m")?;
         let rpy = finite3("robot.base_rpy", r.base_rpy)?;
         let gravity = bounded("robot.gravity", r.gravity, MAX_GRAVITY, " m/s²")?;
-        let tree = KinematicTree::new(
-            robot.links.clone(),
-            rpy_rotation(rpy),
-            Vector3::from(xyz),
-            gravity,
-        )
-        .map_err(|e| under("robot.urdf: ", e))?;
+        let built = if r.base.kind == BaseKind::Trajectory {
+            let links = floating_base(&robot, xyz, rpy)?;
+            KinematicTree::new(links, Matrix3::identity(), Vector3::zeros(), gravity)
+        } else {
+            KinematicTree::new(
+                robot.links.clone(),
+                rpy_rotation(rpy),
+                Vector3::from(xyz),
+                gravity,
+            )
+        };
+        let tree = built.map_err(|e| under("robot.urdf: ", e))?;
         Ok((robot, tree))
+    }
+
+    /// The index of the URDF's base link in [`Self::tree`]'s links: 6 after
+    /// the virtual links of a moving base, else 0.
+    pub fn link_offset(&self) -> usize {
+        match self.robot.base.kind {
+            BaseKind::Fixed => 0,
+            BaseKind::Trajectory => BASE_COORDINATES.len(),
+        }
     }
 
     /// Checks every field and builds the motion model; `urdf` is the text
@@ -156,24 +275,28 @@ impl UrdfMotionScenario {
     pub fn build(&self, urdf: &str) -> Result<MotionModel> {
         let (robot, tree) = self.tree(urdf)?;
         let names = tree.joint_names().to_vec();
+        let floating = self.robot.base.kind == BaseKind::Trajectory;
         self.check_posture(urdf, &tree, &names)?;
         for name in self.motion.keys() {
             if !names.contains(name) {
-                let what = match tree
+                let what = if BASE_COORDINATES.contains(&name.as_str()) {
+                    "is a coordinate of a moving base: set `robot.base.kind = \"trajectory\"`"
+                } else if tree
                     .links()
                     .iter()
-                    .find(|l| l.joint.as_ref().is_some_and(|j| &j.name == name))
+                    .any(|l| l.joint.as_ref().is_some_and(|j| &j.name == name))
                 {
-                    Some(_) => "is a fixed joint: it takes no trajectory",
-                    None => "is not a joint of the URDF robot",
+                    "is a fixed joint: it takes no trajectory"
+                } else {
+                    "is not a joint of the URDF robot"
                 };
                 return Err(Error::invalid(format!("motion.{name}"), what));
             }
         }
-        if let Some(name) = names
-            .iter()
-            .find(|n| !self.motion.contains_key(*n) && !self.robot.posture.contains_key(*n))
-        {
+        let held_base = |n: &str| floating && BASE_COORDINATES.contains(&n);
+        if let Some(name) = names.iter().find(|n| {
+            !self.motion.contains_key(*n) && !self.robot.posture.contains_key(*n) && !held_base(n)
+        }) {
             let line = line_of(urdf, "joint", name)
                 .map_or_else(String::new, |l| format!(" (URDF line {l})"));
             return Err(Error::invalid(
@@ -189,10 +312,11 @@ impl UrdfMotionScenario {
         for name in &names {
             let (field, spec) = match self.motion.get(name) {
                 Some(spec) => (format!("motion.{name}"), spec.clone()),
-                // Held at its posture value over the whole grid: the quintic
-                // from q to q (eq. 5.32) is constant, with zero rates.
+                // Held over the whole grid: the quintic from q to q (eq.
+                // 5.32) is constant, with zero rates; a base coordinate
+                // without a trajectory keeps its offset 0.
                 None => {
-                    let q = self.robot.posture[name];
+                    let q = self.robot.posture.get(name).copied().unwrap_or(0.0);
                     let spec = TrajectorySpec::Quintic {
                         q0: q,
                         qf: q,
@@ -216,31 +340,101 @@ impl UrdfMotionScenario {
                 return Err(Error::invalid("h_s", "must be positive"));
             }
         }
-        let contacts = match &self.contacts {
-            UrdfContactsSpec::List(list) => list.clone(),
+        if self.stance_tolerance.is_some() && !matches!(self.contacts, UrdfContactsSpec::Links(_)) {
+            return Err(Error::invalid(
+                "stance_tolerance",
+                "applies to a stance, `contacts = { links = [...] }`, only",
+            ));
+        }
+        let (contacts, stance) = match &self.contacts {
+            UrdfContactsSpec::List(list) => (list.clone(), None),
+            UrdfContactsSpec::Geometry if floating => {
+                return Err(Error::invalid(
+                    "contacts",
+                    "the base moves, so it does not rest on the ground: name the links that \
+                     stand on it, `contacts = { links = [...] }`, or list the contacts",
+                ))
+            }
             UrdfContactsSpec::Geometry => {
                 let (rot, origin) = tree.base_pose();
-                ground_contacts(
+                let points = ground_contacts(
                     robot.base(),
-                    &robot.base_collisions,
+                    robot.base_collisions(),
                     &rot,
                     &origin,
                     self.contact_tolerance,
                 )
-                .map_err(|e| under("contacts: ", e))?
-                .into_iter()
-                .map(Contact::ground)
-                .collect()
+                .map_err(|e| under("contacts: ", e))?;
+                (points.into_iter().map(Contact::ground).collect(), None)
+            }
+            UrdfContactsSpec::Links(links) => {
+                let stance = self.stance(&robot, &tree, &motion, links)?;
+                let points = stance.contacts().iter().map(|c| Contact::ground(c.start));
+                (points.collect(), Some(stance))
             }
         };
         let set = ContactSet::new(&contacts, self.mu)?;
-        MotionModel::with_robot(
+        let model = MotionModel::with_robot(
             RobotDynamics::Tree(tree),
             names,
             motion,
             grid,
             set,
             self.friction,
+        )?;
+        Ok(match stance {
+            Some(s) => model.with_stance(s),
+            None => model,
+        })
+    }
+
+    /// The stance of the named links: where each touches the ground at
+    /// t = 0, posed by the forward recursion at t = 0 (eqs. 5.10–5.23).
+    fn stance(
+        &self,
+        robot: &UrdfRobot,
+        tree: &KinematicTree,
+        motion: &[Trajectory],
+        links: &[String],
+    ) -> Result<Stance> {
+        let mut ws = tree.workspace();
+        tree.ground_loads_at(&mut ws, motion, 0.0)?;
+        let offset = self.link_offset();
+        let mut contacts = Vec::new();
+        for (j, name) in links.iter().enumerate() {
+            let field = format!("contacts.links[{j}]");
+            let Some(i) = robot.links.iter().position(|l| &l.name == name) else {
+                return Err(Error::invalid(
+                    field,
+                    format!("\"{name}\" is not a link of the URDF robot"),
+                ));
+            };
+            if links[..j].contains(name) {
+                return Err(Error::invalid(field, format!("\"{name}\" is named twice")));
+            }
+            let s = ws.link(offset + i).expect("one state per link");
+            let features = ground_features(
+                name,
+                &robot.collisions[i],
+                &s.rotation,
+                &s.origin,
+                self.contact_tolerance,
+            )
+            .map_err(|e| under(&format!("{field}: "), e))?;
+            for (feature, start) in features {
+                contacts.push(StanceContact {
+                    link: offset + i,
+                    link_name: name.clone(),
+                    feature,
+                    start,
+                });
+            }
+        }
+        let com = tree.center_of_mass(&ws).unwrap_or([0.0; 3]);
+        Stance::new(
+            contacts,
+            self.stance_tolerance.unwrap_or(DEFAULT_STANCE_TOLERANCE),
+            com,
         )
     }
 
@@ -331,4 +525,87 @@ fn under_field(field: String, e: Error) -> Error {
     match e {
         Error::Invalid { reason, .. } => Error::invalid(field, reason),
     }
+}
+
+/// The URDF links behind six massless virtual links that carry a moving
+/// base ([`BASE_COORDINATES`]): prismatic along x, y, z from `xyz`, then
+/// revolute about z, y, x from the fixed rotations of `rpy`, so that at
+/// offsets (dx, dy, dz, dψ, dθ, dφ) the base frame is at xyz + (dx, dy, dz)
+/// with rotation Rz(ψ + dψ) Ry(θ + dθ) Rx(φ + dφ), the URDF convention.
+fn floating_base(robot: &UrdfRobot, xyz: [f64; 3], rpy: [f64; 3]) -> Result<Vec<TreeLink>> {
+    let n = BASE_COORDINATES.len();
+    if let Some(j) = robot
+        .links
+        .iter()
+        .filter_map(|l| l.joint.as_ref())
+        .find(|j| BASE_COORDINATES.contains(&j.name.as_str()))
+    {
+        return Err(Error::invalid(
+            format!("robot.urdf: joint \"{}\"", j.name),
+            "its name is that of a base coordinate of a moving base: rename it",
+        ));
+    }
+    let axes = [
+        Vector3::x(),
+        Vector3::y(),
+        Vector3::z(),
+        Vector3::z(),
+        Vector3::y(),
+        Vector3::x(),
+    ];
+    let fixed = [
+        Matrix3::identity(),
+        Matrix3::identity(),
+        Matrix3::identity(),
+        rpy_rotation([0.0, 0.0, rpy[2]]),
+        rpy_rotation([0.0, rpy[1], 0.0]),
+        rpy_rotation([rpy[0], 0.0, 0.0]),
+    ];
+    let joint = |k: usize| TreeJoint {
+        name: BASE_COORDINATES[k].to_string(),
+        kind: if k < 3 {
+            JointKind::Prismatic
+        } else {
+            JointKind::Continuous
+        },
+        parent: k,
+        rotation: fixed[k],
+        translation: if k == 0 {
+            Vector3::from(xyz)
+        } else {
+            Vector3::zeros()
+        },
+        axis: axes[k],
+        coordinate: None,
+    };
+    let massless = |name: String, joint: Option<TreeJoint>| TreeLink {
+        name,
+        joint,
+        mass: 0.0,
+        com: Vector3::zeros(),
+        inertia: Matrix3::zeros(),
+    };
+    let mut links = Vec::with_capacity(robot.links.len() + n);
+    links.push(massless("world".into(), None));
+    for (k, name) in BASE_COORDINATES[..n - 1].iter().enumerate() {
+        links.push(massless(format!("({name})"), Some(joint(k))));
+    }
+    for (i, l) in robot.links.iter().enumerate() {
+        let mut l = l.clone();
+        l.joint = Some(match l.joint {
+            None if i == 0 => joint(n - 1),
+            Some(mut j) => {
+                j.parent += n;
+                j
+            }
+            None => {
+                return Err(Error::invalid(
+                    "robot.urdf",
+                    "a link other than the base has no joint",
+                ))
+            }
+        });
+        links.push(l);
+    }
+    Ok(links)
 }
