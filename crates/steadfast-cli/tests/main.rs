@@ -13,6 +13,7 @@ mod documented_examples;
 mod every_command_on_every_scenario;
 mod input_once_and_output_hygiene;
 mod json_golden;
+mod legged;
 mod plan_cli;
 mod plot_cli;
 mod plot_svg;

@@ -159,8 +159,20 @@ fn scenario_schema(kind: Kind) -> &'static str {
     }
 }
 
-fn kind_of(text: &str) -> Kind {
-    Document::parse(text, steadfast::text::Format::Toml)
+/// The kind of the scenario file `path`, its CSV files read beside it.
+fn kind_of(path: &std::path::Path) -> Kind {
+    let text = std::fs::read_to_string(path).unwrap();
+    let dir = path.parent().unwrap();
+    let mut files = |name: &str| {
+        let p = dir.join(name);
+        std::fs::read_to_string(&p)
+            .map(|text| steadfast::scenario::NamedText {
+                shown: p.display().to_string(),
+                text,
+            })
+            .map_err(|e| e.to_string())
+    };
+    Document::parse_with(&text, steadfast::text::Format::Toml, &mut files)
         .expect("a shipped scenario reads")
         .kind()
 }
@@ -172,7 +184,7 @@ fn every_shipped_scenario_file_validates_against_its_scenario_schema() {
     for p in files {
         let text = std::fs::read_to_string(&p).unwrap();
         let doc: Value = toml::from_str(&text).unwrap();
-        let name = scenario_schema(kind_of(&text));
+        let name = scenario_schema(kind_of(&p));
         assert_valid(name, &p.display().to_string(), &doc);
     }
 }
@@ -313,7 +325,7 @@ fn every_json_output_on_the_shipped_scenarios_validates() {
             .into_owned();
         let f = rel.as_str();
         let large = f.contains("/large/");
-        match kind_of(&std::fs::read_to_string(&p).unwrap()) {
+        match kind_of(&p) {
             Kind::Static => {
                 check_output("mu-min", &["mu-min", f, "--format", "json"]);
                 if !std::fs::read_to_string(&p).unwrap().contains("[reaction]") {
