@@ -401,7 +401,11 @@ fn write_text(m: &Motion, out: &mut dyn std::io::Write) -> std::io::Result<()> {
                 num(f.displacement),
                 num(f.height)
             )?,
-            _ => writeln!(out, "every stance contact stayed put")?,
+            _ => writeln!(
+                out,
+                "every stance contact stayed put (the largest move: {} m)",
+                st.largest.map_or_else(|| "-".into(), |l| num(l.displacement))
+            )?,
         }
     }
     writeln!(

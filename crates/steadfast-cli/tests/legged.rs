@@ -81,6 +81,11 @@ fn the_shipped_legged_examples_give_their_documented_intervals_with_the_stance_k
         assert_eq!(doc["executable"], executable, "{file}");
         let stance = &doc["stance"];
         assert_eq!(stance["slips"].as_array().unwrap().len(), 0, "{file}");
+        // The inverse kinematics keeps the feet put between the 10 ms
+        // samples too (h = 25 ms falls between them): the cubic
+        // interpolation's error, far below the tolerance.
+        let largest = stance["largest"]["displacement"].as_f64().unwrap();
+        assert!(largest < 1e-9, "{file}: {largest}");
         assert_eq!(
             stance["links"].as_array().unwrap().len(),
             doc["contacts"].as_array().unwrap().len(),
@@ -234,6 +239,28 @@ fn bad_stance_input_names_its_field() {
         assert!(
             err.contains(field) && err.contains(reason),
             "{field}: {err}"
+        );
+    }
+}
+
+#[test]
+fn a_stance_far_from_the_origin_gives_the_same_answer() {
+    for file in ["quadruped-step-1-shift.toml", "quadruped-lift-foot.toml"] {
+        let near = json(&format!("scenarios/legged/{file}"));
+        let far = json(&edited(file, |t| {
+            t.replace("base_xyz = [0.0, 0.0,", "base_xyz = [1e5, -2e5,")
+        }));
+        assert_eq!(intervals(&near), intervals(&far), "{file}");
+        assert_eq!(near["executable"], far["executable"], "{file}");
+        assert_eq!(
+            far["stance"]["slips"].as_array().unwrap().len(),
+            0,
+            "{file}"
+        );
+        let (a, b) = (&near["stance"]["tolerance"], &far["stance"]["tolerance"]);
+        assert!(
+            (a.as_f64().unwrap() - b.as_f64().unwrap()).abs() < 1e-12,
+            "{a} {b}"
         );
     }
 }

@@ -55,6 +55,7 @@ pub struct MotionAnalysis {
     joints: usize,
     intervals: Vec<ClassInterval>,
     slips: Vec<StanceSlip>,
+    largest: Option<StanceSlip>,
 }
 
 impl MotionAnalysis {
@@ -80,6 +81,12 @@ impl MotionAnalysis {
     /// without a stance.
     pub fn stance_slips(&self) -> &[StanceSlip] {
         &self.slips
+    }
+
+    /// The largest stance displacement over the grid (the first instant
+    /// of it), within the tolerance or not; `None` without a stance.
+    pub fn stance_largest(&self) -> Option<&StanceSlip> {
+        self.largest.as_ref()
     }
 
     /// True when no interval is unstable or unknown and every stance
@@ -126,9 +133,21 @@ impl MotionModel {
         let mut times = Vec::with_capacity(n);
         let mut classes = Vec::with_capacity(n);
         let mut slips = Vec::new();
+        let mut largest: Option<StanceSlip> = None;
         for (k, t) in grid.times().enumerate() {
             let reaction = self.ground_reaction(&mut ws, t)?;
-            slips.extend(self.stance_slip(&ws, t));
+            if let (Some(w), Some(stance)) = (self.stance_worst(&ws, t), self.stance()) {
+                if stance.moved(&w) {
+                    slips.push(w.clone());
+                }
+                let d = w.displacement;
+                if largest
+                    .as_ref()
+                    .is_none_or(|l| d.is_nan() || d > l.displacement)
+                {
+                    largest = Some(w);
+                }
+            }
             let assessment = assess_instant(assessor, self.problem(), &reaction);
             self.joint_angles(t, &mut theta[k * joints..(k + 1) * joints]);
             times.push(t);
@@ -150,6 +169,7 @@ impl MotionModel {
             joints,
             intervals,
             slips,
+            largest,
         })
     }
 }

@@ -176,14 +176,14 @@ impl MotionModel {
         self.stance.as_ref()
     }
 
-    /// The worst stance contact beyond the tolerance at time `t`, after
+    /// The stance contact that moved most by time `t`, after
     /// [`Self::ground_reaction`] at `t` has posed the links in `ws`.
-    pub(crate) fn stance_slip(&self, ws: &MotionWorkspace, t: f64) -> Option<StanceSlip> {
+    pub(crate) fn stance_worst(&self, ws: &MotionWorkspace, t: f64) -> Option<StanceSlip> {
         let stance = self.stance.as_ref()?;
         match ws {
             #[cfg(feature = "urdf")]
             MotionWorkspace::Tree(w) => {
-                stance.slip(t, |k| w.link(k).map(|s| (s.rotation, s.origin)))
+                stance.worst(t, |k| w.link(k).map(|s| (s.rotation, s.origin)))
             }
             _ => None,
         }

@@ -206,6 +206,7 @@ impl<'a> MotionReport<'a> {
             tolerance: s.tolerance(),
             relative_tolerance: s.relative_tolerance(),
             links: s.contacts().iter().map(|c| c.link_name.as_str()).collect(),
+            largest: self.analysis.stance_largest(),
             slips: self.analysis.stance_slips(),
         })
     }
@@ -222,6 +223,9 @@ pub struct StanceReport<'a> {
     pub relative_tolerance: f64,
     /// The link of each contact, in the order of `contacts`.
     pub links: Vec<&'a str>,
+    /// The largest displacement of a stance contact over the grid, within
+    /// the tolerance or not (its first instant).
+    pub largest: Option<&'a StanceSlip>,
     /// Every grid instant at which a stance contact moved more than the
     /// tolerance (the worst one), in order; the motion is not executable
     /// while one does.

@@ -160,9 +160,9 @@ impl Stance {
         self.tolerance
     }
 
-    /// The worst stance contact at time `t`, if it moved more than the
-    /// tolerance; `pose(link)` is the link frame in F_0 at that instant.
-    pub fn slip(
+    /// The stance contact that moved most at time `t` (NaN counts as the
+    /// most); `pose(link)` is the link frame in F_0 at that instant.
+    pub fn worst(
         &self,
         t: f64,
         pose: impl Fn(usize) -> Option<(Matrix3<f64>, Vector3<f64>)>,
@@ -172,12 +172,9 @@ impl Stance {
             let Some((r, o)) = pose(c.link) else { continue };
             let p = c.feature.position(&r, &o);
             let d = (p - Vector3::from(c.start)).norm();
-            // NaN moves too: it is never within the tolerance.
-            let moved = d.is_nan() || d > self.tolerance;
-            if moved
-                && worst
-                    .as_ref()
-                    .is_none_or(|w| d.is_nan() || d > w.displacement)
+            if worst
+                .as_ref()
+                .is_none_or(|w| d.is_nan() || d > w.displacement)
             {
                 worst = Some(StanceSlip {
                     t,
@@ -189,6 +186,12 @@ impl Stance {
             }
         }
         worst
+    }
+
+    /// Whether `s` moved more than the tolerance (NaN moved: it is never
+    /// within it).
+    pub fn moved(&self, s: &StanceSlip) -> bool {
+        s.displacement.is_nan() || s.displacement > self.tolerance
     }
 }
 
@@ -222,14 +225,15 @@ mod tests {
             start: [x, 0.0, 0.0],
         };
         let stance = Stance::new(vec![contact(0.0), contact(1.0)], 1e-3, [0.5, 0.0, 1.0]).unwrap();
-        // Size: the CoM is 1.118 m from the centroid, more than the 0.5 m radius.
-        assert!((stance.tolerance() - 1e-3 * 1.25f64.sqrt()).abs() < 1e-15);
+        // Size: the CoM is 1 m above the centroid, more than the 0.5 m radius.
+        assert!((stance.tolerance() - 1e-3).abs() < 1e-15);
         let lifted = |z: f64| move |_| Some((Matrix3::identity(), Vector3::new(0.0, 0.0, z)));
-        assert!(stance.slip(0.0, lifted(1e-3)).is_none());
-        let s = stance.slip(0.5, lifted(2e-3)).unwrap();
+        assert!(!stance.moved(&stance.worst(0.0, lifted(1e-3)).unwrap()));
+        let s = stance.worst(0.5, lifted(2e-3)).unwrap();
+        assert!(stance.moved(&s));
         assert_eq!((s.contact, s.link.as_str()), (0, "foot"));
         assert!((s.height - 2e-3).abs() < 1e-15 && s.t == 0.5);
-        assert!(stance.slip(0.0, lifted(f64::NAN)).is_some());
+        assert!(stance.moved(&stance.worst(0.0, lifted(f64::NAN)).unwrap()));
         assert!(Stance::new(vec![contact(0.0)], 1e-3, [0.0; 3]).is_err());
         assert!(Stance::new(vec![contact(0.0)], -1.0, [0.0, 0.0, 1.0]).is_err());
     }
