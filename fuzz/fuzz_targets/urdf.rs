@@ -35,6 +35,7 @@ fn scenario(motion: BTreeMap<String, TrajectorySpec>, geometry: bool) -> UrdfMot
             base_rpy: [0.0; 3],
             gravity: 9.81,
             posture: Default::default(),
+            base: Default::default(),
         },
         motion,
         discretisation: DiscretisationSpec {
@@ -56,6 +57,7 @@ fn scenario(motion: BTreeMap<String, TrajectorySpec>, geometry: bool) -> UrdfMot
         },
         contact_tolerance: DEFAULT_CONTACT_TOLERANCE,
         h_s: None,
+        stance_tolerance: None,
     }
 }
 

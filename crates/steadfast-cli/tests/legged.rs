@@ -56,7 +56,8 @@ fn edited(file: &str, edit: impl Fn(String) -> String) -> String {
 
 #[test]
 fn the_shipped_legged_examples_give_their_documented_intervals_with_the_stance_kept() {
-    let expect: [(&str, &[(f64, f64, &str)], bool); 6] = [
+    type Intervals = &'static [(f64, f64, &'static str)];
+    let expect: [(&str, Intervals, bool); 6] = [
         ("quadruped-stand.toml", &[(0.0, 1.0, "guaranteed")], true),
         ("quadruped-lift-foot.toml", &[(0.0, 1.0, "unstable")], false),
         (
@@ -179,7 +180,8 @@ fn the_stance_tolerance_is_relative_to_the_stance_and_is_a_field() {
 
 #[test]
 fn bad_stance_input_names_its_field() {
-    let cases: [(&str, fn(String) -> String, &str, &str); 7] = [
+    type Edit = fn(String) -> String;
+    let cases: [(&str, Edit, &str, &str); 7] = [
         (
             "quadruped-stand.toml",
             |t| t.replace(r#""FL_foot""#, r#""FL_toe""#),

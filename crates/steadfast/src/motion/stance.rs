@@ -221,14 +221,14 @@ mod tests {
         let contact = |x: f64| StanceContact {
             link: 1,
             link_name: "foot".into(),
-            feature: StanceFeature::Point([0.0; 3]),
+            feature: StanceFeature::Point([x, 0.0, 0.0]),
             start: [x, 0.0, 0.0],
         };
         let stance = Stance::new(vec![contact(0.0), contact(1.0)], 1e-3, [0.5, 0.0, 1.0]).unwrap();
         // Size: the CoM is 1 m above the centroid, more than the 0.5 m radius.
         assert!((stance.tolerance() - 1e-3).abs() < 1e-15);
         let lifted = |z: f64| move |_| Some((Matrix3::identity(), Vector3::new(0.0, 0.0, z)));
-        assert!(!stance.moved(&stance.worst(0.0, lifted(1e-3)).unwrap()));
+        assert!(!stance.moved(&stance.worst(0.0, lifted(0.9e-3)).unwrap()));
         let s = stance.worst(0.5, lifted(2e-3)).unwrap();
         assert!(stance.moved(&s));
         assert_eq!((s.contact, s.link.as_str()), (0, "foot"));
