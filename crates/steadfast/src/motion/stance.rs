@@ -60,11 +60,14 @@ impl StanceFeature {
             } => {
                 let u = rotation * Vector3::from(*axis);
                 let radial = down - u * down.dot(&u);
-                // An end disc flat on the ground touches everywhere: its
-                // centre's foot is as good a point as any.
+                // A disc lying flat touches everywhere at its centre's
+                // height: the centre is as good a point as any.
                 let n = radial.norm();
-                let dir = if n > 1e-12 { radial / n } else { down };
-                at(centre) + dir * *radius
+                if n > 1e-12 {
+                    at(centre) + radial * (*radius / n)
+                } else {
+                    at(centre)
+                }
             }
         }
     }
@@ -214,6 +217,24 @@ mod tests {
         let p1 = sphere.position(&turned, &o);
         assert!((p0 - p1).norm() < 1e-15 && p0.z.abs() < 1e-15);
         assert!((corner.position(&still, &o) - corner.position(&turned, &o)).norm() > 1e-2);
+    }
+
+    #[test]
+    fn a_rim_touches_at_its_lowest_point_and_a_flat_disc_at_its_centre() {
+        let rim = StanceFeature::Rim {
+            centre: [0.0; 3],
+            axis: [0.0, 1.0, 0.0],
+            radius: 0.1,
+        };
+        let o = Vector3::new(0.0, 0.0, 0.1);
+        let p = rim.position(&Matrix3::identity(), &o);
+        assert!((p - Vector3::zeros()).norm() < 1e-15);
+        // Tilted 30° about x: still the rim's lowest point, on its circle.
+        let r = Rotation3::from_euler_angles(0.5236, 0.0, 0.0).into_inner();
+        let p = rim.position(&r, &o);
+        assert!(((p - o).norm() - 0.1).abs() < 1e-15 && p.z < 0.1 && p.x.abs() < 1e-15);
+        let flat = Rotation3::from_euler_angles(std::f64::consts::FRAC_PI_2, 0.0, 0.0).into_inner();
+        assert!((rim.position(&flat, &o) - o).norm() < 1e-15);
     }
 
     #[test]
