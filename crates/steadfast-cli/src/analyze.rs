@@ -407,6 +407,22 @@ fn write_text(m: &Motion, out: &mut dyn std::io::Write) -> std::io::Result<()> {
                 st.largest.map_or_else(|| "-".into(), |l| num(l.displacement))
             )?,
         }
+        if let Some(p) = st.penetrations.first() {
+            writeln!(
+                out,
+                "a link went into the ground at {} instants (first: {} at {} s, z = {} m)",
+                st.penetrations.len(),
+                p.link,
+                num(p.t),
+                num(p.height)
+            )?;
+        } else if !st.clearance_links.is_empty() {
+            writeln!(
+                out,
+                "the other links stayed above the ground: {}",
+                st.clearance_links.join(", ")
+            )?;
+        }
     }
     writeln!(
         out,

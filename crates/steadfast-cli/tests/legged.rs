@@ -266,3 +266,27 @@ fn a_stance_far_from_the_origin_gives_the_same_answer() {
         );
     }
 }
+
+#[test]
+fn a_swinging_foot_pushed_into_the_ground_makes_the_motion_not_executable() {
+    // The rear-left leg straightens instead of lifting: its foot, not in
+    // the stance, goes down through the ground.
+    let file = edited("quadruped-lift-foot.toml", |t| {
+        t.replace("qf = 1.3", "qf = 0.8").replace("qf = -2.3", "qf = -1.2")
+    });
+    let doc = json(&file);
+    let stance = &doc["stance"];
+    assert_eq!(stance["clearance_links"], serde_json::json!(["trunk", "RL_foot"]));
+    let below = stance["penetrations"].as_array().unwrap();
+    assert!(!below.is_empty());
+    for p in below {
+        assert_eq!(p["link"], "RL_foot");
+        assert!(p["height"].as_f64().unwrap() < -stance["tolerance"].as_f64().unwrap());
+    }
+    assert_eq!(doc["executable"], false);
+    // The lift itself keeps the foot above the ground.
+    let lift = json("scenarios/legged/quadruped-lift-foot.toml");
+    assert_eq!(lift["stance"]["penetrations"].as_array().unwrap().len(), 0);
+    let (_, out, _) = run(&["analyze", &file]);
+    assert!(out.contains("a link went into the ground at"), "{out}");
+}

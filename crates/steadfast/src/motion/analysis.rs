@@ -11,7 +11,7 @@ use crate::loads::GroundReaction;
 use crate::motion::assessment::{assess_instant, Assessment, InstantAssessor, InstantClass};
 use crate::motion::intervals::{class_intervals, ClassInterval, DEFAULT_TOLERANCE};
 use crate::motion::model::MotionModel;
-use crate::motion::stance::StanceSlip;
+use crate::motion::stance::{GroundPenetration, StanceSlip};
 
 /// Options of [`MotionModel::analyze`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -56,6 +56,7 @@ pub struct MotionAnalysis {
     intervals: Vec<ClassInterval>,
     slips: Vec<StanceSlip>,
     largest: Option<StanceSlip>,
+    penetrations: Vec<GroundPenetration>,
 }
 
 impl MotionAnalysis {
@@ -83,17 +84,25 @@ impl MotionAnalysis {
         &self.slips
     }
 
+    /// The grid instants at which a link other than the stance's went below
+    /// the ground (the lowest at each), in order; empty without a stance.
+    pub fn ground_penetrations(&self) -> &[GroundPenetration] {
+        &self.penetrations
+    }
+
     /// The largest stance displacement over the grid (the first instant
     /// of it), within the tolerance or not; `None` without a stance.
     pub fn stance_largest(&self) -> Option<&StanceSlip> {
         self.largest.as_ref()
     }
 
-    /// True when no interval is unstable or unknown and every stance
-    /// contact stayed put: the motion may be executed (at the resolution of
-    /// the grid).
+    /// True when no interval is unstable or unknown, every stance contact
+    /// stayed put and no other link went into the ground: the motion may be
+    /// executed (at the resolution of the grid).
     pub fn executable(&self) -> bool {
-        self.slips.is_empty() && self.intervals.iter().all(|i| i.class.is_executable())
+        self.slips.is_empty()
+            && self.penetrations.is_empty()
+            && self.intervals.iter().all(|i| i.class.is_executable())
     }
 }
 
@@ -134,9 +143,12 @@ impl MotionModel {
         let mut classes = Vec::with_capacity(n);
         let mut slips = Vec::new();
         let mut largest: Option<StanceSlip> = None;
+        let mut penetrations = Vec::new();
         for (k, t) in grid.times().enumerate() {
             let reaction = self.ground_reaction(&mut ws, t)?;
-            if let (Some(w), Some(stance)) = (self.stance_worst(&ws, t), self.stance()) {
+            let (worst, below) = self.stance_at(&ws, t);
+            penetrations.extend(below);
+            if let (Some(w), Some(stance)) = (worst, self.stance()) {
                 if stance.moved(&w) {
                     slips.push(w.clone());
                 }
@@ -170,6 +182,7 @@ impl MotionModel {
             intervals,
             slips,
             largest,
+            penetrations,
         })
     }
 }

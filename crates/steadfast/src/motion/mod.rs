@@ -21,4 +21,6 @@ pub use model::LinkPose;
 pub use model::{MotionModel, MotionWorkspace, RobotDynamics, GROUND_ORIGIN};
 pub use report::{InstantReport, IntervalReport, MotionReport, StanceReport};
 pub use scenario::{ContactsSpec, DiscretisationSpec, MotionScenario};
-pub use stance::{Stance, StanceContact, StanceFeature, StanceSlip, DEFAULT_STANCE_TOLERANCE};
+pub use stance::{
+    GroundPenetration, Stance, StanceContact, StanceFeature, StanceSlip, DEFAULT_STANCE_TOLERANCE,
+};

@@ -8,7 +8,7 @@ use crate::dynamics::{BodyPose, BodySystemChain, NewtonEulerWorkspace, TimeGrid,
 use crate::error::{Error, Result};
 use crate::loads::{GroundReaction, Loads, PointForce};
 use crate::motion::assessment::unjudgeable_load;
-use crate::motion::stance::{Stance, StanceSlip};
+use crate::motion::stance::{GroundPenetration, Stance, StanceSlip};
 use crate::numerics::vec3::{add, cross, scale};
 
 /// O_0, the origin of F_0: the Newton–Euler recursion gives M_O about it
@@ -176,16 +176,27 @@ impl MotionModel {
         self.stance.as_ref()
     }
 
-    /// The stance contact that moved most by time `t`, after
+    /// The stance contact that moved most by time `t`, and the lowest
+    /// other link if it went below the ground, after
     /// [`Self::ground_reaction`] at `t` has posed the links in `ws`.
-    pub(crate) fn stance_worst(&self, ws: &MotionWorkspace, t: f64) -> Option<StanceSlip> {
-        let stance = self.stance.as_ref()?;
+    pub(crate) fn stance_at(
+        &self,
+        ws: &MotionWorkspace,
+        t: f64,
+    ) -> (Option<StanceSlip>, Option<GroundPenetration>) {
+        let Some(stance) = self.stance.as_ref() else {
+            return (None, None);
+        };
         match ws {
             #[cfg(feature = "urdf")]
             MotionWorkspace::Tree(w) => {
-                stance.worst(t, |k| w.link(k).map(|s| (s.rotation, s.origin)))
+                let pose = |k| {
+                    w.link(k)
+                        .map(|s: &crate::dynamics::LinkState| (s.rotation, s.origin))
+                };
+                (stance.worst(t, pose), stance.penetration(t, pose))
             }
-            _ => None,
+            _ => (None, None),
         }
     }
 

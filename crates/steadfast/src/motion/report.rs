@@ -11,7 +11,7 @@
 
 use serde::{Serialize, Serializer};
 
-use crate::motion::stance::StanceSlip;
+use crate::motion::stance::{GroundPenetration, StanceSlip};
 use crate::motion::{AnalysisOptions, AssessorKind, MotionAnalysis, MotionModel, RobotDynamics};
 use crate::stability::{UnknownReason, Verdict};
 
@@ -208,6 +208,8 @@ impl<'a> MotionReport<'a> {
             links: s.contacts().iter().map(|c| c.link_name.as_str()).collect(),
             largest: self.analysis.stance_largest(),
             slips: self.analysis.stance_slips(),
+            clearance_links: s.clearance_links(),
+            penetrations: self.analysis.ground_penetrations(),
         })
     }
 }
@@ -230,6 +232,13 @@ pub struct StanceReport<'a> {
     /// tolerance (the worst one), in order; the motion is not executable
     /// while one does.
     pub slips: &'a [StanceSlip],
+    /// The other links with collision shapes, checked to stay above the
+    /// ground (their boxes' corners, cylinders' rims, spheres).
+    pub clearance_links: Vec<&'a str>,
+    /// Every grid instant at which one of them went below the ground by
+    /// more than the tolerance (the lowest); the motion is not executable
+    /// while one does.
+    pub penetrations: &'a [GroundPenetration],
 }
 
 /// The instants, serialised one at a time.

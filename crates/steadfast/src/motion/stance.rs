@@ -92,6 +92,20 @@ pub struct Stance {
     contacts: Vec<StanceContact>,
     relative: f64,
     tolerance: f64,
+    clearance: Vec<(usize, String, StanceFeature)>,
+}
+
+/// An instant at which a link other than the stance's went below the
+/// ground by more than the stance tolerance: the lowest one.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+pub struct GroundPenetration {
+    /// t_k, s.
+    pub t: f64,
+    /// The link.
+    pub link: String,
+    /// The height of its lowest point, m (negative).
+    pub height: f64,
 }
 
 /// An instant at which a stance contact moved more than the tolerance: the
@@ -145,7 +159,52 @@ impl Stance {
             contacts,
             relative,
             tolerance: relative * size,
+            clearance: Vec::new(),
         })
+    }
+
+    /// The same stance, also checking that the lowest points `features`
+    /// (link index, link name, feature) of the other links stay above the
+    /// ground: a swinging foot must not pass through it.
+    pub fn with_clearance(self, features: Vec<(usize, String, StanceFeature)>) -> Self {
+        Self {
+            clearance: features,
+            ..self
+        }
+    }
+
+    /// The links checked for clearance, by name, once each.
+    pub fn clearance_links(&self) -> Vec<&str> {
+        let mut out: Vec<&str> = Vec::new();
+        for (_, name, _) in &self.clearance {
+            if !out.contains(&name.as_str()) {
+                out.push(name);
+            }
+        }
+        out
+    }
+
+    /// The lowest of the clearance features at time `t`, if it is below the
+    /// ground by more than the tolerance (NaN counts as below).
+    pub fn penetration(
+        &self,
+        t: f64,
+        pose: impl Fn(usize) -> Option<(Matrix3<f64>, Vector3<f64>)>,
+    ) -> Option<GroundPenetration> {
+        let mut lowest: Option<GroundPenetration> = None;
+        for (link, name, f) in &self.clearance {
+            let Some((r, o)) = pose(*link) else { continue };
+            let z = f.position(&r, &o).z;
+            let below = z.is_nan() || z < -self.tolerance;
+            if below && lowest.as_ref().is_none_or(|l| z.is_nan() || z < l.height) {
+                lowest = Some(GroundPenetration {
+                    t,
+                    link: name.clone(),
+                    height: z,
+                });
+            }
+        }
+        lowest
     }
 
     /// The contacts, in the order of the contact problem's.

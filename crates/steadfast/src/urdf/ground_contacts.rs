@@ -61,6 +61,31 @@ fn shape_features(s: &CollisionShape, rotation: &Matrix3<f64>, out: &mut Vec<Sta
     }
 }
 
+/// The features of a link's collision shapes that can be lowest in any
+/// pose, in the link frame: a box's corners, each rim of a cylinder (its
+/// lowest point, or its centre when it lies flat), a sphere's lowest point.
+/// Meshes and capsules give none.
+pub fn lowest_features(shapes: &[CollisionShape]) -> Vec<StanceFeature> {
+    let mut out = Vec::new();
+    for s in shapes {
+        match s.geometry {
+            Shape::Cylinder { radius, length } => {
+                for end in [-0.5, 0.5] {
+                    out.push(StanceFeature::Rim {
+                        centre: (s.translation + s.rotation * Vector3::new(0.0, 0.0, length * end))
+                            .into(),
+                        axis: (s.rotation * Vector3::z()).into(),
+                        radius,
+                    });
+                }
+            }
+            // A box's corners and a sphere's lowest point whatever the pose.
+            _ => shape_features(s, &Matrix3::identity(), &mut out),
+        }
+    }
+    out
+}
+
 /// The features of a link's collision shapes that touch the ground z = 0
 /// within `tolerance`, with their points in F_0, reduced to the vertices
 /// (counter-clockwise) of the convex hull of those points (§5.6). An error

@@ -22,7 +22,7 @@ pub mod scenario;
 pub use crate::dynamics::kinematic_tree::{
     rpy_rotation, JointKind, KinematicTree, TreeJoint, TreeLink, TreeWorkspace,
 };
-pub use ground_contacts::{ground_contacts, ground_features, CIRCLE_VERTICES};
+pub use ground_contacts::{ground_contacts, ground_features, lowest_features, CIRCLE_VERTICES};
 pub use parse::{line_of, CollisionShape, Shape, UrdfRobot, MAX_LINKS, MAX_URDF_BYTES};
 pub use scenario::{
     BaseKind, BaseSpec, UrdfContactsSpec, UrdfMotionScenario, UrdfRobotSpec, BASE_COORDINATES,

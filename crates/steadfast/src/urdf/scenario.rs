@@ -20,7 +20,7 @@ use crate::error::{bounded, bounded3, finite, finite3, Error, Result, MAX_GRAVIT
 use crate::motion::{
     DiscretisationSpec, MotionModel, RobotDynamics, Stance, StanceContact, DEFAULT_STANCE_TOLERANCE,
 };
-use crate::urdf::ground_contacts::{ground_contacts, ground_features};
+use crate::urdf::ground_contacts::{ground_contacts, ground_features, lowest_features};
 use crate::urdf::parse::{line_of, UrdfRobot};
 
 /// Default height tolerance of the ground contacts from geometry, m.
@@ -430,12 +430,22 @@ impl UrdfMotionScenario {
                 });
             }
         }
+        // Every other link's shapes must stay above the ground.
+        let mut clearance = Vec::new();
+        for (i, l) in robot.links.iter().enumerate() {
+            if !links.contains(&l.name) {
+                for f in lowest_features(&robot.collisions[i]) {
+                    clearance.push((offset + i, l.name.clone(), f));
+                }
+            }
+        }
         let com = tree.center_of_mass(&ws).unwrap_or([0.0; 3]);
-        Stance::new(
+        Ok(Stance::new(
             contacts,
             self.stance_tolerance.unwrap_or(DEFAULT_STANCE_TOLERANCE),
             com,
-        )
+        )?
+        .with_clearance(clearance))
     }
 
     /// Every posture entry names a moving joint of the tree that has no
