@@ -288,8 +288,8 @@ mod tests {
         let o = Vector3::new(0.0, 0.0, 0.1);
         let p = rim.position(&Matrix3::identity(), &o);
         assert!((p - Vector3::zeros()).norm() < 1e-15);
-        // Tilted 30° about x: still the rim's lowest point, on its circle.
-        let r = Rotation3::from_euler_angles(0.5236, 0.0, 0.0).into_inner();
+        // Tilted 0.5 rad about x: still the rim's lowest point, on its circle.
+        let r = Rotation3::from_euler_angles(0.5, 0.0, 0.0).into_inner();
         let p = rim.position(&r, &o);
         assert!(((p - o).norm() - 0.1).abs() < 1e-15 && p.z < 0.1 && p.x.abs() < 1e-15);
         let flat = Rotation3::from_euler_angles(std::f64::consts::FRAC_PI_2, 0.0, 0.0).into_inner();
