@@ -745,7 +745,7 @@ mod batch;
 mod checker;
 mod scenario;
 use checker::Checker;
-use scenario::{_scenario_from_state, load_scenario, Scenario};
+use scenario::{_scenario_from_state, load_scenario, urdf_scenario_json, Scenario};
 
 /// The native module; `steadfast/__init__.py` is the documented API.
 #[pymodule]
@@ -772,5 +772,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(batch::mu_min_many, m)?)?;
     m.add_function(wrap_pyfunction!(batch::percentage_many, m)?)?;
     m.add_function(wrap_pyfunction!(load_scenario, m)?)?;
+    m.add_function(wrap_pyfunction!(urdf_scenario_json, m)?)?;
     Ok(())
 }

@@ -1,22 +1,80 @@
-//! Scenario files from Python: `load_scenario` and the `Scenario` class
-//! (static or motion), with the helpers of the crate root.
+//! Scenario files from Python: `load_scenario`, `urdf_scenario_json` and
+//! the `Scenario` class (static, an I-Cubes motion or a URDF robot's
+//! motion), with the helpers of the crate root.
 
 use super::*;
-use steadfast::motion::MotionReport;
+use steadfast::motion::{DiscretisationSpec, MotionModel, MotionReport};
 use steadfast::scenario::{Document, NamedText};
-use steadfast::text::Format;
+use steadfast::text::{Format, TextError};
+use steadfast::urdf::UrdfMotionScenario;
 
 enum ScenarioKind {
     Static(Box<StaticScenario>),
     Motion(Box<MotionScenario>),
+    /// With the text of its URDF file: the library reads no file, and a
+    /// pickled scenario must not depend on one.
+    Urdf(Box<UrdfMotionScenario>, String),
 }
 
-/// A scenario file read by [`load_scenario`]: static (contacts and loads) or
-/// a motion (a `[robot]` table).
+/// A scenario read by [`load_scenario`] (or built by `urdf_scenario_json`):
+/// static (contacts and loads) or a motion (a `[robot]` table), of the
+/// I-Cubes or of a URDF robot.
 #[pyclass(module = "steadfast._native", frozen)]
 pub struct Scenario {
     kind: ScenarioKind,
     path: String,
+}
+
+/// A motion's model, either kind, with what its report needs.
+struct BuiltMotion {
+    model: MotionModel,
+    name: Option<String>,
+    mu: f64,
+    h_s: Option<f64>,
+}
+
+/// A library text error as [`InvalidInput`]: the field (else `whole`, what
+/// the text was) and, with `located`, the line and column in the text.
+fn text_err(py: Python<'_>, e: &TextError, whole: &str, located: bool) -> PyErr {
+    let file = e.file.as_deref().unwrap_or(whole);
+    let field = if e.field.is_empty() { file } else { &e.field };
+    match e.location.filter(|_| located) {
+        Some((l, c)) => {
+            let err = invalid(py, field, &format!("{} (line {l}, column {c})", e.reason));
+            let value = err.value(py);
+            let _ = value.setattr("line", l);
+            let _ = value.setattr("column", c);
+            err
+        }
+        None => invalid(py, field, &e.reason),
+    }
+}
+
+/// The kind of a document read from `field` (`path` or `state`); a
+/// planning problem is refused, and a URDF motion takes the text `urdf`
+/// gives for its file.
+fn kind_of(
+    py: Python<'_>,
+    doc: Document,
+    field: &str,
+    urdf: impl FnOnce(&str) -> PyResult<String>,
+) -> PyResult<ScenarioKind> {
+    Ok(match doc {
+        Document::Static(s) => ScenarioKind::Static(s),
+        Document::Motion(m) => ScenarioKind::Motion(m),
+        Document::UrdfMotion(u) => {
+            let text = urdf(&u.robot.urdf)?;
+            ScenarioKind::Urdf(u, text)
+        }
+        Document::Plan(_) => {
+            return Err(invalid(
+                py,
+                field,
+                "a planning problem (it has `start` and `goal`): a Scenario is a static \
+                 or a motion scenario; plan it with `steadfast plan`",
+            ))
+        }
+    })
 }
 
 /// The text of `path`, read with the library's cap on scenario text (so a
@@ -68,35 +126,16 @@ pub(crate) fn load_scenario(py: Python<'_>, path: &str) -> PyResult<Scenario> {
             text,
         })
     };
-    let doc = Document::parse_with(&text, Format::of_path(path), &mut files).map_err(|e| {
-        // The document itself (a syntax error) is named by its file, a
-        // CSV file's row by that file.
-        let file = e.file.as_deref().unwrap_or(path);
-        let field = if e.field.is_empty() { file } else { &e.field };
-        let reason = match e.location {
-            Some((l, c)) => format!("{} (line {l}, column {c})", e.reason),
-            None => e.reason.clone(),
-        };
-        let err = invalid(py, field, &reason);
-        if let Some((l, c)) = e.location {
-            let value = err.value(py);
-            let _ = value.setattr("line", l);
-            let _ = value.setattr("column", c);
-        }
-        err
+    // The document itself (a syntax error) is named by its file, a CSV
+    // file's row by that file.
+    let doc = Document::parse_with(&text, Format::of_path(path), &mut files)
+        .map_err(|e| text_err(py, &e, path, true))?;
+    // The URDF file, as the CLI reads it: beside the scenario file, under
+    // the same cap (the library's own, larger, cap on URDF text is then
+    // never reached).
+    let kind = kind_of(py, doc, "start", |urdf| {
+        read_text(&dir.join(urdf)).map_err(|m| invalid(py, "robot.urdf", &m))
     })?;
-    let kind = match doc {
-        Document::Static(s) => ScenarioKind::Static(s),
-        Document::Motion(m) => ScenarioKind::Motion(m),
-        Document::Plan(_) => {
-            return Err(invalid(
-                py,
-                "start",
-                "a planning problem (it has `start` and `goal`): load_scenario reads \
-                 static and motion scenarios; plan it with `steadfast plan`",
-            ))
-        }
-    };
     Ok(Scenario {
         kind,
         path: path.to_string(),
@@ -104,17 +143,51 @@ pub(crate) fn load_scenario(py: Python<'_>, path: &str) -> PyResult<Scenario> {
 }
 
 /// Rebuilds a pickled [`Scenario`]: its document's JSON, read by the
-/// library's one reader (so it is validated as a file would be).
+/// library's one reader (so it is validated as a file would be), and a
+/// URDF motion's URDF text.
 #[pyfunction]
-pub(crate) fn _scenario_from_state(py: Python<'_>, state: &str, path: &str) -> PyResult<Scenario> {
+#[pyo3(signature = (state, path, urdf=None))]
+pub(crate) fn _scenario_from_state(
+    py: Python<'_>,
+    state: &str,
+    path: &str,
+    urdf: Option<String>,
+) -> PyResult<Scenario> {
     let doc = Document::parse(state, Format::Json).map_err(|e| invalid(py, "state", &e.reason))?;
-    let kind = match doc {
-        Document::Static(s) => ScenarioKind::Static(s),
-        Document::Motion(m) => ScenarioKind::Motion(m),
-        Document::Plan(_) => return Err(invalid(py, "state", "not a Scenario's state")),
-    };
+    let kind = kind_of(py, doc, "state", |_| {
+        urdf.ok_or_else(|| invalid(py, "urdf", "a URDF motion's state needs its URDF text"))
+    })?;
     Ok(Scenario {
         kind,
+        path: path.to_string(),
+    })
+}
+
+/// A URDF motion scenario from a document built in Python (`urdf_scenario`:
+/// the JSON of what a scenario file would hold) and the URDF text, read by
+/// the library's one reader, so every field is named and checked as in a
+/// file. The JSON's line and column are not the caller's text: errors name
+/// the field only. The model is built once here, so a bad joint or a
+/// missing trajectory is refused at once, not at the first analysis.
+#[pyfunction]
+pub(crate) fn urdf_scenario_json(
+    py: Python<'_>,
+    document: &str,
+    urdf: String,
+    path: &str,
+) -> PyResult<Scenario> {
+    let doc =
+        Document::parse(document, Format::Json).map_err(|e| text_err(py, &e, "document", false))?;
+    let Document::UrdfMotion(u) = doc else {
+        return Err(invalid(
+            py,
+            "robot.urdf",
+            "missing: not a URDF motion scenario",
+        ));
+    };
+    u.build(&urdf).map_err(|e| lib_err(py, e))?;
+    Ok(Scenario {
+        kind: ScenarioKind::Urdf(u, urdf),
         path: path.to_string(),
     })
 }
@@ -127,13 +200,29 @@ impl Scenario {
         match &self.kind {
             ScenarioKind::Static(s) => s.name.clone(),
             ScenarioKind::Motion(m) => m.name.clone(),
+            ScenarioKind::Urdf(u, _) => u.name.clone(),
         }
     }
 
     /// True for a motion scenario (use `analyze`), false for a static one.
     #[getter]
     fn is_motion(&self) -> bool {
-        matches!(self.kind, ScenarioKind::Motion(_))
+        !matches!(self.kind, ScenarioKind::Static(_))
+    }
+
+    /// True for a URDF robot's motion.
+    #[getter]
+    fn is_urdf(&self) -> bool {
+        matches!(self.kind, ScenarioKind::Urdf(..))
+    }
+
+    /// The URDF text of a URDF robot's motion, else None.
+    #[getter]
+    fn urdf(&self) -> Option<String> {
+        match &self.kind {
+            ScenarioKind::Urdf(_, text) => Some(text.clone()),
+            _ => None,
+        }
     }
 
     /// The file it was read from.
@@ -151,8 +240,9 @@ impl Scenario {
             Some(n) => repr(&n)?,
             None => "None".to_string(),
         };
+        let urdf = if self.is_urdf() { ", urdf=True" } else { "" };
         Ok(format!(
-            "Scenario(path={}, name={name}, motion={})",
+            "Scenario(path={}, name={name}, motion={}{urdf})",
             repr(&self.path)?,
             if self.is_motion() { "True" } else { "False" }
         ))
@@ -174,29 +264,30 @@ impl Scenario {
                 };
                 Ok(Problem { inner, source })
             }
-            ScenarioKind::Motion(m) => {
-                let mut m = m.clone();
-                if let Some(f) = model {
-                    m.friction = f;
-                }
-                let built = m.build().map_err(|e| lib_err(py, e))?;
-                Ok(Problem::wrap(built.problem().clone()))
+            _ => {
+                let built = self.motion(py, None, model)?.expect("a motion");
+                Ok(Problem::wrap(built.model.problem().clone()))
             }
         }
     }
 
     /// Pickle and copy: the scenario's document as JSON (the library's
     /// serde types) and the path it was read from.
-    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, (String, String))> {
+    #[allow(clippy::type_complexity)]
+    fn __reduce__<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> PyResult<(Bound<'py, PyAny>, (String, String, Option<String>))> {
         let json = match &self.kind {
             ScenarioKind::Static(s) => serde_json::to_string(s),
             ScenarioKind::Motion(m) => serde_json::to_string(m),
+            ScenarioKind::Urdf(u, _) => serde_json::to_string(u),
         }
         .map_err(|e| PyValueError::new_err(e.to_string()))?;
         let f = py
             .import("steadfast._native")?
             .getattr("_scenario_from_state")?;
-        Ok((f, (json, self.path.clone())))
+        Ok((f, (json, self.path.clone(), self.urdf())))
     }
 
     /// The ground reaction (F_R, M_O) of a static scenario about its O.
@@ -206,7 +297,7 @@ impl Scenario {
                 let p = s.problem().map_err(|e| lib_err(py, e))?;
                 Ok(s.reaction(&p).map_err(|e| lib_err(py, e))?.as_array())
             }
-            ScenarioKind::Motion(_) => Err(invalid(
+            _ => Err(invalid(
                 py,
                 "robot",
                 "a motion scenario has a ground reaction per instant: use analyze()",
@@ -335,28 +426,26 @@ impl Scenario {
         sampler: &str,
         cone_width: f64,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let ScenarioKind::Motion(m) = &self.kind else {
+        let friction = friction.map(|f| parse_model(py, f)).transpose()?;
+        let Some(BuiltMotion {
+            model,
+            name,
+            mu,
+            h_s,
+        }) = self.motion(py, step, friction)?
+        else {
             return Err(invalid(
                 py,
                 "robot",
                 "missing: a static scenario has no motion: use check()",
             ));
         };
-        let mut sc = (**m).clone();
-        if let Some(h) = step {
-            sc.discretisation.h = Some(h);
-            sc.discretisation.n_d = None;
-        }
-        if let Some(f) = friction {
-            sc.friction = parse_model(py, f)?;
-        }
-        let model = sc.build().map_err(|e| lib_err(py, e))?;
         let options = AnalysisOptions { tolerance };
         let complete = Complete {
             options: percentage_options(
                 py,
                 method,
-                hs.or(sc.h_s),
+                hs.or(h_s),
                 samples,
                 seed,
                 sampler,
@@ -372,13 +461,15 @@ impl Scenario {
         let analysis = py
             .detach(|| model.analyze(assessor, &options))
             .map_err(|e| lib_err(py, e))?;
-        let report =
-            MotionReport::new(sc.name.as_deref(), sc.mu, &model, &analysis, &options, kind);
+        let report = MotionReport::new(name.as_deref(), mu, &model, &analysis, &options, kind);
         let steps: Vec<_> = report.instant_reports().collect();
         let k = steps.len();
         let j = model.joint_count();
         let d = PyDict::new(py);
         d.set_item("scenario", report.name())?;
+        // A URDF robot's joint names in the order of theta's columns (as the
+        // CLI's JSON), None for the I-Cubes.
+        d.set_item("joints", report.joints())?;
         d.set_item("friction", report.friction())?;
         d.set_item("mu", report.mu())?;
         let contacts: Vec<f64> = report.contacts().into_iter().flatten().collect();
@@ -438,12 +529,63 @@ impl Scenario {
             intervals.append(iv)?;
         }
         d.set_item("intervals", intervals)?;
+        // A stance's contacts and the instants one moved (as the CLI's
+        // JSON: `contacts = { links = [...] }`), else None.
+        let stance = match report.stance() {
+            Some(st) => {
+                let text =
+                    serde_json::to_string(&st).map_err(|e| PyValueError::new_err(e.to_string()))?;
+                py.import("json")?.call_method1("loads", (text,))?
+            }
+            None => py.None().into_bound(py),
+        };
+        d.set_item("stance", stance)?;
         d.set_item("executable", report.executable())?;
         Ok(d)
     }
 }
 
 impl Scenario {
+    /// The motion model of either kind of motion scenario (None for a
+    /// static one), with the grid step `step` (h, replacing h or N_d) and
+    /// the friction model `friction` in place of the scenario's, as
+    /// `steadfast analyze --step --friction` takes them.
+    fn motion(
+        &self,
+        py: Python<'_>,
+        step: Option<f64>,
+        friction: Option<FrictionModel>,
+    ) -> PyResult<Option<BuiltMotion>> {
+        let overridden = |disc: &mut DiscretisationSpec, model: &mut FrictionModel| {
+            if let Some(h) = step {
+                disc.h = Some(h);
+                disc.n_d = None;
+            }
+            if let Some(f) = friction {
+                *model = f;
+            }
+        };
+        let (built, sc_name, mu, h_s) = match &self.kind {
+            ScenarioKind::Static(_) => return Ok(None),
+            ScenarioKind::Motion(m) => {
+                let mut sc = (**m).clone();
+                overridden(&mut sc.discretisation, &mut sc.friction);
+                (sc.build(), sc.name, sc.mu, sc.h_s)
+            }
+            ScenarioKind::Urdf(u, urdf) => {
+                let mut sc = (**u).clone();
+                overridden(&mut sc.discretisation, &mut sc.friction);
+                (sc.build(urdf), sc.name, sc.mu, sc.h_s)
+            }
+        };
+        Ok(Some(BuiltMotion {
+            model: built.map_err(|e| lib_err(py, e))?,
+            name: sc_name,
+            mu,
+            h_s,
+        }))
+    }
+
     /// The contact problem and the loads a region is taken under: a static
     /// scenario's `loads`, or a motion's at time `at` (`MotionModel::loads_at`).
     fn region_load(
@@ -466,16 +608,13 @@ impl Scenario {
                 "at",
                 "a static scenario has no instants; `at` takes a motion scenario",
             )),
-            (ScenarioKind::Motion(_), None) => Err(invalid(
+            (_, None) => Err(invalid(
                 py,
                 "at",
                 "a motion scenario: give the instant, at = T (0 <= T <= t_f, s)",
             )),
-            (ScenarioKind::Motion(m), Some(t)) => {
-                let mut built = m.build().map_err(|e| lib_err(py, e))?;
-                if let Some(f) = model {
-                    built = built.with_friction(f);
-                }
+            (_, Some(t)) => {
+                let built = self.motion(py, None, model)?.expect("a motion").model;
                 let mut ws = built.workspace();
                 let loads = built.loads_at(&mut ws, t).map_err(|e| lib_err(py, e))?;
                 Ok((built.problem().clone(), loads))

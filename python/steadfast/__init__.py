@@ -27,6 +27,7 @@ check_many        many loads (m x 6) -> bool array (GIL released, rayon inside)
 query_many        many loads (m x 6) -> bool array, fast answers without evidence
 margin_many, mu_min_many, percentage_many   check()'s numbers for many loads
 load_scenario     a scenario file (TOML / JSON) -> Scenario
+urdf_scenario     a URDF robot's motion from its URDF text and arrays -> Scenario
 analyze           stability of a motion -> Motion (arrays per step + the intervals)
 InvalidInput      the exception for bad input (a ValueError) with .field, .reason, .line, .column
 
@@ -76,6 +77,7 @@ __all__ = [
     "mu_min_many",
     "percentage_many",
     "load_scenario",
+    "urdf_scenario",
     "equilibrium_region",
     "guaranteed_region",
     "robust_region",
@@ -843,8 +845,9 @@ def load_scenario(path: str) -> _native.Scenario:
     ----------
     path : str or os.PathLike
         TOML, or JSON by its .json extension: static (contacts and loads,
-        use `check`) or a motion (a ``[robot]`` table, use `analyze`); CSV
-        joint samples (``csv = ...``) are read relative to the file. A
+        use `check`) or a motion (a ``[robot]`` table, use `analyze`), of
+        the I-Cubes or of a URDF robot; CSV joint samples (``csv = ...``)
+        and the URDF file (``robot.urdf``) are read relative to the file. A
         planning problem is refused.
 
     Returns
@@ -857,6 +860,197 @@ def load_scenario(path: str) -> _native.Scenario:
         Naming the field, with ``.line`` and ``.column`` for text errors.
     """
     return _native.load_scenario(str(path))
+
+
+def _json_value(x: Any, field: str) -> Any:
+    """`x` as JSON values (numpy arrays and scalars as lists and floats),
+    recursively; a non-finite number or an object JSON has no value for is
+    InvalidInput naming its field (JSON has no NaN, and the library's
+    reader would only see a syntax error)."""
+    if isinstance(x, dict):
+        return {str(k): _json_value(v, f"{field}.{k}" if field else str(k)) for k, v in x.items()}
+    if isinstance(x, np.ndarray):
+        x = x.tolist()
+    if isinstance(x, (list, tuple)):
+        return [_json_value(v, f"{field}[{i}]") for i, v in enumerate(x)]
+    if isinstance(x, np.generic):
+        x = x.item()
+    if x is None or isinstance(x, (str, bool, int)):
+        return x
+    if isinstance(x, float):
+        if x != x or x in (float("inf"), float("-inf")):
+            raise _invalid(field, f"must be finite, got {x}")
+        return x
+    raise _invalid(field, f"not a JSON value: {type(x).__name__}")
+
+
+def _samples(t: ArrayLike, q: ArrayLike, field: str) -> dict:
+    """Cubic samples (t_k, q_k) of one joint, as a scenario file writes them."""
+    ta, qa = _f64(t, f"{field}.t", 1), _f64(q, f"{field}.q", 1)
+    if ta.shape != qa.shape:
+        raise _invalid(field, f"t and q must have the same length, got {ta.shape[0]} and {qa.shape[0]}")
+    return {"kind": "samples", "samples": np.stack([ta, qa], axis=1), "interpolation": "cubic"}
+
+
+def _motion_document(motion: Any, joints: Optional[Sequence[str]]) -> dict:
+    """The `motion` table of a URDF scenario: joint name -> trajectory."""
+    if joints is not None:
+        # One array, laid out as the scenario's CSV motion: t, then a column per joint.
+        names = [str(j) for j in joints]
+        a = _f64(motion, "motion", 2)
+        if a.shape[1] != 1 + len(names):
+            raise _invalid(
+                "motion",
+                f"with joints= ({len(names)} names) must have shape (k, {1 + len(names)}): "
+                f"t, then one column per joint; got {a.shape}",
+            )
+        if len(set(names)) != len(names):
+            raise _invalid("joints", "a joint is named twice")
+        return {n: _samples(a[:, 0], a[:, 1 + i], f"motion.{n}") for i, n in enumerate(names)}
+    if not isinstance(motion, dict):
+        raise _invalid(
+            "motion",
+            "must map joint names to trajectories, or be one 2-d array (t, one column per joint) "
+            f"with joints=; got {type(motion).__name__}",
+        )
+    out: dict = {}
+    for name, m in motion.items():
+        field = f"motion.{name}"
+        if isinstance(m, dict):
+            # {"q0", "qf", "t_f"}: the quintic of eq. (5.32), unless it says its kind.
+            out[str(name)] = {"kind": "quintic", **m}
+        elif isinstance(m, (tuple, list)) and len(m) == 2:
+            out[str(name)] = _samples(m[0], m[1], field)
+        else:
+            raise _invalid(
+                field,
+                "must be a dict {q0, qf, t_f} (a quintic) or a pair (t, q) of 1-d arrays (cubic samples); "
+                f"got {type(m).__name__}",
+            )
+    return out
+
+
+def _contacts_document(contacts: Any) -> Any:
+    """"geometry", a table (passed through), or the points (n, 3) / contact
+    tables of a listed contact set."""
+    if isinstance(contacts, (str, dict)):
+        return contacts
+    if isinstance(contacts, (list, tuple)) and contacts and all(isinstance(c, dict) for c in contacts):
+        return list(contacts)
+    points = _f64(contacts, "contacts", 2)
+    if points.shape[1] != 3:
+        raise _invalid("contacts", f"points must have shape (n, 3), got {points.shape}")
+    return [{"position": p} for p in points]
+
+
+def _merge(doc: dict, more: dict) -> dict:
+    """`doc` with `more`'s fields, tables merged key by key (so `robot={"base": ...}`
+    adds to the robot table instead of replacing it)."""
+    for k, v in more.items():
+        if isinstance(v, dict) and isinstance(doc.get(k), dict):
+            _merge(doc[k], v)
+        else:
+            doc[k] = v
+    return doc
+
+
+def urdf_scenario(
+    urdf: str,
+    *,
+    motion: Any,
+    mu: float,
+    h: Optional[float] = None,
+    n_d: Optional[int] = None,
+    t_f: Optional[float] = None,
+    posture: Optional[dict] = None,
+    contacts: Any = "geometry",
+    friction: Optional[str] = None,
+    base_xyz: Optional[ArrayLike] = None,
+    base_rpy: Optional[ArrayLike] = None,
+    gravity: Optional[float] = None,
+    contact_tolerance: Optional[float] = None,
+    name: Optional[str] = None,
+    joints: Optional[Sequence[str]] = None,
+    **more: Any,
+) -> _native.Scenario:
+    """A URDF robot's motion scenario from its URDF text and arrays: the
+    scenario file of docs/urdf.md without the files.
+
+    The arguments become the document such a file holds (as JSON), which the
+    library's one scenario reader checks: every field is named, defaulted
+    and refused exactly as in a file. The model is built once, so a bad
+    joint name or a joint without a trajectory is refused here.
+
+    Parameters
+    ----------
+    urdf : str
+        The URDF *text* (not a path: ``open(path).read()``).
+    motion : dict or 2-d array
+        Joint name -> a dict ``{"q0", "qf", "t_f"}`` (rad or m, s: the
+        quintic of eq. 5.32; a dict with ``"kind"`` is passed as written),
+        or a pair ``(t, q)`` of 1-d arrays (s; rad or m: cubic samples).
+        Or one (k, 1 + J) array, t then one column per joint of
+        ``joints``, as a CSV motion file.
+    mu : float
+        The common coefficient of static friction.
+    h, n_d : optional
+        The grid: step h (s) or N_d intervals (one of them).
+    t_f : float, optional
+        The end of the analysis, s (default: the longest motion's end).
+    posture : dict, optional
+        Joint name -> value (rad, or m) of the joints held still.
+    contacts : "geometry", (n, 3) points, a list of contact dicts or a table
+        ``"geometry"``: the base link's collision shapes on the ground.
+    friction : str, optional
+        ``pyramid:N`` (default ``pyramid:4``), ``outer:N`` or ``cone``.
+    base_xyz, base_rpy : (3,), optional
+        The base link frame's pose in F_0 (m; rad, URDF roll-pitch-yaw).
+    gravity : float, optional
+        g, m/s², along -z (default 9.81).
+    contact_tolerance : float, optional
+        m, for ``contacts="geometry"`` (default 1e-6).
+    name : str, optional
+        The scenario's title.
+    joints : list of str, optional
+        The column names of a 2-d ``motion`` array.
+    **more
+        Any other field of the scenario document, passed through as written
+        (``description``, ``h_s``, ...); a table (dict) is merged into the
+        one the arguments above make, so ``robot={...}`` adds fields to the
+        robot table. The library names a field it does not know.
+
+    Returns
+    -------
+    Scenario
+        ``is_urdf`` is True; `analyze`, ``problem()`` and the regions with
+        ``at=`` take it, and it pickles with its URDF text.
+
+    Raises
+    ------
+    InvalidInput
+        Naming the field: ``motion.<joint>`` (not a joint of the URDF, a
+        fixed joint, missing, a bad trajectory or shape), ``joints``,
+        ``robot.posture.<joint>``, ``robot.urdf`` (the URDF text), ``mu``,
+        ``discretisation.h``, ``contacts``, ...
+    """
+    if not isinstance(urdf, str):
+        raise _invalid("urdf", f"must be the URDF text (a str), got {type(urdf).__name__}")
+    robot: dict = {"urdf": "<urdf_scenario>"}
+    for key, value in (("base_xyz", base_xyz), ("base_rpy", base_rpy), ("gravity", gravity), ("posture", posture)):
+        if value is not None:
+            robot[key] = value
+    doc: dict = {
+        "robot": robot,
+        "motion": _motion_document(motion, joints),
+        "discretisation": {k: v for k, v in (("h", h), ("n_d", n_d), ("t_f", t_f)) if v is not None},
+        "mu": mu,
+        "contacts": _contacts_document(contacts),
+    }
+    for key, value in (("friction", friction), ("contact_tolerance", contact_tolerance), ("name", name)):
+        if value is not None:
+            doc[key] = value
+    text = json.dumps(_json_value(_merge(doc, more), ""), allow_nan=False)
+    return _native.urdf_scenario_json(text, urdf, "<urdf_scenario>")
 
 
 def equilibrium_region(
@@ -967,11 +1161,15 @@ def robust_region(
 class Motion:
     """Stability of a motion (thesis Fig. 6.1), per grid instant and per interval.
 
-    Arrays per step: t (k,), theta (k, joints), F_R (k, 3), M_O (k, 3),
+    Arrays per step: t (k,), theta (k, joints) (columns named by joints for
+    a URDF robot, None for the I-Cubes), F_R (k, 3), M_O (k, 3),
     percentage (k,) (NaN where not computed), and lists potential, klass
     ("unstable" | "partial" | "guaranteed" | "unknown"), guaranteed.
     intervals: [{"from", "to", "class", "first_step", "last_step"}];
-    executable: never unstable nor unknown. `data` holds everything,
+    stance: for a URDF robot standing on named links (``contacts = {links
+    = [...]}``) the CLI's ``stance`` (``links``, ``tolerance``,
+    ``relative_tolerance``, ``slips``), else None; executable: never
+    unstable nor unknown, and no stance contact moved. `data` holds everything,
     including h, instants, friction, mu, contacts, tolerance, assessor.
     """
 
@@ -990,6 +1188,7 @@ class Motion:
     assessor = _key("assessor")
     t = _key("t")
     theta = _key("theta")
+    joints = _key("joints")
     F_R = _key("F_R")
     M_O = _key("M_O")
     potential = _key("potential")
@@ -997,6 +1196,7 @@ class Motion:
     percentage = _key("percentage")
     guaranteed = _key("guaranteed")
     intervals = _key("intervals")
+    stance = _key("stance")
     executable = _key("executable")
     del _key
 
@@ -1031,7 +1231,8 @@ def analyze(
     Parameters
     ----------
     scenario : str or Scenario
-        A motion scenario's path, or one loaded.
+        A motion scenario's path, or one loaded (`load_scenario`,
+        `urdf_scenario`).
     step : float, optional
         The grid step h, s (overrides the scenario's).
     friction : str, optional

@@ -32,6 +32,7 @@ __all__ = [
     "mu_min_many",
     "percentage_many",
     "load_scenario",
+    "urdf_scenario",
     "equilibrium_region",
     "guaranteed_region",
     "robust_region",
@@ -146,6 +147,8 @@ class Motion:
     @property
     def theta(self) -> npt.NDArray[np.float64]: ...
     @property
+    def joints(self) -> Optional[list[str]]: ...
+    @property
     def F_R(self) -> npt.NDArray[np.float64]: ...
     @property
     def M_O(self) -> npt.NDArray[np.float64]: ...
@@ -161,6 +164,8 @@ class Motion:
     def intervals(self) -> list[dict[str, Any]]: ...
     @property
     def executable(self) -> bool: ...
+    @property
+    def stance(self) -> Optional[dict[str, Any]]: ...
     @property
     def contacts(self) -> npt.NDArray[np.float64]: ...
     @property
@@ -226,6 +231,25 @@ def percentage_many(
     on_invalid: _OnInvalid = "raise",
 ) -> npt.NDArray[np.float64]: ...
 def load_scenario(path: str) -> Scenario: ...
+def urdf_scenario(
+    urdf: str,
+    *,
+    motion: Any,
+    mu: float,
+    h: Optional[float] = None,
+    n_d: Optional[int] = None,
+    t_f: Optional[float] = None,
+    posture: Optional[dict[str, float]] = None,
+    contacts: Any = "geometry",
+    friction: Optional[_Friction] = None,
+    base_xyz: Optional[ArrayLike] = None,
+    base_rpy: Optional[ArrayLike] = None,
+    gravity: Optional[float] = None,
+    contact_tolerance: Optional[float] = None,
+    name: Optional[str] = None,
+    joints: Optional[Sequence[str]] = None,
+    **more: Any,
+) -> Scenario: ...
 def equilibrium_region(
     scenario: Scenario, friction: Optional[str] = None, at: Optional[float] = None
 ) -> dict[str, Any]: ...
