@@ -188,6 +188,11 @@ def test_urdf_scenario_pickles_with_its_urdf_text(root, arm_urdf):
                 np.testing.assert_array_equal(got[key], want[key])
             assert got["joints"] == want["joints"]
         assert copy.deepcopy(sc).urdf == sc.urdf
+        # The state without its URDF text is refused, naming what is missing.
+        _, (state, path, _) = sc.__reduce__()
+        with pytest.raises(sf.InvalidInput) as e:
+            sf._native._scenario_from_state(state, path)
+        assert e.value.field == "urdf"
     assert repr(built) == ("Scenario(path='<urdf_scenario>', name='Arm on a box base: reach out and lift a "
                            "payload', motion=True, urdf=True)")
     assert "urdf=" not in repr(sf.load_scenario(str(root / "scenarios/thesis/case2-1c1l.toml")))
