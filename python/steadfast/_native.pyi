@@ -29,6 +29,7 @@ __all__ = [
     "mu_min_many",
     "percentage_many",
     "load_scenario",
+    "urdf_scenario_json",
 ]
 
 __version__: str
