@@ -25,6 +25,10 @@ pub struct Scenario {
     path: String,
 }
 
+/// What a pickled [`Scenario`] is rebuilt from: its document's JSON, its
+/// path and a URDF motion's URDF text.
+type ScenarioState = (String, String, Option<String>);
+
 /// A motion's model, either kind, with what its report needs.
 struct BuiltMotion {
     model: MotionModel,
@@ -273,11 +277,7 @@ impl Scenario {
 
     /// Pickle and copy: the scenario's document as JSON (the library's
     /// serde types) and the path it was read from.
-    #[allow(clippy::type_complexity)]
-    fn __reduce__<'py>(
-        &self,
-        py: Python<'py>,
-    ) -> PyResult<(Bound<'py, PyAny>, (String, String, Option<String>))> {
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, ScenarioState)> {
         let json = match &self.kind {
             ScenarioKind::Static(s) => serde_json::to_string(s),
             ScenarioKind::Motion(m) => serde_json::to_string(m),
