@@ -117,7 +117,7 @@ def test_floating_base_and_stance_from_arrays_equal_the_file(cli, root):
     names = (folder / "quadruped-step-1-shift.csv").read_text().splitlines()[0].split(",")[1:]
     table = np.loadtxt(folder / "quadruped-step-1-shift.csv", delimiter=",", skiprows=1)
     sc = sf.urdf_scenario(
-        (folder / "quadruped.urdf").read_text(), motion=table, joints=names, mu=0.6, h=0.02,
+        (folder / "quadruped.urdf").read_text(), motion=table, joints=names, mu=0.6, h=0.025,
         friction="pyramid:4", base_xyz=[0.0, 0.0, 0.298682683739], name=want["scenario"],
         contacts={"links": ["FR_foot", "FL_foot", "RR_foot", "RL_foot"]}, robot={"base": {"kind": "trajectory"}},
     )

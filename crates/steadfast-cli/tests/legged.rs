@@ -272,11 +272,15 @@ fn a_swinging_foot_pushed_into_the_ground_makes_the_motion_not_executable() {
     // The rear-left leg straightens instead of lifting: its foot, not in
     // the stance, goes down through the ground.
     let file = edited("quadruped-lift-foot.toml", |t| {
-        t.replace("qf = 1.3", "qf = 0.8").replace("qf = -2.3", "qf = -1.2")
+        t.replace("qf = 1.3", "qf = 0.8")
+            .replace("qf = -2.3", "qf = -1.2")
     });
     let doc = json(&file);
     let stance = &doc["stance"];
-    assert_eq!(stance["clearance_links"], serde_json::json!(["trunk", "RL_foot"]));
+    assert_eq!(
+        stance["clearance_links"],
+        serde_json::json!(["trunk", "RL_foot"])
+    );
     let below = stance["penetrations"].as_array().unwrap();
     assert!(!below.is_empty());
     for p in below {

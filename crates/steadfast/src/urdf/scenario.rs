@@ -241,7 +241,13 @@ impl UrdfMotionScenario {
     /// and its root wrench is the ground reaction. The URDF links follow
     /// them, from index [`Self::link_offset`].
     pub fn tree(&self, urdf: &str) -> Result<(UrdfRobot, KinematicTree)> {
-        let robot = UrdfRobot::parse(urdf).map_err(|e| under("robot.urdf: ", e))?;
+        // The parser names the text itself `urdf`: here that is `robot.urdf`.
+        let robot = UrdfRobot::parse(urdf).map_err(|e| match e {
+            Error::Invalid { field, reason } if field == "urdf" => {
+                Error::invalid("robot.urdf", reason)
+            }
+            e => under("robot.urdf: ", e),
+        })?;
         let r = &self.robot;
         let xyz = bounded3("robot.base_xyz", r.base_xyz, MAX_LENGTH, " m")?;
         let rpy = finite3("robot.base_rpy", r.base_rpy)?;
