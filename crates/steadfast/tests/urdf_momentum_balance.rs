@@ -212,6 +212,23 @@ fn balance(links: &[Link], base: &Jet) -> (Vector3<f64>, Vector3<f64>) {
     (force, dh - mg)
 }
 
+/// The tree's ground reaction at `states` equals the balance of `links`
+/// on `base` to 1e-9 of the loads' size.
+fn agrees(tree: &KinematicTree, states: &[JointState], links: &[Link], base: &Jet, what: &str) {
+    let mut ws = tree.workspace();
+    let r = tree.ground_loads(&mut ws, states).unwrap();
+    let (fw, mw) = balance(links, base);
+    let scale = 1.0 + fw.norm() + mw.norm();
+    for k in 0..3 {
+        assert!(
+            (r.force[k] - fw[k]).abs() < 1e-9 * scale && (r.moment[k] - mw[k]).abs() < 1e-9 * scale,
+            "{what}: F_R {:?}, M_O {:?} vs {fw:?}, {mw:?}",
+            r.force,
+            r.moment
+        );
+    }
+}
+
 #[test]
 fn tree_newton_euler_matches_the_momentum_balance_on_random_trees() {
     let mut rng = StdRng::seed_from_u64(15);
@@ -242,22 +259,13 @@ fn tree_newton_euler_matches_the_momentum_balance_on_random_trees() {
                 _ => {}
             }
         }
-        let mut ws = tree.workspace();
-        let r = tree.ground_loads(&mut ws, &states).unwrap();
-        let (fw, mw) = balance(&links, &base);
-        let scale = 1.0 + fw.norm() + mw.norm();
-        for k in 0..3 {
-            assert!(
-                (r.force[k] - fw[k]).abs() < 1e-9 * scale,
-                "case {case}: F_R {:?} vs {fw:?}\n{text}",
-                r.force
-            );
-            assert!(
-                (r.moment[k] - mw[k]).abs() < 1e-9 * scale,
-                "case {case}: M_O {:?} vs {mw:?}\n{text}",
-                r.moment
-            );
-        }
+        agrees(
+            &tree,
+            &states,
+            &links,
+            &base,
+            &format!("case {case}\n{text}"),
+        );
     }
     assert!(moving_kinds.iter().all(|&n| n > 500), "{moving_kinds:?}");
 }
@@ -338,19 +346,13 @@ fn a_floating_base_matches_the_momentum_balance_of_the_moving_robot() {
                 o[5].qd,
                 o[5].qdd,
             ));
-        let mut ws = tree.workspace();
-        let r = tree.ground_loads(&mut ws, &states).unwrap();
-        let (fw, mw) = balance(&links, &base);
-        let scale = 1.0 + fw.norm() + mw.norm();
-        for k in 0..3 {
-            assert!(
-                (r.force[k] - fw[k]).abs() < 1e-9 * scale
-                    && (r.moment[k] - mw[k]).abs() < 1e-9 * scale,
-                "case {case}: {:?} {:?} vs {fw:?} {mw:?}\n{text}",
-                r.force,
-                r.moment
-            );
-        }
+        agrees(
+            &tree,
+            &states,
+            &links,
+            &base,
+            &format!("case {case}\n{text}"),
+        );
         checked += 1;
     }
     assert!(checked > 400, "{checked}");
