@@ -294,3 +294,125 @@ fn a_swinging_foot_pushed_into_the_ground_makes_the_motion_not_executable() {
     let (_, out, _) = run(&["analyze", &file]);
     assert!(out.contains("a link went into the ground at"), "{out}");
 }
+
+/// The quaternion (w, x, y, z) of Rz(yaw) Ry(pitch) Rx(roll).
+fn quaternion([r, p, y]: [f64; 3]) -> [f64; 4] {
+    let (sr, cr) = (r / 2.0).sin_cos();
+    let (sp, cp) = (p / 2.0).sin_cos();
+    let (sy, cy) = (y / 2.0).sin_cos();
+    [
+        cr * cp * cy + sr * sp * sy,
+        sr * cp * cy - cr * sp * sy,
+        cr * sp * cy + sr * cp * sy,
+        cr * cp * sy - sr * sp * cy,
+    ]
+}
+
+#[test]
+fn a_base_orientation_by_quaternion_columns_equals_the_same_by_angles() {
+    // The body turns (yaw 3.0 → 3.3 rad, across ±π, where a quaternion's
+    // angles jump by 2π and must be unwrapped) and rocks in roll and pitch,
+    // every leg joint held.
+    let rows: Vec<(f64, [f64; 3])> = (0..=50)
+        .map(|k| {
+            let t = k as f64 * 0.02;
+            (t, [0.1 * (3.0 * t).sin(), -0.05 * t, 3.0 + 0.3 * t])
+        })
+        .collect();
+    let angles: String = std::iter::once("t,base_roll,base_pitch,base_yaw\n".to_string())
+        .chain(
+            rows.iter()
+                .map(|(t, a)| format!("{t},{},{},{}\n", a[0], a[1], a[2])),
+        )
+        .collect();
+    let quats: String = std::iter::once("t,base_qw,base_qx,base_qy,base_qz\n".to_string())
+        .chain(rows.iter().map(|(t, a)| {
+            // Half of them with the opposite sign: the same rotation.
+            let q = quaternion(*a).map(|v| {
+                if (t * 50.0).round() as i64 % 2 == 0 {
+                    v
+                } else {
+                    -v
+                }
+            });
+            format!("{t},{},{},{},{}\n", q[0], q[1], q[2], q[3])
+        }))
+        .collect();
+    let with = |csv: &'static str, text: String| {
+        let file = edited("quadruped-stand.toml", move |t| {
+            t.replace(
+                "[motion]\n",
+                &format!("[robot.base]\nkind = \"trajectory\"\n\n[motion]\ncsv = \"{csv}\"\ninterpolation = \"cubic\"\n"),
+            )
+        });
+        let dir = std::path::Path::new(&file).parent().unwrap().to_path_buf();
+        std::fs::write(dir.join(csv), &text).unwrap();
+        file
+    };
+    let a = json(&with("angles.csv", angles));
+    let q = json(&with("quats.csv", quats));
+    let (sa, sq) = (
+        a["steps"].as_array().unwrap(),
+        q["steps"].as_array().unwrap(),
+    );
+    assert_eq!(sa.len(), sq.len());
+    for (x, y) in sa.iter().zip(sq) {
+        for key in ["F_R", "M_O"] {
+            for k in 0..3 {
+                let (u, v) = (x[key][k].as_f64().unwrap(), y[key][k].as_f64().unwrap());
+                assert!(
+                    (u - v).abs() < 1e-9 * (1.0 + u.abs()),
+                    "{key} at {}: {u} vs {v}",
+                    x["t"]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn quaternion_columns_must_be_whole_and_alone() {
+    let cases = [
+        ("t,base_qw,base_qx,base_qy\n0,1,0,0\n1,1,0,0\n", "all four columns"),
+        ("t,base_qw,base_qx,base_qy,base_qz,base_yaw\n0,1,0,0,0,0\n1,1,0,0,0,0\n", "one way"),
+        ("t,base_qw,base_qx,base_qy,base_qz\n0,0,0,0,0\n1,1,0,0,0\n", "no direction"),
+        ("t,base_qw,base_qx,base_qy,base_qz\n0,0.7071067811865476,0,0.7071067811865476,0\n1,1,0,0,0\n", "±90°"),
+    ];
+    for (text, reason) in cases {
+        let file = edited("quadruped-stand.toml", |t| {
+            t.replace(
+                "[motion]\n",
+                "[robot.base]\nkind = \"trajectory\"\n\n[motion]\ncsv = \"q.csv\"\ninterpolation = \"cubic\"\n",
+            )
+        });
+        std::fs::write(
+            std::path::Path::new(&file).parent().unwrap().join("q.csv"),
+            text,
+        )
+        .unwrap();
+        let (code, _, err) = run(&["analyze", &file]);
+        assert_eq!(code, 2, "{err}");
+        assert!(
+            err.contains("motion.csv") && err.contains(reason),
+            "{reason}: {err}"
+        );
+    }
+    let file = edited("quadruped-stand.toml", |t| {
+        t.replace("base_xyz = [0.0, 0.0, 0.298682683739]", "base_xyz = [0.0, 0.0, 0.298682683739]\nbase_rpy = [0.0, 0.0, 0.1]")
+            .replace(
+                "[motion]\n",
+                "[robot.base]\nkind = \"trajectory\"\n\n[motion]\ncsv = \"q.csv\"\ninterpolation = \"cubic\"\n",
+            )
+    });
+    std::fs::write(
+        std::path::Path::new(&file).parent().unwrap().join("q.csv"),
+        "t,base_qw,base_qx,base_qy,base_qz\n0,1,0,0,0\n1,1,0,0,0\n",
+    )
+    .unwrap();
+    let (code, _, err) = run(&["analyze", &file]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("robot.base_rpy") && err.contains("zero"),
+        "{err}"
+    );
+}

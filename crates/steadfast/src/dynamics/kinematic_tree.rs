@@ -111,6 +111,27 @@ pub fn rpy_rotation(rpy: [f64; 3]) -> Matrix3<f64> {
     Rotation3::from_euler_angles(rpy[0], rpy[1], rpy[2]).into_inner()
 }
 
+/// The URDF roll, pitch, yaw of the unit quaternion (w, x, y, z), the
+/// inverse of [`rpy_rotation`] (any non-zero length is normalised). An error
+/// in words for a zero or non-finite quaternion, and within 1e-6 of pitch
+/// ±90°, where roll and yaw are not defined apart.
+pub fn rpy_from_quaternion(q: [f64; 4]) -> std::result::Result<[f64; 3], String> {
+    let n = q.iter().map(|v| v * v).sum::<f64>().sqrt();
+    if !(n.is_finite() && n > 0.0) {
+        return Err(format!("the quaternion {q:?} has no direction"));
+    }
+    let u = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
+        q[0], q[1], q[2], q[3],
+    ));
+    let (roll, pitch, yaw) = u.euler_angles();
+    if pitch.cos() < 1e-6 {
+        return Err(format!(
+            "pitch {pitch} rad is at ±90°, where roll and yaw are not defined apart: give base_roll, base_pitch, base_yaw"
+        ));
+    }
+    Ok([roll, pitch, yaw])
+}
+
 impl KinematicTree {
     /// Checks the links (topological order, base first, one base) and builds
     /// the model; the moving joints are numbered in link order.

@@ -14,6 +14,9 @@
 //! of a URDF motion is only recorded ([`Document::urdf_path`]) and its text
 //! handed to the model builder by the front end.
 
+#[cfg(feature = "urdf")]
+use std::f64::consts::TAU;
+
 use serde::de::DeserializeOwned;
 use serde::Deserialize;
 
@@ -339,6 +342,9 @@ fn urdf_csv(
     doc: &mut TomlTable,
     files: &mut dyn FnMut(&str) -> Result<NamedText, String>,
 ) -> Result<bool, TextError> {
+    // Quaternion columns give the orientation itself: read before `motion`
+    // is borrowed.
+    let base_rpy = doc.get("robot").and_then(|r| r.get("base_rpy")).cloned();
     let Some(toml::Value::Table(m)) = doc.get_mut("motion") else {
         return Ok(false);
     };
@@ -356,7 +362,9 @@ fn urdf_csv(
         ));
     }
     let file = files(&name).map_err(|e| field_error("motion.csv", e))?;
-    for (joint, rows) in csv::joint_columns(&file.shown, &file.text)? {
+    let mut columns = csv::joint_columns(&file.shown, &file.text)?;
+    quaternion_columns(&mut columns, base_rpy.as_ref())?;
+    for (joint, rows) in columns {
         let mut t = toml::Table::new();
         t.insert("kind".into(), toml::Value::String("samples".into()));
         t.insert("samples".into(), samples_value(rows));
@@ -364,4 +372,75 @@ fn urdf_csv(
         m.insert(joint, toml::Value::Table(t));
     }
     Ok(true)
+}
+
+/// The base orientation columns of a quaternion, a motion capture's form:
+/// the four columns become `base_roll`, `base_pitch`, `base_yaw` samples
+/// (the URDF convention, [`crate::urdf::rpy_from_quaternion`]), each angle
+/// unwrapped from row to row so that the interpolation between rows is the
+/// short turn. The quaternion is the orientation itself, so `base_rpy` must
+/// be zero and no angle column may be given beside it.
+#[cfg(feature = "urdf")]
+fn quaternion_columns(
+    columns: &mut Vec<csv::JointColumn>,
+    base_rpy: Option<&toml::Value>,
+) -> Result<(), TextError> {
+    const QUATERNION: [&str; 4] = ["base_qw", "base_qx", "base_qy", "base_qz"];
+    let found: Vec<Option<usize>> = QUATERNION
+        .iter()
+        .map(|q| columns.iter().position(|(n, _)| n == q))
+        .collect();
+    if found.iter().all(Option::is_none) {
+        return Ok(());
+    }
+    let Some(found) = found.into_iter().collect::<Option<Vec<usize>>>() else {
+        return Err(field_error(
+            "motion.csv",
+            "a base orientation by quaternion needs all four columns base_qw, base_qx, base_qy, base_qz",
+        ));
+    };
+    if let Some(a) = ["base_roll", "base_pitch", "base_yaw"]
+        .iter()
+        .find(|a| columns.iter().any(|(n, _)| n == *a))
+    {
+        return Err(field_error(
+            "motion.csv",
+            format!("column {a} beside the quaternion columns: give the orientation one way"),
+        ));
+    }
+    let zero = |v: &toml::Value| {
+        v.as_array().is_some_and(|a| {
+            a.iter()
+                .all(|x| x.as_float().or(x.as_integer().map(|i| i as f64)) == Some(0.0))
+        })
+    };
+    if base_rpy.is_some_and(|v| !zero(v)) {
+        return Err(field_error(
+            "robot.base_rpy",
+            "must be zero with quaternion columns: they give the base orientation itself",
+        ));
+    }
+    let times: Vec<f64> = columns[found[0]].1.iter().map(|r| r[0]).collect();
+    let mut angles: [Vec<[f64; 2]>; 3] = Default::default();
+    for (k, &t) in times.iter().enumerate() {
+        let q: [f64; 4] = std::array::from_fn(|i| columns[found[i]].1[k][1]);
+        let rpy = crate::urdf::rpy_from_quaternion(q).map_err(|reason| {
+            field_error("motion.csv", format!("row {} (t = {t}): {reason}", k + 1))
+        })?;
+        for (i, a) in rpy.into_iter().enumerate() {
+            // The branch nearest the previous row's angle.
+            let turns = angles[i]
+                .last()
+                .map_or(0.0, |&[_, prev]| ((prev - a) / TAU).round());
+            angles[i].push([t, a + TAU * turns]);
+        }
+    }
+    columns.retain(|(n, _)| !QUATERNION.contains(&n.as_str()));
+    for (name, rows) in ["base_roll", "base_pitch", "base_yaw"]
+        .into_iter()
+        .zip(angles)
+    {
+        columns.push((name.to_string(), rows));
+    }
+    Ok(())
 }

@@ -20,7 +20,7 @@ pub mod parse;
 pub mod scenario;
 
 pub use crate::dynamics::kinematic_tree::{
-    rpy_rotation, JointKind, KinematicTree, TreeJoint, TreeLink, TreeWorkspace,
+    rpy_from_quaternion, rpy_rotation, JointKind, KinematicTree, TreeJoint, TreeLink, TreeWorkspace,
 };
 pub use ground_contacts::{ground_contacts, ground_features, lowest_features, CIRCLE_VERTICES};
 pub use parse::{line_of, CollisionShape, Shape, UrdfRobot, MAX_LINKS, MAX_URDF_BYTES};
