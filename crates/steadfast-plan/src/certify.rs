@@ -247,7 +247,12 @@ pub const PLANNER_TOLERANCE: f64 = 1e-3;
 /// Analyses a motion scenario by potential stability (§4.1) at every grid
 /// instant, boundaries refined to [`PLANNER_TOLERANCE`] (Fig. 6.1).
 pub fn certify(scenario: &MotionScenario) -> Result<StabilitySummary> {
-    let model: MotionModel = scenario.build()?;
+    certify_model(&scenario.build()?)
+}
+
+/// [`certify`] of a motion model already built (a simultaneous move's
+/// kinematic tree, [`crate::simultaneous`]).
+pub fn certify_model(model: &MotionModel) -> Result<StabilitySummary> {
     let options = AnalysisOptions {
         tolerance: PLANNER_TOLERANCE,
     };

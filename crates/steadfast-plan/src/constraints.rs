@@ -371,15 +371,8 @@ fn sections(k: &crate::lattice::Link) -> [(usize, Cell, Cell, Cell); 2] {
 }
 
 /// The swept-volume check of a rotation by `q_total` rad about the axis
-/// along `axis` through lattice point `centre` of the parts in `moving`: at
-/// angles q_total·k/n, k = 1…n, with n chosen so that no moving point
-/// travels more than half a sub-link's thickness d_l3 between samples,
-/// every moving cube and sub-link box must stay out of the static cubes,
-/// the static sub-links of other links, the ground and the step. Touching
-/// a static module is allowed; touching the ground or the step only at the
-/// end (set-down): a part dragged along the terrain would have contacts
-/// the analysis does not model. The connectors (inside the joint cells)
-/// are not modelled. Returns false on a collision.
+/// along `axis` through lattice point `centre` of the parts in `moving`:
+/// [`sweep_clear_together`] with one turning group.
 pub fn sweep_clear(
     c: &Configuration,
     terrain: &Terrain,
@@ -388,42 +381,106 @@ pub fn sweep_clear(
     axis: Cell,
     q_total: f64,
 ) -> bool {
+    let group = TurningGroup {
+        parts: moving,
+        centre,
+        axis,
+        angle: q_total,
+        parent: None,
+    };
+    sweep_clear_together(c, terrain, &[group])
+}
+
+/// Parts turning about one joint axis during a move.
+#[derive(Clone, Copy, Debug)]
+pub struct TurningGroup<'a> {
+    /// The parts that turn with it (cubes, then sections), its nested
+    /// groups' included.
+    pub parts: &'a [bool],
+    /// The axis' lattice point at the start of the move.
+    pub centre: Cell,
+    /// Its direction at the start.
+    pub axis: Cell,
+    /// The whole angle, rad.
+    pub angle: f64,
+    /// The group that carries this one's joint (its parts contain these),
+    /// or `None` when the joint stands on the passive parts.
+    pub parent: Option<usize>,
+}
+
+/// The swept-volume check of groups turning at once (a simultaneous move,
+/// §3.4), each about its own joint axis, a nested group's axis carried by
+/// its parent: every group runs the same normalised quintic, so at an
+/// instant its angle is s·angle for all groups at once, and they are
+/// sampled at the same s = k/n, n chosen so that no two moving points
+/// approach each other by more than half a sub-link's thickness d_l3
+/// between samples. A part turns with the smallest group holding it, then
+/// with that group's parent, and so on. At each sample, every moving cube
+/// and sub-link box must stay out of the static cubes, the static sub-links
+/// of other links, the ground, the step, and the parts that turn with
+/// another group. Touching a module is allowed; touching the ground or the
+/// step only at the end (set-down): a part dragged along the terrain would
+/// have contacts the analysis does not model. The connectors (inside the
+/// joint cells) are not modelled. Returns false on a collision.
+pub fn sweep_clear_together(c: &Configuration, terrain: &Terrain, groups: &[TurningGroup]) -> bool {
     let tol = 1e-6 * CUBE_EDGE;
-    let o = world(centre);
-    let u = unit(axis);
     let nc = c.cubes.len();
-    let mut reach_r: f64 = 0.0;
-    let mut movers: Vec<(Option<usize>, Obb)> = Vec::new();
+    let size = |g: usize| groups[g].parts.iter().filter(|&&b| b).count();
+    let innermost = |part: usize| {
+        (0..groups.len())
+            .filter(|&g| groups[g].parts[part])
+            .min_by_key(|&g| size(g))
+    };
+    // Movers: (innermost group, link of a section, box); statics likewise.
+    let mut movers: Vec<(usize, Option<usize>, Obb)> = Vec::new();
     let mut statics: Vec<(Option<usize>, Obb)> = Vec::new();
+    let mut put = |part: usize, link: Option<usize>, b: Obb| match innermost(part) {
+        Some(g) => movers.push((g, link, b)),
+        None => statics.push((link, b)),
+    };
     for (i, &q) in c.cubes.iter().enumerate() {
-        let b = cube_box(q);
-        if moving[i] {
-            movers.push((None, b));
-        } else {
-            statics.push((None, b));
-        }
+        put(i, None, cube_box(q));
     }
     for (l, k) in c.links.iter().enumerate() {
         for (s, p, r, n) in sections(k) {
-            let b = section_box(p, r, n);
-            if moving[nc + 2 * l + s] {
-                movers.push((Some(l), b));
-            } else {
-                statics.push((Some(l), b));
-            }
+            put(nc + 2 * l + s, Some(l), section_box(p, r, n));
         }
     }
-    for (_, b) in &movers {
-        let rel = [b.c[0] - o[0], b.c[1] - o[1], b.c[2] - o[2]];
-        reach_r = reach_r.max(fdot(rel, rel).sqrt() + b.bound());
+    let frames: Vec<([f64; 3], [f64; 3], f64)> = groups
+        .iter()
+        .map(|g| (world(g.centre), unit(g.axis), g.angle))
+        .collect();
+    let chain = |g: usize| {
+        let mut v = vec![g];
+        while let Some(p) = groups[*v.last().unwrap()].parent {
+            v.push(p);
+        }
+        v
+    };
+    // The arc each group's farthest part travels about its axis; two
+    // moving points approach by at most the sum.
+    let mut arc = vec![0.0_f64; groups.len()];
+    for (g0, _, b) in &movers {
+        for g in chain(*g0) {
+            let (o, _, q) = frames[g];
+            let rel = [b.c[0] - o[0], b.c[1] - o[1], b.c[2] - o[2]];
+            arc[g] = arc[g].max((fdot(rel, rel).sqrt() + b.bound()) * q.abs());
+        }
     }
     let terrain = terrain_boxes(terrain);
     statics.extend(terrain.iter().map(|b| (None, *b)));
-    let arc = reach_r * q_total.abs();
-    let n = ((arc / (SUB_LINK_DIMS[2] / 2.0)).ceil() as usize).max(4);
-    for (lm, b) in &movers {
-        // The mover's centre stays on a circle about its foot on the axis:
-        // only statics within reach of that circle can be hit.
+    let n = ((arc.iter().sum::<f64>() / (SUB_LINK_DIMS[2] / 2.0)).ceil() as usize).max(4);
+    let chains: Vec<Vec<usize>> = movers.iter().map(|m| chain(m.0)).collect();
+    let mut near_statics = Vec::with_capacity(movers.len());
+    for ((_, lm, b), ch) in movers.iter().zip(&chains) {
+        let others = statics.iter().filter(|(ls, _)| !(lm.is_some() && lm == ls));
+        if ch.len() > 1 {
+            near_statics.push(others.map(|(_, s)| s).collect::<Vec<&Obb>>());
+            continue;
+        }
+        // About one fixed axis the mover's centre stays on a circle about
+        // its foot on the axis: only statics within reach can be hit.
+        let (o, u, _) = frames[ch[0]];
         let rel = [b.c[0] - o[0], b.c[1] - o[1], b.c[2] - o[2]];
         let along = fdot(rel, u);
         let foot: [f64; 3] = std::array::from_fn(|i| o[i] + along * u[i]);
@@ -431,26 +488,43 @@ pub fn sweep_clear(
             let v: [f64; 3] = std::array::from_fn(|i| b.c[i] - foot[i]);
             fdot(v, v).sqrt()
         };
-        let near: Vec<&Obb> = statics
-            .iter()
-            .filter(|(ls, _)| !(lm.is_some() && lm == ls))
-            .map(|(_, s)| s)
-            .filter(|s| {
-                let v: [f64; 3] = std::array::from_fn(|i| s.c[i] - foot[i]);
-                fdot(v, v).sqrt() < rho + b.bound() + s.bound()
-            })
-            .collect();
-        for k in 1..=n {
-            let q = q_total * k as f64 / n as f64;
-            let r = b.turned(o, u, q);
-            // Between lift-off and set-down a moving part must be clear of
-            // the terrain, not sliding on it: the analysis has contacts on
-            // the passive cubes only (§5.6).
-            let slack = if k < n { -tol } else { tol };
-            if r.lowest() < -slack || near.iter().any(|s| overlap(&r, s, tol)) {
+        near_statics.push(
+            others
+                .map(|(_, s)| s)
+                .filter(|s| {
+                    let v: [f64; 3] = std::array::from_fn(|i| s.c[i] - foot[i]);
+                    fdot(v, v).sqrt() < rho + b.bound() + s.bound()
+                })
+                .collect(),
+        );
+    }
+    let mut now: Vec<Obb> = movers.iter().map(|m| m.2).collect();
+    for k in 1..=n {
+        let s = k as f64 / n as f64;
+        for (m, ((_, _, b), ch)) in movers.iter().zip(&chains).enumerate() {
+            // Innermost turn first, then each carrier's, all about their
+            // axes at the start (the composition of the nested turns).
+            now[m] = ch.iter().fold(*b, |x, &g| {
+                let (o, u, q) = frames[g];
+                x.turned(o, u, q * s)
+            });
+        }
+        // Between lift-off and set-down a moving part must be clear of the
+        // terrain, not sliding on it: the analysis has contacts on the
+        // passive cubes only (§5.6).
+        let slack = if k < n { -tol } else { tol };
+        for (m, r) in now.iter().enumerate() {
+            if r.lowest() < -slack || near_statics[m].iter().any(|s| overlap(r, s, tol)) {
                 return false;
             }
-            if k < n && terrain.iter().any(|s| overlap(&r, s, -tol)) {
+            if k < n && terrain.iter().any(|s| overlap(r, s, -tol)) {
+                return false;
+            }
+            let (g, lm, _) = movers[m];
+            let hit = movers.iter().zip(&now).skip(m + 1).any(|((h, lh, _), o)| {
+                *h != g && !(lm.is_some() && lm == *lh) && overlap(r, o, tol)
+            });
+            if hit {
                 return false;
             }
         }

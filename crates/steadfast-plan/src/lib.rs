@@ -8,7 +8,8 @@
 //! bidirectional A* for one goal configuration ([`bidirectional`]), a guided
 //! pass then A* for height goals ([`forward`]), shared parts in
 //! [`mod@search`], and the margins of a plan found ([`mod@margins`]). Which
-//! search runs is decided here ([`plan`]), above the searches: no search
+//! search runs is decided here, and whether runs of the plan's rotations
+//! are merged into simultaneous moves ([`mod@simultaneous`]) ([`plan`]), above the searches: no search
 //! module imports this one or another search. Design notes:
 //! docs/planning.md.
 //!
@@ -26,6 +27,7 @@ pub mod moves;
 pub mod parity;
 pub mod problem;
 pub mod search;
+pub mod simultaneous;
 
 pub use certify::{
     certify, configuration_bodies, motion_scenario, scenario_parts, MoveSettings, StabilitySummary,
@@ -36,6 +38,7 @@ pub use margins::{com_depth, margins, ComDepth, Margins};
 pub use moves::{apply, successors, Move, Rotation};
 pub use problem::{Goal, Limits, Objective, PlanProblem};
 pub use search::{Outcome, PlanResult, PlannedMove, SearchStats};
+pub use simultaneous::{schedule, Schedule, ScheduledMove, StepScenario};
 
 use steadfast::error::Result;
 
@@ -72,6 +75,9 @@ pub fn plan(problem: &PlanProblem) -> Result<PlanResult> {
         let t0 = problem.duration_set()?[0];
         let scenarios: Vec<_> = r.moves.iter().filter_map(|m| m.scenario.clone()).collect();
         r.margins = margins::margins(&scenarios, problem.mu, t0)?;
+    }
+    if r.executable && problem.simultaneous {
+        r.schedule = Some(simultaneous::schedule(problem, &r.moves)?);
     }
     Ok(r)
 }

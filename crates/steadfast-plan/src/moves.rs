@@ -166,6 +166,21 @@ pub fn passive_supported(c: &Configuration, terrain: &Terrain, moving: &[bool]) 
         .any(|(i, &q)| !moving[i] && terrain.supports(q))
 }
 
+/// True unless `m` turns a J2 out of its range (the link's bend `bend` in
+/// quarter turns): J2 turns 270° in all (§3.1), φ stays in −90°…180°;
+/// turning the b side by q raises φ by q, the a side lowers it.
+pub fn within_range(bend: i32, m: &Move) -> bool {
+    match *m {
+        Move::Rotate {
+            joint: Joint::J2,
+            turns,
+            side,
+            ..
+        } => (-1..=2).contains(&(bend + if side == 1 { turns } else { -turns })),
+        _ => true,
+    }
+}
+
 /// Every geometrically admissible move from `c`, with its result: the
 /// passive side stands on the ground, the swept volume is clear, the new
 /// configuration is a valid lattice configuration, and the assembly stays
@@ -188,19 +203,15 @@ pub fn successors(
                 }
                 for t in 1..=max_turns {
                     for turns in [t, -t] {
-                        // J2 turns 270° in all (§3.1): φ stays in −90°…180°;
-                        // turning the b side by q raises φ by q, the a side
-                        // lowers it.
-                        let phi = bend + if side == 1 { turns } else { -turns };
-                        if joint == Joint::J2 && !(-1..=2).contains(&phi) {
-                            continue;
-                        }
                         let m = Move::Rotate {
                             link,
                             joint,
                             turns,
                             side,
                         };
+                        if !within_range(bend, &m) {
+                            continue;
+                        }
                         let Some(next) = apply(c, &m) else { continue };
                         if !lattice_ok(&next, terrain) {
                             continue;
@@ -217,16 +228,29 @@ pub fn successors(
         for end in 0..2 {
             let m = if k.attached[end] {
                 Move::Detach { link, end }
-            } else if c.cube_at(k.faces()[end]).is_some() {
-                Move::Attach { link, end }
             } else {
-                continue;
+                Move::Attach { link, end }
             };
-            let next = apply(c, &m).expect("attach and detach always apply");
-            if connected(&next) {
+            if let Some(next) = lock_move(c, &m) {
                 out.push((m, next, None));
             }
         }
     }
     out
+}
+
+/// The configuration after an attach or a detach when it is admissible in
+/// `c`: an attach of a free end whose connector faces a cube, a detach of
+/// a locked end that leaves the assembly connected (§3.3, §3.4).
+pub fn lock_move(c: &Configuration, m: &Move) -> Option<Configuration> {
+    let (Move::Attach { link, end } | Move::Detach { link, end }) = *m else {
+        return None;
+    };
+    let k = c.links.get(link).filter(|_| end < 2)?;
+    let ok = match m {
+        Move::Attach { .. } => !k.attached[end] && c.cube_at(k.faces()[end]).is_some(),
+        _ => k.attached[end],
+    };
+    let next = apply(c, m)?;
+    (ok && connected(&next)).then_some(next)
 }

@@ -146,6 +146,11 @@ pub struct PlanProblem {
     /// Whether to bisect the plan's μ and T margins (default true).
     #[serde(default = "yes")]
     pub margins: bool,
+    /// Whether to merge runs of the plan's rotations into simultaneous
+    /// moves, each certified as one motion (default false; the result's
+    /// `schedule`).
+    #[serde(default)]
+    pub simultaneous: bool,
 }
 
 fn yes() -> bool {

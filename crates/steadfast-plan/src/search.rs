@@ -152,6 +152,10 @@ pub struct PlanResult {
     /// The smallest μ and T per 90° at which every move stays executable
     /// (executable plans, when the problem asks for them).
     pub margins: Option<Margins>,
+    /// The plan with runs of rotations merged into simultaneous moves
+    /// (executable plans, when the problem asks for it).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub schedule: Option<crate::simultaneous::Schedule>,
 }
 
 /// An open-list entry: an edge not yet certified. `f` orders the list
@@ -459,5 +463,6 @@ pub(crate) fn result(
         search,
         moves,
         margins: None,
+        schedule: None,
     }
 }

@@ -1,0 +1,707 @@
+//! Simultaneous moves (thesis §3.4: the hand sequences have "several time
+//! intervals, where multiple links move simultaneously", which "probably
+//! result in faster group movement"): several joints turning at once, of
+//! one link or of several, analysed as one motion.
+//!
+//! Rotations may run together when their turning sides form a tree
+//! ([`combine`]): any two are disjoint (independent, each joint on the
+//! passive parts), or one holds the other whole with its joint (a link
+//! turning on a cube that another joint carries, §3.4: "a link moves on a
+//! pivot cube held in the air by another cube"); what none of them moves
+//! still stands on the ground; and the parts of all of them, swept
+//! together, hit nothing. The robot is then a kinematic tree: the passive
+//! bodies form the base resting on the ground, each turning side hangs
+//! from its carrier (or the base) by its own revolute joint.
+//! It is written as URDF ([`urdf`]) and analysed by the tree Newton–Euler
+//! of the URDF robots (the §5.2–5.3 recursion over a tree), each joint its
+//! quintic of eq. (5.32) from the same start, the move lasting as long as
+//! its slowest joint; contacts and the instant checks are those of a single
+//! rotation ([`mod@crate::certify`]). The exported pair (scenario and URDF)
+//! is what was certified, so `steadfast analyze` re-checks it on its own.
+//!
+//! [`schedule`] merges runs of consecutive rotations of a sequential plan
+//! into such moves, by dynamic programming over the plan: a run is merged
+//! only when the merged move reaches the very configuration the run
+//! reaches and is certified executable; otherwise its rotations stay apart.
+
+use std::collections::BTreeMap;
+use std::fmt::Write;
+
+use serde::Serialize;
+use steadfast::dynamics::TrajectorySpec;
+use steadfast::error::{Error, Result};
+use steadfast::icubes::{box_centroidal_inertia, Body, BodyInertia};
+use steadfast::motion::DiscretisationSpec;
+use steadfast::urdf::{UrdfContactsSpec, UrdfMotionScenario, UrdfRobotSpec};
+
+use crate::certify::{
+    certify_model, configuration_bodies, passive_contacts, MoveSettings, StabilitySummary,
+};
+use crate::constraints::{connected, lattice_ok, sweep_clear_together, Joint, TurningGroup};
+use crate::lattice::{Configuration, Terrain};
+use crate::moves::{apply, lock_move, passive_supported, rotation, within_range, Move, Rotation};
+use crate::problem::PlanProblem;
+use crate::search::PlannedMove;
+
+/// Most rotations merged into one move (one per joint a 3L3C group could
+/// turn independently is far below this; it bounds the DP's work).
+pub const MAX_TOGETHER: usize = 4;
+
+/// Most attaches and detaches between the rotations of a run: each is
+/// tried before or after the merged move (2^k orders).
+const MAX_LOCKS: usize = 8;
+
+/// The parts whose joint edge a rotation turns about: the part on either
+/// side of joint `joint` of link `link` (cube i, or section n_cubes + 2l + s).
+fn joint_parts(c: &Configuration, link: usize, joint: Joint) -> Option<[usize; 2]> {
+    let nc = c.cubes.len();
+    let k = &c.links[link];
+    let sec = |s: usize| nc + 2 * link + s;
+    Some(match joint {
+        Joint::J1 => [c.cube_at(k.faces()[0])?, sec(0)],
+        Joint::J2 => [sec(0), sec(1)],
+        Joint::J3 => [c.cube_at(k.faces()[1])?, sec(1)],
+    })
+}
+
+/// Rotations run together as one move: the tree of their joints.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Together {
+    /// The rotations, as given.
+    pub moves: Vec<Move>,
+    /// What each does from the move's start.
+    pub rotations: Vec<Rotation>,
+    /// The rotation whose turning side carries each one's joint (its
+    /// parent in the tree), or `None` when the joint stands on the passive
+    /// parts.
+    pub parents: Vec<Option<usize>>,
+    /// The configuration reached.
+    pub after: Configuration,
+}
+
+impl Together {
+    /// Membership of each part in some turning side.
+    fn moving(&self) -> Vec<bool> {
+        let n = self.rotations.first().map_or(0, |r| r.moving.len());
+        (0..n)
+            .map(|p| self.rotations.iter().any(|r| r.moving[p]))
+            .collect()
+    }
+
+    /// The rotations, carriers before the ones they carry.
+    fn outer_first(&self) -> Vec<usize> {
+        let mut order: Vec<usize> = (0..self.moves.len()).collect();
+        order.sort_by_key(|&i| std::cmp::Reverse(parts(&self.rotations[i].moving)));
+        order
+    }
+}
+
+fn parts(side: &[bool]) -> usize {
+    side.iter().filter(|&&b| b).count()
+}
+
+fn subset(a: &[bool], b: &[bool]) -> bool {
+    a.iter().zip(b).all(|(&x, &y)| !x || y)
+}
+
+/// The rotations `moves` run together from `c` as one move, when they
+/// form a tree (module docs); `None` otherwise. Each must be a rotation of
+/// `c` within J2's range; any two turning sides are disjoint, or one holds
+/// the other whole together with the joint it turns about (a link turning
+/// on a part that another joint carries, §3.4); each joint stands on the
+/// parts of its carrier, or on the passive parts; something passive rests
+/// on the ground or the step; applied innermost first, each is the same
+/// turn of the same parts as from `c`; the result is a valid lattice
+/// configuration, still connected; and the parts, swept together, hit
+/// nothing ([`sweep_clear_together`]).
+pub fn combine(c: &Configuration, terrain: &Terrain, moves: &[Move]) -> Option<Together> {
+    if moves.is_empty() {
+        return None;
+    }
+    let mut rots = Vec::with_capacity(moves.len());
+    for m in moves {
+        let bend = c.links.get(m.link())?.bend().unwrap_or(0);
+        if !within_range(bend, m) {
+            return None;
+        }
+        rots.push(rotation(c, m)?);
+    }
+    let nm = moves.len();
+    for i in 0..nm {
+        for j in i + 1..nm {
+            let (a, b) = (&rots[i].moving, &rots[j].moving);
+            let meet = a.iter().zip(b).any(|(&x, &y)| x && y);
+            if meet && (a == b || !(subset(a, b) || subset(b, a))) {
+                return None;
+            }
+        }
+    }
+    let mut parents = Vec::with_capacity(nm);
+    for (i, m) in moves.iter().enumerate() {
+        let Move::Rotate { link, joint, .. } = *m else {
+            return None;
+        };
+        let carriers = |p: usize| {
+            (0..nm)
+                .filter(|&j| j != i && rots[j].moving[p])
+                .min_by_key(|&j| parts(&rots[j].moving))
+        };
+        // The joint's two parts: the one that turns is in this side, the
+        // other is where the joint stands, on its carrier or passive.
+        let [p, q] = joint_parts(c, link, joint)?;
+        let (turning, standing) = if rots[i].moving[p] { (p, q) } else { (q, p) };
+        if !rots[i].moving[turning] || rots[i].moving[standing] {
+            return None;
+        }
+        let parent = carriers(standing);
+        let holds_side = parent.is_none_or(|j| subset(&rots[i].moving, &rots[j].moving));
+        // No other side holds part of this one without holding its joint.
+        if !holds_side || carriers(turning) != parent {
+            return None;
+        }
+        parents.push(parent);
+    }
+    let mut t = Together {
+        moves: moves.to_vec(),
+        rotations: rots,
+        parents,
+        after: c.clone(),
+    };
+    if !passive_supported(c, terrain, &t.moving()) {
+        return None;
+    }
+    let mut next = c.clone();
+    for &i in t.outer_first().iter().rev() {
+        if rotation(&next, &t.moves[i]).as_ref() != Some(&t.rotations[i]) {
+            return None;
+        }
+        next = apply(&next, &t.moves[i])?;
+    }
+    if !lattice_ok(&next, terrain) || !connected(&next) {
+        return None;
+    }
+    let groups: Vec<TurningGroup> = t
+        .rotations
+        .iter()
+        .zip(&t.parents)
+        .map(|(r, &parent)| TurningGroup {
+            parts: &r.moving,
+            centre: r.centre,
+            axis: r.axis,
+            angle: r.angle(),
+            parent,
+        })
+        .collect();
+    if !sweep_clear_together(c, terrain, &groups) {
+        return None;
+    }
+    t.after = next;
+    Some(t)
+}
+
+/// The URDF joint name of a rotation: `link{L}_{J}` (L 1-based).
+pub fn joint_name(m: &Move) -> String {
+    match m {
+        Move::Rotate { link, joint, .. } => format!("link{}_{}", link + 1, joint.label()),
+        _ => String::new(),
+    }
+}
+
+/// `<origin xyz=…/>` with every number in its round-trip form.
+fn xyz(p: [f64; 3]) -> String {
+    format!(r#"<origin xyz="{:?} {:?} {:?}"/>"#, p[0], p[1], p[2])
+}
+
+/// One body as a link of its own on a fixed joint to `parent` (a URDF link
+/// has one inertial): its mass centre relative to the parent's frame,
+/// whose axes are F_0's, and its inertia tensor there, Γ J Γᵀ (eq. 5.3's
+/// box inertia turned into the world axes; the bodies' Γ are signed
+/// permutations, so the tensor is exact).
+fn body_link(out: &mut String, name: &str, parent: &str, origin: [f64; 3], b: &Body) -> Result<()> {
+    let j = match &b.inertia {
+        BodyInertia::Box { dims } => box_centroidal_inertia(name, b.mass, *dims)?,
+        _ => return Err(Error::invalid(name, "the I-Cubes bodies have box inertias")),
+    };
+    let g = &b.orientation;
+    let t = |r: usize, s: usize| (0..3).map(|k| g[r][k] * j[k] * g[s][k]).sum::<f64>();
+    let com: [f64; 3] = std::array::from_fn(|i| b.center_of_mass[i] - origin[i]);
+    let _ = write!(
+        out,
+        "  <joint name=\"{name}_fixed\" type=\"fixed\">\n    <parent link=\"{parent}\"/>\n    <child link=\"{name}\"/>\n  </joint>\n  <link name=\"{name}\">\n    <inertial>\n      {}\n      <mass value=\"{:?}\"/>\n      <inertia ixx=\"{:?}\" ixy=\"{:?}\" ixz=\"{:?}\" iyy=\"{:?}\" iyz=\"{:?}\" izz=\"{:?}\"/>\n    </inertial>\n  </link>\n",
+        xyz(com),
+        b.mass,
+        t(0, 0),
+        t(0, 1),
+        t(0, 2),
+        t(1, 1),
+        t(1, 2),
+        t(2, 2)
+    );
+    Ok(())
+}
+
+/// The kinematic tree of a move `t` from `c`, as URDF: base link
+/// `passive` at F_0 carrying every body that does not turn; per rotation a
+/// continuous joint named [`joint_name`] on its carrier's link (or the
+/// base), origin at the joint's lattice point, axis its lattice direction
+/// (every frame has F_0's axes at the start), carrying the bodies that turn
+/// with it and with no joint it carries. The bodies are those of
+/// [`configuration_bodies`] (cube i, then sub-links), each named by its
+/// part.
+pub fn urdf(c: &Configuration, t: &Together) -> Result<String> {
+    let bodies = configuration_bodies(c);
+    let nc = c.cubes.len();
+    let part = |p: usize| {
+        if p < nc {
+            format!("cube{}", p + 1)
+        } else {
+            format!("link{}_section{}", (p - nc) / 2 + 1, (p - nc) % 2 + 1)
+        }
+    };
+    let side = |i: usize| format!("{}_side", joint_name(&t.moves[i]));
+    // The rotation a part turns with directly: the smallest side holding it.
+    let innermost = |p: usize| {
+        (0..t.moves.len())
+            .filter(|&i| t.rotations[i].moving[p])
+            .min_by_key(|&i| parts(&t.rotations[i].moving))
+    };
+    let mut out = String::from(
+        "<?xml version=\"1.0\"?>\n<!-- A simultaneous I-Cubes move written by `steadfast plan`: the passive bodies on the base, each turning side on its joint. -->\n<robot name=\"simultaneous_move\">\n  <link name=\"passive\"/>\n",
+    );
+    for (p, b) in bodies.iter().enumerate() {
+        if innermost(p).is_none() {
+            body_link(&mut out, &part(p), "passive", [0.0; 3], b)?;
+        }
+    }
+    for i in t.outer_first() {
+        let r = &t.rotations[i];
+        let o = crate::constraints::world(r.centre);
+        let (parent, at) = match t.parents[i] {
+            Some(j) => (side(j), crate::constraints::world(t.rotations[j].centre)),
+            None => ("passive".to_string(), [0.0; 3]),
+        };
+        let _ = write!(
+            out,
+            "  <joint name=\"{}\" type=\"continuous\">\n    {}\n    <parent link=\"{parent}\"/>\n    <child link=\"{}\"/>\n    <axis xyz=\"{} {} {}\"/>\n  </joint>\n  <link name=\"{}\"/>\n",
+            joint_name(&t.moves[i]),
+            xyz(std::array::from_fn(|k| o[k] - at[k])),
+            side(i),
+            r.axis[0],
+            r.axis[1],
+            r.axis[2],
+            side(i)
+        );
+        for (p, b) in bodies.iter().enumerate() {
+            if innermost(p) == Some(i) {
+                body_link(&mut out, &part(p), &side(i), o, b)?;
+            }
+        }
+    }
+    out.push_str("</robot>\n");
+    Ok(out)
+}
+
+/// The motion scenario of move `t` from `c`, to go with [`urdf`] (named
+/// `urdf_file` beside it): every joint its quintic (eq. 5.32) from 0 to
+/// its angle over T·|turns|, all starting at t = 0, a nested joint's angle
+/// relative to its carrier; the grid N_d per 90° over the slowest; the
+/// contacts of the passive cubes (§5.6).
+pub fn scenario(
+    c: &Configuration,
+    terrain: &Terrain,
+    t: &Together,
+    duration: f64,
+    settings: &MoveSettings,
+    urdf_file: &str,
+) -> UrdfMotionScenario {
+    let turns = t
+        .rotations
+        .iter()
+        .map(|r| r.turns.unsigned_abs() as usize)
+        .max()
+        .unwrap_or(1);
+    let motion: BTreeMap<String, TrajectorySpec> = t
+        .moves
+        .iter()
+        .zip(&t.rotations)
+        .map(|(m, r)| {
+            (
+                joint_name(m),
+                TrajectorySpec::Quintic {
+                    q0: 0.0,
+                    qf: r.angle(),
+                    t_f: duration * r.turns.unsigned_abs() as f64,
+                },
+            )
+        })
+        .collect();
+    let names: Vec<String> = t.moves.iter().map(joint_name).collect();
+    UrdfMotionScenario {
+        name: Some("planned simultaneous move".into()),
+        description: Some(format!(
+            "Joints {} turning at once, written by `steadfast plan`.",
+            names.join(", ")
+        )),
+        robot: UrdfRobotSpec {
+            urdf: urdf_file.into(),
+            base_xyz: [0.0; 3],
+            base_rpy: [0.0; 3],
+            gravity: steadfast::dynamics::THESIS_GRAVITY,
+            posture: BTreeMap::new(),
+            base: Default::default(),
+        },
+        motion,
+        discretisation: DiscretisationSpec {
+            h: None,
+            n_d: Some(settings.steps_per_turn * turns),
+            t_f: None,
+        },
+        mu: settings.mu,
+        friction: settings.friction,
+        contacts: UrdfContactsSpec::List(passive_contacts(c, terrain, &t.moving())),
+        contact_tolerance: 1e-6,
+        stance_tolerance: None,
+        h_s: None,
+    }
+}
+
+/// One joint a rotation move turns.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+pub struct JointTurn {
+    /// The link (0-based, as in `moves[]`).
+    pub link: usize,
+    /// "link N" (1-based).
+    pub module: String,
+    /// The joint.
+    pub joint: Joint,
+    /// Which side of the joint moves (as in `moves[]`).
+    pub side: usize,
+    /// The joint's name in the exported scenario (a simultaneous move's URDF).
+    pub name: String,
+    /// Its angle at the start of the move, degrees (the exported q0).
+    pub from: f64,
+    /// Its angle at the end, degrees (the exported qf).
+    pub to: f64,
+    /// How long it turns, s (T·|turns|, eq. 5.32).
+    pub duration: f64,
+}
+
+/// What a step of the schedule does.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(rename_all = "snake_case")]
+pub enum StepKind {
+    /// One joint turns.
+    Rotate,
+    /// Several joints turn at once, one motion.
+    Simultaneous,
+    /// An end locks into a cube face.
+    Attach,
+    /// An end releases its cube face.
+    Detach,
+}
+
+/// The motion scenario of a step, as it is exported.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepScenario {
+    /// A single rotation: the I-Cubes motion scenario.
+    Chain(steadfast::motion::MotionScenario),
+    /// A simultaneous move: the URDF scenario and the URDF text.
+    Tree(Box<UrdfMotionScenario>, String),
+}
+
+/// One step of a schedule.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+pub struct ScheduledMove {
+    /// What it does.
+    pub kind: StepKind,
+    /// Attach and detach: the link (0-based).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub link: Option<usize>,
+    /// Attach and detach: the end (0 = a, 1 = b).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub end: Option<usize>,
+    /// Rotations: every joint it turns.
+    pub joints: Vec<JointTurn>,
+    /// s: the slowest joint's (0 for attach and detach).
+    pub duration: f64,
+    /// The motion analysis of the whole move (rotations only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stability: Option<StabilitySummary>,
+    /// The configuration after the step.
+    pub after: Configuration,
+    /// The scenario `steadfast analyze` re-checks.
+    #[serde(skip)]
+    pub scenario: Option<StepScenario>,
+}
+
+/// A sequential plan with runs of rotations merged into simultaneous moves.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+pub struct Schedule {
+    /// The steps, in order.
+    pub moves: Vec<ScheduledMove>,
+    /// Σ step durations, s.
+    pub total_time: f64,
+    /// The sequential plan's Σ durations, s (the same T per 90°).
+    pub sequential_time: f64,
+    /// 1 − total_time / sequential_time.
+    pub saving: f64,
+    /// Steps that turn several joints at once.
+    pub simultaneous_moves: usize,
+    /// Merged moves analysed (each a motion analysis).
+    pub merges_tried: usize,
+    /// Every step's motion executable.
+    pub executable: bool,
+}
+
+fn turn_of(m: &Move, duration: f64) -> JointTurn {
+    let Move::Rotate {
+        link,
+        joint,
+        turns,
+        side,
+    } = *m
+    else {
+        unreachable!("a rotation")
+    };
+    JointTurn {
+        link,
+        module: format!("link {}", link + 1),
+        joint,
+        side,
+        name: joint_name(m),
+        from: 0.0,
+        to: 90.0 * turns as f64,
+        duration: duration * turns.unsigned_abs() as f64,
+    }
+}
+
+fn lock_step(m: &Move, after: Configuration) -> ScheduledMove {
+    let (kind, link, end) = match *m {
+        Move::Attach { link, end } => (StepKind::Attach, link, end),
+        Move::Detach { link, end } => (StepKind::Detach, link, end),
+        Move::Rotate { .. } => unreachable!("a lock move"),
+    };
+    ScheduledMove {
+        kind,
+        link: Some(link),
+        end: Some(end),
+        joints: Vec::new(),
+        duration: 0.0,
+        stability: None,
+        after,
+        scenario: None,
+    }
+}
+
+/// A run merged: the locks moved before it, the move, the locks after.
+struct Merged {
+    before: Vec<(Move, Configuration)>,
+    step: ScheduledMove,
+    after: Vec<(Move, Configuration)>,
+}
+
+/// Applies the lock moves in order, each admissible where it is made.
+fn locks(mut c: Configuration, ms: &[Move]) -> Option<Vec<(Move, Configuration)>> {
+    let mut out = Vec::with_capacity(ms.len());
+    for m in ms {
+        c = lock_move(&c, m)?;
+        out.push((*m, c.clone()));
+    }
+    Some(out)
+}
+
+/// Tries to merge the rotations among `plan[from..=to]` (the rest of that
+/// range are attaches and detaches) from configuration `c`, the plan's
+/// configuration before `plan[from]`: each lock move goes before or after
+/// the merged move (their order kept), and the result must be the plan's
+/// configuration after `plan[to]`. `Ok(None)` when no order gives
+/// independent rotations or the merged move is not executable.
+fn merge(
+    problem: &PlanProblem,
+    c: &Configuration,
+    plan: &[PlannedMove],
+    from: usize,
+    to: usize,
+    tried: &mut usize,
+) -> Result<Option<Merged>> {
+    let settings = problem.settings()?;
+    let t = problem.duration_set()?[0];
+    let steps: Vec<Move> = plan[from..=to].iter().map(|m| m.step).collect();
+    let rotations: Vec<Move> = steps
+        .iter()
+        .filter(|m| matches!(m, Move::Rotate { .. }))
+        .copied()
+        .collect();
+    let lock_moves: Vec<Move> = steps
+        .iter()
+        .filter(|m| !matches!(m, Move::Rotate { .. }))
+        .copied()
+        .collect();
+    if lock_moves.len() > MAX_LOCKS {
+        return Ok(None);
+    }
+    let goal = &plan[to].after;
+    for mask in 0..1u32 << lock_moves.len() {
+        let (pre, post): (Vec<_>, Vec<_>) = lock_moves
+            .iter()
+            .enumerate()
+            .partition(|(i, _)| mask >> i & 1 == 0);
+        let pre: Vec<Move> = pre.into_iter().map(|(_, m)| *m).collect();
+        let post: Vec<Move> = post.into_iter().map(|(_, m)| *m).collect();
+        let Some(before) = locks(c.clone(), &pre) else {
+            continue;
+        };
+        let start = before.last().map_or(c, |(_, s)| s);
+        let Some(together) = combine(start, &problem.terrain, &rotations) else {
+            continue;
+        };
+        let next = together.after.clone();
+        let Some(after) = locks(next.clone(), &post) else {
+            continue;
+        };
+        if after.last().map_or(&next, |(_, s)| s) != goal {
+            continue;
+        }
+        let sc = scenario(start, &problem.terrain, &together, t, &settings, "");
+        let text = urdf(start, &together)?;
+        *tried += 1;
+        let stability = certify_model(&sc.build(&text)?)?;
+        if !stability.executable {
+            // Another order of the locks may leave other parts passive.
+            continue;
+        }
+        let joints: Vec<JointTurn> = rotations.iter().map(|m| turn_of(m, t)).collect();
+        let duration = joints.iter().map(|j| j.duration).fold(0.0, f64::max);
+        return Ok(Some(Merged {
+            before,
+            step: ScheduledMove {
+                kind: StepKind::Simultaneous,
+                link: None,
+                end: None,
+                joints,
+                duration,
+                stability: Some(stability),
+                after: next,
+                scenario: Some(StepScenario::Tree(Box::new(sc), text)),
+            },
+            after,
+        }));
+    }
+    Ok(None)
+}
+
+/// Merges runs of consecutive rotations of the executable sequential plan
+/// `plan` (from `problem.start`) into simultaneous moves, least total time
+/// first, then fewest steps: dynamic programming over the rotations, a run
+/// of up to [`MAX_TOGETHER`] ending at each, every run certified as one
+/// motion ([`merge`]). A run's ends are configurations of the sequential
+/// plan, so runs combine freely. Single rotations keep their own analysis.
+pub fn schedule(problem: &PlanProblem, plan: &[PlannedMove]) -> Result<Schedule> {
+    let t = problem.duration_set()?[0];
+    let rot_at: Vec<usize> = (0..plan.len())
+        .filter(|&i| matches!(plan[i].step, Move::Rotate { .. }))
+        .collect();
+    let before = |i: usize| {
+        if i == 0 {
+            &problem.start
+        } else {
+            &plan[i - 1].after
+        }
+    };
+    let n = rot_at.len();
+    // best[k]: (time, steps, where the last run starts) covering rotations
+    // 0..k; the locks between runs stay where the plan has them.
+    let mut best: Vec<(f64, usize, usize)> = vec![(f64::INFINITY, usize::MAX, 0); n + 1];
+    best[0] = (0.0, 0, 0);
+    let mut runs: BTreeMap<(usize, usize), Merged> = BTreeMap::new();
+    let mut tried = 0;
+    for k in 1..=n {
+        for a in k.saturating_sub(MAX_TOGETHER)..k {
+            let cost = if a + 1 == k {
+                plan[rot_at[a]].duration
+            } else {
+                match merge(
+                    problem,
+                    before(rot_at[a]),
+                    plan,
+                    rot_at[a],
+                    rot_at[k - 1],
+                    &mut tried,
+                )? {
+                    Some(m) => {
+                        let d = m.step.duration;
+                        runs.insert((a, k), m);
+                        d
+                    }
+                    None => continue,
+                }
+            };
+            let cand = (best[a].0 + cost, best[a].1 + 1, a);
+            if cand.0 < best[k].0 - 1e-9 || (cand.0 <= best[k].0 + 1e-9 && cand.1 < best[k].1) {
+                best[k] = cand;
+            }
+        }
+    }
+    let mut cuts = vec![n];
+    while let Some(&k) = cuts.last() {
+        if k == 0 {
+            break;
+        }
+        cuts.push(best[k].2);
+    }
+    cuts.reverse();
+    let mut moves = Vec::new();
+    let mut next_plan = 0;
+    for w in cuts.windows(2) {
+        let (a, k) = (w[0], w[1]);
+        for m in &plan[next_plan..rot_at[a]] {
+            moves.push(lock_step(&m.step, m.after.clone()));
+        }
+        if a + 1 == k {
+            let m = &plan[rot_at[a]];
+            moves.push(ScheduledMove {
+                kind: StepKind::Rotate,
+                link: None,
+                end: None,
+                joints: vec![turn_of(&m.step, t)],
+                duration: m.duration,
+                stability: m.stability.clone(),
+                after: m.after.clone(),
+                scenario: m.scenario.clone().map(StepScenario::Chain),
+            });
+        } else {
+            let r = runs.remove(&(a, k)).expect("a run the DP chose was merged");
+            moves.extend(r.before.into_iter().map(|(m, c)| lock_step(&m, c)));
+            moves.push(r.step);
+            moves.extend(r.after.into_iter().map(|(m, c)| lock_step(&m, c)));
+        }
+        next_plan = rot_at[k - 1] + 1;
+    }
+    for m in &plan[next_plan..] {
+        moves.push(lock_step(&m.step, m.after.clone()));
+    }
+    let total_time: f64 = moves.iter().map(|m| m.duration).sum();
+    let sequential_time: f64 = plan.iter().map(|m| m.duration).sum();
+    Ok(Schedule {
+        simultaneous_moves: moves
+            .iter()
+            .filter(|m| m.kind == StepKind::Simultaneous)
+            .count(),
+        executable: moves
+            .iter()
+            .all(|m| m.stability.as_ref().is_none_or(|s| s.executable)),
+        saving: if sequential_time > 0.0 {
+            1.0 - total_time / sequential_time
+        } else {
+            0.0
+        },
+        moves,
+        total_time,
+        sequential_time,
+        merges_tried: tried,
+    })
+}

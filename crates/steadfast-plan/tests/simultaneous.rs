@@ -1,0 +1,346 @@
+//! Simultaneous moves (issue 27, goal 2): the 3L3C translation by 4d with
+//! runs of rotations merged, against the best sequential plan at the same T
+//! and μ (16 s of 20 s: the 30 % of the goal is not reached by merging the
+//! sequential plan, docs/planning.md); an independent replay of the merged
+//! moves; the URDF tree of one rotation gives the chain's loads and a
+//! merged move's tree ends where the lattice says; dependent rotations and
+//! a merge that is not executable stay apart.
+
+use steadfast::motion::{AnalysisOptions, MotionScenario, PotentialOnly};
+use steadfast::urdf::UrdfMotionScenario;
+use steadfast_plan::moves::rotation;
+use steadfast_plan::simultaneous::{combine, scenario, urdf, StepKind};
+use steadfast_plan::{
+    apply, configuration_bodies, motion_scenario, plan, Configuration, Goal, Joint, Move,
+    PlanProblem, PlanResult, StepScenario,
+};
+
+const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/planning/");
+
+fn load(name: &str) -> PlanProblem {
+    let text = std::fs::read_to_string(format!("{ROOT}{name}")).unwrap();
+    toml::from_str(&text).unwrap()
+}
+
+/// The plan of `3l3c-translate-simultaneous.toml`, searched once.
+fn translate_plan() -> (PlanProblem, PlanResult) {
+    static PLAN: std::sync::OnceLock<(PlanProblem, PlanResult)> = std::sync::OnceLock::new();
+    PLAN.get_or_init(|| {
+        let p = load("3l3c-translate-simultaneous.toml");
+        let r = plan(&p).unwrap();
+        (p, r)
+    })
+    .clone()
+}
+
+/// The parts at either side of a joint, from the link's own geometry (cube
+/// i, or section n_cubes + 2l + s).
+fn pivot_parts(c: &Configuration, link: usize, joint: Joint) -> Vec<usize> {
+    let nc = c.cubes.len();
+    let k = &c.links[link];
+    let cube = |p: [i32; 3]| c.cubes.iter().position(|&q| q == p);
+    let a = [k.a[0] + k.na[0], k.a[1] + k.na[1], k.a[2] + k.na[2]];
+    let b = [k.b[0] + k.nb[0], k.b[1] + k.nb[1], k.b[2] + k.nb[2]];
+    let mut v = match joint {
+        Joint::J1 => vec![nc + 2 * link],
+        Joint::J2 => vec![nc + 2 * link, nc + 2 * link + 1],
+        Joint::J3 => vec![nc + 2 * link + 1],
+    };
+    v.extend(match joint {
+        Joint::J1 => cube(a),
+        Joint::J3 => cube(b),
+        Joint::J2 => None,
+    });
+    v
+}
+
+#[test]
+fn three_l_three_c_translation_with_simultaneous_moves_takes_16_of_the_sequential_20_s() {
+    let (p, r) = translate_plan();
+    assert!(r.executable && r.optimal, "{:?}", r.outcome);
+    let t = p.duration.unwrap();
+    // The best sequential plan at this T: the fewest 90° rotations (proved
+    // optimal), each taking T (eq. 5.32 over T per 90°).
+    assert_eq!(r.total_rotations, 10);
+    assert_eq!(r.total_duration, r.total_rotations as f64 * t);
+    let s = r.schedule.as_ref().expect("a schedule");
+    let summary: Vec<String> = s
+        .moves
+        .iter()
+        .map(|m| {
+            format!(
+                "{:?}{:?}",
+                m.kind,
+                m.joints
+                    .iter()
+                    .map(|j| (j.link, j.joint, j.to))
+                    .collect::<Vec<_>>()
+            )
+        })
+        .collect();
+    assert!(s.executable, "{summary:?}");
+    assert_eq!(s.sequential_time, r.total_duration);
+    // Durations are multiples of T: exact. Two merged pairs, each a joint
+    // turning on a side another joint carries; a third candidate pair is
+    // certified not executable and stays apart.
+    assert_eq!(s.total_time, 8.0 * t, "{summary:?}");
+    assert_eq!(s.simultaneous_moves, 2);
+    assert_eq!(s.merges_tried, 3);
+    assert!((s.saving - 0.2).abs() < 1e-12);
+    assert_eq!(
+        s.total_time,
+        s.moves.iter().map(|m| m.duration).sum::<f64>()
+    );
+    for m in &s.moves {
+        if let Some(st) = &m.stability {
+            assert!(st.executable && st.unknown_instants == 0 && st.unstable_instants == 0);
+        }
+        let slowest = m.joints.iter().map(|j| j.duration).fold(0.0, f64::max);
+        assert_eq!(m.duration, slowest);
+    }
+}
+
+/// Replays the schedule from the start with the library's `apply` only:
+/// every step reaches the configuration it reports, the last one the goal;
+/// the rotations of a simultaneous move turn disjoint sides, none moves a
+/// part at another's joint, something that stays still stands on the
+/// ground, and they reach the same configuration in either order.
+#[test]
+fn an_independent_replay_of_the_schedule_reaches_the_goal_with_tree_shaped_merged_moves() {
+    let (p, r) = translate_plan();
+    let s = r.schedule.unwrap();
+    let mut c = p.start.clone();
+    let mut merged = 0;
+    for m in &s.moves {
+        let next = match m.kind {
+            StepKind::Attach | StepKind::Detach => {
+                let (link, end) = (m.link.unwrap(), m.end.unwrap());
+                let k = &c.links[link];
+                let face = k.faces()[end];
+                if m.kind == StepKind::Attach {
+                    assert!(!k.attached[end] && c.cubes.contains(&face));
+                    apply(&c, &Move::Attach { link, end }).unwrap()
+                } else {
+                    assert!(k.attached[end]);
+                    apply(&c, &Move::Detach { link, end }).unwrap()
+                }
+            }
+            StepKind::Rotate | StepKind::Simultaneous => {
+                let moves: Vec<Move> = m
+                    .joints
+                    .iter()
+                    .map(|j| Move::Rotate {
+                        link: j.link,
+                        joint: j.joint,
+                        turns: (j.to - j.from) as i32 / 90,
+                        side: j.side,
+                    })
+                    .collect();
+                assert_eq!(moves.len() > 1, m.kind == StepKind::Simultaneous);
+                let sides: Vec<Vec<bool>> = moves
+                    .iter()
+                    .map(|mv| rotation(&c, mv).unwrap().moving)
+                    .collect();
+                // Two sides are disjoint, or one holds the other whole; a
+                // joint's parts are never both on one side, and the part it
+                // stands on turns with the smallest side holding its own
+                // side, or with none.
+                let count = |v: &Vec<bool>| v.iter().filter(|&&b| b).count();
+                let within = |a: &Vec<bool>, b: &Vec<bool>| (0..a.len()).all(|q| !a[q] || b[q]);
+                for (i, mi) in moves.iter().enumerate() {
+                    let Move::Rotate { link, joint, .. } = *mi else {
+                        unreachable!()
+                    };
+                    for (j, sj) in sides.iter().enumerate() {
+                        let meet = (0..sj.len()).any(|q| sides[i][q] && sj[q]);
+                        assert!(
+                            i == j
+                                || !meet
+                                || (sides[i] != *sj
+                                    && (within(&sides[i], sj) || within(sj, &sides[i])))
+                        );
+                    }
+                    let carrier = (0..sides.len())
+                        .filter(|&j| j != i && within(&sides[i], &sides[j]))
+                        .min_by_key(|&j| count(&sides[j]));
+                    let pivots = pivot_parts(&c, link, joint);
+                    let standing: Vec<usize> =
+                        pivots.into_iter().filter(|&q| !sides[i][q]).collect();
+                    assert!(!standing.is_empty(), "{mi:?} turns its own joint");
+                    for q in standing {
+                        let on = (0..sides.len())
+                            .filter(|&j| sides[j][q])
+                            .min_by_key(|&j| count(&sides[j]));
+                        assert_eq!(on, carrier, "{mi:?} stands on the wrong side");
+                    }
+                }
+                let n = c.cubes.len();
+                let still_on_ground =
+                    (0..n).any(|i| c.cubes[i][2] == 0 && !sides.iter().any(|s| s[i]));
+                assert!(still_on_ground);
+                // The innermost turn first, each about its axis in `c`,
+                // gives the move's end; disjoint sides commute.
+                let mut order: Vec<usize> = (0..moves.len()).collect();
+                order.sort_by_key(|&i| sides[i].iter().filter(|&&b| b).count());
+                let forward = order
+                    .iter()
+                    .fold(c.clone(), |x, &i| apply(&x, &moves[i]).unwrap());
+                merged += usize::from(moves.len() > 1);
+                forward
+            }
+        };
+        assert_eq!(next, m.after);
+        c = next;
+    }
+    assert_eq!(merged, s.simultaneous_moves);
+    assert_eq!(merged, 2);
+    let Goal::Translate { cells, rise } = p.goal else {
+        panic!("a translation")
+    };
+    assert_eq!(c.canonical(), p.start.translated(cells, rise).canonical());
+}
+
+/// Every simultaneous move, written out as its URDF scenario (TOML) and
+/// read back, is executable at the default bisection tolerance, as
+/// `steadfast analyze` checks it.
+#[test]
+fn every_simultaneous_move_reread_from_its_files_is_executable() {
+    let (_, r) = translate_plan();
+    let s = r.schedule.unwrap();
+    let mut seen = 0;
+    for m in &s.moves {
+        let Some(StepScenario::Tree(sc, text)) = &m.scenario else {
+            continue;
+        };
+        let back: UrdfMotionScenario = toml::from_str(&toml::to_string(&**sc).unwrap()).unwrap();
+        let model = back.build(text).unwrap();
+        assert_eq!(model.joint_names().len(), m.joints.len());
+        let a = model
+            .analyze(&PotentialOnly, &AnalysisOptions::default())
+            .unwrap();
+        assert!(a.executable());
+        seen += 1;
+    }
+    assert_eq!(seen, s.simultaneous_moves);
+}
+
+/// One rotation written as the tree of a simultaneous move (its URDF) has
+/// the ground loads of the I-Cubes chain scenario of the same rotation, at
+/// every instant: the URDF writer puts every body, axis and inertia where
+/// the chain has them.
+#[test]
+fn one_rotation_as_a_urdf_tree_gives_the_chain_loads_to_1e_9() {
+    let (p, r) = translate_plan();
+    let settings = p.settings().unwrap();
+    let t = p.duration.unwrap();
+    let mut c = p.start.clone();
+    let mut checked = 0;
+    for m in &r.moves {
+        if let Some(rot) = rotation(&c, &m.step) {
+            let chain: MotionScenario = motion_scenario(&c, &p.terrain, &rot, t, &settings);
+            let together = combine(&c, &p.terrain, &[m.step]).unwrap();
+            assert_eq!(together.after, m.after);
+            let tree_sc = scenario(&c, &p.terrain, &together, t, &settings, "x");
+            let text = urdf(&c, &together).unwrap();
+            let a = chain.build().unwrap();
+            let b = tree_sc.build(&text).unwrap();
+            let (mut wa, mut wb) = (a.workspace(), b.workspace());
+            for i in 0..=40 {
+                let time = t * i as f64 / 40.0;
+                let x = a.ground_reaction(&mut wa, time).unwrap();
+                let y = b.ground_reaction(&mut wb, time).unwrap();
+                for k in 0..3 {
+                    assert!((x.force[k] - y.force[k]).abs() < 1e-9);
+                    assert!((x.moment[k] - y.moment[k]).abs() < 1e-9);
+                }
+            }
+            checked += 1;
+        }
+        c = m.after.clone();
+    }
+    assert_eq!(checked, 10);
+}
+
+/// The same joint twice, and a rotation whose joint another one carries,
+/// are not independent: they are not merged.
+#[test]
+fn dependent_rotations_are_not_combined() {
+    let p = load("3l3c-translate.toml");
+    let c = &p.start;
+    let all = steadfast_plan::successors(c, &p.terrain, 1);
+    let rots: Vec<Move> = all
+        .iter()
+        .filter(|(m, _, _)| matches!(m, Move::Rotate { .. }))
+        .map(|(m, _, _)| *m)
+        .collect();
+    assert!(!rots.is_empty());
+    for m in &rots {
+        assert!(combine(c, &p.terrain, &[*m, *m]).is_none());
+        // Alone it combines into its own successor.
+        let t = combine(c, &p.terrain, &[*m]).unwrap();
+        assert_eq!(Some(t.after), apply(c, m));
+    }
+    // Pairs whose sides meet combine only nested: one side holds the
+    // other whole, and the inner joint stands on the outer side.
+    let mut rejected = 0;
+    for m in &rots {
+        for o in &rots {
+            let (a, b) = (rotation(c, m).unwrap(), rotation(c, o).unwrap());
+            let meet = (0..a.moving.len()).any(|q| a.moving[q] && b.moving[q]);
+            let within = |x: &[bool], y: &[bool]| (0..x.len()).all(|q| !x[q] || y[q]);
+            match combine(c, &p.terrain, &[*m, *o]) {
+                None => rejected += usize::from(meet),
+                Some(t) => {
+                    assert!(!meet || within(&a.moving, &b.moving) || within(&b.moving, &a.moving));
+                    assert!(a.moving != b.moving);
+                    assert_eq!(
+                        t.parents.iter().filter(|q| q.is_some()).count(),
+                        usize::from(meet)
+                    );
+                }
+            }
+        }
+    }
+    assert!(rejected > rots.len());
+}
+
+/// Each merged move's URDF tree, posed at the end of its motion, puts every
+/// body where the configuration it reaches has it: the nested joints'
+/// origins, axes and angles compose as the lattice turns do.
+#[test]
+fn each_merged_tree_ends_with_the_bodies_of_the_configuration_it_reaches() {
+    let (_, r) = translate_plan();
+    let s = r.schedule.unwrap();
+    let mut seen = 0;
+    for m in &s.moves {
+        let Some(StepScenario::Tree(sc, text)) = &m.scenario else {
+            continue;
+        };
+        let model = sc.build(text).unwrap();
+        let mut ws = model.workspace();
+        let poses = model.link_poses(&mut ws, m.duration).unwrap();
+        let want = configuration_bodies(&m.after);
+        let nc = m.after.cubes.len();
+        assert_eq!(poses.len(), want.len());
+        for pose in &poses {
+            let part = if let Some(i) = pose.name.strip_prefix("cube") {
+                i.parse::<usize>().unwrap() - 1
+            } else {
+                let rest = pose.name.strip_prefix("link").unwrap();
+                let (l, sec) = rest.split_once("_section").unwrap();
+                nc + 2 * (l.parse::<usize>().unwrap() - 1) + sec.parse::<usize>().unwrap() - 1
+            };
+            for k in 0..3 {
+                assert!(
+                    (pose.center[k] - want[part].center_of_mass[k]).abs() < 1e-12,
+                    "{}: {:?} vs {:?}",
+                    pose.name,
+                    pose.center,
+                    want[part].center_of_mass
+                );
+            }
+        }
+        seen += 1;
+    }
+    assert_eq!(seen, 2);
+}
