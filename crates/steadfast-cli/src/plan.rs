@@ -5,7 +5,8 @@ use std::fmt::Write;
 use std::path::Path;
 
 use clap::Args;
-use steadfast_plan::{plan, Move, PlanProblem, PlanResult};
+use steadfast_plan::simultaneous::StepKind;
+use steadfast_plan::{plan, Move, PlanProblem, PlanResult, StepScenario};
 
 use crate::input::Input;
 use crate::output::{json, num, table, Format};
@@ -154,18 +155,46 @@ fn write_list(dir: &Path, names: &[&str]) -> Result<(), Failure> {
     crate::output::write_atomic(&dir.join(EXPORT_LIST), text.as_bytes())
 }
 
-/// Writes each rotation of `result` as `PLAN-move-NN.toml` in `dir`,
-/// replacing a previous export there whole.
+/// Writes each rotation of `result` as `PLAN-move-NN.toml` in `dir` (of
+/// its schedule when it has one, a simultaneous move with its
+/// `PLAN-move-NN.urdf`), replacing a previous export there whole.
 fn export(result: &PlanResult, plan_file: &str, dir: &str) -> Result<(), Failure> {
     let path = Path::new(dir);
     let old = previous_export(path)?;
     let stem = plan_stem(plan_file);
     let mut files = Vec::new();
-    for (i, m) in result.moves.iter().enumerate() {
-        let Some(sc) = &m.scenario else { continue };
-        let text = toml::to_string(sc)
-            .map_err(|e| Failure::Internal(format!("cannot write move {}: {e}", i + 1)))?;
-        files.push((format!("{stem}-move-{:02}.toml", i + 1), text));
+    let cannot = |i: usize, e: toml::ser::Error| {
+        Failure::Internal(format!("cannot write move {}: {e}", i + 1))
+    };
+    match &result.schedule {
+        // The schedule is the plan to run: a simultaneous move is a URDF
+        // motion scenario with its URDF file beside it.
+        Some(schedule) => {
+            for (i, m) in schedule.moves.iter().enumerate() {
+                let name = format!("{stem}-move-{:02}", i + 1);
+                match &m.scenario {
+                    Some(StepScenario::Chain(sc)) => {
+                        let text = toml::to_string(sc).map_err(|e| cannot(i, e))?;
+                        files.push((format!("{name}.toml"), text));
+                    }
+                    Some(StepScenario::Tree(sc, urdf)) => {
+                        let mut sc = (**sc).clone();
+                        sc.robot.urdf = format!("{name}.urdf");
+                        let text = toml::to_string(&sc).map_err(|e| cannot(i, e))?;
+                        files.push((format!("{name}.toml"), text));
+                        files.push((format!("{name}.urdf"), urdf.clone()));
+                    }
+                    None => {}
+                }
+            }
+        }
+        None => {
+            for (i, m) in result.moves.iter().enumerate() {
+                let Some(sc) = &m.scenario else { continue };
+                let text = toml::to_string(sc).map_err(|e| cannot(i, e))?;
+                files.push((format!("{stem}-move-{:02}.toml", i + 1), text));
+            }
+        }
     }
     std::fs::create_dir_all(path)
         .map_err(|e| Failure::Io(format!("--export {dir}: cannot create: {e}")))?;
@@ -343,6 +372,9 @@ fn render(problem: &PlanProblem, r: &PlanResult) -> String {
             k + 1
         );
     }
+    if let Some(sch) = &r.schedule {
+        out.push_str(&schedule_table(sch));
+    }
     if let Some(g) = &r.margins {
         let _ = writeln!(
             out,
@@ -355,5 +387,74 @@ fn render(problem: &PlanProblem, r: &PlanResult) -> String {
             g.checks
         );
     }
+    out
+}
+
+/// The schedule: each step with every joint it turns, and the times.
+fn schedule_table(sch: &steadfast_plan::Schedule) -> String {
+    let mut rows = vec![vec![
+        "#".to_string(),
+        "step".into(),
+        "joints (from → to)".into(),
+        "duration (s)".into(),
+        "stability".into(),
+    ]];
+    for (i, m) in sch.moves.iter().enumerate() {
+        let joints = match m.kind {
+            StepKind::Attach | StepKind::Detach => format!(
+                "link {} end {}",
+                m.link.map_or(0, |l| l + 1),
+                if m.end == Some(0) { "a" } else { "b" }
+            ),
+            _ => m
+                .joints
+                .iter()
+                .map(|j| {
+                    format!(
+                        "{} {} (side {}) {}° → {}°",
+                        j.module,
+                        j.joint.label(),
+                        j.side,
+                        num(j.from),
+                        num(j.to)
+                    )
+                })
+                .collect::<Vec<_>>()
+                .join(", "),
+        };
+        let stab = m.stability.as_ref().map_or("-".to_string(), |s| {
+            let verdict = if s.executable {
+                "executable"
+            } else {
+                "NOT executable"
+            };
+            format!("{verdict} ({} instants)", s.instants)
+        });
+        let kind = match m.kind {
+            StepKind::Rotate => "rotate",
+            StepKind::Simultaneous => "simultaneous",
+            StepKind::Attach => "attach",
+            StepKind::Detach => "detach",
+        };
+        rows.push(vec![
+            (i + 1).to_string(),
+            kind.into(),
+            joints,
+            num(m.duration),
+            stab,
+        ]);
+    }
+    let mut out = String::from("schedule with simultaneous moves:\n");
+    out.push_str(&table(&rows));
+    let _ = writeln!(
+        out,
+        "total time: {} s against {} s sequential ({}% less), {} simultaneous moves ({} merges analysed), executable: {}",
+        num(sch.total_time),
+        num(sch.sequential_time),
+        num(100.0 * sch.saving),
+        sch.simultaneous_moves,
+        sch.merges_tried,
+        sch.executable
+    );
     out
 }

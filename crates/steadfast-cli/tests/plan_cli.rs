@@ -377,3 +377,73 @@ fn the_step_of_height_d_is_reported_unclimbable_with_its_proof() {
     assert!(v["certificate"].as_str().unwrap().contains("parity"));
     assert!(v["lower_bound"].is_null());
 }
+
+/// Issue 27, goal 2 (in part): the 3L3C translation with simultaneous moves
+/// exports its schedule, each simultaneous move a URDF motion scenario with
+/// its URDF beside it, and `steadfast analyze` finds every file executable
+/// on its own; the JSON lists every joint a move turns and the total time.
+#[test]
+fn every_exported_move_of_a_simultaneous_schedule_is_reanalysed_as_executable() {
+    let dir = std::env::temp_dir().join(format!("steadfast-plan-sim-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = steadfast()
+        .args([
+            "plan",
+            "scenarios/planning/3l3c-translate-simultaneous.toml",
+            "--format",
+            "json",
+        ])
+        .args(["--export", dir.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let s = &v["schedule"];
+    assert_eq!(v["total_duration"], 20.0);
+    assert_eq!(s["sequential_time"], 20.0);
+    assert_eq!(s["total_time"], 16.0);
+    assert_eq!(s["executable"], true);
+    let steps = s["moves"].as_array().unwrap();
+    let turning: Vec<_> = steps
+        .iter()
+        .filter(|m| m["kind"] == "rotate" || m["kind"] == "simultaneous")
+        .collect();
+    let together: Vec<_> = steps
+        .iter()
+        .filter(|m| m["kind"] == "simultaneous")
+        .collect();
+    assert_eq!((turning.len(), together.len()), (8, 2));
+    for m in &together {
+        let joints = m["joints"].as_array().unwrap();
+        assert_eq!(joints.len(), 2);
+        for j in joints {
+            for k in ["link", "joint", "side", "from", "to", "duration", "name"] {
+                assert!(!j[k].is_null(), "{k} missing in {j}");
+            }
+        }
+        assert_eq!(m["stability"]["executable"], true);
+    }
+    let files = exported_moves(&dir);
+    assert_eq!(files.len(), turning.len());
+    let urdfs = names(&dir).iter().filter(|n| n.ends_with(".urdf")).count();
+    assert_eq!(urdfs, 2);
+    for f in &files {
+        let out = steadfast()
+            .args(["analyze", f.to_str().unwrap(), "--format", "json"])
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}: {}",
+            f.display(),
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let a: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(a["executable"], true, "{}", f.display());
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
