@@ -43,8 +43,8 @@ use crate::moves::{apply, lock_move, passive_supported, rotation, within_range, 
 use crate::problem::PlanProblem;
 use crate::search::PlannedMove;
 
-/// Most rotations merged into one move (one per joint a 3L3C group could
-/// turn independently is far below this; it bounds the DP's work).
+/// Most rotations merged into one move: it bounds the DP's work (runs of
+/// more than two are rare: each needs its own side or carrier).
 pub const MAX_TOGETHER: usize = 4;
 
 /// Most attaches and detaches between the rotations of a run: each is
@@ -406,7 +406,7 @@ pub enum StepKind {
 #[derive(Clone, Debug, PartialEq)]
 pub enum StepScenario {
     /// A single rotation: the I-Cubes motion scenario.
-    Chain(steadfast::motion::MotionScenario),
+    Chain(Box<steadfast::motion::MotionScenario>),
     /// A simultaneous move: the URDF scenario and the URDF text.
     Tree(Box<UrdfMotionScenario>, String),
 }
@@ -671,7 +671,7 @@ pub fn schedule(problem: &PlanProblem, plan: &[PlannedMove]) -> Result<Schedule>
                 duration: m.duration,
                 stability: m.stability.clone(),
                 after: m.after.clone(),
-                scenario: m.scenario.clone().map(StepScenario::Chain),
+                scenario: m.scenario.clone().map(|s| StepScenario::Chain(Box::new(s))),
             });
         } else {
             let r = runs.remove(&(a, k)).expect("a run the DP chose was merged");
