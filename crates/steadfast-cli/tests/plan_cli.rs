@@ -378,7 +378,7 @@ fn the_step_of_height_d_is_reported_unclimbable_with_its_proof() {
     assert!(v["lower_bound"].is_null());
 }
 
-/// Issue 27, goal 2 (in part): the 3L3C translation with simultaneous moves
+/// The 3L3C translation with simultaneous moves
 /// exports its schedule, each simultaneous move a URDF motion scenario with
 /// its URDF beside it, and `steadfast analyze` finds every file executable
 /// on its own; the JSON lists every joint a move turns and the total time.

@@ -1,4 +1,4 @@
-//! Issue 9, input and output: every input that scales work has a limit
+//! Input and output: every input that scales work has a limit
 //! checked before allocating, both scenario formats follow one set of rules,
 //! and output files are replaced atomically, with I/O failures exiting 1.
 

@@ -1,6 +1,6 @@
-//! Simultaneous moves (issue 27, goal 2): the 3L3C translation by 4d with
+//! Simultaneous moves: the 3L3C translation by 4d with
 //! runs of rotations merged, against the best sequential plan at the same T
-//! and μ (16 s of 20 s: the 30 % of the goal is not reached by merging the
+//! and μ (16 s of 20 s: a 30 % saving is not reached by merging the
 //! sequential plan, docs/planning.md); an independent replay of the merged
 //! moves; the URDF tree of one rotation gives the chain's loads and a
 //! merged move's tree ends where the lattice says; dependent rotations and

@@ -1,4 +1,4 @@
-//! Issue 9: "within the tolerance band of the boundary, the answer is an
+//! "Within the tolerance band of the boundary, the answer is an
 //! explicit boundary/unknown with the measured margin, never the wrong
 //! side". Loads placed exactly on the boundary of potential stability, and
 //! within 1e-12 relative of it on either side, must be reported on the

@@ -1,4 +1,4 @@
-//! Issue 9, scale-invariant evidence: on random instances with μ from 1e-9
+//! Scale-invariant evidence: on random instances with μ from 1e-9
 //! to 1e-2 and loads from 1e-6 to 1e9 N, the inscribed pyramid is never
 //! looser than the cone and the cone never looser than the outer pyramid,
 //! in verdicts and in μ_min; verdicts, PS and a motion's class boundaries do
