@@ -132,14 +132,15 @@ fn export_refuses_a_non_empty_folder_it_did_not_write() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-#[test]
-fn every_exported_move_is_reanalysed_as_executable() {
-    let dir = std::env::temp_dir().join(format!("steadfast-plan-{}", std::process::id()));
+/// `steadfast plan scenarios/planning/FILE --format json --export DIR`,
+/// successful: the export folder (named by `tag`) and the JSON.
+fn plan_exported(file: &str, tag: &str) -> (std::path::PathBuf, serde_json::Value) {
+    let dir = std::env::temp_dir().join(format!("steadfast-plan-{tag}{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let out = steadfast()
         .args([
             "plan",
-            "scenarios/planning/3l3c-detour.toml",
+            &format!("scenarios/planning/{file}"),
             "--format",
             "json",
         ])
@@ -151,7 +152,12 @@ fn every_exported_move_is_reanalysed_as_executable() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    (dir, serde_json::from_slice(&out.stdout).unwrap())
+}
+
+#[test]
+fn every_exported_move_is_reanalysed_as_executable() {
+    let (dir, v) = plan_exported("3l3c-detour.toml", "");
     assert_eq!(v["total_rotations"], 4);
     assert_eq!(v["executable"], true);
     assert_eq!(v["optimal"], true);
@@ -384,24 +390,7 @@ fn the_step_of_height_d_is_reported_unclimbable_with_its_proof() {
 /// on its own; the JSON lists every joint a move turns and the total time.
 #[test]
 fn every_exported_move_of_a_simultaneous_schedule_is_reanalysed_as_executable() {
-    let dir = std::env::temp_dir().join(format!("steadfast-plan-sim-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    let out = steadfast()
-        .args([
-            "plan",
-            "scenarios/planning/3l3c-translate-simultaneous.toml",
-            "--format",
-            "json",
-        ])
-        .args(["--export", dir.to_str().unwrap()])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let (dir, v) = plan_exported("3l3c-translate-simultaneous.toml", "sim-");
     let s = &v["schedule"];
     assert_eq!(v["total_duration"], 20.0);
     assert_eq!(s["sequential_time"], 20.0);
