@@ -598,7 +598,7 @@ fn merge(
 /// `plan` (from `problem.start`) into simultaneous moves, least total time
 /// first, then fewest steps: dynamic programming over the rotations, a run
 /// of up to [`MAX_TOGETHER`] ending at each, every run certified as one
-/// motion ([`merge`]). A run's ends are configurations of the sequential
+/// motion (`merge`). A run's ends are configurations of the sequential
 /// plan, so runs combine freely. Single rotations keep their own analysis.
 pub fn schedule(problem: &PlanProblem, plan: &[PlannedMove]) -> Result<Schedule> {
     let t = problem.duration_set()?[0];
