@@ -25,6 +25,7 @@ pub mod lattice;
 pub mod margins;
 pub mod moves;
 pub mod parity;
+pub mod planned;
 pub mod problem;
 pub mod search;
 pub mod simultaneous;

@@ -13,43 +13,14 @@ use web_time::Instant;
 
 use serde::Serialize;
 use steadfast::error::Result;
-use steadfast::motion::MotionScenario;
 
 use crate::certify::{certify, motion_scenario, MoveSettings, StabilitySummary};
 use crate::constraints::{has_cube, has_section};
 use crate::lattice::{CanonicalKey, Cell, Configuration, Terrain};
-use crate::margins::{ComDepth, Margins};
+use crate::margins::Margins;
 use crate::moves::{Move, Rotation};
+pub use crate::planned::PlannedMove;
 use crate::problem::{Goal, Objective, PlanProblem};
-
-/// One move of the plan found, with its evidence.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
-pub struct PlannedMove {
-    /// The move.
-    #[serde(flatten)]
-    pub step: Move,
-    /// "link N" (1-based, in the start file's order).
-    pub module: String,
-    /// Signed angle, degrees (0 for attach/detach).
-    pub angle: f64,
-    /// 90° rotations.
-    pub rotations: u32,
-    /// Duration, s (0 for attach/detach).
-    pub duration: f64,
-    /// The motion analysis (rotations only).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub stability: Option<StabilitySummary>,
-    /// How deep the robot's CoM lies in its equilibrium region before and
-    /// after the rotation (an executable plan's rotations only).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub com_depth: Option<ComDepth>,
-    /// The configuration after the move.
-    pub after: Configuration,
-    /// The motion scenario of a rotation, as `steadfast analyze` reads it.
-    #[serde(skip)]
-    pub scenario: Option<MotionScenario>,
-}
 
 /// Why the search stopped.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]

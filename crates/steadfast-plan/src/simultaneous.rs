@@ -40,8 +40,8 @@ use crate::certify::{
 use crate::constraints::{connected, lattice_ok, sweep_clear_together, Joint, TurningGroup};
 use crate::lattice::{Configuration, Terrain};
 use crate::moves::{apply, lock_move, passive_supported, rotation, within_range, Move, Rotation};
+use crate::planned::PlannedMove;
 use crate::problem::PlanProblem;
-use crate::search::PlannedMove;
 
 /// Most rotations merged into one move: it bounds the DP's work (runs of
 /// more than two are rare: each needs its own side or carrier).
