@@ -387,7 +387,7 @@ fn write_text(m: &Motion, out: &mut dyn std::io::Write) -> std::io::Result<()> {
             out,
             "\nstance: {} contacts on {}; each may move {} m",
             st.links.len(),
-            distinct(&st.links).join(", "),
+            steadfast::motion::stance::distinct(st.links.iter().copied()).join(", "),
             num(st.tolerance)
         )?;
         match (st.slips.first(), st.slips.last()) {
@@ -437,15 +437,4 @@ fn write_text(m: &Motion, out: &mut dyn std::io::Write) -> std::io::Result<()> {
             "no"
         }
     )
-}
-
-/// The names in order of first appearance, once each.
-fn distinct<'a>(names: &[&'a str]) -> Vec<&'a str> {
-    let mut out: Vec<&str> = Vec::new();
-    for n in names {
-        if !out.contains(n) {
-            out.push(n);
-        }
-    }
-    out
 }

@@ -359,7 +359,7 @@ pub fn scenario(
         mu: settings.mu,
         friction: settings.friction,
         contacts: UrdfContactsSpec::List(passive_contacts(c, terrain, &t.moving())),
-        contact_tolerance: 1e-6,
+        contact_tolerance: steadfast::urdf::DEFAULT_CONTACT_TOLERANCE,
         stance_tolerance: None,
         h_s: None,
     }

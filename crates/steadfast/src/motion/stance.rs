@@ -73,6 +73,18 @@ impl StanceFeature {
     }
 }
 
+/// The names in order of first appearance, once each (a link gives
+/// several contacts or features).
+pub fn distinct<'a>(names: impl IntoIterator<Item = &'a str>) -> Vec<&'a str> {
+    let mut out: Vec<&str> = Vec::new();
+    for n in names {
+        if !out.contains(&n) {
+            out.push(n);
+        }
+    }
+    out
+}
+
 /// One stance contact: a feature of a link and where it touched at t = 0.
 #[derive(Clone, Debug, PartialEq)]
 pub struct StanceContact {
@@ -175,13 +187,7 @@ impl Stance {
 
     /// The links checked for clearance, by name, once each.
     pub fn clearance_links(&self) -> Vec<&str> {
-        let mut out: Vec<&str> = Vec::new();
-        for (_, name, _) in &self.clearance {
-            if !out.contains(&name.as_str()) {
-                out.push(name);
-            }
-        }
-        out
+        distinct(self.clearance.iter().map(|(_, name, _)| name.as_str()))
     }
 
     /// The lowest of the clearance features at time `t`, if it is below the
