@@ -5,6 +5,7 @@ use std::fmt::Write;
 use std::path::Path;
 
 use clap::Args;
+use steadfast_plan::lattice::UP;
 use steadfast_plan::simultaneous::StepKind;
 use steadfast_plan::{plan, Move, PlanProblem, PlanResult, StepScenario};
 
@@ -311,6 +312,19 @@ fn render(problem: &PlanProblem, r: &PlanResult) -> String {
         r.optimal,
         r.lower_bound.map_or("none (no plan exists)".into(), num)
     );
+    if let Some(end) = r
+        .moves
+        .last()
+        .map(|m| &m.after)
+        .filter(|c| !c.tops.is_empty())
+    {
+        let up = end.tops.iter().filter(|&&t| t == UP).count();
+        let _ = writeln!(
+            out,
+            "faces up: {up} of {} cubes end with their start top face up (same_faces_up)",
+            end.tops.len()
+        );
+    }
     let _ = writeln!(
         out,
         "search: {} expanded, {} generated, {} stability checks ({} cached, {} rejected), {} s in checks of {} s ({}%)",

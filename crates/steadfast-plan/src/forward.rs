@@ -26,7 +26,7 @@ use web_time::Instant;
 use steadfast::error::Result;
 
 use crate::certify::{MoveSettings, StabilitySummary};
-use crate::lattice::{CanonicalKey, Cell, Configuration, Terrain};
+use crate::lattice::{CanonicalKey, Cell, Configuration, Terrain, UP};
 use crate::moves::{apply, rotation, successors, Move};
 use crate::problem::{Goal, Objective, PlanProblem};
 use crate::search::{
@@ -78,21 +78,24 @@ struct Pass {
 /// a step: Σ max(0, h − z). Not admissible (one turn moves several cubes
 /// by several cells): it orders the guided pass only, never a bound.
 pub fn guide(c: &Configuration, terrain: &Terrain, height: i32) -> i32 {
+    // A cube whose tracked face is not up needs at least one more turn.
+    let faces = c.tops.iter().filter(|&&t| t != UP).count() as i32;
     let Some(s) = terrain.step else {
-        return c.cubes.iter().map(|q| (height - q[2]).max(0)).sum();
+        return faces + c.cubes.iter().map(|q| (height - q[2]).max(0)).sum::<i32>();
     };
-    c.cubes
-        .iter()
-        .map(|q| {
-            if q[0] >= s.x {
-                (q[2] - s.height).abs()
-            } else if q[2] > s.height {
-                (s.x - q[0]) + (q[2] - s.height)
-            } else {
-                (s.x - q[0]) + (s.height + 1 - q[2]) + 1
-            }
-        })
-        .sum()
+    faces
+        + c.cubes
+            .iter()
+            .map(|q| {
+                if q[0] >= s.x {
+                    (q[2] - s.height).abs()
+                } else if q[2] > s.height {
+                    (s.x - q[0]) + (q[2] - s.height)
+                } else {
+                    (s.x - q[0]) + (s.height + 1 - q[2]) + 1
+                }
+            })
+            .sum::<i32>()
 }
 
 /// Forward search: the guided pass (height goals), then A*; see the module

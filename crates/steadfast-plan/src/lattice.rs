@@ -216,7 +216,10 @@ impl Terrain {
 /// A configuration: the cube cells and the links. Cubes are identical, and
 /// so are links (§3: "any link can connect to any cube"), so two
 /// configurations that differ by a relabelling are the same state
-/// ([`Configuration::canonical`]). Cube orientations are not tracked.
+/// ([`Configuration::canonical`]). A cube's orientation is tracked only
+/// through one of its faces, and only when the problem asks that the cubes
+/// end with the faces up that were up at the start (`same_faces_up`,
+/// §3.4, Fig. 3.11 f): `tops`.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 #[serde(deny_unknown_fields)]
@@ -226,12 +229,17 @@ pub struct Configuration {
     /// The links.
     #[serde(default)]
     pub links: Vec<Link>,
+    /// Per cube, the unit lattice direction its start top face looks in
+    /// now (turned with the cube by every rotation); empty when not
+    /// tracked. Set by the planner, not in problem files.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub tops: Vec<Cell>,
 }
 
 /// A relabelling-free key of a configuration.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct CanonicalKey {
-    cubes: Vec<Cell>,
+    cubes: Vec<(Cell, Cell)>,
     links: Vec<Link>,
 }
 
@@ -241,9 +249,15 @@ impl Configuration {
         self.cubes.iter().position(|&q| q == c)
     }
 
-    /// Cubes sorted, each link named from its smaller end, links sorted.
+    /// Cubes sorted (each with its tracked face), each link named from its
+    /// smaller end, links sorted.
     pub fn canonical(&self) -> CanonicalKey {
-        let mut cubes = self.cubes.clone();
+        let mut cubes: Vec<(Cell, Cell)> = self
+            .cubes
+            .iter()
+            .enumerate()
+            .map(|(i, &q)| (q, self.tops.get(i).copied().unwrap_or([0; 3])))
+            .collect();
         cubes.sort_unstable();
         let mut links: Vec<Link> = self
             .links
@@ -263,6 +277,15 @@ impl Configuration {
         Self {
             cubes: self.cubes.iter().map(|&c| sh(c)).collect(),
             links: self.links.iter().map(|l| l.map(sh)).collect(),
+            tops: self.tops.clone(),
         }
     }
+
+    /// True when every tracked face looks up (also when none is tracked).
+    pub fn faces_up(&self) -> bool {
+        self.tops.iter().all(|&t| t == UP)
+    }
 }
+
+/// The unit lattice direction up, +z.
+pub const UP: Cell = [0, 0, 1];

@@ -49,6 +49,8 @@ use steadfast::error::Result;
 /// (the problem is validated first).
 pub fn plan(problem: &PlanProblem) -> Result<PlanResult> {
     problem.validate()?;
+    let tracked = problem.tracked();
+    let problem = &tracked;
     if let Some(why) = parity::unreachable(problem) {
         let mut r = search::result(
             Outcome::NoPlan,

@@ -132,6 +132,9 @@ pub fn apply(c: &Configuration, m: &Move) -> Option<Configuration> {
             for (i, q) in out.cubes.iter_mut().enumerate() {
                 if has_cube(&r.moving, i) {
                     *q = turn_about(*q, r.centre, r.axis, r.turns);
+                    if let Some(t) = out.tops.get_mut(i) {
+                        *t = turn(*t, r.axis, r.turns);
+                    }
                 }
             }
             let (o, u, t) = (r.centre, r.axis, r.turns);

@@ -8,7 +8,7 @@ use steadfast::error::{Error, Result};
 
 use crate::certify::MoveSettings;
 use crate::constraints::{check_lattice, connected};
-use crate::lattice::{Configuration, Terrain};
+use crate::lattice::{Configuration, Terrain, UP};
 
 /// Most cubes or links a problem may have (checked before any search
 /// storage is allocated).
@@ -151,6 +151,12 @@ pub struct PlanProblem {
     /// `schedule`).
     #[serde(default)]
     pub simultaneous: bool,
+    /// Whether every cube must end with the face up that was up at the
+    /// start (default false): the hand sequence of §3.4, Fig. 3.11 (f),
+    /// "the cubes keep the same faces up". The planner then tracks each
+    /// cube's start top face (`Configuration::tops`).
+    #[serde(default)]
+    pub same_faces_up: bool,
 }
 
 fn yes() -> bool {
@@ -218,9 +224,35 @@ impl PlanProblem {
         })
     }
 
+    /// The problem the searches solve: with `same_faces_up`, every start
+    /// cube's top face tracked (`tops` all up) and a target's as well, so a
+    /// translated start and a target are goals only with every face up.
+    pub fn tracked(&self) -> PlanProblem {
+        let mut p = self.clone();
+        if p.same_faces_up {
+            p.start.tops = vec![UP; p.start.cubes.len()];
+            if let Goal::Target { configuration } = &mut p.goal {
+                configuration.tops = vec![UP; configuration.cubes.len()];
+            }
+        }
+        p
+    }
+
     /// Checks every field.
     pub fn validate(&self) -> Result<()> {
         let s = &self.start;
+        let target = match &self.goal {
+            Goal::Target { configuration } => Some(configuration),
+            _ => None,
+        };
+        for (field, c) in [("start.tops", Some(s)), ("goal.configuration.tops", target)] {
+            if c.is_some_and(|c| !c.tops.is_empty()) {
+                return Err(Error::invalid(
+                    field,
+                    "set by the planner, not by the problem: `same_faces_up = true` tracks every cube's start top face",
+                ));
+            }
+        }
         if s.cubes.len() > MAX_MODULES || s.links.len() > MAX_MODULES {
             return Err(Error::invalid(
                 "start",

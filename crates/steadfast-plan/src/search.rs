@@ -229,8 +229,19 @@ pub(crate) fn goal_cubes(p: &PlanProblem) -> Option<Vec<Cell>> {
     }
 }
 
-/// The L1 distance, in cells, the farthest cube still has to travel.
+/// The L1 distance, in cells, the farthest cube still has to travel; at
+/// least 1 while a tracked face is not up (`same_faces_up`): that cube must
+/// still turn, and one turn changes this by at most 1 ≤ M.
 pub(crate) fn deficit(c: &Configuration, p: &PlanProblem, goal: &Option<Vec<Cell>>) -> i32 {
+    let cells = cells_deficit(c, p, goal);
+    if c.faces_up() {
+        cells
+    } else {
+        cells.max(1)
+    }
+}
+
+fn cells_deficit(c: &Configuration, p: &PlanProblem, goal: &Option<Vec<Cell>>) -> i32 {
     match (&p.goal, goal) {
         (Goal::Height { height }, _) => c
             .cubes
@@ -250,7 +261,7 @@ pub(crate) fn is_goal(
     target: &Option<CanonicalKey>,
 ) -> bool {
     match &p.goal {
-        Goal::Height { height } => c.cubes.iter().all(|q| q[2] >= *height),
+        Goal::Height { height } => c.faces_up() && c.cubes.iter().all(|q| q[2] >= *height),
         _ => target.as_ref() == Some(key),
     }
 }

@@ -278,11 +278,24 @@ fn bad_problems_name_the_field() {
         (Box::new(|p| p.steps_per_turn = 0), "steps_per_turn"),
         (Box::new(|p| p.start.cubes = vec![[0, 0, 0]; 30]), "start"),
         (
+            Box::new(|p| p.start.tops = vec![[0, 0, 1]; 3]),
+            "start.tops",
+        ),
+        (
+            Box::new(|p| {
+                let mut c = p.start.clone();
+                c.tops = vec![[0, 0, 1]; 3];
+                p.goal = Goal::Target { configuration: c };
+            }),
+            "goal.configuration.tops",
+        ),
+        (
             Box::new(|p| {
                 p.goal = Goal::Target {
                     configuration: Configuration {
                         cubes: vec![[0, 0, 0]],
                         links: vec![],
+                        tops: vec![],
                     },
                 }
             }),
@@ -530,15 +543,18 @@ fn height_heuristic_is_consistent_on_every_successor_of_random_walks() {
     use steadfast_plan::search::height_heuristic;
     use steadfast_plan::Objective;
     let step_2d = std::fs::read_to_string(format!("{ROOT}4l4c-step-2d.toml")).unwrap();
+    let faces_up = std::fs::read_to_string(format!("{ROOT}4l4c-step-2d-faces-up.toml")).unwrap();
     let mut checked = 0usize;
     let mut support_bound_above_one = 0usize;
     for (text, seed) in [
         (step_2d.as_str(), 21u64),
         (TINY_CLIMB, 22),
         (LAST_LEG_OF_THE_CLIMB, 23),
+        (faces_up.as_str(), 24),
     ] {
         for objective in [Objective::Rotations, Objective::Moves, Objective::Time] {
-            let mut p: PlanProblem = toml::from_str(text).unwrap();
+            // With `same_faces_up`, the walks carry every cube's top face.
+            let mut p: PlanProblem = toml::from_str::<PlanProblem>(text).unwrap().tracked();
             p.objective = objective;
             p.max_turns = 2;
             let t = 0.75;
@@ -703,4 +719,136 @@ fn com_depth_of_each_state_is_its_distance_to_the_support_polygon_edge() {
         }
     }
     assert!(states >= 8, "only {states} states");
+}
+
+/// Each cube's tracked face after every move of `moves`, replayed with a
+/// float rotation matrix (Rodrigues) about each rotation's axis, not with
+/// the lattice quarter turns the planner applies.
+fn replay_tops(p: &PlanProblem, moves: &[steadfast_plan::PlannedMove]) -> Vec<Vec<[f64; 3]>> {
+    let mut c = p.start.clone();
+    let mut tops: Vec<[f64; 3]> = vec![[0.0, 0.0, 1.0]; c.cubes.len()];
+    let mut out = Vec::new();
+    for m in moves {
+        if let Some(r) = steadfast_plan::moves::rotation(&c, &m.step) {
+            let k = r.axis.map(f64::from);
+            let (s, co) = r.angle().sin_cos();
+            for (i, t) in tops.iter_mut().enumerate() {
+                if !r.moving[i] {
+                    continue;
+                }
+                let v = *t;
+                let kv = k[0] * v[0] + k[1] * v[1] + k[2] * v[2];
+                let kxv = [
+                    k[1] * v[2] - k[2] * v[1],
+                    k[2] * v[0] - k[0] * v[2],
+                    k[0] * v[1] - k[1] * v[0],
+                ];
+                *t = std::array::from_fn(|j| v[j] * co + kxv[j] * s + k[j] * kv * (1.0 - co));
+            }
+        }
+        c = m.after.clone();
+        out.push(tops.clone());
+    }
+    out
+}
+
+fn all_up(tops: &[[f64; 3]]) -> bool {
+    tops.iter().all(|t| (t[2] - 1.0).abs() < 1e-9)
+}
+
+/// The planner's tracked faces (`after.tops`) equal the float replay after
+/// every move, and the replay ends with every face up.
+fn assert_faces_replayed_up(p: &PlanProblem, r: &steadfast_plan::PlanResult) {
+    let replay = replay_tops(p, &r.moves);
+    for (m, tops) in r.moves.iter().zip(&replay) {
+        assert_eq!(m.after.tops.len(), tops.len());
+        for (lattice, float) in m.after.tops.iter().zip(tops) {
+            for j in 0..3 {
+                assert!((f64::from(lattice[j]) - float[j]).abs() < 1e-9, "{m:?}");
+            }
+        }
+    }
+    // No move at all: the start, every face up.
+    assert!(replay.last().is_none_or(|t| all_up(t)));
+}
+
+#[test]
+fn keeping_the_faces_up_makes_the_3l3c_translation_two_rotations_longer() {
+    let p = load("3l3c-translate-faces-up.toml");
+    let r = plan(&p).unwrap();
+    assert_eq!(r.outcome, Outcome::Solved);
+    assert!(r.optimal && r.executable);
+    assert_eq!(r.total_rotations, 12);
+    assert_faces_replayed_up(&p, &r);
+    let end = &r.moves.last().unwrap().after;
+    assert_eq!(
+        end.canonical(),
+        p.tracked().start.translated(4, 0).canonical()
+    );
+    // Without the requirement the optimum is 10 rotations, and it leaves a
+    // cube with its start top face elsewhere.
+    let mut plain = p.clone();
+    plain.same_faces_up = false;
+    plain.margins = false;
+    let r0 = plan(&plain).unwrap();
+    assert!(r0.optimal && r0.executable);
+    assert_eq!(r0.total_rotations, 10);
+    assert!(r0.moves.iter().all(|m| m.after.tops.is_empty()));
+    assert!(!all_up(replay_tops(&plain, &r0.moves).last().unwrap()));
+}
+
+#[test]
+fn the_4l4c_climb_with_the_same_faces_up_ends_on_the_step_with_every_start_top_face_up() {
+    let mut p = load("4l4c-step-2d-faces-up.toml");
+    p.margins = false;
+    // The guided pass finds its plan after 24 296 expansions; a node limit
+    // (not a clock) stops the A* that follows, so the figures are the same
+    // on every machine.
+    p.limits.max_nodes = 30_000;
+    p.limits.max_seconds = 3600.0;
+    let r = plan(&p).unwrap();
+    assert_eq!(r.outcome, Outcome::Found);
+    assert!(r.executable);
+    assert_eq!(r.total_rotations, 21);
+    assert_eq!(r.search.guided_nodes, 24_296);
+    assert!(r.lower_bound.is_some_and(|b| b <= 21.0));
+    assert_faces_replayed_up(&p, &r);
+    for m in &r.moves {
+        assert!(steadfast_plan::constraints::connected(&m.after), "{m:?}");
+    }
+    let end = &r.moves.last().unwrap().after;
+    assert!(end.cubes.iter().all(|q| q[2] >= 2), "{end:?}");
+}
+
+#[test]
+fn faces_up_optima_match_brute_force_over_tracked_states() {
+    let mut p = load("3l3c-detour.toml");
+    p.margins = false;
+    p.same_faces_up = true;
+    let tracked = p.tracked();
+    let reach = brute_force(&tracked, true, 3);
+    let plain: HashMap<_, _> = brute_force(&load("3l3c-detour.toml"), true, 3);
+    let mut targets: Vec<_> = reach.values().filter(|(_, c)| c.faces_up()).collect();
+    targets.sort_by_key(|(d, c)| (*d, format!("{c:?}")));
+    let mut dearer = 0;
+    for (i, (d, c)) in targets.iter().enumerate() {
+        if *d > 1 && i % 7 != 0 {
+            continue;
+        }
+        let mut bare = c.clone();
+        bare.tops.clear();
+        if plain.get(&bare.canonical()).is_some_and(|(d0, _)| d0 < d) {
+            dearer += 1;
+        }
+        p.goal = Goal::Target {
+            configuration: bare,
+        };
+        let r = plan(&p).unwrap();
+        assert_eq!(r.outcome, Outcome::Solved, "target {c:?}");
+        assert!(r.optimal && r.executable);
+        assert_eq!(r.total_rotations, *d, "target {c:?}");
+        assert_faces_replayed_up(&p, &r);
+    }
+    // Some targets cost more with the faces up than without.
+    assert!(dearer > 0, "{} targets", targets.len());
 }
