@@ -189,7 +189,7 @@ fn travel(a: &[(usize, Box3)], b: &[(usize, Box3)]) -> f64 {
 }
 
 /// The whole replay of plan `r` of problem `p`; returns the poses checked.
-fn replay(p: &PlanProblem, r: &PlanResult) -> usize {
+fn replay(file: &str, p: &PlanProblem, r: &PlanResult) -> usize {
     assert!(r.executable);
     let mut c = p.start.clone();
     let mut checked = 0;
@@ -200,7 +200,7 @@ fn replay(p: &PlanProblem, r: &PlanResult) -> usize {
             for end in 0..2 {
                 if l.attached[end] {
                     let face = (l.faces()[end], [l.na, l.nb][end]);
-                    assert!(!faces.contains(&face), "move {k}: two ends on {face:?}");
+                    assert!(!faces.contains(&face), "{file}, move {k}: two ends on {face:?}");
                     faces.push(face);
                 }
             }
@@ -215,7 +215,7 @@ fn replay(p: &PlanProblem, r: &PlanResult) -> usize {
         let parts: Vec<usize> = passive.into_iter().chain(active).collect();
         let times: Vec<f64> = model.grid().times().collect();
         let mut prev = posed(&model, &parts, times[0]);
-        check_pose(&c, p, &prev, &format!("move {k} at t = 0"));
+        check_pose(&c, p, &prev, &format!("{file}, move {k} at t = 0"));
         for w in times.windows(2) {
             // Bisect each grid interval until no vertex moves more than ε/2.
             let mut stack = vec![(w[0], w[1])];
@@ -226,7 +226,7 @@ fn replay(p: &PlanProblem, r: &PlanResult) -> usize {
                     stack.push((t0, 0.5 * (t0 + t1)));
                     continue;
                 }
-                check_pose(&c, p, &next, &format!("move {k} at t = {t1}"));
+                check_pose(&c, p, &next, &format!("{file}, move {k} at t = {t1}"));
                 checked += 1;
                 prev = next;
             }
@@ -265,7 +265,7 @@ fn the_shipped_plans_replay_without_interpenetration_and_with_every_end_on_a_fac
             p.limits.max_seconds = 3600.0;
         }
         let r = plan(&p).unwrap();
-        let poses = replay(&p, &r);
+        let poses = replay(file, &p, &r);
         assert!(
             poses > 100 * r.total_rotations as usize,
             "{file}: {poses} poses"
