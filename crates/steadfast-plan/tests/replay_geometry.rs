@@ -13,7 +13,9 @@
 //! and in every state no face carries two attached ends, and the plan ends
 //! at its goal.
 
-use steadfast::dynamics::BodyPose;
+mod common;
+
+use common::{depth, dot, Box3};
 use steadfast::icubes::CUBE_EDGE;
 use steadfast_plan::lattice::Configuration;
 use steadfast_plan::moves::rotation;
@@ -27,74 +29,6 @@ const EPS: f64 = 0.01 * CUBE_EDGE;
 fn load(name: &str) -> PlanProblem {
     let text = std::fs::read_to_string(format!("{ROOT}{name}")).unwrap();
     toml::from_str(&text).unwrap()
-}
-
-/// A box: centre, half edges, unit axes.
-#[derive(Clone, Copy, Debug)]
-struct Box3 {
-    c: [f64; 3],
-    h: [f64; 3],
-    u: [[f64; 3]; 3],
-}
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-impl Box3 {
-    fn from_pose(p: &BodyPose) -> Self {
-        let dims = p.dims.expect("I-Cubes bodies are boxes");
-        Self {
-            c: p.center,
-            h: dims.map(|v| v / 2.0),
-            u: std::array::from_fn(|j| std::array::from_fn(|i| p.rotation[i][j])),
-        }
-    }
-
-    fn radius(&self, n: [f64; 3]) -> f64 {
-        (0..3).map(|k| self.h[k] * dot(self.u[k], n).abs()).sum()
-    }
-
-    fn vertices(&self) -> Vec<[f64; 3]> {
-        let mut out = Vec::with_capacity(8);
-        for s in 0..8 {
-            let sign = |k: usize| if s >> k & 1 == 1 { 1.0 } else { -1.0 };
-            out.push(std::array::from_fn(|i| {
-                self.c[i]
-                    + (0..3)
-                        .map(|k| sign(k) * self.h[k] * self.u[k][i])
-                        .sum::<f64>()
-            }));
-        }
-        out
-    }
-}
-
-/// How deep two boxes interpenetrate: the least overlap along the 15
-/// separating axes (negative: apart).
-fn depth(a: &Box3, b: &Box3) -> f64 {
-    let d: [f64; 3] = std::array::from_fn(|i| b.c[i] - a.c[i]);
-    let mut axes: Vec<[f64; 3]> = a.u.iter().chain(&b.u).copied().collect();
-    for x in a.u {
-        for y in b.u {
-            let n = cross(x, y);
-            let l = dot(n, n).sqrt();
-            if l > 1e-9 {
-                axes.push(n.map(|v| v / l));
-            }
-        }
-    }
-    axes.iter()
-        .map(|&n| a.radius(n) + b.radius(n) - dot(d, n).abs())
-        .fold(f64::INFINITY, f64::min)
 }
 
 /// The part (cube i, or sub-link n_cubes + 2l + s) behind each posed body.
@@ -200,7 +134,10 @@ fn replay(file: &str, p: &PlanProblem, r: &PlanResult) -> usize {
             for end in 0..2 {
                 if l.attached[end] {
                     let face = (l.faces()[end], [l.na, l.nb][end]);
-                    assert!(!faces.contains(&face), "{file}, move {k}: two ends on {face:?}");
+                    assert!(
+                        !faces.contains(&face),
+                        "{file}, move {k}: two ends on {face:?}"
+                    );
                     faces.push(face);
                 }
             }
