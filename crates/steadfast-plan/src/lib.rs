@@ -29,6 +29,7 @@ pub mod planned;
 pub mod problem;
 pub mod search;
 pub mod simultaneous;
+pub mod timed;
 
 pub use certify::{
     certify, configuration_bodies, motion_scenario, scenario_parts, MoveSettings, StabilitySummary,
@@ -61,9 +62,13 @@ pub fn plan(problem: &PlanProblem) -> Result<PlanResult> {
         r.certificate = Some(why);
         return Ok(r);
     }
-    let mut r = match bidirectional::goal_configuration(problem) {
-        Some(goal) => bidirectional::plan_bidirectional(problem, &goal)?,
-        None => forward::plan_forward(problem)?,
+    let mut r = if problem.simultaneous && problem.objective == Objective::Time {
+        plan_together(problem)?
+    } else {
+        match bidirectional::goal_configuration(problem) {
+            Some(goal) => bidirectional::plan_bidirectional(problem, &goal)?,
+            None => forward::plan_forward(problem)?,
+        }
     };
     if r.executable {
         for m in r.moves.iter_mut() {
@@ -77,8 +82,143 @@ pub fn plan(problem: &PlanProblem) -> Result<PlanResult> {
         let scenarios: Vec<_> = r.moves.iter().filter_map(|m| m.scenario.clone()).collect();
         r.margins = margins::margins(&scenarios, problem.mu, t0)?;
     }
-    if r.executable && problem.simultaneous {
+    if r.executable && problem.simultaneous && r.schedule.is_none() {
         r.schedule = Some(simultaneous::schedule(problem, &r.moves)?);
     }
+    Ok(r)
+}
+
+/// The objective `time` with simultaneous moves: the best sequential plan
+/// at the same T and μ first (counted in rotations, T·rotations, by the
+/// bidirectional search when the goal is one configuration and T one
+/// value; otherwise the sequential time search), merged by [`schedule`]
+/// into the plan in hand; then [`timed::plan_timed`], A* over single and
+/// simultaneous moves, pruned by that plan's time. The result's
+/// `schedule` is the plan to run, its `sequential_time` the sequential
+/// plan's time; `moves` lists its joints one at a time, those of a
+/// simultaneous move innermost first with the move's analysis (and no
+/// scenario of their own); `total_duration` and `cost` are the schedule's
+/// time; `search` is the simultaneous search's.
+fn plan_together(problem: &PlanProblem) -> Result<PlanResult> {
+    let durations = problem.duration_set()?;
+    let t = durations[0];
+    let settings = problem.settings()?;
+    let mut seq_problem = problem.clone();
+    seq_problem.simultaneous = false;
+    seq_problem.margins = false;
+    let mut counted = seq_problem.clone();
+    counted.objective = Objective::Rotations;
+    counted.duration = Some(t);
+    counted.durations = None;
+    if durations.len() == 1 && bidirectional::goal_configuration(&counted).is_some() {
+        seq_problem = counted.clone();
+    }
+    let seq = plan(&seq_problem)?;
+    let sequential_time = if seq.executable {
+        seq.total_duration
+    } else {
+        f64::NAN
+    };
+    let held = if seq.executable {
+        Some(schedule(problem, &seq.moves)?)
+    } else {
+        None
+    };
+    let upper = held.as_ref().map(|s| s.total_time);
+    let found = match bidirectional::goal_configuration(&counted) {
+        Some(goal) if durations.len() == 1 => {
+            timed::plan_timed_bidirectional(problem, &goal, upper)?
+        }
+        _ => timed::plan_timed(problem, upper)?,
+    };
+    let (outcome, bound, stopped_by) = match (&found.plan, &held) {
+        (Some((_, c)), _) => (Outcome::Solved, Some(*c), None),
+        (None, Some(h)) if found.outcome == Outcome::NoPlan => {
+            (Outcome::Solved, Some(h.total_time), None)
+        }
+        (None, Some(h)) => (
+            Outcome::Found,
+            Some(found.last_f.min(h.total_time)),
+            Some(found.outcome),
+        ),
+        (None, None) if found.outcome == Outcome::NoPlan => (Outcome::NoPlan, None, None),
+        (None, None) => (found.outcome, Some(found.last_f), None),
+    };
+    let (moves, sched) = match (found.plan, held) {
+        (Some((edges, _)), _) => {
+            let mut steps = Vec::new();
+            let mut flat = Vec::new();
+            for e in edges {
+                let step = simultaneous::certified_step(
+                    &e.from,
+                    &problem.terrain,
+                    &e.moves,
+                    e.duration,
+                    &settings,
+                )?
+                .ok_or_else(|| {
+                    steadfast::error::Error::invalid(
+                        "plan",
+                        "a move of the plan found is not admissible",
+                    )
+                })?;
+                // Innermost first, as `combine` applies them.
+                let mut order: Vec<(usize, Move)> = e
+                    .moves
+                    .iter()
+                    .map(|m| {
+                        let size = moves::rotation(&e.from, m)
+                            .map_or(0, |r| r.moving.iter().filter(|&&b| b).count());
+                        (size, *m)
+                    })
+                    .collect();
+                order.sort_by_key(|&(size, _)| size);
+                let merged = e.moves.len() > 1;
+                let mut c = e.from.clone();
+                for (_, m) in order {
+                    let after = apply(&c, &m).expect("a move of the plan found");
+                    let t = if m.rotations() > 0 { e.duration } else { 0.0 };
+                    let mut pm = search::planned_move(
+                        &c,
+                        m,
+                        t,
+                        step.stability.clone(),
+                        after.clone(),
+                        &problem.terrain,
+                        &settings,
+                    );
+                    if merged {
+                        pm.scenario = None;
+                    }
+                    flat.push(pm);
+                    c = after;
+                }
+                steps.push(step);
+            }
+            (
+                flat,
+                Some(simultaneous::schedule_of(steps, sequential_time)),
+            )
+        }
+        (None, Some(h)) if matches!(outcome, Outcome::Solved | Outcome::Found) => {
+            (seq.moves, Some(h))
+        }
+        _ => (Vec::new(), None),
+    };
+    let mut r = search::result(
+        outcome,
+        moves,
+        bound.filter(|_| sched.is_some()),
+        bound,
+        problem.objective,
+        found.stats,
+    );
+    r.stopped_by = stopped_by;
+    if let Some(s) = &sched {
+        r.total_duration = s.total_time;
+        r.cost = Some(s.total_time);
+        r.executable = r.executable && s.executable;
+    }
+    r.schedule = sched;
     Ok(r)
 }

@@ -34,10 +34,11 @@ use steadfast::icubes::{box_centroidal_inertia, Body, BodyInertia};
 use steadfast::motion::DiscretisationSpec;
 use steadfast::urdf::{UrdfContactsSpec, UrdfMotionScenario, UrdfRobotSpec};
 
+use crate::certify::{certify, motion_scenario};
 use crate::certify::{
     certify_model, configuration_bodies, passive_contacts, MoveSettings, StabilitySummary,
 };
-use crate::constraints::{connected, lattice_ok, sweep_clear_together, Joint, TurningGroup};
+use crate::constraints::{connected, lattice_ok, split, sweep_clear_together, Joint, TurningGroup};
 use crate::lattice::{Configuration, Terrain};
 use crate::moves::{apply, lock_move, passive_supported, rotation, within_range, Move, Rotation};
 use crate::planned::PlannedMove;
@@ -457,7 +458,7 @@ pub struct Schedule {
     pub executable: bool,
 }
 
-fn turn_of(m: &Move, duration: f64) -> JointTurn {
+pub(crate) fn turn_of(m: &Move, duration: f64) -> JointTurn {
     let Move::Rotate {
         link,
         joint,
@@ -479,7 +480,7 @@ fn turn_of(m: &Move, duration: f64) -> JointTurn {
     }
 }
 
-fn lock_step(m: &Move, after: Configuration) -> ScheduledMove {
+pub(crate) fn lock_step(m: &Move, after: Configuration) -> ScheduledMove {
     let (kind, link, end) = match *m {
         Move::Attach { link, end } => (StepKind::Attach, link, end),
         Move::Detach { link, end } => (StepKind::Detach, link, end),
@@ -704,4 +705,183 @@ pub fn schedule(problem: &PlanProblem, plan: &[PlannedMove]) -> Result<Schedule>
         sequential_time,
         merges_tried: tried,
     })
+}
+
+/// Every set of 2 to `most` rotations of `c` that [`combine`] accepts (each
+/// joint of a link turning ±1 … ±`max_turns` quarter turns within J2's
+/// range, either side), as simultaneous moves: the successors the search
+/// adds under the objective `time`. A rotation joins a set only when its
+/// turning side and every other one's are disjoint or one holds the other
+/// whole, and when the parts it leaves still stand on something; a single
+/// rotation need not be admissible alone (moving together, two sides may
+/// clear each other's way).
+pub fn together_successors(
+    c: &Configuration,
+    terrain: &Terrain,
+    max_turns: i32,
+    most: usize,
+) -> Vec<Together> {
+    let mut cands: Vec<(Move, Vec<bool>)> = Vec::new();
+    for (link, k) in c.links.iter().enumerate() {
+        let bend = k.bend().unwrap_or(0);
+        for joint in [Joint::J1, Joint::J2, Joint::J3] {
+            let Some(sides) = split(c, link, joint) else {
+                continue;
+            };
+            for (side, moving) in sides.into_iter().enumerate() {
+                if !passive_supported(c, terrain, &moving) {
+                    continue;
+                }
+                for t in 1..=max_turns {
+                    for turns in [t, -t] {
+                        let m = Move::Rotate {
+                            link,
+                            joint,
+                            turns,
+                            side,
+                        };
+                        if within_range(bend, &m) {
+                            cands.push((m, moving.clone()));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    // Two sides may run together when disjoint or strictly nested, and
+    // not on the same joint.
+    let fits = |i: usize, j: usize| {
+        let (a, b) = (&cands[i], &cands[j]);
+        if a.0.link() == b.0.link() && joint_of(&a.0) == joint_of(&b.0) {
+            return false;
+        }
+        let meet = a.1.iter().zip(&b.1).any(|(&x, &y)| x && y);
+        !meet || (a.1 != b.1 && (subset(&a.1, &b.1) || subset(&b.1, &a.1)))
+    };
+    let mut out = Vec::new();
+    let mut set: Vec<usize> = Vec::new();
+    fn grow(
+        from: usize,
+        set: &mut Vec<usize>,
+        n: usize,
+        most: usize,
+        fits: &dyn Fn(usize, usize) -> bool,
+        visit: &mut dyn FnMut(&[usize]),
+    ) {
+        for i in from..n {
+            if set.iter().all(|&j| fits(j, i)) {
+                set.push(i);
+                if set.len() >= 2 {
+                    visit(set);
+                }
+                if set.len() < most {
+                    grow(i + 1, set, n, most, fits, visit);
+                }
+                set.pop();
+            }
+        }
+    }
+    let mut visit = |s: &[usize]| {
+        let moves: Vec<Move> = s.iter().map(|&i| cands[i].0).collect();
+        if let Some(t) = combine(c, terrain, &moves) {
+            out.push(t);
+        }
+    };
+    grow(
+        0,
+        &mut set,
+        cands.len(),
+        most.min(MAX_TOGETHER),
+        &fits,
+        &mut visit,
+    );
+    out
+}
+
+fn joint_of(m: &Move) -> Option<Joint> {
+    match *m {
+        Move::Rotate { joint, .. } => Some(joint),
+        _ => None,
+    }
+}
+
+/// The step of a schedule that makes `moves` from `c` (T = `t` per 90°),
+/// certified here: an attach or a detach; one rotation, analysed as the
+/// I-Cubes chain scenario; several, run together ([`combine`]) and
+/// analysed as one motion of their URDF tree. `Ok(None)` when the moves
+/// are not admissible from `c`.
+pub fn certified_step(
+    c: &Configuration,
+    terrain: &Terrain,
+    moves: &[Move],
+    t: f64,
+    settings: &MoveSettings,
+) -> Result<Option<ScheduledMove>> {
+    match moves {
+        [m @ (Move::Attach { .. } | Move::Detach { .. })] => {
+            Ok(lock_move(c, m).map(|after| lock_step(m, after)))
+        }
+        [m] => {
+            let (Some(r), Some(after)) = (rotation(c, m), apply(c, m)) else {
+                return Ok(None);
+            };
+            let sc = motion_scenario(c, terrain, &r, t, settings);
+            let stability = certify(&sc)?;
+            let joint = turn_of(m, t);
+            Ok(Some(ScheduledMove {
+                kind: StepKind::Rotate,
+                link: None,
+                end: None,
+                duration: joint.duration,
+                joints: vec![joint],
+                stability: Some(stability),
+                after,
+                scenario: Some(StepScenario::Chain(Box::new(sc))),
+            }))
+        }
+        _ => {
+            let Some(together) = combine(c, terrain, moves) else {
+                return Ok(None);
+            };
+            let sc = scenario(c, terrain, &together, t, settings, "");
+            let text = urdf(c, &together)?;
+            let stability = certify_model(&sc.build(&text)?)?;
+            let joints: Vec<JointTurn> = moves.iter().map(|m| turn_of(m, t)).collect();
+            let duration = joints.iter().map(|j| j.duration).fold(0.0, f64::max);
+            Ok(Some(ScheduledMove {
+                kind: StepKind::Simultaneous,
+                link: None,
+                end: None,
+                joints,
+                duration,
+                stability: Some(stability),
+                after: together.after,
+                scenario: Some(StepScenario::Tree(Box::new(sc), text)),
+            }))
+        }
+    }
+}
+
+/// A schedule of the steps `moves` (each certified by [`certified_step`])
+/// against a sequential plan of `sequential_time` s.
+pub(crate) fn schedule_of(moves: Vec<ScheduledMove>, sequential_time: f64) -> Schedule {
+    let total_time: f64 = moves.iter().map(|m| m.duration).sum();
+    Schedule {
+        simultaneous_moves: moves
+            .iter()
+            .filter(|m| m.kind == StepKind::Simultaneous)
+            .count(),
+        executable: moves
+            .iter()
+            .all(|m| m.stability.as_ref().is_none_or(|s| s.executable)),
+        saving: if sequential_time > 0.0 {
+            1.0 - total_time / sequential_time
+        } else {
+            0.0
+        },
+        merges_tried: 0,
+        moves,
+        total_time,
+        sequential_time,
+    }
 }

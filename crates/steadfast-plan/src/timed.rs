@@ -1,0 +1,647 @@
+//! Forward A* under the objective `time` with simultaneous moves
+//! (`simultaneous = true`): from each configuration the search expands the
+//! single rotations, attaches and detaches of [`successors`] and every
+//! pair of rotations that [`combine`] accepts
+//! ([`together_successors`]), a pair costing its slowest joint's time,
+//! T·max |turns|. Edges are certified lazily, when their entry leaves the
+//! open list: a single rotation by the chain analysis of [`mod@crate::certify`]
+//! (the search's [`Checker`] cache), a pair by the analysis of its URDF
+//! tree ([`crate::simultaneous::urdf`]), cached under the pair's local
+//! geometry; unknown counts as not executable.
+//!
+//! Heuristic: a move of k joints, each of at most |turns| quarter turns,
+//! moves a cube at most k·M·max |turns| cells (L1), M the single-turn reach
+//! of [`reach_per_turn`] (nested turns compose: each turn of the
+//! composition moves a point at most M per quarter turn), so
+//! h = ⌈D/(K·M)⌉·T_min (K = [`TOGETHER`], the most joints of a move) is
+//! admissible and consistent: a move of cost T·max |turns| lowers D by at
+//! most K·M·max |turns|, hence h by at most T_min·max |turns|.
+//!
+//! The caller may give an upper bound (the time of a plan in hand, the
+//! merged sequential plan): entries whose f cannot beat it are not pushed,
+//! so an empty list proves the plan in hand optimal over this move set.
+
+use std::collections::{BinaryHeap, HashMap, HashSet};
+use web_time::Instant;
+
+use steadfast::error::Result;
+
+use crate::certify::{certify_model, MoveSettings, StabilitySummary};
+use crate::constraints::{has_cube, has_section};
+use crate::lattice::{CanonicalKey, Cell, Configuration, Terrain};
+use crate::moves::{apply, rotation, successors, Move};
+use crate::problem::{Goal, PlanProblem};
+use crate::search::{
+    cell_deficit, deficit, goal_cubes, is_goal, reach_per_turn, turns_bound, Checker, Outcome,
+    SearchStats,
+};
+use crate::simultaneous::{combine, scenario, together_successors, urdf, Together};
+
+/// The most joints one move of the search turns: pairs. Larger sets
+/// ([`crate::simultaneous::MAX_TOGETHER`]) multiply the branching and
+/// weaken the heuristic (it divides by K).
+pub const TOGETHER: usize = 2;
+
+/// An open-list entry: the moves of one edge (one move, or the rotations
+/// of a simultaneous move), not yet certified.
+#[derive(Clone, Debug, PartialEq)]
+struct Entry {
+    f: f64,
+    g: f64,
+    seq: usize,
+    parent: usize,
+    moves: Vec<Move>,
+    duration: f64,
+}
+
+impl Eq for Entry {}
+impl Ord for Entry {
+    fn cmp(&self, o: &Self) -> std::cmp::Ordering {
+        // Smallest f first, then deepest g, then oldest.
+        o.f.total_cmp(&self.f)
+            .then(self.g.total_cmp(&o.g))
+            .then(o.seq.cmp(&self.seq))
+    }
+}
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(o))
+    }
+}
+
+/// The cache key of a simultaneous move: every part with the set of
+/// rotations that turn it (bits, the rotations sorted), relative to the
+/// first axis along x and y, the rotations (axis point, direction, turns),
+/// the step and T. The physics does not change under a shift along the
+/// ground.
+type TogetherKey = (
+    Vec<(u8, Cell)>,
+    Vec<(u8, Cell, Cell, Cell)>,
+    Vec<(Cell, Cell, i32)>,
+    Option<[i32; 2]>,
+    u64,
+);
+
+fn together_key(c: &Configuration, terrain: &Terrain, t: &Together, duration: f64) -> TogetherKey {
+    let mut order: Vec<usize> = (0..t.rotations.len()).collect();
+    order.sort_by_key(|&i| {
+        let r = &t.rotations[i];
+        (r.centre, r.axis, r.turns)
+    });
+    let [dx, dy, _] = t.rotations[order[0]].centre;
+    let sh = |p: Cell| [p[0] - dx, p[1] - dy, p[2]];
+    let mask = |f: &dyn Fn(&[bool]) -> bool| {
+        order.iter().enumerate().fold(0u8, |m, (b, &i)| {
+            m | (u8::from(f(&t.rotations[i].moving)) << b)
+        })
+    };
+    let mut cubes: Vec<_> = c
+        .cubes
+        .iter()
+        .enumerate()
+        .map(|(i, &q)| (mask(&|s| has_cube(s, i)), sh(q)))
+        .collect();
+    cubes.sort_unstable();
+    let mut secs = Vec::with_capacity(2 * c.links.len());
+    for (l, k) in c.links.iter().enumerate() {
+        for (s, (p, q, n)) in [(k.a, k.j2, k.na), (k.j2, k.b, k.nb)]
+            .into_iter()
+            .enumerate()
+        {
+            let (p, q) = (sh(p), sh(q));
+            let (p, q) = if p <= q { (p, q) } else { (q, p) };
+            secs.push((mask(&|side| has_section(c, side, l, s)), p, q, n));
+        }
+    }
+    secs.sort_unstable();
+    let rots = order
+        .iter()
+        .map(|&i| {
+            let r = &t.rotations[i];
+            (sh(r.centre), r.axis, r.turns)
+        })
+        .collect();
+    (
+        cubes,
+        secs,
+        rots,
+        terrain.step.map(|s| [s.x - dx, s.height]),
+        duration.to_bits(),
+    )
+}
+
+/// The motion analyses of both kinds of edge, cached: a single rotation
+/// under the search's key ([`Checker`]), a simultaneous move under
+/// [`together_key`].
+struct Certifier {
+    terrain: Terrain,
+    settings: MoveSettings,
+    checker: Checker,
+    pairs: HashMap<TogetherKey, StabilitySummary>,
+}
+
+impl Certifier {
+    fn new(terrain: Terrain, settings: MoveSettings) -> Self {
+        Self {
+            terrain,
+            settings,
+            checker: Checker::new(terrain, settings),
+            pairs: HashMap::new(),
+        }
+    }
+
+    /// The configuration `moves` reach from `from` with T = `t` per 90°,
+    /// when they are admissible and every motion is executable.
+    fn reach(
+        &mut self,
+        from: &Configuration,
+        moves: &[Move],
+        t: f64,
+        stats: &mut SearchStats,
+    ) -> Result<Option<Configuration>> {
+        let ok = |s: &StabilitySummary, stats: &mut SearchStats| {
+            if !s.executable {
+                stats.rejected_unstable += 1;
+            }
+            s.executable
+        };
+        if let [m] = moves {
+            let Some(next) = apply(from, m) else {
+                return Ok(None);
+            };
+            if let Some(r) = rotation(from, m) {
+                let s = self.checker.check(from, &r, t, stats)?;
+                if !ok(&s, stats) {
+                    return Ok(None);
+                }
+            }
+            return Ok(Some(next));
+        }
+        let Some(together) = combine(from, &self.terrain, moves) else {
+            return Ok(None);
+        };
+        let k = together_key(from, &self.terrain, &together, t);
+        let s = match self.pairs.get(&k) {
+            Some(s) => {
+                stats.cache_hits += 1;
+                s.clone()
+            }
+            None => {
+                let t0 = Instant::now();
+                let sc = scenario(from, &self.terrain, &together, t, &self.settings, "");
+                let s = certify_model(&sc.build(&urdf(from, &together)?)?)?;
+                stats.check_seconds += t0.elapsed().as_secs_f64();
+                stats.stability_checks += 1;
+                self.pairs.insert(k, s.clone());
+                s
+            }
+        };
+        Ok(ok(&s, stats).then_some(together.after))
+    }
+}
+
+/// The edges the search expands from `c`: every move of [`successors`]
+/// and every pair of rotations turning the same |turns| that [`combine`]
+/// accepts, each with its quarter turns (the slowest joint's) and the
+/// configuration it reaches.
+pub fn timed_successors(
+    c: &Configuration,
+    terrain: &Terrain,
+    max_turns: i32,
+) -> Vec<(Vec<Move>, u32, Configuration)> {
+    let singles = successors(c, terrain, max_turns)
+        .into_iter()
+        .map(|(m, next, _)| (vec![m], m.rotations(), next));
+    let pairs = together_successors(c, terrain, max_turns, TOGETHER)
+        .into_iter()
+        .filter(|t| {
+            t.moves
+                .iter()
+                .all(|m| m.rotations() == t.moves[0].rotations())
+        })
+        .map(|t| (t.moves.clone(), t.moves[0].rotations(), t.after));
+    singles.chain(pairs).collect()
+}
+
+/// One edge of the plan found: the configuration it starts from, its
+/// moves (one, or the rotations of a simultaneous move), T per 90°.
+pub(crate) struct Edge {
+    pub(crate) from: Configuration,
+    pub(crate) moves: Vec<Move>,
+    pub(crate) duration: f64,
+}
+
+/// What the search ended with.
+pub(crate) struct Found {
+    pub(crate) outcome: Outcome,
+    /// The edges of the plan and its time, when a goal was taken.
+    pub(crate) plan: Option<(Vec<Edge>, f64)>,
+    /// The f of the last configuration expanded (a proved lower bound when
+    /// a limit stops the search, h being consistent).
+    pub(crate) last_f: f64,
+    pub(crate) stats: SearchStats,
+}
+
+/// A* from the start with single and simultaneous moves (module docs);
+/// `upper`: the time of a plan in hand, which an entry must beat to be
+/// pushed.
+pub(crate) fn plan_timed(problem: &PlanProblem, upper: Option<f64>) -> Result<Found> {
+    let settings: MoveSettings = problem.settings()?;
+    let durations = problem.duration_set()?;
+    let t_min = durations[0];
+    let terrain = problem.terrain;
+    let started = Instant::now();
+    let mut stats = SearchStats::default();
+    let mut cert = Certifier::new(terrain, settings);
+    let target: Option<CanonicalKey> = match &problem.goal {
+        Goal::Translate { cells, rise } => {
+            Some(problem.start.translated(*cells, *rise).canonical())
+        }
+        Goal::Target { configuration } => Some(configuration.canonical()),
+        Goal::Height { .. } => None,
+    };
+    let goal_cells = goal_cubes(problem);
+    let reach = TOGETHER as i32 * reach_per_turn(&problem.start);
+    let h =
+        |c: &Configuration| turns_bound(problem, deficit(c, problem, &goal_cells), reach, t_min);
+    let beats = |f: f64| upper.is_none_or(|u| f < u - 1e-9);
+
+    let mut closed: Vec<(Configuration, Option<(usize, Vec<Move>, f64)>)> = Vec::new();
+    let mut closed_keys: HashSet<CanonicalKey> = HashSet::new();
+    let mut open: BinaryHeap<Entry> = BinaryHeap::new();
+    let mut seq = 0usize;
+    let mut pending = Some((problem.start.clone(), None, 0.0));
+    let mut outcome = Outcome::NoPlan;
+    let mut goal_node = None;
+    let mut last_f = h(&problem.start);
+    loop {
+        let (config, parent, g) = match pending.take() {
+            Some(p) => p,
+            None => {
+                let Some(e) = open.pop() else { break };
+                let from = &closed[e.parent].0;
+                let Some(next) = cert.reach(from, &e.moves, e.duration, &mut stats)? else {
+                    continue;
+                };
+                (next, Some((e.parent, e.moves, e.duration)), e.g)
+            }
+        };
+        let key = config.canonical();
+        if closed_keys.contains(&key) {
+            continue;
+        }
+        let idx = closed.len();
+        last_f = g + h(&config);
+        let goal = is_goal(&config, problem, &key, &target);
+        closed_keys.insert(key);
+        closed.push((config, parent));
+        stats.nodes_expanded += 1;
+        if goal && beats(g) {
+            goal_node = Some((idx, g));
+            outcome = Outcome::Solved;
+            break;
+        }
+        if stats.nodes_expanded >= problem.limits.max_nodes {
+            outcome = Outcome::NodeLimit;
+            break;
+        }
+        if started.elapsed().as_secs_f64() >= problem.limits.max_seconds {
+            outcome = Outcome::TimeLimit;
+            break;
+        }
+        let here = &closed[idx].0;
+        let mut full = false;
+        for (moves, turns, next) in timed_successors(here, &terrain, problem.max_turns) {
+            if closed_keys.contains(&next.canonical()) {
+                continue;
+            }
+            let hn = h(&next);
+            let ds: &[f64] = if turns > 0 { &durations } else { &[0.0] };
+            for &t in ds {
+                let gn = g + turns as f64 * t;
+                if !beats(gn + hn) {
+                    continue;
+                }
+                if open.len() >= problem.limits.max_open {
+                    full = true;
+                    break;
+                }
+                seq += 1;
+                open.push(Entry {
+                    f: gn + hn,
+                    g: gn,
+                    seq,
+                    parent: idx,
+                    moves: moves.clone(),
+                    duration: t,
+                });
+                stats.nodes_generated += 1;
+            }
+            if full {
+                break;
+            }
+        }
+        if full {
+            outcome = Outcome::OpenLimit;
+            break;
+        }
+    }
+    let plan = goal_node.map(|(mut idx, g)| {
+        let mut edges = Vec::new();
+        while let Some((p, moves, duration)) = closed[idx].1.clone() {
+            edges.push(Edge {
+                from: closed[p].0.clone(),
+                moves,
+                duration,
+            });
+            idx = p;
+        }
+        edges.reverse();
+        (edges, g)
+    });
+    stats.total_seconds = started.elapsed().as_secs_f64();
+    Ok(Found {
+        outcome,
+        plan,
+        last_f,
+        stats,
+    })
+}
+
+/// A closed node of one direction of [`plan_timed_bidirectional`].
+struct Node {
+    config: Configuration,
+    g: f64,
+    /// (parent node, the edge's cost)
+    parent: Option<(usize, f64)>,
+}
+
+/// One direction: closed nodes, open entries (priority in `f`, g + h in
+/// `duration`'s place: T is one value here), the multisets of open g and
+/// g + h, the cells of the other end.
+struct Side {
+    nodes: Vec<Node>,
+    index: HashMap<CanonicalKey, usize>,
+    open: BinaryHeap<Entry>,
+    gs: std::collections::BTreeMap<u64, usize>,
+    fs: std::collections::BTreeMap<u64, usize>,
+    toward: Vec<Cell>,
+}
+
+fn ms_insert(m: &mut std::collections::BTreeMap<u64, usize>, v: f64) {
+    *m.entry(v.to_bits()).or_default() += 1;
+}
+
+fn ms_remove(m: &mut std::collections::BTreeMap<u64, usize>, v: f64) {
+    if let Some(n) = m.get_mut(&v.to_bits()) {
+        *n -= 1;
+        if *n == 0 {
+            m.remove(&v.to_bits());
+        }
+    }
+}
+
+fn ms_min(m: &std::collections::BTreeMap<u64, usize>) -> f64 {
+    m.keys()
+        .next()
+        .map_or(f64::INFINITY, |&k| f64::from_bits(k))
+}
+
+/// Bidirectional A* with the MM rule (as [`crate::bidirectional`]) over
+/// the edges of [`timed_successors`], for a goal that is one configuration
+/// and one T per 90°. Backward search is sound: a simultaneous move whose
+/// joints all turn the same |turns| has an inverse from its end (every
+/// joint turned back, the same sides), which [`combine`] accepts from
+/// there (the same passive set, the same swept path backwards, a valid
+/// start), and which is executable exactly when the move is: the tree's
+/// ground load depends on q, q̈ and on q̇ only through products q̇_i q̇_j,
+/// and every joint's quintic run backwards over the same T has the same q
+/// and q̈ and −q̇ at the mirrored grid instant (eq. 5.32 is symmetric about
+/// T/2). The plan is rebuilt from the start, each backward edge found again
+/// as a forward edge of the same cost; the caller re-certifies every edge.
+pub(crate) fn plan_timed_bidirectional(
+    problem: &PlanProblem,
+    goal: &Configuration,
+    upper: Option<f64>,
+) -> Result<Found> {
+    let settings = problem.settings()?;
+    let t = problem.duration_set()?[0];
+    let terrain = problem.terrain;
+    let started = Instant::now();
+    let mut stats = SearchStats::default();
+    let mut cert = Certifier::new(terrain, settings);
+    let reach = TOGETHER as i32 * reach_per_turn(&problem.start);
+    let h = |c: &Configuration, toward: &[Cell]| {
+        turns_bound(problem, cell_deficit(c, toward), reach, t)
+    };
+    let cap = upper.map_or(f64::INFINITY, |u| u - 1e-9);
+    let mut sides = [problem.start.clone(), goal.clone()].map(|c| Side {
+        nodes: vec![Node {
+            config: c,
+            g: 0.0,
+            parent: None,
+        }],
+        index: HashMap::new(),
+        open: BinaryHeap::new(),
+        gs: Default::default(),
+        fs: Default::default(),
+        toward: Vec::new(),
+    });
+    sides[0].toward = goal.cubes.clone();
+    sides[1].toward = problem.start.cubes.clone();
+    for s in sides.iter_mut() {
+        let k = s.nodes[0].config.canonical();
+        s.index.insert(k, 0);
+    }
+    // The cheapest meeting: (cost, forward node, backward node, the cost
+    // of the edge between them, None when they are one configuration).
+    let mut best: Option<(f64, usize, usize, Option<f64>)> = None;
+    if sides[0].nodes[0].config.canonical() == sides[1].nodes[0].config.canonical() {
+        best = Some((0.0, 0, 0, None));
+    }
+    let mut pending: [Vec<usize>; 2] = [vec![0], vec![0]];
+    let mut seq = 0usize;
+    let mut outcome = Outcome::NoPlan;
+    let mut bound = 0.0f64;
+    loop {
+        for d in 0..2 {
+            while let Some(idx) = pending[d].pop() {
+                stats.nodes_expanded += 1;
+                let here = sides[d].nodes[idx].config.clone();
+                let g = sides[d].nodes[idx].g;
+                for (moves, turns, next) in timed_successors(&here, &terrain, problem.max_turns) {
+                    let key = next.canonical();
+                    let c = turns as f64 * t;
+                    let gn = g + c;
+                    if sides[d].index.contains_key(&key) {
+                        continue;
+                    }
+                    let limit = best.as_ref().map_or(cap, |b| b.0.min(cap));
+                    if let Some(&o) = sides[1 - d].index.get(&key) {
+                        // A meeting across one edge: certified now (a
+                        // backward edge's inverse is as executable).
+                        let total = gn + sides[1 - d].nodes[o].g;
+                        if total < limit && cert.reach(&here, &moves, t, &mut stats)?.is_some() {
+                            let (fw, bw) = if d == 0 { (idx, o) } else { (o, idx) };
+                            best = Some((total, fw, bw, Some(c)));
+                        }
+                        continue;
+                    }
+                    let hn = h(&next, &sides[d].toward);
+                    if gn + hn >= limit {
+                        continue;
+                    }
+                    if sides[0].open.len() + sides[1].open.len() >= problem.limits.max_open {
+                        outcome = Outcome::OpenLimit;
+                        break;
+                    }
+                    seq += 1;
+                    sides[d].open.push(Entry {
+                        f: (gn + hn).max(2.0 * gn),
+                        g: gn,
+                        seq,
+                        parent: idx,
+                        moves,
+                        duration: gn + hn,
+                    });
+                    ms_insert(&mut sides[d].gs, gn);
+                    ms_insert(&mut sides[d].fs, gn + hn);
+                    stats.nodes_generated += 1;
+                }
+                if outcome == Outcome::OpenLimit {
+                    break;
+                }
+            }
+        }
+        if outcome == Outcome::OpenLimit {
+            break;
+        }
+        let pr = [0, 1].map(|d| sides[d].open.peek().map_or(f64::INFINITY, |e| e.f));
+        bound = bound.max(
+            pr[0]
+                .min(pr[1])
+                .max(ms_min(&sides[0].fs))
+                .max(ms_min(&sides[1].fs))
+                .max(ms_min(&sides[0].gs) + ms_min(&sides[1].gs)),
+        );
+        if let Some(b) = &best {
+            if b.0 <= bound {
+                outcome = Outcome::Solved;
+                break;
+            }
+        }
+        // Nothing left that could beat the plan in hand.
+        if bound >= cap || (pr[0].is_infinite() && pr[1].is_infinite()) {
+            break;
+        }
+        if stats.nodes_expanded >= problem.limits.max_nodes {
+            outcome = Outcome::NodeLimit;
+            break;
+        }
+        if started.elapsed().as_secs_f64() >= problem.limits.max_seconds {
+            outcome = Outcome::TimeLimit;
+            break;
+        }
+        let d = if pr[0] <= pr[1] { 0 } else { 1 };
+        let e = sides[d].open.pop().expect("a finite priority");
+        ms_remove(&mut sides[d].gs, e.g);
+        ms_remove(&mut sides[d].fs, e.duration);
+        let from = sides[d].nodes[e.parent].config.clone();
+        let Some(next) = cert.reach(&from, &e.moves, t, &mut stats)? else {
+            continue;
+        };
+        let key = next.canonical();
+        if sides[d].index.contains_key(&key) {
+            continue;
+        }
+        let idx = sides[d].nodes.len();
+        let c = e.g - sides[d].nodes[e.parent].g;
+        sides[d].nodes.push(Node {
+            config: next,
+            g: e.g,
+            parent: Some((e.parent, c)),
+        });
+        sides[d].index.insert(key.clone(), idx);
+        if let Some(&o) = sides[1 - d].index.get(&key) {
+            let total = e.g + sides[1 - d].nodes[o].g;
+            if best.as_ref().is_none_or(|b| total < b.0) {
+                best = Some(if d == 0 {
+                    (total, idx, o, None)
+                } else {
+                    (total, o, idx, None)
+                });
+            }
+        }
+        pending[d].push(idx);
+    }
+    let last_f = best.as_ref().map_or(bound, |b| bound.min(b.0));
+    let Some((total, f, b, bridge)) = best.filter(|_| outcome == Outcome::Solved) else {
+        stats.total_seconds = started.elapsed().as_secs_f64();
+        return Ok(Found {
+            outcome,
+            plan: None,
+            last_f,
+            stats,
+        });
+    };
+    // The forward half, parents back to the start; then the meeting edge
+    // and the backward half, each found again as a forward edge of the
+    // same cost from the configuration reached.
+    let mut chain = Vec::new();
+    let mut i = f;
+    while let Some((p, _)) = sides[0].nodes[i].parent {
+        chain.push((p, i));
+        i = p;
+    }
+    chain.reverse();
+    let mut hops: Vec<(CanonicalKey, f64)> = chain
+        .iter()
+        .map(|&(_, i)| {
+            let n = &sides[0].nodes[i];
+            (n.config.canonical(), n.parent.expect("a child").1)
+        })
+        .collect();
+    if let Some(c) = bridge {
+        hops.push((sides[1].nodes[b].config.canonical(), c));
+    }
+    let mut i = b;
+    while let Some((p, c)) = sides[1].nodes[i].parent {
+        hops.push((sides[1].nodes[p].config.canonical(), c));
+        i = p;
+    }
+    let mut edges = Vec::new();
+    let mut here = problem.start.clone();
+    for (want, c) in hops {
+        let mut found = None;
+        for (moves, turns, next) in timed_successors(&here, &terrain, problem.max_turns) {
+            if (turns as f64 * t - c).abs() < 1e-9
+                && next.canonical() == want
+                && cert.reach(&here, &moves, t, &mut stats)?.is_some()
+            {
+                found = Some((moves, next));
+                break;
+            }
+        }
+        let Some((moves, next)) = found else {
+            // The symmetry of moves finds it; anything else is an error,
+            // never a plan.
+            return Err(steadfast::error::Error::invalid(
+                "plan",
+                "an edge of the bidirectional search has no executable forward move",
+            ));
+        };
+        edges.push(Edge {
+            from: here.clone(),
+            moves,
+            duration: t,
+        });
+        here = next;
+    }
+    stats.total_seconds = started.elapsed().as_secs_f64();
+    Ok(Found {
+        outcome,
+        plan: Some((edges, total)),
+        last_f: total,
+        stats,
+    })
+}
