@@ -100,6 +100,7 @@ pub fn plan(problem: &PlanProblem) -> Result<PlanResult> {
 /// scenario of their own); `total_duration` and `cost` are the schedule's
 /// time; `search` is the simultaneous search's.
 fn plan_together(problem: &PlanProblem) -> Result<PlanResult> {
+    let started = web_time::Instant::now();
     let durations = problem.duration_set()?;
     let t = durations[0];
     let settings = problem.settings()?;
@@ -125,11 +126,15 @@ fn plan_together(problem: &PlanProblem) -> Result<PlanResult> {
         None
     };
     let upper = held.as_ref().map(|s| s.total_time);
+    // One time limit for both searches.
+    let mut limited = problem.clone();
+    limited.limits.max_seconds =
+        (problem.limits.max_seconds - started.elapsed().as_secs_f64()).max(1e-3);
     let found = match bidirectional::goal_configuration(&counted) {
         Some(goal) if durations.len() == 1 => {
-            timed::plan_timed_bidirectional(problem, &goal, upper)?
+            timed::plan_timed_bidirectional(&limited, &goal, upper)?
         }
-        _ => timed::plan_timed(problem, upper)?,
+        _ => timed::plan_timed(&limited, upper)?,
     };
     let (outcome, bound, stopped_by) = match (&found.plan, &held) {
         (Some((_, c)), _) => (Outcome::Solved, Some(*c), None),

@@ -42,6 +42,17 @@ use crate::simultaneous::{combine, scenario, together_successors, urdf, Together
 /// weaken the heuristic (it divides by K).
 pub const TOGETHER: usize = 2;
 
+/// The heuristic of this search, s, for a cube deficit of `deficit` cells
+/// (the L1 distance the farthest cube still has to travel to the other
+/// end's cubes, or its height deficit): ⌈D/(K·M)⌉·T_min, K = [`TOGETHER`],
+/// M = [`reach_per_turn`] of the start, T_min the least T per 90° (module
+/// docs: admissible and consistent over single and simultaneous moves).
+pub fn timed_heuristic(problem: &PlanProblem, deficit: i32) -> Result<f64> {
+    let t_min = problem.duration_set()?[0];
+    let reach = TOGETHER as i32 * reach_per_turn(&problem.start);
+    Ok(turns_bound(problem, deficit, reach, t_min))
+}
+
 /// An open-list entry: the moves of one edge (one move, or the rotations
 /// of a simultaneous move), not yet certified.
 #[derive(Clone, Debug, PartialEq)]
@@ -431,6 +442,7 @@ pub(crate) fn plan_timed_bidirectional(
     let mut stats = SearchStats::default();
     let mut cert = Certifier::new(terrain, settings);
     let reach = TOGETHER as i32 * reach_per_turn(&problem.start);
+    // As [`timed_heuristic`].
     let h = |c: &Configuration, toward: &[Cell]| {
         turns_bound(problem, cell_deficit(c, toward), reach, t)
     };

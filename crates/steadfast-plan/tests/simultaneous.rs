@@ -8,11 +8,12 @@
 
 use steadfast::motion::{AnalysisOptions, MotionScenario, PotentialOnly};
 use steadfast::urdf::UrdfMotionScenario;
+use steadfast_plan::constraints::connected;
 use steadfast_plan::moves::rotation;
 use steadfast_plan::simultaneous::{combine, scenario, urdf, StepKind};
 use steadfast_plan::{
     apply, configuration_bodies, motion_scenario, plan, Configuration, Goal, Joint, Move,
-    PlanProblem, PlanResult, StepScenario,
+    PlanProblem, PlanResult, Schedule, StepScenario,
 };
 
 const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/planning/");
@@ -109,6 +110,12 @@ fn three_l_three_c_translation_with_simultaneous_moves_takes_16_of_the_sequentia
 fn an_independent_replay_of_the_schedule_reaches_the_goal_with_tree_shaped_merged_moves() {
     let (p, r) = translate_plan();
     let s = r.schedule.unwrap();
+    assert_eq!(replay(&p, &s), 2);
+}
+
+/// The replay of schedule `s` from `p`'s start (the test above): its
+/// simultaneous moves, checked.
+fn replay(p: &PlanProblem, s: &Schedule) -> usize {
     let mut c = p.start.clone();
     let mut merged = 0;
     for m in &s.moves {
@@ -186,18 +193,22 @@ fn an_independent_replay_of_the_schedule_reaches_the_goal_with_tree_shaped_merge
                     .iter()
                     .fold(c.clone(), |x, &i| apply(&x, &moves[i]).unwrap());
                 merged += usize::from(moves.len() > 1);
+                // The library's own composition agrees.
+                let together = combine(&c, &p.terrain, &moves).expect("combined");
+                assert_eq!(together.after, forward);
                 forward
             }
         };
         assert_eq!(next, m.after);
+        assert!(connected(&next), "the assembly splits");
         c = next;
     }
     assert_eq!(merged, s.simultaneous_moves);
-    assert_eq!(merged, 2);
     let Goal::Translate { cells, rise } = p.goal else {
         panic!("a translation")
     };
     assert_eq!(c.canonical(), p.start.translated(cells, rise).canonical());
+    merged
 }
 
 /// Every simultaneous move, written out as its URDF scenario (TOML) and
@@ -206,7 +217,11 @@ fn an_independent_replay_of_the_schedule_reaches_the_goal_with_tree_shaped_merge
 #[test]
 fn every_simultaneous_move_reread_from_its_files_is_executable() {
     let (_, r) = translate_plan();
-    let s = r.schedule.unwrap();
+    reread(&r.schedule.unwrap());
+}
+
+/// Each simultaneous move of `s` through TOML and back, analysed.
+fn reread(s: &Schedule) {
     let mut seen = 0;
     for m in &s.moves {
         let Some(StepScenario::Tree(sc, text)) = &m.scenario else {
@@ -343,4 +358,170 @@ fn each_merged_tree_ends_with_the_bodies_of_the_configuration_it_reaches() {
         seen += 1;
     }
     assert_eq!(seen, 2);
+}
+
+/// The plan of `3l3c-translate-time.toml` (objective `time`, the search
+/// expanding simultaneous moves), searched once.
+fn time_plan() -> (PlanProblem, PlanResult, f64) {
+    static PLAN: std::sync::OnceLock<(PlanProblem, PlanResult, f64)> = std::sync::OnceLock::new();
+    PLAN.get_or_init(|| {
+        let p = load("3l3c-translate-time.toml");
+        let t0 = std::time::Instant::now();
+        let r = plan(&p).unwrap();
+        (p, r, t0.elapsed().as_secs_f64())
+    })
+    .clone()
+}
+
+#[test]
+fn three_l_three_c_translation_planned_for_time_with_simultaneous_moves_takes_12_of_the_sequential_20_s(
+) {
+    let (p, r, seconds) = time_plan();
+    eprintln!("the least-time search took {seconds:.1} s: {:?}", r.search);
+    assert!(r.executable && r.optimal, "{:?}", r.outcome);
+    let t = p.duration.unwrap();
+    let s = r.schedule.as_ref().expect("a schedule");
+    // The reference: the fewest 90° rotations (10, proved optimal by the
+    // sequential search at the same T and μ), each taking T.
+    assert_eq!(s.sequential_time, 10.0 * t);
+    // Six moves of one T each, every one turning two joints at once: 40 %
+    // below the sequential 20 s, beyond the 30 % asked.
+    assert_eq!(s.total_time, 6.0 * t);
+    assert!(s.total_time <= 0.7 * s.sequential_time);
+    assert!((s.saving - 0.4).abs() < 1e-12);
+    assert_eq!(s.simultaneous_moves, 6);
+    assert_eq!(r.cost, Some(s.total_time));
+    assert_eq!(r.total_duration, s.total_time);
+    assert_eq!(r.lower_bound, Some(s.total_time));
+    assert!(s.executable);
+    for m in &s.moves {
+        if let Some(st) = &m.stability {
+            assert!(st.executable && st.unknown_instants == 0 && st.unstable_instants == 0);
+        }
+        let slowest = m.joints.iter().map(|j| j.duration).fold(0.0, f64::max);
+        assert_eq!(m.duration, slowest);
+    }
+    assert_eq!(
+        s.total_time,
+        s.moves.iter().map(|m| m.duration).sum::<f64>()
+    );
+    // `moves` lists the joints one at a time: 12 quarter turns.
+    assert_eq!(r.total_rotations, 12);
+}
+
+#[test]
+fn an_independent_replay_of_the_least_time_plan_reaches_the_goal_with_tree_shaped_moves() {
+    let (p, r, _) = time_plan();
+    assert_eq!(replay(&p, r.schedule.as_ref().unwrap()), 6);
+}
+
+#[test]
+fn every_simultaneous_move_of_the_least_time_plan_reread_from_its_files_is_executable() {
+    let (_, r, _) = time_plan();
+    reread(r.schedule.as_ref().unwrap());
+}
+
+/// The L1 distance the farthest cube of `c` has to travel to the nearest of
+/// `cells`.
+fn farthest(c: &Configuration, cells: &[[i32; 3]]) -> i32 {
+    c.cubes
+        .iter()
+        .map(|q| {
+            cells
+                .iter()
+                .map(|g| (0..3).map(|i| (g[i] - q[i]).abs()).sum::<i32>())
+                .min()
+                .unwrap()
+        })
+        .max()
+        .unwrap()
+}
+
+/// A simultaneous move of k joints moves every cube at most k·M·max |turns|
+/// cells (L1), M the single-turn reach: on every set of up to three
+/// rotations that `combine` accepts from the configurations of random walks
+/// (180° turns included).
+#[test]
+fn one_simultaneous_move_moves_no_cube_farther_than_k_times_the_reach_bound() {
+    use steadfast_plan::search::reach_per_turn;
+    use steadfast_plan::simultaneous::together_successors;
+    let mut checked = [0usize; 4];
+    for (file, seed) in [("3l3c-translate.toml", 31u64), ("4l4c-step-2d.toml", 32)] {
+        let p = load(file);
+        let reach = reach_per_turn(&p.start);
+        let mut rng = seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1;
+        for _ in 0..3 {
+            let mut c = p.start.clone();
+            for _ in 0..20 {
+                let together = together_successors(&c, &p.terrain, 2, 3);
+                for t in &together {
+                    let k = t.moves.len() as i32;
+                    let turns = t.moves.iter().map(Move::rotations).max().unwrap() as i32;
+                    for (a, b) in c.cubes.iter().zip(&t.after.cubes) {
+                        let l1: i32 = (0..3).map(|i| (a[i] - b[i]).abs()).sum();
+                        assert!(
+                            l1 <= k * reach * turns,
+                            "{file}: {:?} moves a cube {l1} cells (reach {reach})",
+                            t.moves
+                        );
+                    }
+                    checked[t.moves.len()] += 1;
+                }
+                let singles = steadfast_plan::successors(&c, &p.terrain, 2);
+                let n = together.len() + singles.len();
+                let k = (next(&mut rng) % n as u64) as usize;
+                c = if k < together.len() {
+                    together[k].after.clone()
+                } else {
+                    singles[k - together.len()].1.clone()
+                };
+            }
+        }
+    }
+    assert!(checked[2] > 2_000 && checked[3] > 200, "{checked:?}");
+}
+
+/// h(u) ≤ cost(u, v) + h(v) on every edge the least-time search expands
+/// (single moves and pairs), h = ⌈D/(2M)⌉·T_min with D recomputed here,
+/// along random walks over those edges, toward the shipped goal and one
+/// 24 cells away (where h takes several values); h = 0 at the goal.
+#[test]
+fn the_least_time_heuristic_is_consistent_on_every_edge_of_random_walks() {
+    use steadfast_plan::timed::{timed_heuristic, timed_successors};
+    let mut rng = 41u64.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1;
+    let (mut edges, mut pairs) = (0usize, 0usize);
+    for (far, walks) in [(4, 2), (24, 2)] {
+        let mut p = load("3l3c-translate-time.toml");
+        p.goal = Goal::Translate {
+            cells: far,
+            rise: 0,
+        };
+        let t = p.duration.unwrap();
+        let goal = p.start.translated(far, 0).cubes;
+        let h = |c: &Configuration| timed_heuristic(&p, farthest(c, &goal)).unwrap();
+        assert_eq!(h(&p.start.translated(far, 0)), 0.0);
+        for _ in 0..walks {
+            let mut c = p.start.clone();
+            for _ in 0..30 {
+                let hu = h(&c);
+                let next_states = timed_successors(&c, &p.terrain, p.max_turns);
+                for (moves, turns, v) in &next_states {
+                    assert!(hu <= *turns as f64 * t + h(v) + 1e-12, "{moves:?}");
+                    edges += 1;
+                    pairs += usize::from(moves.len() == 2);
+                }
+                let k = (next(&mut rng) % next_states.len() as u64) as usize;
+                c = next_states[k].2.clone();
+            }
+        }
+    }
+    assert!(edges > 2_000 && pairs > 500, "{edges} edges, {pairs} pairs");
+}
+
+/// A small deterministic generator (no dependency): xorshift64*.
+fn next(state: &mut u64) -> u64 {
+    *state ^= *state >> 12;
+    *state ^= *state << 25;
+    *state ^= *state >> 27;
+    state.wrapping_mul(0x2545_f491_4f6c_dd1d)
 }
