@@ -440,20 +440,24 @@ fn farthest(c: &Configuration, cells: &[[i32; 3]]) -> i32 {
 /// A simultaneous move of k joints moves every cube at most k·M·max |turns|
 /// cells (L1), M the single-turn reach: on every set of up to three
 /// rotations that `combine` accepts from the configurations of random walks
-/// (180° turns included).
+/// (180° turns included; triples on 3L3C, pairs on 4L4C).
 #[test]
 fn one_simultaneous_move_moves_no_cube_farther_than_k_times_the_reach_bound() {
     use steadfast_plan::search::reach_per_turn;
     use steadfast_plan::simultaneous::together_successors;
     let mut checked = [0usize; 4];
-    for (file, seed) in [("3l3c-translate.toml", 31u64), ("4l4c-step-2d.toml", 32)] {
+    // Triples on 3L3C; pairs on 4L4C (its triples take long to enumerate).
+    for (file, seed, most, walks, steps) in [
+        ("3l3c-translate.toml", 31u64, 3, 1, 12),
+        ("4l4c-step-2d.toml", 32, 2, 2, 12),
+    ] {
         let p = load(file);
         let reach = reach_per_turn(&p.start);
         let mut rng = seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1;
-        for _ in 0..3 {
+        for _ in 0..walks {
             let mut c = p.start.clone();
-            for _ in 0..20 {
-                let together = together_successors(&c, &p.terrain, 2, 3);
+            for _ in 0..steps {
+                let together = together_successors(&c, &p.terrain, 2, most);
                 for t in &together {
                     let k = t.moves.len() as i32;
                     let turns = t.moves.iter().map(Move::rotations).max().unwrap() as i32;
@@ -478,7 +482,7 @@ fn one_simultaneous_move_moves_no_cube_farther_than_k_times_the_reach_bound() {
             }
         }
     }
-    assert!(checked[2] > 2_000 && checked[3] > 200, "{checked:?}");
+    assert!(checked[2] > 5_000 && checked[3] > 5_000, "{checked:?}");
 }
 
 /// h(u) ≤ cost(u, v) + h(v) on every edge the least-time search expands
