@@ -436,3 +436,58 @@ fn every_exported_move_of_a_simultaneous_schedule_is_reanalysed_as_executable() 
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// The 3L3C translation planned for least time with simultaneous moves
+/// (`3l3c-translate-time.toml`: objective `time`, the search expanding
+/// pairs of rotations): 12 s against the sequential 20 s at the same T
+/// and μ, every move listing the joints it turns, and every exported move
+/// re-analysed as executable by `steadfast analyze` on its own.
+#[test]
+fn the_least_time_plan_with_simultaneous_moves_exports_moves_that_reanalyse_as_executable() {
+    let (dir, v) = plan_exported("3l3c-translate-time.toml", "time-");
+    let s = &v["schedule"];
+    assert_eq!(v["executable"], true);
+    assert_eq!(v["optimal"], true);
+    assert_eq!(v["total_duration"], 12.0);
+    assert_eq!(s["sequential_time"], 20.0);
+    assert_eq!(s["total_time"], 12.0);
+    assert!(s["total_time"].as_f64().unwrap() <= 0.7 * 20.0);
+    assert_eq!(s["executable"], true);
+    let steps = s["moves"].as_array().unwrap();
+    let turning: Vec<_> = steps
+        .iter()
+        .filter(|m| m["kind"] == "rotate" || m["kind"] == "simultaneous")
+        .collect();
+    let together = turning
+        .iter()
+        .filter(|m| m["kind"] == "simultaneous")
+        .count();
+    assert_eq!((turning.len(), together), (6, 6));
+    for m in &turning {
+        for j in m["joints"].as_array().unwrap() {
+            for k in ["link", "joint", "side", "from", "to", "duration", "name"] {
+                assert!(!j[k].is_null(), "{k} missing in {j}");
+            }
+        }
+        assert_eq!(m["stability"]["executable"], true);
+    }
+    let files = exported_moves(&dir);
+    assert_eq!(files.len(), turning.len());
+    let urdfs = names(&dir).iter().filter(|n| n.ends_with(".urdf")).count();
+    assert_eq!(urdfs, together);
+    for f in &files {
+        let out = steadfast()
+            .args(["analyze", f.to_str().unwrap(), "--format", "json"])
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}: {}",
+            f.display(),
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let a: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(a["executable"], true, "{}", f.display());
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -6,7 +6,8 @@
 //! analysis of Fig. 6.1 ([`mod@certify`]), a lattice parity invariant that
 //! rules goals out before any search ([`parity`]), and the searches:
 //! bidirectional A* for one goal configuration ([`bidirectional`]), a guided
-//! pass then A* for height goals ([`forward`]), shared parts in
+//! pass then A* for height goals ([`forward`]), the least-time search
+//! over single and simultaneous moves ([`timed`]), shared parts in
 //! [`mod@search`], and the margins of a plan found ([`mod@margins`]). Which
 //! search runs is decided here, and whether runs of the plan's rotations
 //! are merged into simultaneous moves ([`mod@simultaneous`]) ([`plan`]), above the searches: no search
@@ -46,7 +47,9 @@ use steadfast::error::Result;
 
 /// Plans: A* from the start to the goal under the problem's objective
 /// (bidirectional, [`mod@bidirectional`], for a target or a
-/// translation counted in rotations or moves). Errors only for bad input
+/// translation counted in rotations or moves; over single and
+/// simultaneous moves, [`timed`], for the objective `time` with
+/// `simultaneous`). Errors only for bad input
 /// (the problem is validated first).
 pub fn plan(problem: &PlanProblem) -> Result<PlanResult> {
     problem.validate()?;

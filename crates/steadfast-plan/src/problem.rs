@@ -146,9 +146,10 @@ pub struct PlanProblem {
     /// Whether to bisect the plan's μ and T margins (default true).
     #[serde(default = "yes")]
     pub margins: bool,
-    /// Whether to merge runs of the plan's rotations into simultaneous
-    /// moves, each certified as one motion (default false; the result's
-    /// `schedule`).
+    /// Simultaneous moves, each certified as one motion (default false;
+    /// the result's `schedule`): with the objective `time` the search
+    /// expands pairs of rotations turning together ([`crate::timed`]);
+    /// otherwise runs of the plan's rotations are merged.
     #[serde(default)]
     pub simultaneous: bool,
 }

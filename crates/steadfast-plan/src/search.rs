@@ -123,8 +123,9 @@ pub struct PlanResult {
     /// The smallest μ and T per 90° at which every move stays executable
     /// (executable plans, when the problem asks for them).
     pub margins: Option<Margins>,
-    /// The plan with runs of rotations merged into simultaneous moves
-    /// (executable plans, when the problem asks for it).
+    /// The plan with simultaneous moves (when the problem asks for them):
+    /// runs of the plan's rotations merged, or under the objective `time`
+    /// the plan the search found over single and simultaneous moves.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub schedule: Option<crate::simultaneous::Schedule>,
 }

@@ -438,7 +438,9 @@ pub struct ScheduledMove {
     pub scenario: Option<StepScenario>,
 }
 
-/// A sequential plan with runs of rotations merged into simultaneous moves.
+/// A plan with simultaneous moves: a sequential plan with runs of
+/// rotations merged, or the plan of the least-time search over single and
+/// simultaneous moves.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 #[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
 pub struct Schedule {
@@ -446,13 +448,16 @@ pub struct Schedule {
     pub moves: Vec<ScheduledMove>,
     /// Σ step durations, s.
     pub total_time: f64,
-    /// The sequential plan's Σ durations, s (the same T per 90°).
+    /// The sequential plan's Σ durations, s (the same T per 90° and μ): the
+    /// plan merged, or, for the least-time search, the best sequential
+    /// plan found first (fewest rotations, times T).
     pub sequential_time: f64,
     /// 1 − total_time / sequential_time.
     pub saving: f64,
     /// Steps that turn several joints at once.
     pub simultaneous_moves: usize,
-    /// Merged moves analysed (each a motion analysis).
+    /// Merged moves analysed (each a motion analysis; 0 for the plan of
+    /// the least-time search, whose analyses are in `search`).
     pub merges_tried: usize,
     /// Every step's motion executable.
     pub executable: bool,
