@@ -1,11 +1,13 @@
-//! Forward A* under the objective `time` with simultaneous moves
-//! (`simultaneous = true`): from each configuration the search expands the
-//! single rotations, attaches and detaches of [`successors`] and every
-//! pair of rotations that [`combine`] accepts
+//! A* under the objective `time` with simultaneous moves
+//! (`simultaneous = true`): bidirectional (the MM rule, as in
+//! [`crate::bidirectional`]) for a goal that is one configuration and one
+//! T per 90°, forward otherwise. From each configuration the search
+//! expands the single rotations, attaches and detaches of [`successors`]
+//! and every pair of rotations that [`combine`] accepts
 //! ([`together_successors`]), a pair costing its slowest joint's time,
 //! T·max |turns|. Edges are certified lazily, when their entry leaves the
 //! open list: a single rotation by the chain analysis of [`mod@crate::certify`]
-//! (the search's [`Checker`] cache), a pair by the analysis of its URDF
+//! (the search's stability cache), a pair by the analysis of its URDF
 //! tree ([`crate::simultaneous::urdf`]), cached under the pair's local
 //! geometry; unknown counts as not executable.
 //!
@@ -253,6 +255,9 @@ pub(crate) struct Found {
     pub(crate) stats: SearchStats,
 }
 
+/// How a configuration was reached: the parent, the edge's moves, T.
+type Arrival = (usize, Vec<Move>, f64);
+
 /// A* from the start with single and simultaneous moves (module docs);
 /// `upper`: the time of a plan in hand, which an entry must beat to be
 /// pushed.
@@ -277,7 +282,7 @@ pub(crate) fn plan_timed(problem: &PlanProblem, upper: Option<f64>) -> Result<Fo
         |c: &Configuration| turns_bound(problem, deficit(c, problem, &goal_cells), reach, t_min);
     let beats = |f: f64| upper.is_none_or(|u| f < u - 1e-9);
 
-    let mut closed: Vec<(Configuration, Option<(usize, Vec<Move>, f64)>)> = Vec::new();
+    let mut closed: Vec<(Configuration, Option<Arrival>)> = Vec::new();
     let mut closed_keys: HashSet<CanonicalKey> = HashSet::new();
     let mut open: BinaryHeap<Entry> = BinaryHeap::new();
     let mut seq = 0usize;
