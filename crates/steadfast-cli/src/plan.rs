@@ -373,6 +373,12 @@ fn render(problem: &PlanProblem, r: &PlanResult) -> String {
         );
     }
     if let Some(sch) = &r.schedule {
+        if problem.simultaneous && problem.objective == steadfast_plan::Objective::Time {
+            out.push_str(
+                "the search expanded simultaneous moves: the rows above list their joints one \
+                 at a time (each with its move's analysis); the schedule below is the plan\n",
+            );
+        }
         out.push_str(&schedule_table(sch));
     }
     if let Some(g) = &r.margins {
