@@ -127,34 +127,41 @@ pub fn rotation(c: &Configuration, m: &Move) -> Option<Rotation> {
 pub fn apply(c: &Configuration, m: &Move) -> Option<Configuration> {
     let mut out = c.clone();
     match *m {
-        Move::Rotate { .. } => {
-            let r = rotation(c, m)?;
-            for (i, q) in out.cubes.iter_mut().enumerate() {
-                if has_cube(&r.moving, i) {
-                    *q = turn_about(*q, r.centre, r.axis, r.turns);
-                }
-            }
-            let (o, u, t) = (r.centre, r.axis, r.turns);
-            for (l, k) in out.links.iter_mut().enumerate() {
-                let s0 = has_section(c, &r.moving, l, 0);
-                let s1 = has_section(c, &r.moving, l, 1);
-                if s0 {
-                    k.a = turn_about(k.a, o, u, t);
-                    k.na = turn(k.na, u, t);
-                }
-                if s0 || s1 {
-                    k.j2 = turn_about(k.j2, o, u, t);
-                }
-                if s1 {
-                    k.b = turn_about(k.b, o, u, t);
-                    k.nb = turn(k.nb, u, t);
-                }
-            }
-        }
+        Move::Rotate { .. } => return Some(turned(c, &rotation(c, m)?)),
         Move::Attach { link, end } => out.links.get_mut(link)?.attached[end] = true,
         Move::Detach { link, end } => out.links.get_mut(link)?.attached[end] = false,
     }
     Some(out)
+}
+
+/// `c` with the parts `r.moving` turned about `r`'s axis (every moving
+/// cube, every lattice point and connector direction of a moving section),
+/// whatever the graph of `c` says: the turn of a rotation computed in
+/// another configuration with the same parts.
+pub fn turned(c: &Configuration, r: &Rotation) -> Configuration {
+    let mut out = c.clone();
+    let (o, u, t) = (r.centre, r.axis, r.turns);
+    for (i, q) in out.cubes.iter_mut().enumerate() {
+        if has_cube(&r.moving, i) {
+            *q = turn_about(*q, o, u, t);
+        }
+    }
+    for (l, k) in out.links.iter_mut().enumerate() {
+        let s0 = has_section(c, &r.moving, l, 0);
+        let s1 = has_section(c, &r.moving, l, 1);
+        if s0 {
+            k.a = turn_about(k.a, o, u, t);
+            k.na = turn(k.na, u, t);
+        }
+        if s0 || s1 {
+            k.j2 = turn_about(k.j2, o, u, t);
+        }
+        if s1 {
+            k.b = turn_about(k.b, o, u, t);
+            k.nb = turn(k.nb, u, t);
+        }
+    }
+    out
 }
 
 /// True when some cube that does not move rests on the ground or the

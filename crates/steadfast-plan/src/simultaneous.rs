@@ -40,7 +40,9 @@ use crate::certify::{
 };
 use crate::constraints::{connected, lattice_ok, split, sweep_clear_together, Joint, TurningGroup};
 use crate::lattice::{Configuration, Terrain};
-use crate::moves::{apply, lock_move, passive_supported, rotation, within_range, Move, Rotation};
+use crate::moves::{
+    apply, lock_move, passive_supported, rotation, turned, within_range, Move, Rotation,
+};
 use crate::planned::PlannedMove;
 use crate::problem::PlanProblem;
 
@@ -171,12 +173,14 @@ pub fn combine(c: &Configuration, terrain: &Terrain, moves: &[Move]) -> Option<T
     if !passive_supported(c, terrain, &t.moving()) {
         return None;
     }
+    // Innermost first, each turning its parts about its axis in `c`: the
+    // tree's conditions above keep every axis off the sides turned before
+    // it, so this is the composed motion. (The graph of an intermediate
+    // configuration is not consulted: two parts may pass through one cell
+    // there, and the sweep below checks the real path.)
     let mut next = c.clone();
     for &i in t.outer_first().iter().rev() {
-        if rotation(&next, &t.moves[i]).as_ref() != Some(&t.rotations[i]) {
-            return None;
-        }
-        next = apply(&next, &t.moves[i])?;
+        next = turned(&next, &t.rotations[i]);
     }
     if !lattice_ok(&next, terrain) || !connected(&next) {
         return None;

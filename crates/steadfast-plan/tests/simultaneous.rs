@@ -529,3 +529,68 @@ fn next(state: &mut u64) -> u64 {
     *state ^= *state >> 27;
     state.wrapping_mul(0x2545_f491_4f6c_dd1d)
 }
+
+/// The backward half of the least-time search rests on this: every pair
+/// it expands, u → v, has its inverse (each joint turned back on the same
+/// side) accepted by `combine` from v, reaching u, and the inverse's
+/// analysis gives the same verdict, instant by instant mirrored, as the
+/// pair's (checked on a sample along random walks).
+#[test]
+fn the_inverse_of_every_pair_is_a_pair_from_its_end_with_the_same_verdict() {
+    use steadfast_plan::simultaneous::certified_step;
+    use steadfast_plan::timed::timed_successors;
+    let p = load("3l3c-translate-time.toml");
+    let t = p.duration.unwrap();
+    let settings = p.settings().unwrap();
+    let mut rng = 51u64.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1;
+    let (mut pairs, mut analysed, mut executable) = (0usize, 0usize, 0usize);
+    for _ in 0..3 {
+        let mut c = p.start.clone();
+        for _ in 0..20 {
+            let next_states = timed_successors(&c, &p.terrain, p.max_turns);
+            for (moves, _, v) in next_states.iter().filter(|e| e.0.len() == 2) {
+                let back: Vec<Move> = moves
+                    .iter()
+                    .map(|m| match *m {
+                        Move::Rotate {
+                            link,
+                            joint,
+                            turns,
+                            side,
+                        } => Move::Rotate {
+                            link,
+                            joint,
+                            turns: -turns,
+                            side,
+                        },
+                        other => other,
+                    })
+                    .collect();
+                let inverse = combine(v, &p.terrain, &back).expect("the inverse combines");
+                assert_eq!(inverse.after, c);
+                pairs += 1;
+                if pairs % 7 == 0 {
+                    let there = certified_step(&c, &p.terrain, moves, t, &settings)
+                        .unwrap()
+                        .unwrap();
+                    let back = certified_step(v, &p.terrain, &back, t, &settings)
+                        .unwrap()
+                        .unwrap();
+                    let (a, b) = (there.stability.unwrap(), back.stability.unwrap());
+                    assert_eq!(a.executable, b.executable, "{moves:?}");
+                    assert_eq!(a.instants, b.instants);
+                    assert_eq!(a.unstable_instants, b.unstable_instants);
+                    assert_eq!(a.unknown_instants, b.unknown_instants);
+                    analysed += 1;
+                    executable += usize::from(a.executable);
+                }
+            }
+            let k = (next(&mut rng) % next_states.len() as u64) as usize;
+            c = next_states[k].2.clone();
+        }
+    }
+    assert!(
+        pairs > 500 && analysed > 50 && executable > 5,
+        "{pairs} pairs, {analysed} analysed, {executable} executable"
+    );
+}
