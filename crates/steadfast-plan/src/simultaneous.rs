@@ -113,9 +113,9 @@ fn subset(a: &[bool], b: &[bool]) -> bool {
 /// the other whole together with the joint it turns about (a link turning
 /// on a part that another joint carries, §3.4); each joint stands on the
 /// parts of its carrier, or on the passive parts; something passive rests
-/// on the ground or the step; applied innermost first, each is the same
-/// turn of the same parts as from `c`; the result is a valid lattice
-/// configuration, still connected; and the parts, swept together, hit
+/// on the ground or the step; the result, each side turned about its axis
+/// in `c`, innermost first ([`turned`]), is a valid lattice configuration,
+/// still connected; and the parts, swept together, hit
 /// nothing ([`sweep_clear_together`]).
 pub fn combine(c: &Configuration, terrain: &Terrain, moves: &[Move]) -> Option<Together> {
     if moves.is_empty() {
