@@ -594,3 +594,38 @@ fn the_inverse_of_every_pair_is_a_pair_from_its_end_with_the_same_verdict() {
         "{pairs} pairs, {analysed} analysed, {executable} executable"
     );
 }
+
+/// With two T per 90° (or a goal that is not one configuration) the
+/// least-time search runs forward: on the 3L3C detour at T = 1 or 2 s it
+/// finds an executable plan, optimal over single moves and pairs, faster
+/// than the best sequential one (the sequential time search at the same T
+/// values), ending at the target.
+#[test]
+fn the_forward_least_time_search_plans_the_detour_with_two_durations() {
+    let mut p = load("3l3c-detour.toml");
+    p.objective = steadfast_plan::Objective::Time;
+    p.duration = None;
+    p.durations = Some(vec![1.0, 2.0]);
+    p.simultaneous = true;
+    let r = plan(&p).unwrap();
+    assert!(r.executable && r.optimal, "{:?}", r.outcome);
+    let s = r.schedule.as_ref().unwrap();
+    assert!(s.executable);
+    // One move of 1 s: link 3's J3 swings cube 1 up above the middle
+    // one while its J1 turns the cube back, so that the cube travels
+    // without turning; against 4 rotations of 1 s.
+    assert_eq!((s.total_time, s.sequential_time), (1.0, 4.0), "{s:?}");
+    assert_eq!(s.simultaneous_moves, 1);
+    assert!(s.total_time <= s.sequential_time, "{s:?}");
+    assert_eq!(r.cost, Some(s.total_time));
+    let Goal::Target { configuration } = &p.goal else {
+        panic!("a target")
+    };
+    let end = &s.moves.last().unwrap().after;
+    assert_eq!(end.canonical(), configuration.canonical());
+    for m in &s.moves {
+        if let Some(st) = &m.stability {
+            assert!(st.executable);
+        }
+    }
+}
