@@ -197,6 +197,19 @@ fn export(result: &PlanResult, plan_file: &str, dir: &str) -> Result<(), Failure
             }
         }
     }
+    // The tilt that ends the plan comes after its last move.
+    if let Some(m) = result.tilt.as_ref().and_then(|f| f.chosen.as_ref()) {
+        let n = result
+            .schedule
+            .as_ref()
+            .map_or(result.moves.len(), |s| s.moves.len());
+        let name = format!("{stem}-move-{:02}", n + 1);
+        let mut sc = m.scenario.clone();
+        sc.robot.urdf = format!("{name}.urdf");
+        let text = toml::to_string(&sc).map_err(|e| cannot(n, e))?;
+        files.push((format!("{name}.toml"), text));
+        files.push((format!("{name}.urdf"), m.urdf.clone()));
+    }
     std::fs::create_dir_all(path)
         .map_err(|e| Failure::Io(format!("--export {dir}: cannot create: {e}")))?;
     let new: Vec<&str> = files.iter().map(|(n, _)| n.as_str()).collect();
@@ -312,6 +325,36 @@ fn render(problem: &PlanProblem, r: &PlanResult) -> String {
         r.optimal,
         r.lower_bound.map_or("none (no plan exists)".into(), num)
     );
+    if let Some(f) = &r.tilt {
+        let _ = match &f.chosen {
+            Some(m) => {
+                let st = &m.stability;
+                let t = m.translation;
+                writeln!(
+                    out,
+                    "tilt: {} by {}° with {} by {}° (compensated, off the lattice): the far side moves by ({}, {}, {}) m in {} s, executable: {} ({} instants, {} unstable, {} unknown); the nearest of {} landing tilts tried",
+                    m.joints[0],
+                    num(m.tilt.angle.to_degrees()),
+                    m.joints[1],
+                    num(-m.tilt.angle.to_degrees()),
+                    num(t[0]),
+                    num(t[1]),
+                    num(t[2]),
+                    num(m.duration),
+                    st.executable,
+                    st.instants,
+                    st.unstable_instants,
+                    st.unknown_instants,
+                    f.tried
+                )
+            }
+            None => writeln!(
+                out,
+                "tilt: none of the {} landing tilts of the last configuration is collision-free and executable",
+                f.tried
+            ),
+        };
+    }
     if let Some(end) = r
         .moves
         .last()

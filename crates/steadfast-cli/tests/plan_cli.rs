@@ -491,3 +491,42 @@ fn the_least_time_plan_with_simultaneous_moves_exports_moves_that_reanalyse_as_e
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_plan_ending_with_a_tilt_exports_it_with_its_urdf_and_it_reanalyses_as_executable() {
+    let (dir, v) = plan_exported("4l4c-step-first-cube.toml", "tilt-");
+    assert_eq!(v["executable"], true);
+    let tilt = &v["tilt"]["move"];
+    assert_eq!(tilt["joints"], serde_json::json!(["link1_J1", "link1_J3"]));
+    assert!((tilt["tilt"]["angle"].as_f64().unwrap() + 30f64.to_radians()).abs() < 1e-12);
+    assert_eq!(tilt["stability"]["executable"], true);
+    // The tilt is the last file, after the 20 moves of the plan.
+    let files = exported_moves(&dir);
+    let last = files.last().unwrap();
+    assert!(
+        last.ends_with("4l4c-step-first-cube-move-20.toml"),
+        "{last:?}"
+    );
+    assert!(dir.join("4l4c-step-first-cube-move-20.urdf").is_file());
+    let out = steadfast()
+        .args(["analyze", last.to_str().unwrap(), "--format", "json"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let a: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(a["executable"], true);
+    let table = steadfast()
+        .args(["plan", "scenarios/planning/4l4c-step-first-cube.toml"])
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&table.stdout);
+    assert!(
+        text.contains("tilt: link1_J1 by -30° with link1_J3 by 30° (compensated, off the lattice)"),
+        "{text}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

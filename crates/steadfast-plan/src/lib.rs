@@ -9,10 +9,11 @@
 //! pass then A* for height goals ([`forward`]), the least-time search
 //! over single and simultaneous moves ([`timed`]), shared parts in
 //! [`mod@search`], and the margins of a plan found ([`mod@margins`]). Which
-//! search runs is decided here, and whether runs of the plan's rotations
-//! are merged into simultaneous moves ([`mod@simultaneous`]) ([`plan`]), above the searches: no search
-//! module imports this one or another search. Design notes:
-//! docs/planning.md.
+//! search runs is decided here ([`plan`]), above the searches, and whether
+//! runs of the plan's rotations are merged into simultaneous moves
+//! ([`mod@simultaneous`]) or the plan ends with a compensated tilt off the
+//! lattice ([`mod@tilt`]): no search module imports this one or another
+//! search. Design notes: docs/planning.md.
 //!
 //! The planner is its own crate on top of the `steadfast` engine: it uses
 //! the engine's I-Cubes catalogue, dynamics and motion analysis, and the
@@ -30,6 +31,7 @@ pub mod planned;
 pub mod problem;
 pub mod search;
 pub mod simultaneous;
+pub mod tilt;
 pub mod timed;
 
 pub use certify::{
@@ -89,6 +91,10 @@ pub fn plan(problem: &PlanProblem) -> Result<PlanResult> {
     }
     if r.executable && problem.simultaneous && r.schedule.is_none() {
         r.schedule = Some(simultaneous::schedule(problem, &r.moves)?);
+    }
+    if r.executable && problem.finish_with_tilt {
+        let end = r.moves.last().map_or(&problem.start, |m| &m.after);
+        r.tilt = Some(tilt::finish(problem, end)?);
     }
     Ok(r)
 }

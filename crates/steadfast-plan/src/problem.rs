@@ -158,6 +158,12 @@ pub struct PlanProblem {
     /// cube's start top face (`Configuration::tops`).
     #[serde(default)]
     pub same_faces_up: bool,
+    /// Whether to end the plan with a compensated tilt, a partial turn
+    /// that leaves the lattice (default false): the nearest that sets the
+    /// far side's lowest cubes down on another support level, certified
+    /// collision-free and executable (the result's `tilt`; src/tilt.rs).
+    #[serde(default)]
+    pub finish_with_tilt: bool,
 }
 
 fn yes() -> bool {

@@ -128,6 +128,10 @@ pub struct PlanResult {
     /// the plan the search found over single and simultaneous moves.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub schedule: Option<crate::simultaneous::Schedule>,
+    /// The compensated tilt that ends the plan (with `finish_with_tilt`,
+    /// for an executable plan).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tilt: Option<crate::tilt::TiltFinish>,
 }
 
 /// An open-list entry: an edge not yet certified. `f` orders the list
@@ -447,5 +451,6 @@ pub(crate) fn result(
         moves,
         margins: None,
         schedule: None,
+        tilt: None,
     }
 }

@@ -39,7 +39,7 @@ use crate::certify::{
     certify_model, configuration_bodies, passive_contacts, MoveSettings, StabilitySummary,
 };
 use crate::constraints::{connected, lattice_ok, split, sweep_clear_together, Joint, TurningGroup};
-use crate::lattice::{Configuration, Terrain};
+use crate::lattice::{Cell, Configuration, Terrain};
 use crate::moves::{
     apply, lock_move, passive_supported, rotation, turned, within_range, Move, Rotation,
 };
@@ -254,6 +254,43 @@ fn body_link(out: &mut String, name: &str, parent: &str, origin: [f64; 3], b: &B
 /// [`configuration_bodies`] (cube i, then sub-links), each named by its
 /// part.
 pub fn urdf(c: &Configuration, t: &Together) -> Result<String> {
+    let joints: Vec<TreeJoint> = t
+        .moves
+        .iter()
+        .zip(&t.rotations)
+        .zip(&t.parents)
+        .map(|((m, r), &parent)| TreeJoint {
+            name: joint_name(m),
+            centre: r.centre,
+            axis: r.axis,
+            moving: r.moving.clone(),
+            parent,
+        })
+        .collect();
+    tree_urdf(c, &joints)
+}
+
+/// One revolute joint of a move's kinematic tree.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TreeJoint {
+    /// Its URDF name.
+    pub name: String,
+    /// Its lattice point at the move's start.
+    pub centre: Cell,
+    /// Its lattice direction there.
+    pub axis: Cell,
+    /// The parts (cubes, then sections) that turn with it, those of the
+    /// joints it carries included.
+    pub moving: Vec<bool>,
+    /// The joint whose side carries this one, or `None` when it stands on
+    /// the passive parts.
+    pub parent: Option<usize>,
+}
+
+/// The kinematic tree of turning joints `joints` from `c`, as URDF (see
+/// [`urdf`]): any angles, since the joints are continuous; a compensated
+/// tilt ([`crate::tilt`]) is written with it too.
+pub fn tree_urdf(c: &Configuration, joints: &[TreeJoint]) -> Result<String> {
     let bodies = configuration_bodies(c);
     let nc = c.cubes.len();
     let part = |p: usize| {
@@ -263,12 +300,12 @@ pub fn urdf(c: &Configuration, t: &Together) -> Result<String> {
             format!("link{}_section{}", (p - nc) / 2 + 1, (p - nc) % 2 + 1)
         }
     };
-    let side = |i: usize| format!("{}_side", joint_name(&t.moves[i]));
-    // The rotation a part turns with directly: the smallest side holding it.
+    let side = |i: usize| format!("{}_side", joints[i].name);
+    // The joint a part turns with directly: the smallest side holding it.
     let innermost = |p: usize| {
-        (0..t.moves.len())
-            .filter(|&i| t.rotations[i].moving[p])
-            .min_by_key(|&i| parts(&t.rotations[i].moving))
+        (0..joints.len())
+            .filter(|&i| joints[i].moving[p])
+            .min_by_key(|&i| parts(&joints[i].moving))
     };
     let mut out = String::from(
         "<?xml version=\"1.0\"?>\n<!-- A simultaneous I-Cubes move written by `steadfast plan`: the passive bodies on the base, each turning side on its joint. -->\n<robot name=\"simultaneous_move\">\n  <link name=\"passive\"/>\n",
@@ -278,17 +315,20 @@ pub fn urdf(c: &Configuration, t: &Together) -> Result<String> {
             body_link(&mut out, &part(p), "passive", [0.0; 3], b)?;
         }
     }
-    for i in t.outer_first() {
-        let r = &t.rotations[i];
+    // Carriers before the joints they carry: the larger side first.
+    let mut order: Vec<usize> = (0..joints.len()).collect();
+    order.sort_by_key(|&i| std::cmp::Reverse(parts(&joints[i].moving)));
+    for i in order {
+        let r = &joints[i];
         let o = crate::constraints::world(r.centre);
-        let (parent, at) = match t.parents[i] {
-            Some(j) => (side(j), crate::constraints::world(t.rotations[j].centre)),
+        let (parent, at) = match r.parent {
+            Some(j) => (side(j), crate::constraints::world(joints[j].centre)),
             None => ("passive".to_string(), [0.0; 3]),
         };
         let _ = write!(
             out,
             "  <joint name=\"{}\" type=\"continuous\">\n    {}\n    <parent link=\"{parent}\"/>\n    <child link=\"{}\"/>\n    <axis xyz=\"{} {} {}\"/>\n  </joint>\n  <link name=\"{}\"/>\n",
-            joint_name(&t.moves[i]),
+            r.name,
             xyz(std::array::from_fn(|k| o[k] - at[k])),
             side(i),
             r.axis[0],

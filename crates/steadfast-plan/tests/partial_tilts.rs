@@ -10,17 +10,21 @@
 //! such a tilt can set a cube down on that step:
 //! - never from a pivot cube resting on the ground: the one landing over
 //!   the step drives the link into the step's edge;
-//! - from a pivot held one cell up, clear all the way down.
+//! - from a pivot held one cell up, clear all the way down;
+//! and that the planner's own tilt (`finish_with_tilt`, src/tilt.rs) does
+//! so from the configuration its lattice plan reaches, certified and
+//! replayed in the real geometry.
 
 mod common;
 
-use common::{depth, Box3};
+use common::{check_pose, depth, load, sweep, Box3};
 use steadfast::icubes::{CUBE_EDGE, SUB_LINK_DIMS};
+use steadfast_plan::{configuration_bodies, plan, Outcome};
 
 const D: f64 = CUBE_EDGE;
 /// The step of the 4L4C benchmark: x ≥ 7d, height d.
 const STEP_X: f64 = 7.0 * D;
-const EPS: f64 = 0.01 * D;
+use common::EPS;
 
 fn step() -> Box3 {
     let far = 1.0e3 * D;
@@ -122,4 +126,104 @@ fn a_pivot_one_cell_up_lowers_a_cube_onto_a_step_of_height_d_clear_of_its_edge()
     assert!((m.c[2] - m.h[2] - D).abs() < 1e-12);
     assert!(m.c[0] - m.h[0] > STEP_X);
     assert!((m.c[0] - (6.5 + 3f64.sqrt()) * D).abs() < 1e-12);
+}
+
+#[test]
+fn the_planner_sets_its_first_cube_on_a_step_of_height_d_by_a_certified_tilt() {
+    let p = load("4l4c-step-first-cube.toml");
+    let r = plan(&p).unwrap();
+    assert_eq!(r.outcome, Outcome::Solved);
+    assert!(r.optimal && r.executable);
+    assert_eq!(r.total_rotations, 13);
+    let finish = r.tilt.as_ref().expect("the problem asks for a tilt");
+    let m = finish.chosen.as_ref().expect("a certified tilt");
+    // The nearest landing tilt: −30°, J1 of the link turning, J3 back.
+    assert_eq!(finish.tried, 1);
+    assert!((m.tilt.angle + 30f64.to_radians()).abs() < 1e-12);
+    assert_eq!(m.tilt.pivot, 0);
+    assert!(m.stability.executable);
+    assert_eq!(
+        m.stability.unstable_instants + m.stability.unknown_instants,
+        0
+    );
+    let expected = [(3f64.sqrt() - 2.0) * D, 0.0, -D];
+    for i in 0..3 {
+        assert!(
+            (m.translation[i] - expected[i]).abs() < 1e-15,
+            "{:?}",
+            m.translation
+        );
+    }
+    assert!((m.duration - 2.0 / 3.0).abs() < 1e-12);
+
+    // The same tree posed by the engine (each body a URDF link: its frame
+    // turned from the start pose), checked as the plans' replay checks.
+    let c = &r.moves.last().unwrap().after;
+    let model = m.scenario.build(&m.urdf).unwrap();
+    let start = configuration_bodies(c);
+    let nc = c.cubes.len();
+    let part = |name: &str| -> usize {
+        if let Some(i) = name.strip_prefix("cube") {
+            return i.parse::<usize>().unwrap() - 1;
+        }
+        let (l, s) = name
+            .strip_prefix("link")
+            .and_then(|x| x.split_once("_section"))
+            .unwrap();
+        nc + 2 * (l.parse::<usize>().unwrap() - 1) + s.parse::<usize>().unwrap() - 1
+    };
+    let pose = |t: f64| -> Vec<(usize, Box3)> {
+        let mut ws = model.workspace();
+        let mut out: Vec<(usize, Box3)> = model
+            .link_poses(&mut ws, t)
+            .unwrap()
+            .into_iter()
+            .map(|lp| {
+                let k = part(&lp.name);
+                let b = &start[k];
+                let dims = match b.inertia {
+                    steadfast::icubes::BodyInertia::Box { dims } => dims,
+                    _ => unreachable!(),
+                };
+                let axis = |j: usize| -> [f64; 3] {
+                    std::array::from_fn(|i| {
+                        (0..3)
+                            .map(|q| lp.rotation[i][q] * b.orientation[q][j])
+                            .sum()
+                    })
+                };
+                let bx = Box3 {
+                    c: lp.center,
+                    h: dims.map(|v| v / 2.0),
+                    u: [axis(0), axis(1), axis(2)],
+                };
+                (k, bx)
+            })
+            .collect();
+        out.sort_by_key(|(k, _)| *k);
+        out
+    };
+    let times: Vec<f64> = model.grid().times().collect();
+    assert_eq!(pose(0.0).len(), nc + 2 * c.links.len());
+    let mut last = Vec::new();
+    let poses = sweep(&times, pose, |bodies, t| {
+        check_pose(c, &p, bodies, &format!("the tilt at t = {t}"));
+        last = bodies.to_vec();
+    });
+    assert!(poses > 50, "{poses} poses");
+    // At the end the cube that moved rests on the step top, level, its
+    // mass centre over the step, one d lower and (2 − √3) d back.
+    let moved = (0..nc)
+        .find(|&i| (last[i].1.c[2] - 1.5 * D).abs() < 1e-9)
+        .expect("a cube on the step top");
+    let q = c.cubes[moved];
+    let b = &last[moved].1;
+    assert_eq!(q[2], 2);
+    assert!(
+        b.c[0] - b.h[0] > STEP_X && (b.c[0] - ((q[0] as f64 + 0.5) * D + expected[0])).abs() < 1e-9
+    );
+    assert!(b
+        .u
+        .iter()
+        .all(|a| a.iter().filter(|v| v.abs() > 1.0 - 1e-9).count() == 1));
 }

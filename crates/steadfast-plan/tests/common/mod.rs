@@ -3,6 +3,20 @@
 #![allow(dead_code)]
 
 use steadfast::dynamics::BodyPose;
+use steadfast::icubes::CUBE_EDGE;
+use steadfast_plan::lattice::Configuration;
+use steadfast_plan::PlanProblem;
+
+const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/planning/");
+
+/// The geometric tests' resolution, m: 1 % of d.
+pub const EPS: f64 = 0.01 * CUBE_EDGE;
+
+/// A shipped planning problem.
+pub fn load(name: &str) -> PlanProblem {
+    let text = std::fs::read_to_string(format!("{ROOT}{name}")).unwrap();
+    toml::from_str(&text).unwrap()
+}
 
 /// A box: centre, half edges, unit axes.
 #[derive(Clone, Copy, Debug)]
@@ -76,4 +90,111 @@ pub fn depth(a: &Box3, b: &Box3) -> f64 {
     axes.iter()
         .map(|&n| a.radius(n) + b.radius(n) - dot(d, n).abs())
         .fold(f64::INFINITY, f64::min)
+}
+
+/// The checks of one pose: no two bodies interpenetrate by more than ε
+/// (the two sub-links of one link excepted: they meet at J2), none enters
+/// the ground or the step, and every end attached in `c` (the
+/// configuration the move starts from) sits on a cube face.
+pub fn check_pose(c: &Configuration, p: &PlanProblem, bodies: &[(usize, Box3)], what: &str) {
+    let nc = c.cubes.len();
+    let link_of = |part: usize| (part >= nc).then(|| (part - nc) / 2);
+    for (i, (pa, a)) in bodies.iter().enumerate() {
+        let low = a
+            .vertices()
+            .iter()
+            .map(|v| v[2])
+            .fold(f64::INFINITY, f64::min);
+        assert!(low > -EPS, "{what}: part {pa} {low} m below the ground");
+        if let Some(s) = p.terrain.step {
+            let far = 1.0e3 * CUBE_EDGE;
+            let top = s.height as f64 * CUBE_EDGE;
+            let step = Box3 {
+                c: [s.x as f64 * CUBE_EDGE + far, 0.0, top / 2.0],
+                h: [far, far, top / 2.0],
+                u: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+            };
+            let e = depth(a, &step);
+            assert!(e < EPS, "{what}: part {pa} {e} m into the step");
+        }
+        for (pb, b) in &bodies[i + 1..] {
+            if link_of(*pa).is_some() && link_of(*pa) == link_of(*pb) {
+                continue;
+            }
+            let e = depth(a, b);
+            assert!(
+                e < EPS,
+                "{what}: parts {pa} and {pb} interpenetrate by {e} m"
+            );
+        }
+    }
+    // Each attached end on a cube face: J ± s·d/2 from its sub-link's
+    // centre (s the section's axis 1, from J1 to J2 and from J2 to J3), the
+    // cube's centre one d beyond along the connector (axis 3).
+    for (l, k) in c.links.iter().enumerate() {
+        for end in 0..2 {
+            if !k.attached[end] {
+                continue;
+            }
+            let sec = &bodies
+                .iter()
+                .find(|(q, _)| *q == nc + 2 * l + end)
+                .unwrap()
+                .1;
+            let sign = if end == 0 { -1.0 } else { 1.0 };
+            let n = sec.u[2];
+            let face_cube: [f64; 3] = std::array::from_fn(|i| {
+                sec.c[i] + sign * sec.u[0][i] * CUBE_EDGE / 2.0 + n[i] * CUBE_EDGE
+            });
+            let on = bodies[..nc].iter().any(|(_, q)| {
+                let gap = (0..3)
+                    .map(|i| (q.c[i] - face_cube[i]).powi(2))
+                    .sum::<f64>()
+                    .sqrt();
+                gap < EPS && q.u.iter().any(|&a| (dot(a, n).abs() - 1.0).abs() < 1e-6)
+            });
+            assert!(on, "{what}: link {} end {end} is on no cube face", l + 1);
+        }
+    }
+}
+
+/// The farthest any box vertex moves from one pose to the other, m.
+pub fn travel(a: &[(usize, Box3)], b: &[(usize, Box3)]) -> f64 {
+    a.iter()
+        .zip(b)
+        .flat_map(|((_, x), (_, y))| {
+            x.vertices()
+                .into_iter()
+                .zip(y.vertices())
+                .map(|(p, q)| (0..3).map(|i| (p[i] - q[i]).powi(2)).sum::<f64>().sqrt())
+        })
+        .fold(0.0, f64::max)
+}
+
+/// Poses at `times` and between them, each interval bisected until no
+/// vertex moves more than ε/2 from one pose to the next; `check` sees every
+/// pose after the first and its time. Returns the poses checked.
+pub fn sweep(
+    times: &[f64],
+    pose: impl Fn(f64) -> Vec<(usize, Box3)>,
+    mut check: impl FnMut(&[(usize, Box3)], f64),
+) -> usize {
+    let mut prev = pose(times[0]);
+    check(&prev, times[0]);
+    let mut checked = 1;
+    for w in times.windows(2) {
+        let mut stack = vec![(w[0], w[1])];
+        while let Some((t0, t1)) = stack.pop() {
+            let next = pose(t1);
+            if travel(&prev, &next) > EPS / 2.0 {
+                stack.push((0.5 * (t0 + t1), t1));
+                stack.push((t0, 0.5 * (t0 + t1)));
+                continue;
+            }
+            check(&next, t1);
+            checked += 1;
+            prev = next;
+        }
+    }
+    checked
 }
