@@ -10,10 +10,11 @@
 //! such a tilt can set a cube down on that step:
 //! - never from a pivot cube resting on the ground: the one landing over
 //!   the step drives the link into the step's edge;
-//! - from a pivot held one cell up, clear all the way down;
-//! and that the planner's own tilt (`finish_with_tilt`, src/tilt.rs) does
-//! so from the configuration its lattice plan reaches, certified and
-//! replayed in the real geometry.
+//! - from a pivot held one cell up, clear all the way down.
+//!
+//! The planner's own tilt (`finish_with_tilt`, src/tilt.rs) does so from
+//! the configuration its lattice plan reaches, certified and replayed in
+//! the real geometry.
 
 mod common;
 
@@ -147,12 +148,8 @@ fn the_planner_sets_its_first_cube_on_a_step_of_height_d_by_a_certified_tilt() {
         0
     );
     let expected = [(3f64.sqrt() - 2.0) * D, 0.0, -D];
-    for i in 0..3 {
-        assert!(
-            (m.translation[i] - expected[i]).abs() < 1e-15,
-            "{:?}",
-            m.translation
-        );
+    for (got, want) in m.translation.iter().zip(expected) {
+        assert!((got - want).abs() < 1e-15, "{:?}", m.translation);
     }
     assert!((m.duration - 2.0 / 3.0).abs() < 1e-12);
 

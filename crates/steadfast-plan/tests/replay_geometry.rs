@@ -9,9 +9,10 @@
 //! - no body enters the ground or the step by more than ε;
 //! - every attached end is on a cube face: the cube's centre lies one d
 //!   beyond the end's joint along the connector, which is normal to one of
-//!   the cube's faces, within ε;
-//! and in every state no face carries two attached ends, and the plan ends
-//! at its goal.
+//!   the cube's faces, within ε.
+//!
+//! In every state no face carries two attached ends, and the plan ends at
+//! its goal.
 
 mod common;
 
