@@ -18,9 +18,9 @@
 
 mod common;
 
-use common::{check_pose, depth, load, sweep, Box3};
+use common::{check_pose, depth, load, sweep, tree_poses, Box3};
 use steadfast::icubes::{CUBE_EDGE, SUB_LINK_DIMS};
-use steadfast_plan::{configuration_bodies, plan, Outcome};
+use steadfast_plan::{plan, Outcome};
 
 const D: f64 = CUBE_EDGE;
 /// The step of the 4L4C benchmark: x ≥ 7d, height d.
@@ -157,50 +157,9 @@ fn the_planner_sets_its_first_cube_on_a_step_of_height_d_by_a_certified_tilt() {
     // turned from the start pose), checked as the plans' replay checks.
     let c = &r.moves.last().unwrap().after;
     let model = m.scenario.build(&m.urdf).unwrap();
-    let start = configuration_bodies(c);
-    let nc = c.cubes.len();
-    let part = |name: &str| -> usize {
-        if let Some(i) = name.strip_prefix("cube") {
-            return i.parse::<usize>().unwrap() - 1;
-        }
-        let (l, s) = name
-            .strip_prefix("link")
-            .and_then(|x| x.split_once("_section"))
-            .unwrap();
-        nc + 2 * (l.parse::<usize>().unwrap() - 1) + s.parse::<usize>().unwrap() - 1
-    };
-    let pose = |t: f64| -> Vec<(usize, Box3)> {
-        let mut ws = model.workspace();
-        let mut out: Vec<(usize, Box3)> = model
-            .link_poses(&mut ws, t)
-            .unwrap()
-            .into_iter()
-            .map(|lp| {
-                let k = part(&lp.name);
-                let b = &start[k];
-                let dims = match b.inertia {
-                    steadfast::icubes::BodyInertia::Box { dims } => dims,
-                    _ => unreachable!(),
-                };
-                let axis = |j: usize| -> [f64; 3] {
-                    std::array::from_fn(|i| {
-                        (0..3)
-                            .map(|q| lp.rotation[i][q] * b.orientation[q][j])
-                            .sum()
-                    })
-                };
-                let bx = Box3 {
-                    c: lp.center,
-                    h: dims.map(|v| v / 2.0),
-                    u: [axis(0), axis(1), axis(2)],
-                };
-                (k, bx)
-            })
-            .collect();
-        out.sort_by_key(|(k, _)| *k);
-        out
-    };
+    let pose = |t: f64| tree_poses(&model, c, t);
     let times: Vec<f64> = model.grid().times().collect();
+    let nc = c.cubes.len();
     assert_eq!(pose(0.0).len(), nc + 2 * c.links.len());
     let mut last = Vec::new();
     let poses = sweep(&times, pose, |bodies, t| {

@@ -16,9 +16,11 @@
 
 mod common;
 
-use common::{check_pose, load, sweep, Box3};
+use common::{check_pose, load, sweep, tree_poses, Box3};
+use steadfast_plan::lattice::Configuration;
 use steadfast_plan::moves::rotation;
-use steadfast_plan::{plan, scenario_parts, Goal, PlanProblem, PlanResult};
+use steadfast_plan::simultaneous::StepKind;
+use steadfast_plan::{plan, scenario_parts, Goal, Move, PlanProblem, PlanResult, StepScenario};
 
 /// The part (cube i, or sub-link n_cubes + 2l + s) behind each posed body.
 fn posed(model: &steadfast::motion::MotionModel, parts: &[usize], t: f64) -> Vec<(usize, Box3)> {
@@ -34,26 +36,44 @@ fn posed(model: &steadfast::motion::MotionModel, parts: &[usize], t: f64) -> Vec
     out
 }
 
+/// The plan's end `c` meets the goal of `p`.
+fn assert_goal(p: &PlanProblem, c: &Configuration) {
+    match &p.goal {
+        Goal::Height { height } => assert!(c.cubes.iter().all(|q| q[2] >= *height)),
+        Goal::Translate { cells, rise } => assert_eq!(
+            c.canonical(),
+            p.tracked().start.translated(*cells, *rise).canonical()
+        ),
+        Goal::Target { .. } => {
+            let Goal::Target { configuration } = p.tracked().goal else {
+                unreachable!()
+            };
+            assert_eq!(c.canonical(), configuration.canonical());
+        }
+    }
+}
+
+/// No face of `c` carries two attached ends.
+fn assert_one_end_per_face(c: &Configuration, what: &str) {
+    let mut faces = Vec::new();
+    for l in &c.links {
+        for end in 0..2 {
+            if l.attached[end] {
+                let face = (l.faces()[end], [l.na, l.nb][end]);
+                assert!(!faces.contains(&face), "{what}: two ends on {face:?}");
+                faces.push(face);
+            }
+        }
+    }
+}
+
 /// The whole replay of plan `r` of problem `p`; returns the poses checked.
 fn replay(file: &str, p: &PlanProblem, r: &PlanResult) -> usize {
     assert!(r.executable);
     let mut c = p.start.clone();
     let mut checked = 0;
     for (k, m) in r.moves.iter().enumerate() {
-        // No face carries two attached ends.
-        let mut faces = Vec::new();
-        for l in &m.after.links {
-            for end in 0..2 {
-                if l.attached[end] {
-                    let face = (l.faces()[end], [l.na, l.nb][end]);
-                    assert!(
-                        !faces.contains(&face),
-                        "{file}, move {k}: two ends on {face:?}"
-                    );
-                    faces.push(face);
-                }
-            }
-        }
+        assert_one_end_per_face(&m.after, &format!("{file}, move {k}"));
         let Some(rot) = rotation(&c, &m.step) else {
             c = m.after.clone();
             continue;
@@ -70,20 +90,75 @@ fn replay(file: &str, p: &PlanProblem, r: &PlanResult) -> usize {
         );
         c = m.after.clone();
     }
-    match &p.goal {
-        Goal::Height { height } => assert!(c.cubes.iter().all(|q| q[2] >= *height)),
-        Goal::Translate { cells, rise } => assert_eq!(
-            c.canonical(),
-            p.tracked().start.translated(*cells, *rise).canonical()
-        ),
-        Goal::Target { .. } => {
-            let Goal::Target { configuration } = p.tracked().goal else {
-                unreachable!()
-            };
-            assert_eq!(c.canonical(), configuration.canonical());
-        }
-    }
+    assert_goal(p, &c);
     checked
+}
+
+/// The replay of a plan's schedule (simultaneous moves): a single
+/// rotation posed as in [`replay`], a simultaneous move by the engine's
+/// tree (each body carried by its URDF link); returns the poses checked.
+fn replay_schedule(file: &str, p: &PlanProblem, r: &PlanResult) -> usize {
+    let s = r.schedule.as_ref().expect("a schedule");
+    assert!(s.executable);
+    let mut c = p.tracked().start;
+    let mut checked = 0;
+    for (k, m) in s.moves.iter().enumerate() {
+        assert_one_end_per_face(&m.after, &format!("{file}, step {k}"));
+        let what = |t: f64| format!("{file}, step {k} at t = {t}");
+        match (&m.kind, &m.scenario) {
+            (StepKind::Rotate, Some(StepScenario::Chain(sc))) => {
+                let j = &m.joints[0];
+                let turns = ((j.to - j.from) / 90.0).round() as i32;
+                let step = Move::Rotate {
+                    link: j.link,
+                    joint: j.joint,
+                    turns,
+                    side: j.side,
+                };
+                let rot = rotation(&c, &step).expect("the rotation of the step");
+                let model = sc.build().unwrap();
+                let [passive, active] = scenario_parts(&c, &rot);
+                let parts: Vec<usize> = passive.into_iter().chain(active).collect();
+                let times: Vec<f64> = model.grid().times().collect();
+                checked += sweep(
+                    &times,
+                    |t| posed(&model, &parts, t),
+                    |bodies, t| check_pose(&c, p, bodies, &what(t)),
+                );
+            }
+            (StepKind::Simultaneous, Some(StepScenario::Tree(sc, urdf))) => {
+                let model = sc.build(urdf).unwrap();
+                let times: Vec<f64> = model.grid().times().collect();
+                checked += sweep(
+                    &times,
+                    |t| tree_poses(&model, &c, t),
+                    |bodies, t| check_pose(&c, p, bodies, &what(t)),
+                );
+            }
+            (StepKind::Attach | StepKind::Detach, None) => {}
+            other => panic!("{file}, step {k}: {:?} with {}", other.0, other.1.is_some()),
+        }
+        c = m.after.clone();
+    }
+    assert_goal(p, &c);
+    checked
+}
+
+#[test]
+fn simultaneous_schedules_replay_without_interpenetration_and_with_every_end_on_a_face() {
+    // Merged from the sequential plan, and searched for least time.
+    for file in [
+        "3l3c-translate-simultaneous.toml",
+        "3l3c-translate-time.toml",
+    ] {
+        let mut p = load(file);
+        p.margins = false;
+        let r = plan(&p).unwrap();
+        let s = r.schedule.as_ref().unwrap();
+        assert!(s.simultaneous_moves >= 2, "{file}");
+        let poses = replay_schedule(file, &p, &r);
+        assert!(poses > 100 * s.moves.len(), "{file}: {poses} poses");
+    }
 }
 
 #[test]

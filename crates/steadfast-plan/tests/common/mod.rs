@@ -5,7 +5,7 @@
 use steadfast::dynamics::BodyPose;
 use steadfast::icubes::CUBE_EDGE;
 use steadfast_plan::lattice::Configuration;
-use steadfast_plan::PlanProblem;
+use steadfast_plan::{configuration_bodies, PlanProblem};
 
 const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/planning/");
 
@@ -197,4 +197,55 @@ pub fn sweep(
         }
     }
     checked
+}
+
+/// The bodies of configuration `c` posed at time t by the URDF tree of a
+/// move written from it (simultaneous::urdf, tilt): each body is a URDF
+/// link of its own (cube{i}, link{l}_section{s}), its frame at the start
+/// with F_0's axes, so its box is its start box carried by that frame.
+pub fn tree_poses(
+    model: &steadfast::motion::MotionModel,
+    c: &Configuration,
+    t: f64,
+) -> Vec<(usize, Box3)> {
+    let start = configuration_bodies(c);
+    let nc = c.cubes.len();
+    let part = |name: &str| -> usize {
+        if let Some(i) = name.strip_prefix("cube") {
+            return i.parse::<usize>().unwrap() - 1;
+        }
+        let (l, s) = name
+            .strip_prefix("link")
+            .and_then(|x| x.split_once("_section"))
+            .unwrap();
+        nc + 2 * (l.parse::<usize>().unwrap() - 1) + s.parse::<usize>().unwrap() - 1
+    };
+    let mut ws = model.workspace();
+    let mut out: Vec<(usize, Box3)> = model
+        .link_poses(&mut ws, t)
+        .unwrap()
+        .into_iter()
+        .map(|lp| {
+            let k = part(&lp.name);
+            let b = &start[k];
+            let steadfast::icubes::BodyInertia::Box { dims } = b.inertia else {
+                panic!("the I-Cubes bodies are boxes")
+            };
+            let axis = |j: usize| -> [f64; 3] {
+                std::array::from_fn(|i| {
+                    (0..3)
+                        .map(|q| lp.rotation[i][q] * b.orientation[q][j])
+                        .sum()
+                })
+            };
+            let bx = Box3 {
+                c: lp.center,
+                h: dims.map(|v| v / 2.0),
+                u: [axis(0), axis(1), axis(2)],
+            };
+            (k, bx)
+        })
+        .collect();
+    out.sort_by_key(|(k, _)| *k);
+    out
 }
