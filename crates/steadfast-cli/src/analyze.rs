@@ -11,6 +11,7 @@ use steadfast::motion::{
     MotionReport, MotionScenario, PotentialOnly, RobotDynamics, DEFAULT_TOLERANCE,
 };
 use steadfast::scenario::Document;
+use steadfast::urdf::UrdfMotionScenario;
 use steadfast::FrictionModel;
 
 use crate::input::Input;
@@ -118,24 +119,7 @@ impl MotionRequest<'_> {
 pub fn analyze(input: &Input, req: &MotionRequest, command: &str) -> Result<Motion, Failure> {
     match &input.doc {
         Document::Motion(sc) => analyze_scenario((**sc).clone(), req),
-        Document::UrdfMotion(sc) => {
-            let urdf = input.urdf()?;
-            let mut sc = (**sc).clone();
-            if let Some(h) = req.step {
-                sc.discretisation.h = Some(h);
-                sc.discretisation.n_d = None;
-            }
-            if let Some(f) = req.friction {
-                sc.friction = f;
-            }
-            let model = sc.build(&urdf)?;
-            let info = ScenarioInfo {
-                name: sc.name,
-                description: sc.description,
-                mu: sc.mu,
-            };
-            analyze_model(info, model, sc.h_s, req)
-        }
+        Document::UrdfMotion(sc) => analyze_urdf_scenario((**sc).clone(), &input.urdf()?, req),
         _ => Err(input.refuse(command)),
     }
 }
@@ -159,6 +143,29 @@ pub fn analyze_scenario(mut sc: MotionScenario, req: &MotionRequest) -> Result<M
         sc.friction = f;
     }
     let model = sc.build()?;
+    let info = ScenarioInfo {
+        name: sc.name,
+        description: sc.description,
+        mu: sc.mu,
+    };
+    analyze_model(info, model, sc.h_s, req)
+}
+
+/// Analyses a URDF motion scenario already read, with the text of its URDF
+/// file.
+pub fn analyze_urdf_scenario(
+    mut sc: UrdfMotionScenario,
+    urdf: &str,
+    req: &MotionRequest,
+) -> Result<Motion, Failure> {
+    if let Some(h) = req.step {
+        sc.discretisation.h = Some(h);
+        sc.discretisation.n_d = None;
+    }
+    if let Some(f) = req.friction {
+        sc.friction = f;
+    }
+    let model = sc.build(urdf)?;
     let info = ScenarioInfo {
         name: sc.name,
         description: sc.description,

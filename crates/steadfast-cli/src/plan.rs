@@ -235,18 +235,61 @@ fn export(result: &PlanResult, plan_file: &str, dir: &str) -> Result<(), Failure
     write_list(path, &new)
 }
 
+/// The page of the plan: its schedule when it has one (a simultaneous move
+/// drawn from its tree), otherwise its rotations, then the tilt that ends
+/// it.
 fn view(problem: &PlanProblem, result: &PlanResult, out: &str) -> Result<(), Failure> {
+    use crate::plan_view::PlanMotion;
     let mut from = problem.start.clone();
     let mut moves = Vec::new();
-    for m in &result.moves {
-        if let (Some(sc), Some(r)) = (&m.scenario, steadfast_plan::moves::rotation(&from, &m.step))
-        {
-            moves.push(crate::plan_view::PlanMotion {
-                scenario: sc.clone(),
-                parts: steadfast_plan::scenario_parts(&from, &r),
-            });
+    match &result.schedule {
+        Some(schedule) => {
+            for m in &schedule.moves {
+                match (&m.scenario, m.joints.first()) {
+                    (Some(StepScenario::Chain(sc)), Some(j)) => {
+                        let step = Move::Rotate {
+                            link: j.link,
+                            joint: j.joint,
+                            turns: ((j.to - j.from) / 90.0).round() as i32,
+                            side: j.side,
+                        };
+                        if let Some(r) = steadfast_plan::moves::rotation(&from, &step) {
+                            moves.push(PlanMotion::Chain {
+                                scenario: (**sc).clone(),
+                                parts: steadfast_plan::scenario_parts(&from, &r),
+                            });
+                        }
+                    }
+                    (Some(StepScenario::Tree(sc, urdf)), _) => moves.push(PlanMotion::Tree {
+                        scenario: (**sc).clone(),
+                        urdf: urdf.clone(),
+                        start: from.clone(),
+                    }),
+                    _ => {}
+                }
+                from = m.after.clone();
+            }
         }
-        from = m.after.clone();
+        None => {
+            for m in &result.moves {
+                if let (Some(sc), Some(r)) =
+                    (&m.scenario, steadfast_plan::moves::rotation(&from, &m.step))
+                {
+                    moves.push(PlanMotion::Chain {
+                        scenario: sc.clone(),
+                        parts: steadfast_plan::scenario_parts(&from, &r),
+                    });
+                }
+                from = m.after.clone();
+            }
+        }
+    }
+    if let Some(m) = result.tilt.as_ref().and_then(|f| f.chosen.as_ref()) {
+        moves.push(PlanMotion::Tree {
+            scenario: m.scenario.clone(),
+            urdf: m.urdf.clone(),
+            start: from,
+        });
     }
     let n = problem.start.cubes.len() + 2 * problem.start.links.len();
     let title = problem.name.clone().unwrap_or_else(|| "plan".into());

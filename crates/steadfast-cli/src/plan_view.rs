@@ -1,26 +1,82 @@
 //! `steadfast plan FILE --view OUT.html`: the whole plan in the 3-D viewer
-//! (docs/viewer.md), one motion after another. Each rotation is analyzed as
+//! (docs/viewer.md), one motion after another. Each move is analyzed as
 //! `analyze` would (the viewer's own pipeline, potential and percentage
 //! stability at the default tolerance); its bodies are put in the plan's
 //! fixed order (cubes, then sub-links) so that the page draws one robot,
 //! and times, grid steps and class intervals are offset by the moves
-//! before it. Attach and detach take no time and show as nothing moving.
-//! The contacts drawn are those of every move (they change from move to
-//! move); no single support polygon is drawn.
+//! before it. A simultaneous move or a tilt is a URDF tree whose every body
+//! is a link of its own: its box is its start box carried by that link's
+//! frame. Attach and detach take no time and show as nothing moving. The
+//! contacts drawn are those of every move (they change from move to move);
+//! no single support polygon is drawn.
 
 use steadfast::dynamics::BodySystemId;
-use steadfast::motion::MotionScenario;
+use steadfast::icubes::BodyInertia;
+use steadfast::motion::{MotionModel, MotionScenario};
+use steadfast::urdf::UrdfMotionScenario;
+use steadfast_plan::{configuration_bodies, Configuration};
 
 use crate::analyze::{self, MotionRequest};
 use crate::percentage::PercentageArgs;
 use crate::view::{json_of, motion_data, page, BodyInfo, MotionReport, MotionView, ViewData};
 use crate::Failure;
 
-/// One rotation of the plan: its scenario and, per body list (passive,
-/// active), the plan part behind each body.
-pub(crate) struct PlanMotion {
-    pub(crate) scenario: MotionScenario,
-    pub(crate) parts: [Vec<usize>; 2],
+/// One move of the plan.
+pub(crate) enum PlanMotion {
+    /// A single rotation: its scenario and, per body list (passive,
+    /// active), the plan part behind each body.
+    Chain {
+        scenario: MotionScenario,
+        parts: [Vec<usize>; 2],
+    },
+    /// A simultaneous move or a tilt: its URDF scenario and text, and the
+    /// configuration it starts from.
+    Tree {
+        scenario: UrdfMotionScenario,
+        urdf: String,
+        start: Configuration,
+    },
+}
+
+/// The plan part (cube i, or sub-link n_cubes + 2l + s) of a body written
+/// as a URDF link by the planner: `cube{i}`, `link{l}_section{s}`.
+fn part_of(name: &str, n_cubes: usize) -> Option<usize> {
+    if let Some(i) = name.strip_prefix("cube") {
+        return i.parse::<usize>().ok()?.checked_sub(1);
+    }
+    let (l, s) = name.strip_prefix("link")?.split_once("_section")?;
+    let (l, s) = (l.parse::<usize>().ok()?, s.parse::<usize>().ok()?);
+    Some(n_cubes + 2 * l.checked_sub(1)? + s.checked_sub(1)?)
+}
+
+/// Every part's pose at time t of a tree move from `start`, as the frames
+/// carry it: G, then Ĉ (columns the body axes) row by row.
+fn tree_poses(
+    model: &MotionModel,
+    start: &Configuration,
+    n_parts: usize,
+    t: f64,
+) -> Result<Vec<[f64; 12]>, Failure> {
+    let bodies = configuration_bodies(start);
+    let mut ws = model.workspace();
+    let mut out = vec![[0.0; 12]; n_parts];
+    for lp in model.link_poses(&mut ws, t)? {
+        let k = part_of(&lp.name, start.cubes.len())
+            .filter(|&k| k < n_parts)
+            .ok_or_else(|| {
+                Failure::Internal(format!("a tree link not of the plan: {}", lp.name))
+            })?;
+        let o = &bodies[k].orientation;
+        let mut v = [0.0; 12];
+        v[..3].copy_from_slice(&lp.center);
+        for i in 0..3 {
+            for j in 0..3 {
+                v[3 + 3 * i + j] = (0..3).map(|q| lp.rotation[i][q] * o[q][j]).sum();
+            }
+        }
+        out[k] = v;
+    }
+    Ok(out)
 }
 
 /// The page of the plan's rotations, drawn as one motion of `n_parts`
@@ -35,17 +91,47 @@ pub(crate) fn plan_page(
     let mut merged: Option<MotionView> = None;
     let (mut t0, mut k0) = (0.0, 0usize);
     for (i, pm) in moves.iter().enumerate() {
-        let m = analyze::analyze_scenario(pm.scenario.clone(), &req)?;
+        let m = match pm {
+            PlanMotion::Chain { scenario, .. } => {
+                analyze::analyze_scenario(scenario.clone(), &req)?
+            }
+            PlanMotion::Tree { scenario, urdf, .. } => {
+                analyze::analyze_urdf_scenario(scenario.clone(), urdf, &req)?
+            }
+        };
         let mut v = motion_data(&m, &format!("move {}", i + 1))?;
-        // Body k of this move is plan part order[k].
-        let order: Vec<usize> = v
-            .bodies
-            .iter()
-            .map(|b| match b.system {
-                Some(BodySystemId::Active { .. }) => pm.parts[1][b.body],
-                _ => pm.parts[0][b.body],
-            })
-            .collect();
+        // Body k of this move is plan part order[k]; a tree move's frames
+        // are posed here, part by part.
+        let order: Vec<usize> = match pm {
+            PlanMotion::Chain { parts, .. } => v
+                .bodies
+                .iter()
+                .map(|b| match b.system {
+                    Some(BodySystemId::Active { .. }) => parts[1][b.body],
+                    _ => parts[0][b.body],
+                })
+                .collect(),
+            PlanMotion::Tree { start, .. } => {
+                for f in v.frames.iter_mut() {
+                    f.poses = tree_poses(&m.model, start, n_parts, f.t)?;
+                }
+                v.bodies = configuration_bodies(start)
+                    .iter()
+                    .enumerate()
+                    .map(|(k, b)| BodyInfo {
+                        system: Some(BodySystemId::Passive),
+                        body: k,
+                        link: None,
+                        mass: b.mass,
+                        dims: match b.inertia {
+                            BodyInertia::Box { dims } => Some(dims),
+                            _ => None,
+                        },
+                    })
+                    .collect();
+                (0..n_parts).collect()
+            }
+        };
         let out = merged.get_or_insert_with(|| MotionView {
             title: title.to_string(),
             file: title.to_string(),

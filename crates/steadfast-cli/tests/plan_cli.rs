@@ -530,3 +530,109 @@ fn a_plan_ending_with_a_tilt_exports_it_with_its_urdf_and_it_reanalyses_as_execu
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `steadfast plan scenarios/planning/FILE --format json --view PAGE`: the
+/// plan's JSON and the page's data.
+fn plan_viewed(file: &str, tag: &str) -> (serde_json::Value, serde_json::Value) {
+    let page =
+        std::env::temp_dir().join(format!("steadfast-view-{tag}-{}.html", std::process::id()));
+    let out = steadfast()
+        .args([
+            "plan",
+            &format!("scenarios/planning/{file}"),
+            "--format",
+            "json",
+        ])
+        .args(["--view", page.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let plan: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let html = std::fs::read_to_string(&page).unwrap();
+    let start = html.find("id=\"sfv-data\">").unwrap() + "id=\"sfv-data\">".len();
+    let end = start + html[start..].find("</script>").unwrap();
+    let _ = std::fs::remove_file(&page);
+    (plan, serde_json::from_str(&html[start..end]).unwrap())
+}
+
+/// Every cube of the page's last frame at the centre of its cell in `end`
+/// (the viewer rounds to 1e-6 m), or moved from there by `shift`.
+fn last_frame_cubes_at(
+    v: &serde_json::Value,
+    end: &serde_json::Value,
+    shift: &[(usize, [f64; 3])],
+) {
+    let d = 0.06;
+    let last = v["frames"].as_array().unwrap().last().unwrap();
+    for (i, cell) in end["cubes"].as_array().unwrap().iter().enumerate() {
+        let s = shift
+            .iter()
+            .find(|(k, _)| *k == i)
+            .map_or([0.0; 3], |(_, s)| *s);
+        for k in 0..3 {
+            let want = (cell[k].as_f64().unwrap() + 0.5) * d + s[k];
+            let got = last["poses"][i][k].as_f64().unwrap();
+            assert!(
+                (got - want).abs() < 2e-6,
+                "cube {i} axis {k}: {got} against {want}"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_view_of_a_schedule_draws_its_simultaneous_moves_as_boxes_ending_where_it_ends() {
+    let (plan, v) = plan_viewed("3l3c-translate-simultaneous.toml", "schedule");
+    let schedule = &plan["schedule"];
+    assert!(schedule["simultaneous_moves"].as_u64().unwrap() >= 2);
+    assert!((v["t_f"].as_f64().unwrap() - schedule["total_time"].as_f64().unwrap()).abs() < 1e-9);
+    let bodies = v["bodies"].as_array().unwrap();
+    assert_eq!(bodies.len(), 9);
+    assert!(
+        bodies.iter().all(|b| b["dims"].is_array()),
+        "every body a box"
+    );
+    let end = &schedule["moves"].as_array().unwrap().last().unwrap()["after"];
+    last_frame_cubes_at(&v, end, &[]);
+    // After quarter turns every box is back on the lattice's axes.
+    let last = v["frames"].as_array().unwrap().last().unwrap();
+    for pose in last["poses"].as_array().unwrap() {
+        let r: Vec<f64> = pose.as_array().unwrap()[3..]
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        for row in r.chunks(3) {
+            let ones = row.iter().filter(|x| (x.abs() - 1.0).abs() < 1e-5).count();
+            let zeros = row.iter().filter(|x| x.abs() < 1e-5).count();
+            assert!(ones == 1 && zeros == 2, "{r:?}");
+        }
+    }
+}
+
+#[test]
+fn the_view_of_a_plan_ending_with_a_tilt_ends_with_the_cube_on_the_step() {
+    let (plan, v) = plan_viewed("4l4c-step-first-cube.toml", "tilt");
+    let tilt = &plan["tilt"]["move"];
+    let t_f = plan["total_duration"].as_f64().unwrap() + tilt["duration"].as_f64().unwrap();
+    assert!((v["t_f"].as_f64().unwrap() - t_f).abs() < 1e-9);
+    let moves = plan["moves"].as_array().unwrap();
+    let end = &moves.last().unwrap()["after"];
+    // The cube the tilt carried is the one at (8, 0, 2) before it.
+    let moved = end["cubes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .position(|c| c == &serde_json::json!([8, 0, 2]))
+        .unwrap();
+    let t: Vec<f64> = tilt["translation"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    last_frame_cubes_at(&v, end, &[(moved, [t[0], t[1], t[2]])]);
+}
