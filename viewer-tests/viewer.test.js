@@ -1,7 +1,7 @@
 // Browser tests of the steadfast 3-D viewer: Debian's chromium driven by
 // playwright-core, with every request that is not file: or data: refused and
 // recorded. The pages come from scripts/test.d/viewer.sh (SFV_CASE3,
-// SFV_CASE1, SFV_REPORT); SFV_SHOTS=DIR also saves the screenshots of docs/img there.
+// SFV_CASE1, SFV_REPORT, SFV_PLAN); SFV_SHOTS=DIR also saves the screenshots of docs/img there.
 'use strict';
 const { test, before, after } = require('node:test');
 const assert = require('node:assert/strict');
@@ -14,6 +14,7 @@ const ROOT = path.resolve(__dirname, '..');
 const CASE3 = process.env.SFV_CASE3 || path.join(ROOT, 'target/viewer-tests/case3.html');
 const CASE1 = process.env.SFV_CASE1 || path.join(ROOT, 'target/viewer-tests/case1.html');
 const REPORT = process.env.SFV_REPORT || path.join(ROOT, 'target/viewer-tests/report-case3/report.html');
+const PLAN = process.env.SFV_PLAN || path.join(ROOT, 'target/viewer-tests/plan-first-cube.html');
 const SHOTS = process.env.SFV_SHOTS;
 
 let browser, context, profile;
@@ -213,6 +214,43 @@ test('the report of Case 3 embeds a working viewer', async () => {
   await page.locator('#sfv-canvas').scrollIntoViewIfNeeded();
   const spread = await luminanceSpread(page);
   assert.ok(spread > 8, 'luminance spread ' + spread);
+  assert.deepEqual(errors, []);
+  assert.deepEqual(attempted, []);
+  await page.close();
+});
+
+test('a plan ending with a tilt: at its end one cube is drawn on the step top, level', async () => {
+  const { page, errors, attempted } = await open(PLAN);
+  const s = await page.evaluate(() => {
+    const v = window.steadfastViewer;
+    v.setTime(v.data.t_f);
+    const d = 0.06;
+    // Each cube's centre and the lowest of its corners, as drawn now.
+    const cubes = v.bodies.map((b, i) => i).filter((i) => {
+      const dims = v.data.bodies[i].dims;
+      return dims && dims.every((e) => Math.abs(e - d) < 1e-9);
+    }).map((i) => {
+      const c = v.bodyPoint(i, [0, 0, 0]);
+      let low = Infinity;
+      for (const x of [-d / 2, d / 2]) for (const y of [-d / 2, d / 2]) for (const z of [-d / 2, d / 2]) {
+        low = Math.min(low, v.bodyPoint(i, [x, y, z])[2]);
+      }
+      return { c, low };
+    });
+    return { n: v.bodies.length, cubes, state: Object.assign({}, v.state) };
+  });
+  // Four cubes and four links of two sub-links each.
+  assert.equal(s.n, 12);
+  assert.equal(s.cubes.length, 4);
+  // One cube rests on the step top (height d, the step from x = 7d) with its
+  // bottom face level; the others are where the lattice plan left them.
+  const onTop = s.cubes.filter((q) => Math.abs(q.low - 0.06) < 1e-5 && Math.abs(q.c[2] - 0.09) < 1e-5);
+  assert.equal(onTop.length, 1, JSON.stringify(s.cubes));
+  assert.ok(onTop[0].c[0] - 0.03 > 0.42, JSON.stringify(onTop[0]));
+  assert.equal(s.state.cls, 'guaranteed');
+  const spread = await luminanceSpread(page);
+  assert.ok(spread > 8, 'luminance spread ' + spread);
+  if (SHOTS) await page.locator('#sfv-root').screenshot({ path: path.join(SHOTS, 'viewer-plan-first-cube.png') });
   assert.deepEqual(errors, []);
   assert.deepEqual(attempted, []);
   await page.close();

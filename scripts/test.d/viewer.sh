@@ -19,5 +19,7 @@ mkdir -p "$out"
 "$bin" view scenarios/thesis/case3-2c1l.toml --step 0.001 -o "$out/case3.html"
 "$bin" view scenarios/thesis/case1-torque.toml -o "$out/case1.html"
 "$bin" report scenarios/thesis/case3-2c1l.toml -o "$out/report-case3" >/dev/null
+"$bin" plan scenarios/planning/4l4c-step-first-cube.toml --view "$out/plan-first-cube.html" >/dev/null
 cd viewer-tests
-SFV_CASE3="$out/case3.html" SFV_CASE1="$out/case1.html" SFV_REPORT="$out/report-case3/report.html" node --test
+SFV_CASE3="$out/case3.html" SFV_CASE1="$out/case1.html" SFV_REPORT="$out/report-case3/report.html" \
+  SFV_PLAN="$out/plan-first-cube.html" node --test
