@@ -132,6 +132,25 @@ fn export_refuses_a_non_empty_folder_it_did_not_write() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// Each of `files` re-analysed by `steadfast analyze` on its own, as
+/// executable.
+fn assert_each_reanalysed_executable(files: &[PathBuf]) {
+    for f in files {
+        let out = steadfast()
+            .args(["analyze", f.to_str().unwrap(), "--format", "json"])
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}: {}",
+            f.display(),
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let a: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(a["executable"], true, "{}", f.display());
+    }
+}
+
 /// `steadfast plan scenarios/planning/FILE --format json --export DIR`,
 /// successful: the export folder (named by `tag`) and the JSON.
 fn plan_exported(file: &str, tag: &str) -> (std::path::PathBuf, serde_json::Value) {
@@ -269,29 +288,7 @@ fn bad_plan_input_exits_2_naming_the_field() {
 
 #[test]
 fn the_viewer_page_animates_every_rotation_of_the_plan() {
-    let dir = std::env::temp_dir().join(format!("steadfast-plan-view-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let page = dir.join("plan.html");
-    let out = steadfast()
-        .args([
-            "plan",
-            "scenarios/planning/3l3c-detour.toml",
-            "--format",
-            "json",
-        ])
-        .args(["--view", page.to_str().unwrap()])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let plan: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    let html = std::fs::read_to_string(&page).unwrap();
-    let start = html.find("id=\"sfv-data\">").unwrap() + "id=\"sfv-data\">".len();
-    let end = start + html[start..].find("</script>").unwrap();
-    let v: serde_json::Value = serde_json::from_str(&html[start..end]).unwrap();
+    let (plan, v) = plan_viewed("3l3c-detour.toml", "detour");
     assert_eq!(v["kind"], "motion");
     // 3 cubes and 3 links of two sub-links each, in one fixed order.
     assert_eq!(v["bodies"].as_array().unwrap().len(), 9);
@@ -302,7 +299,6 @@ fn the_viewer_page_animates_every_rotation_of_the_plan() {
     assert!(times.windows(2).all(|w| w[0] <= w[1]));
     assert!(times[0] == 0.0 && (times.last().unwrap() - t_f).abs() < 1e-6);
     assert_eq!(v["report"]["executable"], true);
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
@@ -420,20 +416,7 @@ fn every_exported_move_of_a_simultaneous_schedule_is_reanalysed_as_executable() 
     assert_eq!(files.len(), turning.len());
     let urdfs = names(&dir).iter().filter(|n| n.ends_with(".urdf")).count();
     assert_eq!(urdfs, 2);
-    for f in &files {
-        let out = steadfast()
-            .args(["analyze", f.to_str().unwrap(), "--format", "json"])
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}: {}",
-            f.display(),
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let a: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-        assert_eq!(a["executable"], true, "{}", f.display());
-    }
+    assert_each_reanalysed_executable(&files);
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -475,20 +458,7 @@ fn the_least_time_plan_with_simultaneous_moves_exports_moves_that_reanalyse_as_e
     assert_eq!(files.len(), turning.len());
     let urdfs = names(&dir).iter().filter(|n| n.ends_with(".urdf")).count();
     assert_eq!(urdfs, together);
-    for f in &files {
-        let out = steadfast()
-            .args(["analyze", f.to_str().unwrap(), "--format", "json"])
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "{}: {}",
-            f.display(),
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let a: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-        assert_eq!(a["executable"], true, "{}", f.display());
-    }
+    assert_each_reanalysed_executable(&files);
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -508,17 +478,7 @@ fn a_plan_ending_with_a_tilt_exports_it_with_its_urdf_and_it_reanalyses_as_execu
         "{last:?}"
     );
     assert!(dir.join("4l4c-step-first-cube-move-20.urdf").is_file());
-    let out = steadfast()
-        .args(["analyze", last.to_str().unwrap(), "--format", "json"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let a: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(a["executable"], true);
+    assert_each_reanalysed_executable(std::slice::from_ref(last));
     let table = steadfast()
         .args(["plan", "scenarios/planning/4l4c-step-first-cube.toml"])
         .output()

@@ -381,12 +381,36 @@ pub fn scenario(
         })
         .collect();
     let names: Vec<String> = t.moves.iter().map(joint_name).collect();
-    UrdfMotionScenario {
-        name: Some("planned simultaneous move".into()),
-        description: Some(format!(
+    tree_scenario(
+        "planned simultaneous move",
+        format!(
             "Joints {} turning at once, written by `steadfast plan`.",
             names.join(", ")
-        )),
+        ),
+        urdf_file,
+        motion,
+        settings.steps_per_turn * turns,
+        settings,
+        passive_contacts(c, terrain, &t.moving()),
+    )
+}
+
+/// A tree move's motion scenario as the planner writes it: the URDF file
+/// `urdf_file` at F_0 under the thesis' gravity, the joints' trajectories
+/// `motion`, `n_d` grid intervals, the contacts `contacts` at the default
+/// contact tolerance.
+pub(crate) fn tree_scenario(
+    name: &str,
+    description: String,
+    urdf_file: &str,
+    motion: BTreeMap<String, TrajectorySpec>,
+    n_d: usize,
+    settings: &MoveSettings,
+    contacts: Vec<steadfast::contact::Contact>,
+) -> UrdfMotionScenario {
+    UrdfMotionScenario {
+        name: Some(name.into()),
+        description: Some(description),
         robot: UrdfRobotSpec {
             urdf: urdf_file.into(),
             base_xyz: [0.0; 3],
@@ -398,12 +422,12 @@ pub fn scenario(
         motion,
         discretisation: DiscretisationSpec {
             h: None,
-            n_d: Some(settings.steps_per_turn * turns),
+            n_d: Some(n_d),
             t_f: None,
         },
         mu: settings.mu,
         friction: settings.friction,
-        contacts: UrdfContactsSpec::List(passive_contacts(c, terrain, &t.moving())),
+        contacts: UrdfContactsSpec::List(contacts),
         contact_tolerance: steadfast::urdf::DEFAULT_CONTACT_TOLERANCE,
         stance_tolerance: None,
         h_s: None,

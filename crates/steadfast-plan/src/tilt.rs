@@ -28,15 +28,14 @@ use serde::Serialize;
 use steadfast::dynamics::TrajectorySpec;
 use steadfast::error::Result;
 use steadfast::icubes::CUBE_EDGE;
-use steadfast::motion::DiscretisationSpec;
-use steadfast::urdf::{UrdfContactsSpec, UrdfMotionScenario, UrdfRobotSpec};
+use steadfast::urdf::UrdfMotionScenario;
 
 use crate::certify::{certify_model, passive_contacts, MoveSettings, StabilitySummary};
 use crate::constraints::{has_cube, split, sweep_clear_together, Joint, TurningGroup};
 use crate::lattice::{cross, sub, Cell, Configuration, Terrain};
 use crate::moves::passive_supported;
 use crate::problem::PlanProblem;
-use crate::simultaneous::{tree_urdf, TreeJoint};
+use crate::simultaneous::{tree_scenario, tree_urdf, TreeJoint};
 
 /// A compensated tilt of one straight link.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -289,37 +288,22 @@ pub fn tilt_move(
     .into_iter()
     .map(|(n, qf)| (n, TrajectorySpec::Quintic { q0: 0.0, qf, t_f }))
     .collect();
-    let scenario = UrdfMotionScenario {
-        name: Some("planned tilt".into()),
-        description: Some(format!(
+    // N_d intervals over the whole tilt, however small.
+    let scenario = tree_scenario(
+        "planned tilt",
+        format!(
             "{} by {:.3}° and {} by {:.3}° at once: the far side carried level (a compensated tilt), written by `steadfast plan`.",
             names[0],
             tilt.angle.to_degrees(),
             names[1],
             -tilt.angle.to_degrees()
-        )),
-        robot: UrdfRobotSpec {
-            urdf: "tilt.urdf".into(),
-            base_xyz: [0.0; 3],
-            base_rpy: [0.0; 3],
-            gravity: steadfast::dynamics::THESIS_GRAVITY,
-            posture: BTreeMap::new(),
-            base: Default::default(),
-        },
+        ),
+        "tilt.urdf",
         motion,
-        // N_d intervals per 90°, at least N_d over the whole tilt.
-        discretisation: DiscretisationSpec {
-            h: None,
-            n_d: Some(settings.steps_per_turn),
-            t_f: None,
-        },
-        mu: settings.mu,
-        friction: settings.friction,
-        contacts: UrdfContactsSpec::List(passive_contacts(c, terrain, &turning)),
-        contact_tolerance: steadfast::urdf::DEFAULT_CONTACT_TOLERANCE,
-        stance_tolerance: None,
-        h_s: None,
-    };
+        settings.steps_per_turn,
+        settings,
+        passive_contacts(c, terrain, &turning),
+    );
     let stability = certify_model(&scenario.build(&urdf)?)?;
     Ok(Some(TiltMove {
         tilt: *tilt,
