@@ -55,8 +55,13 @@ use steadfast::error::Result;
 /// (the problem is validated first).
 pub fn plan(problem: &PlanProblem) -> Result<PlanResult> {
     problem.validate()?;
-    let tracked = problem.tracked();
-    let problem = &tracked;
+    solve(&problem.tracked())
+}
+
+/// [`plan`] of a problem already validated and tracked
+/// ([`PlanProblem::tracked`]): the parity certificate, the search, then
+/// what the problem asks of the plan found.
+fn solve(problem: &PlanProblem) -> Result<PlanResult> {
     if let Some(why) = parity::unreachable(problem) {
         let mut r = search::result(
             Outcome::NoPlan,
@@ -118,6 +123,7 @@ fn plan_together(problem: &PlanProblem) -> Result<PlanResult> {
     let mut seq_problem = problem.clone();
     seq_problem.simultaneous = false;
     seq_problem.margins = false;
+    seq_problem.finish_with_tilt = false;
     let mut counted = seq_problem.clone();
     counted.objective = Objective::Rotations;
     counted.duration = Some(t);
@@ -125,7 +131,9 @@ fn plan_together(problem: &PlanProblem) -> Result<PlanResult> {
     if durations.len() == 1 && bidirectional::goal_configuration(&counted).is_some() {
         seq_problem = counted.clone();
     }
-    let seq = plan(&seq_problem)?;
+    // Already validated and tracked: the sequential search of the same
+    // problem, its tops included.
+    let seq = solve(&seq_problem)?;
     let sequential_time = if seq.executable {
         seq.total_duration
     } else {

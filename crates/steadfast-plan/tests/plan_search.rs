@@ -852,3 +852,26 @@ fn faces_up_optima_match_brute_force_over_tracked_states() {
     // Some targets cost more with the faces up than without.
     assert!(dearer > 0, "{} targets", targets.len());
 }
+
+#[test]
+fn the_least_time_search_with_simultaneous_moves_keeps_the_faces_up() {
+    // Its sequential first stage solves the tracked problem as it is: the
+    // planner's own `tops` are not refused as a problem file's would be.
+    let mut p = load("3l3c-detour.toml");
+    p.objective = steadfast_plan::Objective::Time;
+    p.duration = None;
+    p.durations = Some(vec![1.0, 2.0]);
+    p.simultaneous = true;
+    p.same_faces_up = true;
+    let r = plan(&p).unwrap();
+    assert!(r.executable, "{:?}", r.outcome);
+    let s = r.schedule.as_ref().unwrap();
+    assert!(s.executable && s.total_time <= s.sequential_time, "{s:?}");
+    let end = &s.moves.last().unwrap().after;
+    assert_eq!(end.tops.len(), end.cubes.len());
+    assert!(end.faces_up(), "{end:?}");
+    let Goal::Target { configuration } = p.tracked().goal else {
+        panic!("a target")
+    };
+    assert_eq!(end.canonical(), configuration.canonical());
+}
