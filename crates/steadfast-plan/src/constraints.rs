@@ -284,7 +284,7 @@ impl Obb {
 }
 
 /// Rodrigues' rotation of `v` by `q` rad about the unit axis `u`.
-fn rotate_vec(v: [f64; 3], u: [f64; 3], q: f64) -> [f64; 3] {
+pub(crate) fn rotate_vec(v: [f64; 3], u: [f64; 3], q: f64) -> [f64; 3] {
     let (s, co) = q.sin_cos();
     let k = fdot(u, v) * (1.0 - co);
     let x = fcross(u, v);

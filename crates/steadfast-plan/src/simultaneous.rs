@@ -207,9 +207,14 @@ pub fn combine(c: &Configuration, terrain: &Terrain, moves: &[Move]) -> Option<T
 /// The URDF joint name of a rotation: `link{L}_{J}` (L 1-based).
 pub fn joint_name(m: &Move) -> String {
     match m {
-        Move::Rotate { link, joint, .. } => format!("link{}_{}", link + 1, joint.label()),
+        Move::Rotate { link, joint, .. } => link_joint_name(*link, *joint),
         _ => String::new(),
     }
+}
+
+/// The URDF name of joint `joint` of link `link` (0-based): `link{L}_{J}`.
+pub fn link_joint_name(link: usize, joint: Joint) -> String {
+    format!("link{}_{}", link + 1, joint.label())
 }
 
 /// `<origin xyz=…/>` with every number in its round-trip form.

@@ -31,11 +31,11 @@ use steadfast::icubes::CUBE_EDGE;
 use steadfast::urdf::UrdfMotionScenario;
 
 use crate::certify::{certify_model, passive_contacts, MoveSettings, StabilitySummary};
-use crate::constraints::{has_cube, split, sweep_clear_together, Joint, TurningGroup};
+use crate::constraints::{has_cube, rotate_vec, split, sweep_clear_together, Joint, TurningGroup};
 use crate::lattice::{cross, sub, Cell, Configuration, Terrain};
 use crate::moves::passive_supported;
 use crate::problem::PlanProblem;
-use crate::simultaneous::{tree_scenario, tree_urdf, TreeJoint};
+use crate::simultaneous::{link_joint_name, tree_scenario, tree_urdf, TreeJoint};
 
 /// A compensated tilt of one straight link.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -111,46 +111,46 @@ pub struct TiltMove {
     pub urdf: String,
 }
 
-/// The two joints of a tilt of `link` about end `pivot`: (pivot joint, its
-/// lattice point and axis, the parts it turns), then the far joint's.
-/// `None` unless the link is straight with both ends attached, and the far
-/// joint's side lies inside the pivot joint's (no loop through the rest).
-#[allow(clippy::type_complexity)]
-fn joints(
-    c: &Configuration,
-    link: usize,
-    pivot: usize,
-) -> Option<[(Joint, Cell, Cell, Vec<bool>); 2]> {
+/// The two joints of a tilt of `link` about end `pivot`, as the tree
+/// writes them: the pivot joint standing on the passive parts, then the
+/// far joint on its side. `None` unless the link is straight with both ends
+/// attached, and the far joint's side lies inside the pivot joint's (no
+/// loop through the rest).
+fn joints(c: &Configuration, link: usize, pivot: usize) -> Option<[TreeJoint; 2]> {
     let k = c.links.get(link)?;
-    if k.bend() != Some(0) || k.na != k.nb || !k.attached[0] || !k.attached[1] || pivot > 1 {
+    if k.bend() != Some(0) || !k.attached[0] || !k.attached[1] || pivot > 1 {
         return None;
     }
-    let [s1, s3] = [split(c, link, Joint::J1)?, split(c, link, Joint::J3)?];
     // split()[0] is the side of the end's cube, [1] the side of the link.
+    let [s1, s3] = [split(c, link, Joint::J1)?, split(c, link, Joint::J3)?];
     let (j1, j3) = ((Joint::J1, k.a, k.na, s1), (Joint::J3, k.b, k.nb, s3));
-    let ((pj, pc, pa, ps), (fj, fc, fa, fs)) = if pivot == 0 { (j1, j3) } else { (j3, j1) };
-    let [_, turning] = ps;
-    let [far, _] = fs;
+    let ((pj, pc, pa, [_, turning]), (fj, fc, fa, [far, _])) =
+        if pivot == 0 { (j1, j3) } else { (j3, j1) };
     let nested = far.iter().zip(&turning).all(|(&f, &t)| !f || t);
-    nested.then_some([(pj, pc, pa, turning), (fj, fc, fa, far)])
-}
-
-/// `v` turned by `angle` about unit `u` (Rodrigues).
-fn turned(v: [f64; 3], u: [f64; 3], angle: f64) -> [f64; 3] {
-    let (s, co) = angle.sin_cos();
-    let k = u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
-    let x = [
-        u[1] * v[2] - u[2] * v[1],
-        u[2] * v[0] - u[0] * v[2],
-        u[0] * v[1] - u[1] * v[0],
-    ];
-    std::array::from_fn(|i| v[i] * co + x[i] * s + u[i] * k * (1.0 - co))
+    nested.then(|| {
+        [
+            TreeJoint {
+                name: link_joint_name(link, pj),
+                centre: pc,
+                axis: pa,
+                moving: turning,
+                parent: None,
+            },
+            TreeJoint {
+                name: link_joint_name(link, fj),
+                centre: fc,
+                axis: fa,
+                moving: far,
+                parent: Some(0),
+            },
+        ]
+    })
 }
 
 /// The far side's displacement for a tilt by β, m: 2d (R(β) s − s).
 fn displacement(from: Cell, to: Cell, axis: Cell, beta: f64) -> [f64; 3] {
     let s = sub(to, from).map(|v| f64::from(v) / 2.0);
-    let r = turned(s, axis.map(f64::from), beta);
+    let r = rotate_vec(s, axis.map(f64::from), beta);
     std::array::from_fn(|i| 2.0 * CUBE_EDGE * (r[i] - s[i]))
 }
 
@@ -168,11 +168,12 @@ pub fn landing_tilts(c: &Configuration, terrain: &Terrain) -> Vec<Tilt> {
     let mut out = Vec::new();
     for link in 0..c.links.len() {
         for pivot in 0..2 {
-            let Some([(_, pc, axis, _), (_, fc, _, far)]) = joints(c, link, pivot) else {
+            let Some([p, f]) = joints(c, link, pivot) else {
                 continue;
             };
+            let (pc, axis, fc, far) = (p.centre, p.axis, f.centre, &f.moving);
             let lows: Vec<Cell> = (0..c.cubes.len())
-                .filter(|&i| has_cube(&far, i))
+                .filter(|&i| has_cube(far, i))
                 .map(|i| c.cubes[i])
                 .collect();
             let Some(z0) = lows.iter().map(|q| q[2]).min() else {
@@ -234,60 +235,37 @@ pub fn tilt_move(
     duration: f64,
     settings: &MoveSettings,
 ) -> Result<Option<TiltMove>> {
-    let Some([(pj, pc, pa, turning), (fj, fc, fa, far)]) = joints(c, tilt.link, tilt.pivot) else {
+    let Some(tree) = joints(c, tilt.link, tilt.pivot) else {
         return Ok(None);
     };
-    if !tilt.angle.is_finite() || !passive_supported(c, terrain, &turning) {
+    let turning = &tree[0].moving;
+    if !tilt.angle.is_finite() || !passive_supported(c, terrain, turning) {
         return Ok(None);
     }
-    let groups = [
-        TurningGroup {
-            parts: &turning,
-            centre: pc,
-            axis: pa,
-            angle: tilt.angle,
-            parent: None,
-        },
-        TurningGroup {
-            parts: &far,
-            centre: fc,
-            axis: fa,
-            angle: -tilt.angle,
-            parent: Some(0),
-        },
-    ];
+    // The pivot joint turns by β, the far joint back by −β.
+    let angles = [tilt.angle, -tilt.angle];
+    let groups: Vec<TurningGroup> = tree
+        .iter()
+        .zip(angles)
+        .map(|(j, angle)| TurningGroup {
+            parts: &j.moving,
+            centre: j.centre,
+            axis: j.axis,
+            angle,
+            parent: j.parent,
+        })
+        .collect();
     if !sweep_clear_together(c, terrain, &groups) {
         return Ok(None);
     }
-    let name = |j: Joint| format!("link{}_{}", tilt.link + 1, j.label());
-    let names = [name(pj), name(fj)];
-    let urdf = tree_urdf(
-        c,
-        &[
-            TreeJoint {
-                name: names[0].clone(),
-                centre: pc,
-                axis: pa,
-                moving: turning.clone(),
-                parent: None,
-            },
-            TreeJoint {
-                name: names[1].clone(),
-                centre: fc,
-                axis: fa,
-                moving: far,
-                parent: Some(0),
-            },
-        ],
-    )?;
+    let urdf = tree_urdf(c, &tree)?;
+    let names = tree.clone().map(|j| j.name);
     let t_f = duration * tilt.angle.abs() / FRAC_PI_2;
-    let motion: BTreeMap<String, TrajectorySpec> = [
-        (names[0].clone(), tilt.angle),
-        (names[1].clone(), -tilt.angle),
-    ]
-    .into_iter()
-    .map(|(n, qf)| (n, TrajectorySpec::Quintic { q0: 0.0, qf, t_f }))
-    .collect();
+    let motion: BTreeMap<String, TrajectorySpec> = names
+        .iter()
+        .zip(angles)
+        .map(|(n, qf)| (n.clone(), TrajectorySpec::Quintic { q0: 0.0, qf, t_f }))
+        .collect();
     // N_d intervals over the whole tilt, however small.
     let scenario = tree_scenario(
         "planned tilt",
@@ -302,13 +280,13 @@ pub fn tilt_move(
         motion,
         settings.steps_per_turn,
         settings,
-        passive_contacts(c, terrain, &turning),
+        passive_contacts(c, terrain, turning),
     );
     let stability = certify_model(&scenario.build(&urdf)?)?;
     Ok(Some(TiltMove {
         tilt: *tilt,
         joints: names,
-        translation: displacement(pc, fc, pa, tilt.angle),
+        translation: displacement(tree[0].centre, tree[1].centre, tree[0].axis, tilt.angle),
         duration: t_f,
         stability,
         scenario,
