@@ -18,9 +18,9 @@
 
 mod common;
 
-use common::{check_pose, depth, load, sweep, tree_poses, Box3};
+use common::{check_pose, depth, load, step_box, sweep, tree_poses, Box3};
 use steadfast::icubes::{CUBE_EDGE, SUB_LINK_DIMS};
-use steadfast_plan::{plan, Outcome};
+use steadfast_plan::{plan, Outcome, Step};
 
 const D: f64 = CUBE_EDGE;
 /// The step of the 4L4C benchmark: x ≥ 7d, height d.
@@ -28,12 +28,7 @@ const STEP_X: f64 = 7.0 * D;
 use common::EPS;
 
 fn step() -> Box3 {
-    let far = 1.0e3 * D;
-    Box3 {
-        c: [STEP_X + far, 0.0, D / 2.0],
-        h: [far, far, D / 2.0],
-        u: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
-    }
+    step_box(Step { x: 7, height: 1 })
 }
 
 fn cube(c: [f64; 3]) -> Box3 {

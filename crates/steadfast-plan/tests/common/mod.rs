@@ -5,7 +5,7 @@
 use steadfast::dynamics::BodyPose;
 use steadfast::icubes::CUBE_EDGE;
 use steadfast_plan::lattice::Configuration;
-use steadfast_plan::{configuration_bodies, PlanProblem};
+use steadfast_plan::{configuration_bodies, PlanProblem, Step};
 
 const ROOT: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios/planning/");
 
@@ -92,6 +92,18 @@ pub fn depth(a: &Box3, b: &Box3) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+/// The step as a box: from x = s.x·d on, up to its height, and far
+/// beyond in x and y.
+pub fn step_box(s: Step) -> Box3 {
+    let far = 1.0e3 * CUBE_EDGE;
+    let top = s.height as f64 * CUBE_EDGE;
+    Box3 {
+        c: [s.x as f64 * CUBE_EDGE + far, 0.0, top / 2.0],
+        h: [far, far, top / 2.0],
+        u: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+    }
+}
+
 /// The checks of one pose: no two bodies interpenetrate by more than ε
 /// (the two sub-links of one link excepted: they meet at J2), none enters
 /// the ground or the step, and every end attached in `c` (the
@@ -99,6 +111,7 @@ pub fn depth(a: &Box3, b: &Box3) -> f64 {
 pub fn check_pose(c: &Configuration, p: &PlanProblem, bodies: &[(usize, Box3)], what: &str) {
     let nc = c.cubes.len();
     let link_of = |part: usize| (part >= nc).then(|| (part - nc) / 2);
+    let step = p.terrain.step.map(step_box);
     for (i, (pa, a)) in bodies.iter().enumerate() {
         let low = a
             .vertices()
@@ -106,15 +119,8 @@ pub fn check_pose(c: &Configuration, p: &PlanProblem, bodies: &[(usize, Box3)], 
             .map(|v| v[2])
             .fold(f64::INFINITY, f64::min);
         assert!(low > -EPS, "{what}: part {pa} {low} m below the ground");
-        if let Some(s) = p.terrain.step {
-            let far = 1.0e3 * CUBE_EDGE;
-            let top = s.height as f64 * CUBE_EDGE;
-            let step = Box3 {
-                c: [s.x as f64 * CUBE_EDGE + far, 0.0, top / 2.0],
-                h: [far, far, top / 2.0],
-                u: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
-            };
-            let e = depth(a, &step);
+        if let Some(step) = &step {
+            let e = depth(a, step);
             assert!(e < EPS, "{what}: part {pa} {e} m into the step");
         }
         for (pb, b) in &bodies[i + 1..] {
