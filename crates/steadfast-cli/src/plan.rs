@@ -156,6 +156,21 @@ fn write_list(dir: &Path, names: &[&str]) -> Result<(), Failure> {
     crate::output::write_atomic(&dir.join(EXPORT_LIST), text.as_bytes())
 }
 
+/// A tree move (simultaneous, or the final tilt) as files `NAME.toml`,
+/// the URDF motion scenario naming its URDF file, and `NAME.urdf`.
+fn tree_files(
+    name: &str,
+    sc: &steadfast::urdf::UrdfMotionScenario,
+    urdf: &str,
+) -> Result<[(String, String); 2], toml::ser::Error> {
+    let mut sc = sc.clone();
+    sc.robot.urdf = format!("{name}.urdf");
+    Ok([
+        (format!("{name}.toml"), toml::to_string(&sc)?),
+        (format!("{name}.urdf"), urdf.to_string()),
+    ])
+}
+
 /// Writes each rotation of `result` as `PLAN-move-NN.toml` in `dir` (of
 /// its schedule when it has one, a simultaneous move with its
 /// `PLAN-move-NN.urdf`), replacing a previous export there whole.
@@ -179,11 +194,7 @@ fn export(result: &PlanResult, plan_file: &str, dir: &str) -> Result<(), Failure
                         files.push((format!("{name}.toml"), text));
                     }
                     Some(StepScenario::Tree(sc, urdf)) => {
-                        let mut sc = (**sc).clone();
-                        sc.robot.urdf = format!("{name}.urdf");
-                        let text = toml::to_string(&sc).map_err(|e| cannot(i, e))?;
-                        files.push((format!("{name}.toml"), text));
-                        files.push((format!("{name}.urdf"), urdf.clone()));
+                        files.extend(tree_files(&name, sc, urdf).map_err(|e| cannot(i, e))?);
                     }
                     None => {}
                 }
@@ -204,11 +215,7 @@ fn export(result: &PlanResult, plan_file: &str, dir: &str) -> Result<(), Failure
             .as_ref()
             .map_or(result.moves.len(), |s| s.moves.len());
         let name = format!("{stem}-move-{:02}", n + 1);
-        let mut sc = m.scenario.clone();
-        sc.robot.urdf = format!("{name}.urdf");
-        let text = toml::to_string(&sc).map_err(|e| cannot(n, e))?;
-        files.push((format!("{name}.toml"), text));
-        files.push((format!("{name}.urdf"), m.urdf.clone()));
+        files.extend(tree_files(&name, &m.scenario, &m.urdf).map_err(|e| cannot(n, e))?);
     }
     std::fs::create_dir_all(path)
         .map_err(|e| Failure::Io(format!("--export {dir}: cannot create: {e}")))?;
