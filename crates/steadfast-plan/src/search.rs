@@ -175,14 +175,23 @@ type CheckKey = (
     u64,
 );
 
-fn check_key(c: &Configuration, terrain: &Terrain, r: &Rotation, duration: f64) -> CheckKey {
-    let [dx, dy, _] = r.centre;
+/// The parts of `c` shifted along the ground so that `origin` is at x = y
+/// = 0, each with what `moves` says of it (cube i, section s of link l),
+/// sorted: the local geometry a cache key holds, labels forgotten.
+#[allow(clippy::type_complexity)]
+pub(crate) fn local_parts<M: Ord + Copy>(
+    c: &Configuration,
+    origin: Cell,
+    cube: impl Fn(usize) -> M,
+    section: impl Fn(usize, usize) -> M,
+) -> (Vec<(M, Cell)>, Vec<(M, Cell, Cell, Cell)>) {
+    let [dx, dy, _] = origin;
     let sh = |p: Cell| [p[0] - dx, p[1] - dy, p[2]];
     let mut cubes: Vec<_> = c
         .cubes
         .iter()
         .enumerate()
-        .map(|(i, &q)| (has_cube(&r.moving, i), sh(q)))
+        .map(|(i, &q)| (cube(i), sh(q)))
         .collect();
     cubes.sort_unstable();
     let mut secs = Vec::with_capacity(2 * c.links.len());
@@ -193,10 +202,21 @@ fn check_key(c: &Configuration, terrain: &Terrain, r: &Rotation, duration: f64) 
         {
             let (p, q) = (sh(p), sh(q));
             let (p, q) = if p <= q { (p, q) } else { (q, p) };
-            secs.push((has_section(c, &r.moving, l, s), p, q, n));
+            secs.push((section(l, s), p, q, n));
         }
     }
     secs.sort_unstable();
+    (cubes, secs)
+}
+
+fn check_key(c: &Configuration, terrain: &Terrain, r: &Rotation, duration: f64) -> CheckKey {
+    let [dx, _, _] = r.centre;
+    let (cubes, secs) = local_parts(
+        c,
+        r.centre,
+        |i| has_cube(&r.moving, i),
+        |l, s| has_section(c, &r.moving, l, s),
+    );
     let step = terrain.step.map(|s| [s.x - dx, s.height]);
     (
         cubes,

@@ -34,8 +34,8 @@ use crate::lattice::{CanonicalKey, Cell, Configuration, Terrain};
 use crate::moves::{apply, rotation, successors, Move};
 use crate::problem::{Goal, PlanProblem};
 use crate::search::{
-    cell_deficit, deficit, goal_cubes, is_goal, reach_per_turn, turns_bound, Checker, Outcome,
-    SearchStats,
+    cell_deficit, deficit, goal_cubes, is_goal, local_parts, reach_per_turn, turns_bound, Checker,
+    Outcome, SearchStats,
 };
 use crate::simultaneous::{combine, scenario, together_successors, urdf, Together};
 
@@ -108,25 +108,12 @@ fn together_key(c: &Configuration, terrain: &Terrain, t: &Together, duration: f6
             m | (u8::from(f(&t.rotations[i].moving)) << b)
         })
     };
-    let mut cubes: Vec<_> = c
-        .cubes
-        .iter()
-        .enumerate()
-        .map(|(i, &q)| (mask(&|s| has_cube(s, i)), sh(q)))
-        .collect();
-    cubes.sort_unstable();
-    let mut secs = Vec::with_capacity(2 * c.links.len());
-    for (l, k) in c.links.iter().enumerate() {
-        for (s, (p, q, n)) in [(k.a, k.j2, k.na), (k.j2, k.b, k.nb)]
-            .into_iter()
-            .enumerate()
-        {
-            let (p, q) = (sh(p), sh(q));
-            let (p, q) = if p <= q { (p, q) } else { (q, p) };
-            secs.push((mask(&|side| has_section(c, side, l, s)), p, q, n));
-        }
-    }
-    secs.sort_unstable();
+    let (cubes, secs) = local_parts(
+        c,
+        t.rotations[order[0]].centre,
+        |i| mask(&|s| has_cube(s, i)),
+        |l, s| mask(&|side| has_section(c, side, l, s)),
+    );
     let rots = order
         .iter()
         .map(|&i| {
