@@ -714,7 +714,7 @@ function drawMotion(res) {
   const heaviest = Math.max(...res.bodies.map((b) => b.mass), 1e-12);
   res.bodies.forEach((b) => {
     const d = b.dims;
-    // A URDF link (no geometry kept): a sphere at its mass centre, its
+    // A URDF link without one collision box: a sphere at its mass centre, its
     // volume in proportion to its mass.
     const geo = d ? new T.BoxGeometry(d[0], d[1], d[2]) : new T.SphereGeometry(extent * 0.06 * Math.cbrt(b.mass / heaviest), 16, 12);
     const m = new T.Mesh(geo, new T.MeshLambertMaterial({ color: 0x888888, transparent: true, opacity: 0.75 }));

@@ -49,15 +49,15 @@ fn part_of(name: &str, n_cubes: usize) -> Option<usize> {
     Some(n_cubes + 2 * l.checked_sub(1)? + s.checked_sub(1)?)
 }
 
-/// Every part's pose at time t of a tree move from `start`, as the frames
-/// carry it: G, then Ĉ (columns the body axes) row by row.
+/// Every part's pose at time t of a tree move from `start`: its collision
+/// box (the planner writes each body's box) as the frames carry it: G,
+/// then Ĉ (columns the body axes) row by row.
 fn tree_poses(
     model: &MotionModel,
     start: &Configuration,
     n_parts: usize,
     t: f64,
 ) -> Result<Vec<[f64; 12]>, Failure> {
-    let bodies = configuration_bodies(start);
     let mut ws = model.workspace();
     let mut out = vec![[0.0; 12]; n_parts];
     for lp in model.link_poses(&mut ws, t)? {
@@ -66,13 +66,13 @@ fn tree_poses(
             .ok_or_else(|| {
                 Failure::Internal(format!("a tree link not of the plan: {}", lp.name))
             })?;
-        let o = &bodies[k].orientation;
+        let b = lp
+            .collision_box
+            .ok_or_else(|| Failure::Internal(format!("{} has no box", lp.name)))?;
         let mut v = [0.0; 12];
-        v[..3].copy_from_slice(&lp.center);
+        v[..3].copy_from_slice(&b.center);
         for i in 0..3 {
-            for j in 0..3 {
-                v[3 + 3 * i + j] = (0..3).map(|q| lp.rotation[i][q] * o[q][j]).sum();
-            }
+            v[3 + 3 * i..6 + 3 * i].copy_from_slice(&b.rotation[i]);
         }
         out[k] = v;
     }

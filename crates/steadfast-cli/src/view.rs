@@ -157,9 +157,9 @@ struct Placed {
 
 /// The bodies drawn at `t` and their places. I-Cubes: every body of every
 /// body system, from the library's kinematics (§5.2.1). A URDF robot: each
-/// link with mass, as a sphere at its mass centre (the tree keeps no link
-/// geometry), read from the forward recursion of the instant's Newton–Euler
-/// evaluation (eqs. 5.10–5.23 as the tree generalises them).
+/// link with mass, as its collision box when it has one, else as a sphere
+/// at its mass centre, read from the forward recursion of the instant's
+/// Newton–Euler evaluation (eqs. 5.10–5.23 as the tree generalises them).
 fn bodies_at(
     model: &MotionModel,
     ws: &mut MotionWorkspace,
@@ -174,14 +174,20 @@ fn bodies_at(
                 body: l.link,
                 link: Some(l.name.clone()),
                 mass: l.mass,
-                dims: None,
+                dims: l.collision_box.map(|b| b.dims),
             })
             .collect();
         let placed = links
             .iter()
-            .map(|l| Placed {
-                center: l.center,
-                rotation: l.rotation,
+            .map(|l| match l.collision_box {
+                Some(b) => Placed {
+                    center: b.center,
+                    rotation: b.rotation,
+                },
+                None => Placed {
+                    center: l.center,
+                    rotation: l.rotation,
+                },
             })
             .collect();
         return Ok((info, placed));
@@ -449,8 +455,9 @@ pub(crate) fn motion_data(m: &Motion, file: &str) -> Result<MotionView, Failure>
         support_polygon,
         max_force,
         note: matches!(model.robot(), RobotDynamics::Tree(_)).then(|| {
-            "URDF links are drawn as spheres at their mass centres (the URDF's visual and \
-             collision geometry is not drawn)."
+            "URDF links are drawn as their collision box where that is one box, else as \
+             spheres at their mass centres (visual geometry, meshes, cylinders and \
+             several shapes per link are not drawn)."
                 .to_string()
         }),
         bodies,

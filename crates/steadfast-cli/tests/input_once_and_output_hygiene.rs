@@ -228,7 +228,7 @@ fn a_json_file_with_a_byte_order_mark_is_read() {
 // ---- every command takes every scenario kind it can --------------------------
 
 #[test]
-fn view_draws_a_urdf_motion_with_a_sphere_per_link() {
+fn view_draws_a_urdf_motion_with_its_collision_box_or_a_sphere_per_link() {
     let d = dir("view-urdf");
     let out = d.join("arm.html");
     let said = ok(&run(&[
@@ -242,13 +242,20 @@ fn view_draws_a_urdf_motion_with_a_sphere_per_link() {
     assert_eq!(data["kind"], "motion");
     let bodies = data["bodies"].as_array().unwrap();
     assert!(bodies.len() >= 3, "{bodies:?}");
+    // The base's collision is one box: drawn as it, at its centre; the
+    // other links have no collision geometry: spheres.
     for b in bodies {
         assert!(b["link"].is_string(), "{b}");
-        assert!(
-            b["dims"].is_null() && b["mass"].as_f64().unwrap() > 0.0,
-            "{b}"
-        );
+        assert!(b["mass"].as_f64().unwrap() > 0.0, "{b}");
+        let boxed = b["link"] == "base";
+        assert_eq!(!b["dims"].is_null(), boxed, "{b}");
     }
+    assert_eq!(bodies[0]["link"], "base");
+    assert_eq!(bodies[0]["dims"], serde_json::json!([0.3, 0.2, 0.06]));
+    assert_eq!(
+        data["frames"][0]["poses"][0].as_array().unwrap()[..3],
+        [0.0, 0.0, 0.03]
+    );
     assert!(data["note"].as_str().unwrap().contains("URDF links"));
     let frames = data["frames"].as_array().unwrap();
     assert!(frames.len() > 10);

@@ -222,22 +222,35 @@ fn xyz(p: [f64; 3]) -> String {
     format!(r#"<origin xyz="{:?} {:?} {:?}"/>"#, p[0], p[1], p[2])
 }
 
+/// URDF roll, pitch, yaw of the rotation `g` (rows), g = Rz(y) Ry(p) Rx(r);
+/// at p = ±90° the roll is taken as 0.
+fn rpy(g: &[[f64; 3]; 3]) -> [f64; 3] {
+    let sp = (-g[2][0]).clamp(-1.0, 1.0);
+    if sp.abs() > 1.0 - 1e-12 {
+        return [0.0, sp.asin(), (-g[0][1]).atan2(g[1][1])];
+    }
+    [g[2][1].atan2(g[2][2]), sp.asin(), g[1][0].atan2(g[0][0])]
+}
+
 /// One body as a link of its own on a fixed joint to `parent` (a URDF link
 /// has one inertial): its mass centre relative to the parent's frame,
 /// whose axes are F_0's, and its inertia tensor there, Γ J Γᵀ (eq. 5.3's
 /// box inertia turned into the world axes; the bodies' Γ are signed
-/// permutations, so the tensor is exact).
+/// permutations, so the tensor is exact). Its box is its collision
+/// geometry, centred on the mass centre with the body's axes, so that a
+/// URDF tool (and `steadfast view`) shows the move's parts.
 fn body_link(out: &mut String, name: &str, parent: &str, origin: [f64; 3], b: &Body) -> Result<()> {
-    let j = match &b.inertia {
-        BodyInertia::Box { dims } => box_centroidal_inertia(name, b.mass, *dims)?,
+    let (j, dims) = match &b.inertia {
+        BodyInertia::Box { dims } => (box_centroidal_inertia(name, b.mass, *dims)?, *dims),
         _ => return Err(Error::invalid(name, "the I-Cubes bodies have box inertias")),
     };
     let g = &b.orientation;
     let t = |r: usize, s: usize| (0..3).map(|k| g[r][k] * j[k] * g[s][k]).sum::<f64>();
     let com: [f64; 3] = std::array::from_fn(|i| b.center_of_mass[i] - origin[i]);
+    let r = rpy(g);
     let _ = write!(
         out,
-        "  <joint name=\"{name}_fixed\" type=\"fixed\">\n    <parent link=\"{parent}\"/>\n    <child link=\"{name}\"/>\n  </joint>\n  <link name=\"{name}\">\n    <inertial>\n      {}\n      <mass value=\"{:?}\"/>\n      <inertia ixx=\"{:?}\" ixy=\"{:?}\" ixz=\"{:?}\" iyy=\"{:?}\" iyz=\"{:?}\" izz=\"{:?}\"/>\n    </inertial>\n  </link>\n",
+        "  <joint name=\"{name}_fixed\" type=\"fixed\">\n    <parent link=\"{parent}\"/>\n    <child link=\"{name}\"/>\n  </joint>\n  <link name=\"{name}\">\n    <inertial>\n      {}\n      <mass value=\"{:?}\"/>\n      <inertia ixx=\"{:?}\" ixy=\"{:?}\" ixz=\"{:?}\" iyy=\"{:?}\" iyz=\"{:?}\" izz=\"{:?}\"/>\n    </inertial>\n    <collision>\n      <origin xyz=\"{:?} {:?} {:?}\" rpy=\"{:?} {:?} {:?}\"/>\n      <geometry><box size=\"{:?} {:?} {:?}\"/></geometry>\n    </collision>\n  </link>\n",
         xyz(com),
         b.mass,
         t(0, 0),
@@ -245,7 +258,16 @@ fn body_link(out: &mut String, name: &str, parent: &str, origin: [f64; 3], b: &B
         t(0, 2),
         t(1, 1),
         t(1, 2),
-        t(2, 2)
+        t(2, 2),
+        com[0],
+        com[1],
+        com[2],
+        r[0],
+        r[1],
+        r[2],
+        dims[0],
+        dims[1],
+        dims[2]
     );
     Ok(())
 }
@@ -961,5 +983,51 @@ pub(crate) fn schedule_of(moves: Vec<ScheduledMove>, sequential_time: f64) -> Sc
         moves,
         total_time,
         sequential_time,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::rpy;
+    use steadfast::urdf::rpy_rotation;
+
+    /// Every orientation a lattice body can have (the 24 signed permutations
+    /// of determinant 1, pitch ±90° among them) reads back from its URDF
+    /// roll, pitch, yaw.
+    #[test]
+    fn every_lattice_orientation_reads_back_from_its_rpy() {
+        let mut seen = 0;
+        for perm in [
+            [0, 1, 2],
+            [0, 2, 1],
+            [1, 0, 2],
+            [1, 2, 0],
+            [2, 0, 1],
+            [2, 1, 0],
+        ] {
+            for signs in 0..8 {
+                let g: [[f64; 3]; 3] = std::array::from_fn(|i| {
+                    std::array::from_fn(|j| match (perm[i] == j, signs >> i & 1) {
+                        (true, 0) => 1.0,
+                        (true, _) => -1.0,
+                        _ => 0.0,
+                    })
+                });
+                let det = g[0][0] * (g[1][1] * g[2][2] - g[1][2] * g[2][1])
+                    - g[0][1] * (g[1][0] * g[2][2] - g[1][2] * g[2][0])
+                    + g[0][2] * (g[1][0] * g[2][1] - g[1][1] * g[2][0]);
+                if det < 0.0 {
+                    continue;
+                }
+                let back = rpy_rotation(rpy(&g));
+                for i in 0..3 {
+                    for j in 0..3 {
+                        assert!((back[(i, j)] - g[i][j]).abs() < 1e-12, "{g:?}: {back}");
+                    }
+                }
+                seen += 1;
+            }
+        }
+        assert_eq!(seen, 24);
     }
 }

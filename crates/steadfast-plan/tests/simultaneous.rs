@@ -319,23 +319,80 @@ fn dependent_rotations_are_not_combined() {
     assert!(rejected > rots.len());
 }
 
+/// The 8 corners of a box (edge lengths, centre, rotation rows whose
+/// columns are its axes), sorted: equal for equal boxes whatever axes name
+/// them.
+fn corners(dims: [f64; 3], c: [f64; 3], r: &[[f64; 3]; 3]) -> Vec<[f64; 3]> {
+    let mut out: Vec<[f64; 3]> = (0..8)
+        .map(|m: usize| {
+            std::array::from_fn(|i| {
+                c[i] + (0..3)
+                    .map(|k| {
+                        let s = if m >> k & 1 == 1 { 0.5 } else { -0.5 };
+                        s * dims[k] * r[i][k]
+                    })
+                    .sum::<f64>()
+            })
+        })
+        .collect();
+    // Sorted on a 1 nm grid, so that rounding noise does not reorder them.
+    out.sort_by_key(|p| p.map(|v| (v * 1e9).round() as i64));
+    out
+}
+
 /// Each merged move's URDF tree, posed at the end of its motion, puts every
 /// body where the configuration it reaches has it: the nested joints'
-/// origins, axes and angles compose as the lattice turns do.
+/// origins, axes and angles compose as the lattice turns do. Each body's
+/// collision box (what a URDF tool draws) is that body's box, at the start
+/// and at the end.
 #[test]
 fn each_merged_tree_ends_with_the_bodies_of_the_configuration_it_reaches() {
-    let (_, r) = translate_plan();
+    let (p, r) = translate_plan();
     let s = r.schedule.unwrap();
     let mut seen = 0;
+    let mut from = p.start.clone();
     for m in &s.moves {
+        let start = std::mem::replace(&mut from, m.after.clone());
         let Some(StepScenario::Tree(sc, text)) = &m.scenario else {
             continue;
         };
         let model = sc.build(text).unwrap();
         let mut ws = model.workspace();
-        let poses = model.link_poses(&mut ws, m.duration).unwrap();
+        let before = configuration_bodies(&start);
         let want = configuration_bodies(&m.after);
         let nc = m.after.cubes.len();
+        for (t, bodies) in [(0.0, &before), (m.duration, &want)] {
+            for pose in model.link_poses(&mut ws, t).unwrap() {
+                let part = pose.name.strip_prefix("cube").map_or_else(
+                    || {
+                        let rest = pose.name.strip_prefix("link").unwrap();
+                        let (l, sec) = rest.split_once("_section").unwrap();
+                        nc + 2 * (l.parse::<usize>().unwrap() - 1) + sec.parse::<usize>().unwrap()
+                            - 1
+                    },
+                    |i| i.parse::<usize>().unwrap() - 1,
+                );
+                let b = &bodies[part];
+                let steadfast::icubes::BodyInertia::Box { dims } = b.inertia else {
+                    panic!("the I-Cubes bodies are boxes")
+                };
+                let drawn = pose.collision_box.expect("every body has its box");
+                let (got, want) = (
+                    corners(drawn.dims, drawn.center, &drawn.rotation),
+                    corners(dims, b.center_of_mass, &b.orientation),
+                );
+                for (g, w) in got.iter().zip(&want) {
+                    for k in 0..3 {
+                        assert!(
+                            (g[k] - w[k]).abs() < 1e-12,
+                            "{} at {t}: {got:?} vs {want:?}",
+                            pose.name
+                        );
+                    }
+                }
+            }
+        }
+        let poses = model.link_poses(&mut ws, m.duration).unwrap();
         assert_eq!(poses.len(), want.len());
         for pose in &poses {
             let part = if let Some(i) = pose.name.strip_prefix("cube") {

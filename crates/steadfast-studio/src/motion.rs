@@ -199,7 +199,7 @@ fn frames(model: &MotionModel, analysis: &MotionAnalysis) -> Result<Vec<Frame>, 
 /// The bodies at t and their poses (G, then Ĉ row by row): the I-Cubes'
 /// bodies by the library's kinematics (§5.2.1), a URDF robot's links with
 /// mass from the forward recursion of the instant's Newton–Euler
-/// evaluation.
+/// evaluation (a link with one collision box: that box's centre and axes).
 fn posed(
     model: &MotionModel,
     ws: &mut MotionWorkspace,
@@ -213,16 +213,15 @@ fn posed(
                 system: format!("link {}", l.name),
                 body: l.link,
                 mass: l.mass,
-                dims: None,
+                dims: l.collision_box.map(|b| b.dims),
             })
             .collect();
-        return Ok((
-            info,
-            links
-                .iter()
-                .map(|l| pose_row(l.center, &l.rotation))
-                .collect(),
-        ));
+        // A link with one collision box is drawn as that box.
+        let place = |l: &steadfast::motion::LinkPose| match l.collision_box {
+            Some(b) => pose_row(b.center, &b.rotation),
+            None => pose_row(l.center, &l.rotation),
+        };
+        return Ok((info, links.iter().map(place).collect()));
     }
     let poses = model.body_poses(ws, t)?;
     let info = poses

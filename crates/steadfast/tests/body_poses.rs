@@ -96,3 +96,79 @@ fn case3_link_bodies_turn_rigidly_about_the_joint_axis() {
     }
     assert!(active > 0 && turn.abs() > 1.0);
 }
+
+/// A URDF link whose collision geometry is one box is drawn as that box:
+/// the link frame carries the box's own origin and rotation; a link with a
+/// cylinder, or with two shapes, has no box to draw.
+#[cfg(feature = "urdf")]
+#[test]
+fn a_urdf_links_one_collision_box_is_posed_by_its_frame() {
+    use steadfast::urdf::UrdfMotionScenario;
+    let urdf = r#"<?xml version="1.0"?>
+<robot name="boxes">
+  <link name="base">
+    <inertial><origin xyz="0 0 0.05"/><mass value="2"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial>
+    <collision><origin xyz="0 0 0.05"/><geometry><box size="0.3 0.2 0.1"/></geometry></collision>
+  </link>
+  <joint name="turn" type="continuous">
+    <origin xyz="0.1 0 0.1" rpy="0 0 0.2"/>
+    <parent link="base"/><child link="arm"/><axis xyz="0 0 1"/>
+  </joint>
+  <link name="arm">
+    <inertial><origin xyz="0.05 0 0.02"/><mass value="0.2"/><inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial>
+    <collision><origin xyz="0.05 0 0.02" rpy="0.3 0 0"/><geometry><box size="0.1 0.02 0.04"/></geometry></collision>
+  </link>
+  <joint name="roller_mount" type="fixed">
+    <origin xyz="0.1 0 0"/><parent link="arm"/><child link="roller"/>
+  </joint>
+  <link name="roller">
+    <inertial><mass value="0.1"/><inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial>
+    <collision><geometry><cylinder radius="0.01" length="0.02"/></geometry></collision>
+  </link>
+  <joint name="pair_mount" type="fixed">
+    <origin xyz="-0.1 0 0.1"/><parent link="base"/><child link="pair"/>
+  </joint>
+  <link name="pair">
+    <inertial><mass value="0.1"/><inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial>
+    <collision><geometry><box size="0.01 0.01 0.01"/></geometry></collision>
+    <collision><origin xyz="0 0 0.02"/><geometry><box size="0.01 0.01 0.01"/></geometry></collision>
+  </link>
+</robot>
+"#;
+    let doc = r#"{"robot": {"urdf": "boxes.urdf"},
+        "motion": {"turn": {"kind": "quintic", "q0": 0.0, "qf": 1.0, "t_f": 1.0}},
+        "discretisation": {"h": 0.1, "t_f": 1.0}, "mu": 0.5, "contacts": "geometry"}"#;
+    let sc: UrdfMotionScenario = serde_json::from_str(doc).unwrap();
+    let model = sc.build(urdf).unwrap();
+    let mut ws = model.workspace();
+    let rz = |a: f64| Matrix3::new(a.cos(), -a.sin(), 0.0, a.sin(), a.cos(), 0.0, 0.0, 0.0, 1.0);
+    let rx = |a: f64| Matrix3::new(1.0, 0.0, 0.0, 0.0, a.cos(), -a.sin(), 0.0, a.sin(), a.cos());
+    for t in [0.0, 0.4, 1.0] {
+        let mut q = [0.0];
+        model.joint_angles(t, &mut q);
+        let poses = model.link_poses(&mut ws, t).unwrap();
+        let by = |n: &str| poses.iter().find(|p| p.name == n).unwrap();
+        let base = by("base").collision_box.unwrap();
+        assert_eq!(
+            (base.dims, base.center),
+            ([0.3, 0.2, 0.1], [0.0, 0.0, 0.05])
+        );
+        let frame = rz(0.2 + q[0]);
+        let want_c = Vector3::new(0.1, 0.0, 0.1) + frame * Vector3::new(0.05, 0.0, 0.02);
+        let want_r = frame * rx(0.3);
+        let arm = by("arm").collision_box.unwrap();
+        assert_eq!(arm.dims, [0.1, 0.02, 0.04]);
+        for i in 0..3 {
+            assert!(
+                (arm.center[i] - want_c[i]).abs() < 1e-12,
+                "t {t}: {:?}",
+                arm.center
+            );
+            for j in 0..3 {
+                assert!((arm.rotation[i][j] - want_r[(i, j)]).abs() < 1e-12, "t {t}");
+            }
+        }
+        assert_eq!(by("roller").collision_box, None, "a cylinder");
+        assert_eq!(by("pair").collision_box, None, "two shapes");
+    }
+}

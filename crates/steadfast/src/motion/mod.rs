@@ -17,7 +17,7 @@ pub use assessment::{
 };
 pub use intervals::{class_intervals, refine_boundary, ClassInterval, DEFAULT_TOLERANCE};
 #[cfg(feature = "urdf")]
-pub use model::LinkPose;
+pub use model::{LinkPose, PosedBox};
 pub use model::{MotionModel, MotionWorkspace, RobotDynamics, GROUND_ORIGIN};
 pub use report::{InstantReport, IntervalReport, MotionReport, StanceReport};
 pub use scenario::{ContactsSpec, DiscretisationSpec, MotionScenario};

@@ -29,7 +29,28 @@ pub struct LinkPose {
     pub center: [f64; 3],
     /// Its orientation in F_0, rows (column j is the link's axis j).
     pub rotation: [[f64; 3]; 3],
+    /// Its collision geometry when that is one box, posed in F_0 (what a
+    /// picture draws; the analysis does not use it).
+    pub collision_box: Option<PosedBox>,
 }
+
+/// A box posed in F_0: its edge lengths along its axes, its centre, and its
+/// orientation (rows; column j is the box's axis j).
+#[cfg(feature = "urdf")]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PosedBox {
+    /// Edge lengths, m.
+    pub dims: [f64; 3],
+    /// Centre in F_0, m.
+    pub center: [f64; 3],
+    /// Orientation in F_0, rows.
+    pub rotation: [[f64; 3]; 3],
+}
+
+/// A link's single collision box in its own frame: rotation, centre, edge
+/// lengths.
+#[cfg(feature = "urdf")]
+pub(crate) type LinkBox = (nalgebra::Matrix3<f64>, nalgebra::Vector3<f64>, [f64; 3]);
 
 /// What gives the ground reaction (F_R, M_O) at an instant: the seam
 /// between the motion analysis and the robot's dynamics.
@@ -94,6 +115,10 @@ pub struct MotionModel {
     grid: TimeGrid,
     problem: ContactProblem,
     stance: Option<Stance>,
+    /// Per tree link, its collision box if it has exactly one (URDF robots;
+    /// empty otherwise).
+    #[cfg(feature = "urdf")]
+    link_boxes: Vec<Option<LinkBox>>,
 }
 
 impl MotionModel {
@@ -159,7 +184,16 @@ impl MotionModel {
             grid,
             problem,
             stance: None,
+            #[cfg(feature = "urdf")]
+            link_boxes: Vec::new(),
         })
+    }
+
+    /// The same model with each tree link's collision box (by link index),
+    /// for [`Self::link_poses`] to pose.
+    #[cfg(feature = "urdf")]
+    pub(crate) fn with_link_boxes(self, link_boxes: Vec<Option<LinkBox>>) -> Self {
+        Self { link_boxes, ..self }
     }
 
     /// The same model whose contacts are `stance`'s, checked to stay where
@@ -360,12 +394,28 @@ impl MotionModel {
         let mut out = Vec::new();
         for (k, l) in tree.links().iter().enumerate() {
             if let Some(s) = w.link(k).filter(|_| l.mass > 0.0) {
+                let collision_box =
+                    self.link_boxes
+                        .get(k)
+                        .copied()
+                        .flatten()
+                        .map(|(r, c, dims)| {
+                            let (rot, at) = (s.rotation * r, s.origin + s.rotation * c);
+                            PosedBox {
+                                dims,
+                                center: std::array::from_fn(|i| at[i]),
+                                rotation: std::array::from_fn(|i| {
+                                    std::array::from_fn(|j| rot[(i, j)])
+                                }),
+                            }
+                        });
                 out.push(LinkPose {
                     link: k,
                     name: l.name.clone(),
                     mass: l.mass,
                     center: std::array::from_fn(|i| s.com[i]),
                     rotation: std::array::from_fn(|i| std::array::from_fn(|j| s.rotation[(i, j)])),
+                    collision_box,
                 });
             }
         }

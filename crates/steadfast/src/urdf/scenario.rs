@@ -21,7 +21,7 @@ use crate::motion::{
     DiscretisationSpec, MotionModel, RobotDynamics, Stance, StanceContact, DEFAULT_STANCE_TOLERANCE,
 };
 use crate::urdf::ground_contacts::{ground_contacts, ground_features, lowest_features};
-use crate::urdf::parse::{line_of, UrdfRobot};
+use crate::urdf::parse::{line_of, Shape, UrdfRobot};
 
 /// Default height tolerance of the ground contacts from geometry, m.
 pub const DEFAULT_CONTACT_TOLERANCE: f64 = 1e-6;
@@ -379,6 +379,23 @@ impl UrdfMotionScenario {
                 (points.collect(), Some(stance))
             }
         };
+        // Tree link k is URDF link k − offset (a moving base's virtual links
+        // come first and have no geometry).
+        let offset = self.link_offset();
+        let boxes = (0..tree.links().len())
+            .map(|k| {
+                match k
+                    .checked_sub(offset)
+                    .map(|i| robot.collisions[i].as_slice())
+                {
+                    Some([c]) => match c.geometry {
+                        Shape::Box(dims) => Some((c.rotation, c.translation, dims)),
+                        _ => None,
+                    },
+                    _ => None,
+                }
+            })
+            .collect();
         let set = ContactSet::new(&contacts, self.mu)?;
         let model = MotionModel::with_robot(
             RobotDynamics::Tree(tree),
@@ -387,7 +404,8 @@ impl UrdfMotionScenario {
             grid,
             set,
             self.friction,
-        )?;
+        )?
+        .with_link_boxes(boxes);
         Ok(match stance {
             Some(s) => model.with_stance(s),
             None => model,
