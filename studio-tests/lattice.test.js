@@ -1,8 +1,9 @@
 // Browser tests of `steadfast studio`'s lattice mode (docs/studio.md): the
 // 3L3C group of scenarios/planning/3l3c-translate.toml, its moves previewed
 // as motions and re-analysed by `steadfast analyze`, a move applied, and the
-// planner run in the page against `steadfast plan`. With the harness of
-// support.js; STS_SHOTS=DIR saves the lattice screenshot there.
+// planner run in the page against `steadfast plan`; a plan ending with a
+// tilt plays it as a URDF motion, from the page and from its export. With
+// the harness of support.js; STS_SHOTS=DIR saves the lattice screenshot there.
 'use strict';
 const { test } = require('node:test');
 const assert = require('node:assert/strict');
@@ -85,6 +86,49 @@ test('the planner run in the page finds `steadfast plan`\'s plan, on the page\'s
   // Back to the group: undo.
   await page.evaluate(() => window.studio.undo());
   assert.equal(await page.evaluate(() => window.studio.mode()), 'lattice');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test('a plan ending with a tilt plays it as a URDF motion of boxes, as `steadfast analyze` finds it, from the page and from its export', async () => {
+  const { page, errors } = await open(LATTICE);
+  // The raised pivot of 4l4c-step-first-cube.toml as the start: the plan is
+  // the tilt that sets a cube on the step of height d.
+  const text = fs.readFileSync(path.join(ROOT, 'scenarios/planning/4l4c-step-first-cube.toml'), 'utf8');
+  await page.evaluate((t) => window.studio.open(t, 'first-cube.toml'), text);
+  await page.evaluate(() => window.studio.edit((s) => { s.start = s.goal.configuration; }));
+  const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'sts-tilt-'));
+  const problem = path.join(dir, 'tilt.toml');
+  fs.writeFileSync(problem, await page.evaluate(() => window.studio.export('toml')));
+  const { result } = await page.evaluate(() => window.studio.plan());
+  assert.equal(result.tilt.move.stability.executable, true);
+  const moves = await page.evaluate(() => window.studio.moves());
+  assert.equal(moves.length, 1);
+  assert.match(moves[0].name, /^move 1: tilt: link\d_J1 -30°, link\d_J3 \+30°$/);
+  assert.equal(moves[0].urdf.name, moves[0].scenario.robot.urdf);
+  const a = await page.evaluate(() => window.studio.answer());
+  assert.equal(a.ok, true, JSON.stringify(a.error));
+  assert.equal(a.bodies.length, 4 + 2 * 4);
+  assert.ok(a.bodies.every((b) => Array.isArray(b.dims)), 'every part drawn as its box');
+  // The CLI's export of the same problem: the tilt's files, analysed by
+  // `steadfast analyze` and opened in the page as a sequence.
+  const out = path.join(dir, 'export');
+  const r = spawnSync(BIN, ['plan', problem, '--export', out, '--format', 'json'], { encoding: 'utf8' });
+  assert.equal(r.status, 0, r.stderr);
+  const names = fs.readdirSync(out).filter((n) => /\.(toml|urdf)$/.test(n)).sort();
+  assert.deepEqual(names, ['tilt-move-01.toml', 'tilt-move-01.urdf']);
+  const c = cli(['analyze', path.join(out, 'tilt-move-01.toml'), '--format', 'json']);
+  assert.equal(a.report.executable, c.executable);
+  assert.deepEqual(a.report.intervals.map((i) => i.class), c.intervals.map((i) => i.class));
+  const read = (n) => ({ name: n, text: fs.readFileSync(path.join(out, n), 'utf8') });
+  // Two copies of the tilt as a sequence, with the URDF they name.
+  const again = await page.evaluate((f) => window.studio.openMany(f.files, f.urdfs), { files: [read('tilt-move-01.toml'), { ...read('tilt-move-01.toml'), name: 'tilt-move-02.toml' }], urdfs: [read('tilt-move-01.urdf')] });
+  assert.equal(again.ok, true, JSON.stringify(again.error));
+  assert.deepEqual(again.report.intervals.map((i) => i.class), c.intervals.map((i) => i.class));
+  // Without the URDF file, the sequence is refused, naming the file.
+  const refused = await page.evaluate((f) => window.studio.openMany(f).then(() => 'opened', (e) => String(e.message)), [read('tilt-move-01.toml'), { ...read('tilt-move-01.toml'), name: 'tilt-move-02.toml' }]);
+  assert.match(refused, /robot\.urdf: open the URDF file tilt-move-01\.urdf/);
+  fs.rmSync(dir, { recursive: true, force: true });
   assert.deepEqual(errors, []);
   await page.close();
 });

@@ -237,7 +237,7 @@ test('a plan ending with a tilt: at its end one cube is drawn on the step top, l
       }
       return { c, low };
     });
-    return { n: v.bodies.length, cubes, state: Object.assign({}, v.state) };
+    return { n: v.bodies.length, cubes, state: Object.assign({}, v.state), terrain: v.data.terrain };
   });
   // Four cubes and four links of two sub-links each.
   assert.equal(s.n, 12);
@@ -247,6 +247,12 @@ test('a plan ending with a tilt: at its end one cube is drawn on the step top, l
   const onTop = s.cubes.filter((q) => Math.abs(q.low - 0.06) < 1e-5 && Math.abs(q.c[2] - 0.09) < 1e-5);
   assert.equal(onTop.length, 1, JSON.stringify(s.cubes));
   assert.ok(onTop[0].c[0] - 0.03 > 0.42, JSON.stringify(onTop[0]));
+  // The step drawn is the one it rests on: its top at the cube's bottom,
+  // its face at x = 7d, under the whole cube.
+  assert.equal(s.terrain.length, 1);
+  const [lo, hi] = s.terrain[0];
+  assert.ok(Math.abs(hi[2] - onTop[0].low) < 1e-5 && Math.abs(lo[0] - 0.42) < 1e-12, JSON.stringify(s.terrain));
+  assert.ok(hi[0] > onTop[0].c[0] + 0.03, JSON.stringify(s.terrain));
   assert.equal(s.state.cls, 'guaranteed');
   const spread = await luminanceSpread(page);
   assert.ok(spread > 8, 'luminance spread ' + spread);

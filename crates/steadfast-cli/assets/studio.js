@@ -137,10 +137,11 @@ function vec3Inputs(v, onchange, label) {
 
 // The engine's answer for a motion: an I-Cubes one, or a URDF robot's with
 // the URDF file it names (which must have been opened with it).
+const baseName = (p) => String(p).split(/[\\/]/).pop();
 function motionAnswer(text) {
   const file = state.robot.urdf;
   if (file === undefined) return analyze_motion(text);
-  const base = (p) => String(p).split(/[\\/]/).pop();
+  const base = baseName;
   if (!urdf || base(urdf.name) !== base(file)) {
     const reason = 'open the URDF file ' + file + ' with the scenario (both files at once)';
     return JSON.stringify({ ok: false, error: { field: 'robot.urdf', reason, message: 'robot.urdf: ' + reason } });
@@ -235,13 +236,14 @@ function openFiles(list) {
   // A plan's export folder also holds its marker file: scenario files only.
   const all = Array.from(list || []);
   const files = all.filter((f) => /\.(toml|json)$/i.test(f.name));
-  const robot = all.find((f) => /\.urdf$/i.test(f.name));
-  if (!files.length && !robot) { showError(new Error('no .toml, .json or .urdf file among those opened')); return; }
-  Promise.all([robot ? robot.text() : null, ...files.map((f) => f.text().then((text) => ({ text, name: f.name })))])
-    .then(([u, ...fs]) => {
-      if (u !== null) urdf = { name: robot.name, text: u };
+  const robots = all.filter((f) => /\.urdf$/i.test(f.name));
+  if (!files.length && !robots.length) { showError(new Error('no .toml, .json or .urdf file among those opened')); return; }
+  const read = (list) => Promise.all(list.map((f) => f.text().then((text) => ({ text, name: f.name }))));
+  Promise.all([read(robots), read(files)])
+    .then(([us, fs]) => {
+      if (us.length) urdf = us[0];
       if (!fs.length) return schedule(performance.now());
-      return fs.length === 1 ? openText(fs[0].text, fs[0].name) : openMany(fs);
+      return fs.length === 1 ? openText(fs[0].text, fs[0].name) : openMany(fs, us);
     })
     .catch(showError);
 }
@@ -291,18 +293,34 @@ function openState(s, record = true) {
   refit = true;
   return p;
 }
-// Several motions (a plan's exported moves, PLAN-move-NN.toml): played in
-// the order of their names, one after the other.
-function openMany(files) {
+// Several motions (a plan's exported moves, PLAN-move-NN.toml, a
+// simultaneous move or a tilt with the PLAN-move-NN.urdf it names): played
+// in the order of their names, one after the other.
+function openMany(files, robots = []) {
   let ms;
   try {
     ms = files.slice().sort((a, b) => a.name.localeCompare(b.name, undefined, { numeric: true }))
       .map((f) => ({ name: f.name, r: parsed(f.text, f.name) }));
   } catch (e) { return Promise.reject(e); }
-  const bad = ms.find((m) => m.r.kind !== 'motion');
+  const bad = ms.find((m) => m.r.kind !== 'motion' && m.r.kind !== 'urdf');
   if (bad) return Promise.reject(new Error(bad.name + ': several files open as a sequence of motions; this one is a ' + bad.r.kind + ' scenario'));
-  setMoves(ms.map((m) => ({ name: m.name, scenario: m.r.scenario })));
-  return openState(clone(moves[0].scenario));
+  const list = [];
+  for (const m of ms) {
+    let u = null;
+    if (m.r.kind === 'urdf') {
+      u = robots.find((r) => baseName(r.name) === baseName(m.r.scenario.robot.urdf));
+      if (!u) return Promise.reject(new Error(m.name + ': robot.urdf: open the URDF file ' + m.r.scenario.robot.urdf + ' with it'));
+    }
+    list.push({ name: m.name, scenario: m.r.scenario, urdf: u });
+  }
+  setMoves(list);
+  return openMove(0, true);
+}
+// Opens move k of the sequence (with its URDF file, for a URDF motion).
+function openMove(k, record) {
+  const m = moves[k];
+  if (m.urdf) urdf = m.urdf;
+  return openState(clone(m.scenario), record);
 }
 function showError(e) { $('sts-status').textContent = String(e.message || e); }
 
@@ -622,7 +640,7 @@ function selectMove(k) {
   if (!(k >= 0 && k < moves.length)) return Promise.reject(new Error('move ' + k + ': there are ' + moves.length));
   moveIndex = k;
   $('sts-moves').value = String(k);
-  return openState(clone(moves[k].scenario), false);
+  return openMove(k, false);
 }
 $('sts-moves').addEventListener('change', (e) => { stopPlaying(); selectMove(Number(e.target.value)).catch(showError); });
 
@@ -1064,10 +1082,11 @@ function runPlan() {
     const p = r.result;
     lastPlan = p.outcome + ': ' + p.moves.length + ' moves, ' + p.total_rotations + ' rotations, ' + fmt(p.total_duration, 1) + ' s' + (p.executable ? ', every rotation executable' : '') + ' (' + fmt(ms / 1000, 1) + ' s to plan)';
     if (p.certificate) lastPlan += '; ' + p.certificate;
-    const rots = p.moves.filter((m) => m.kind === 'rotate');
-    if (r.scenarios.length) {
-      setMoves(r.scenarios.map((sc, k) => ({ name: 'move ' + (p.moves.indexOf(rots[k]) + 1) + ': ' + rots[k].module + ' ' + rots[k].joint + ' ' + (rots[k].angle > 0 ? '+' : '') + rots[k].angle + '°', scenario: sc })));
-      return openState(clone(moves[0].scenario)).then(() => ({ result: p, plan_ms: ms }));
+    // Its motions in the order they run: rotations, simultaneous moves and
+    // the tilt (the last two URDF motions, each with its URDF).
+    if (r.motions.length) {
+      setMoves(r.motions.map((m) => ({ name: 'move ' + (m.index + 1) + ': ' + m.name, scenario: m.scenario, urdf: m.urdf })));
+      return openMove(0, true).then(() => ({ result: p, plan_ms: ms }));
     }
     schedule(performance.now());
     return { result: p, plan_ms: ms };
@@ -1109,7 +1128,7 @@ window.studio = {
   previewScenario: () => (preview ? clone(preview.scenario) : null),
   /** Lattice mode: applies move k (the group becomes its `after`); a promise of the new answer. */
   applyMove: (k) => applyMove(k),
-  /** Lattice mode: runs the planner on the problem; resolves to { result (as `plan --format json`), plan_ms } and opens its rotations as a sequence. */
+  /** Lattice mode: runs the planner on the problem; resolves to { result (as `plan --format json`), plan_ms } and opens its motions as a sequence (rotations, and simultaneous moves and the tilt as URDF motions with their URDF). */
   plan: () => runPlan(),
   /** Motion mode: draws frame i of the answer's `frames` (clamped); returns the frame drawn. */
   showFrame: (i) => { stopPlaying(); showFrame(i); const r = mres(); return r ? clone(r.frames[frameIndex]) : null; },
@@ -1119,9 +1138,9 @@ window.studio = {
   play: (speed) => { const p = play(); if (playing) playing.speed = speed > 0 ? speed : 1; return p; },
   /** Stops playing. */
   stop: () => stopPlaying(),
-  /** Opens several motion files ([{ text, name }], e.g. a plan's exported moves) as a sequence, in the order of their names. */
-  openMany: (files) => openMany(files),
-  /** The sequence of motions opened: [{ name, scenario }] (empty for one file). */
+  /** Opens several motion files ([{ text, name }], e.g. a plan's exported moves) as a sequence, in the order of their names, with the URDF files ([{ text, name }]) its URDF motions name. */
+  openMany: (files, urdfs) => openMany(files, urdfs || []),
+  /** The sequence of motions opened: [{ name, scenario, urdf }] (urdf: { name, text } of a URDF motion, else null; empty for one file). */
   moves: () => clone(moves),
   /** Motion sequence: opens move k (0-based); a promise of its answer. */
   selectMove: (k) => selectMove(k),

@@ -147,6 +147,14 @@
     });
     var size = box.getSize(new T.Vector3()).length();
     groundAndPolygon(0, size, M.support_polygon);
+    // Solid terrain above the ground (a plan's step): [lowest, highest corner].
+    (M.terrain || []).forEach(function (b) {
+      var geo = new T.BoxGeometry(b[1][0] - b[0][0], b[1][1] - b[0][1], b[1][2] - b[0][2]);
+      var m = new T.Mesh(geo, material(0xb8b0a0, 1));
+      m.position.set((b[0][0] + b[1][0]) / 2, (b[0][1] + b[1][1]) / 2, (b[0][2] + b[1][2]) / 2);
+      m.name = 'terrain';
+      scene.add(m);
+    });
     contactMarkers(M.contacts, size * 0.6);
     M.bodies.forEach(function (b) {
       var d = b.dims;
@@ -169,7 +177,7 @@
       ['#202020', 'contact points P_i'],
       ['#3b6fb6', 'support polygon (hull of the contacts)'],
       ['#7b3294', 'centre of pressure, F_R arrow: ' + fmt(forceScale * 1000, 1) + ' mm per N']
-    ]));
+    ].concat(M.terrain && M.terrain.length ? [['#b8b0a0', 'terrain (the step)']] : [])));
     $('sfv-controls').hidden = false;
     $('sfv-timeline').hidden = false;
     var scrub = $('sfv-scrub');

@@ -7,7 +7,7 @@ use std::path::Path;
 use clap::Args;
 use steadfast_plan::lattice::UP;
 use steadfast_plan::simultaneous::StepKind;
-use steadfast_plan::{plan, Move, PlanProblem, PlanResult, StepScenario};
+use steadfast_plan::{plan, Move, PlanMotion, PlanProblem, PlanResult};
 
 use crate::input::Input;
 use crate::output::{json, num, table, Format};
@@ -45,7 +45,7 @@ pub fn run(args: &PlanArgs) -> Result<String, Failure> {
         .map_err(|e| Failure::Input(e.in_file(&input.name)))?;
     let result = plan(&problem).map_err(|e| Failure::Input(format!("{}: {e}", args.file)))?;
     if let Some(dir) = &args.export {
-        export(&result, &args.file, dir)?;
+        export(&problem, &result, &args.file, dir)?;
     }
     if let Some(out) = &args.view {
         view(&problem, &result, out)?;
@@ -174,7 +174,12 @@ fn tree_files(
 /// Writes each rotation of `result` as `PLAN-move-NN.toml` in `dir` (of
 /// its schedule when it has one, a simultaneous move with its
 /// `PLAN-move-NN.urdf`), replacing a previous export there whole.
-fn export(result: &PlanResult, plan_file: &str, dir: &str) -> Result<(), Failure> {
+fn export(
+    problem: &PlanProblem,
+    result: &PlanResult,
+    plan_file: &str,
+    dir: &str,
+) -> Result<(), Failure> {
     let path = Path::new(dir);
     let old = previous_export(path)?;
     let stem = plan_stem(plan_file);
@@ -182,40 +187,17 @@ fn export(result: &PlanResult, plan_file: &str, dir: &str) -> Result<(), Failure
     let cannot = |i: usize, e: toml::ser::Error| {
         Failure::Internal(format!("cannot write move {}: {e}", i + 1))
     };
-    match &result.schedule {
-        // The schedule is the plan to run: a simultaneous move is a URDF
-        // motion scenario with its URDF file beside it.
-        Some(schedule) => {
-            for (i, m) in schedule.moves.iter().enumerate() {
-                let name = format!("{stem}-move-{:02}", i + 1);
-                match &m.scenario {
-                    Some(StepScenario::Chain(sc)) => {
-                        let text = toml::to_string(sc).map_err(|e| cannot(i, e))?;
-                        files.push((format!("{name}.toml"), text));
-                    }
-                    Some(StepScenario::Tree(sc, urdf)) => {
-                        files.extend(tree_files(&name, sc, urdf).map_err(|e| cannot(i, e))?);
-                    }
-                    None => {}
-                }
+    for step in steadfast_plan::motions(&problem.start, result) {
+        let (i, name) = (step.index, format!("{stem}-move-{:02}", step.index + 1));
+        match step.motion {
+            PlanMotion::Chain { scenario, .. } => {
+                let text = toml::to_string(scenario).map_err(|e| cannot(i, e))?;
+                files.push((format!("{name}.toml"), text));
+            }
+            PlanMotion::Tree { scenario, urdf } => {
+                files.extend(tree_files(&name, scenario, urdf).map_err(|e| cannot(i, e))?);
             }
         }
-        None => {
-            for (i, m) in result.moves.iter().enumerate() {
-                let Some(sc) = &m.scenario else { continue };
-                let text = toml::to_string(sc).map_err(|e| cannot(i, e))?;
-                files.push((format!("{stem}-move-{:02}.toml", i + 1), text));
-            }
-        }
-    }
-    // The tilt that ends the plan comes after its last move.
-    if let Some(m) = result.tilt.as_ref().and_then(|f| f.chosen.as_ref()) {
-        let n = result
-            .schedule
-            .as_ref()
-            .map_or(result.moves.len(), |s| s.moves.len());
-        let name = format!("{stem}-move-{:02}", n + 1);
-        files.extend(tree_files(&name, &m.scenario, &m.urdf).map_err(|e| cannot(n, e))?);
     }
     std::fs::create_dir_all(path)
         .map_err(|e| Failure::Io(format!("--export {dir}: cannot create: {e}")))?;
@@ -242,65 +224,13 @@ fn export(result: &PlanResult, plan_file: &str, dir: &str) -> Result<(), Failure
     write_list(path, &new)
 }
 
-/// The page of the plan: its schedule when it has one (a simultaneous move
-/// drawn from its tree), otherwise its rotations, then the tilt that ends
-/// it.
+/// The page of the plan: its motions in the order they run (a
+/// simultaneous move or the tilt drawn from its tree).
 fn view(problem: &PlanProblem, result: &PlanResult, out: &str) -> Result<(), Failure> {
-    use crate::plan_view::PlanMotion;
-    let mut from = problem.start.clone();
-    let mut moves = Vec::new();
-    match &result.schedule {
-        Some(schedule) => {
-            for m in &schedule.moves {
-                match (&m.scenario, m.joints.first()) {
-                    (Some(StepScenario::Chain(sc)), Some(j)) => {
-                        let step = Move::Rotate {
-                            link: j.link,
-                            joint: j.joint,
-                            turns: ((j.to - j.from) / 90.0).round() as i32,
-                            side: j.side,
-                        };
-                        if let Some(r) = steadfast_plan::moves::rotation(&from, &step) {
-                            moves.push(PlanMotion::Chain {
-                                scenario: (**sc).clone(),
-                                parts: steadfast_plan::scenario_parts(&from, &r),
-                            });
-                        }
-                    }
-                    (Some(StepScenario::Tree(sc, urdf)), _) => moves.push(PlanMotion::Tree {
-                        scenario: (**sc).clone(),
-                        urdf: urdf.clone(),
-                        start: from.clone(),
-                    }),
-                    _ => {}
-                }
-                from = m.after.clone();
-            }
-        }
-        None => {
-            for m in &result.moves {
-                if let (Some(sc), Some(r)) =
-                    (&m.scenario, steadfast_plan::moves::rotation(&from, &m.step))
-                {
-                    moves.push(PlanMotion::Chain {
-                        scenario: sc.clone(),
-                        parts: steadfast_plan::scenario_parts(&from, &r),
-                    });
-                }
-                from = m.after.clone();
-            }
-        }
-    }
-    if let Some(m) = result.tilt.as_ref().and_then(|f| f.chosen.as_ref()) {
-        moves.push(PlanMotion::Tree {
-            scenario: m.scenario.clone(),
-            urdf: m.urdf.clone(),
-            start: from,
-        });
-    }
+    let steps = steadfast_plan::motions(&problem.start, result);
     let n = problem.start.cubes.len() + 2 * problem.start.links.len();
     let title = problem.name.clone().unwrap_or_else(|| "plan".into());
-    let page = crate::plan_view::plan_page(&title, &moves, n)?;
+    let page = crate::plan_view::plan_page(&title, &steps, n, &problem.terrain)?;
     crate::output::write_atomic(std::path::Path::new(out), page.as_bytes())
 }
 

@@ -5,38 +5,22 @@
 //! fixed order (cubes, then sub-links) so that the page draws one robot,
 //! and times, grid steps and class intervals are offset by the moves
 //! before it. A simultaneous move or a tilt is a URDF tree whose every body
-//! is a link of its own: its box is its start box carried by that link's
-//! frame. Attach and detach take no time and show as nothing moving. The
-//! contacts drawn are those of every move (they change from move to move);
-//! no single support polygon is drawn.
+//! is a link of its own: its box is that link's collision box. Attach and
+//! detach take no time and show as nothing moving. The contacts drawn are
+//! those of every move (they change from move to move); no single support
+//! polygon is drawn. The terrain's step is drawn as a box.
 
 use steadfast::dynamics::BodySystemId;
 use steadfast::icubes::BodyInertia;
-use steadfast::motion::{MotionModel, MotionScenario};
-use steadfast::urdf::UrdfMotionScenario;
-use steadfast_plan::{configuration_bodies, Configuration};
+use steadfast::icubes::CUBE_EDGE;
+use steadfast::motion::MotionModel;
+use steadfast_plan::motions::Step;
+use steadfast_plan::{configuration_bodies, Configuration, PlanMotion, Terrain};
 
 use crate::analyze::{self, MotionRequest};
 use crate::percentage::PercentageArgs;
 use crate::view::{json_of, motion_data, page, BodyInfo, MotionReport, MotionView, ViewData};
 use crate::Failure;
-
-/// One move of the plan.
-pub(crate) enum PlanMotion {
-    /// A single rotation: its scenario and, per body list (passive,
-    /// active), the plan part behind each body.
-    Chain {
-        scenario: MotionScenario,
-        parts: [Vec<usize>; 2],
-    },
-    /// A simultaneous move or a tilt: its URDF scenario and text, and the
-    /// configuration it starts from.
-    Tree {
-        scenario: UrdfMotionScenario,
-        urdf: String,
-        start: Configuration,
-    },
-}
 
 /// The plan part (cube i, or sub-link n_cubes + 2l + s) of a body written
 /// as a URDF link by the planner: `cube{i}`, `link{l}_section{s}`.
@@ -79,30 +63,54 @@ fn tree_poses(
     Ok(out)
 }
 
-/// The page of the plan's rotations, drawn as one motion of `n_parts`
-/// bodies.
+/// The step of `terrain` as a box to draw: from its face (x = x_s d) to
+/// 3d beyond the farthest part, 2d beyond the parts on either side in y,
+/// from the ground to its top (the step itself has no end).
+fn step_box(terrain: &Terrain, frames: &[crate::view::Frame]) -> Option<[[f64; 3]; 2]> {
+    let s = terrain.step?;
+    let d = CUBE_EDGE;
+    let (mut hi_x, mut lo_y, mut hi_y) = (f64::MIN, f64::MAX, f64::MIN);
+    for p in frames.iter().flat_map(|f| &f.poses) {
+        hi_x = hi_x.max(p[0]);
+        lo_y = lo_y.min(p[1]);
+        hi_y = hi_y.max(p[1]);
+    }
+    let x0 = f64::from(s.x) * d;
+    Some([
+        [x0, lo_y - 2.0 * d, 0.0],
+        [
+            hi_x.max(x0) + 3.0 * d,
+            hi_y + 2.0 * d,
+            f64::from(s.height) * d,
+        ],
+    ])
+}
+
+/// The page of the plan's motions, drawn as one motion of `n_parts`
+/// bodies, with the terrain's step.
 pub(crate) fn plan_page(
     title: &str,
-    moves: &[PlanMotion],
+    moves: &[Step],
     n_parts: usize,
+    terrain: &Terrain,
 ) -> Result<String, Failure> {
     let args = PercentageArgs::default();
     let req = MotionRequest::defaults(&args);
     let mut merged: Option<MotionView> = None;
     let (mut t0, mut k0) = (0.0, 0usize);
-    for (i, pm) in moves.iter().enumerate() {
-        let m = match pm {
+    for (i, step) in moves.iter().enumerate() {
+        let m = match &step.motion {
             PlanMotion::Chain { scenario, .. } => {
-                analyze::analyze_scenario(scenario.clone(), &req)?
+                analyze::analyze_scenario((*scenario).clone(), &req)?
             }
-            PlanMotion::Tree { scenario, urdf, .. } => {
-                analyze::analyze_urdf_scenario(scenario.clone(), urdf, &req)?
+            PlanMotion::Tree { scenario, urdf } => {
+                analyze::analyze_urdf_scenario((*scenario).clone(), urdf, &req)?
             }
         };
         let mut v = motion_data(&m, &format!("move {}", i + 1))?;
         // Body k of this move is plan part order[k]; a tree move's frames
         // are posed here, part by part.
-        let order: Vec<usize> = match pm {
+        let order: Vec<usize> = match &step.motion {
             PlanMotion::Chain { parts, .. } => v
                 .bodies
                 .iter()
@@ -111,7 +119,8 @@ pub(crate) fn plan_page(
                     _ => parts[0][b.body],
                 })
                 .collect(),
-            PlanMotion::Tree { start, .. } => {
+            PlanMotion::Tree { .. } => {
+                let start = &step.from;
                 for f in v.frames.iter_mut() {
                     f.poses = tree_poses(&m.model, start, n_parts, f.t)?;
                 }
@@ -153,6 +162,7 @@ pub(crate) fn plan_page(
             bodies: Vec::new(),
             frames: Vec::new(),
             note: None,
+            terrain: Vec::new(),
         });
         if out.bodies.is_empty() {
             let mut bodies: Vec<Option<BodyInfo>> = (0..n_parts).map(|_| None).collect();
@@ -195,7 +205,8 @@ pub(crate) fn plan_page(
         k0 += v.report.instants;
         out.t_f = t0;
     }
-    let data =
+    let mut data =
         merged.ok_or_else(|| Failure::Input("--view: the plan has no rotation to show".into()))?;
+    data.terrain.extend(step_box(terrain, &data.frames));
     Ok(page(title, &json_of(&ViewData::Motion(data))?))
 }

@@ -269,6 +269,10 @@ pub(crate) struct MotionView {
     /// A line the page adds under the viewer (how a URDF robot is drawn).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub(crate) note: Option<String>,
+    /// Solid terrain above the ground (a plan's step), drawn as boxes:
+    /// [lowest corner, highest corner], m.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub(crate) terrain: Vec<[[f64; 3]; 2]>,
 }
 
 #[derive(Serialize)]
@@ -460,6 +464,7 @@ pub(crate) fn motion_data(m: &Motion, file: &str) -> Result<MotionView, Failure>
              several shapes per link are not drawn)."
                 .to_string()
         }),
+        terrain: Vec::new(),
         bodies,
         frames,
     })

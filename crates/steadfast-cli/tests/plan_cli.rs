@@ -576,6 +576,13 @@ fn the_view_of_a_schedule_draws_its_simultaneous_moves_as_boxes_ending_where_it_
 #[test]
 fn the_view_of_a_plan_ending_with_a_tilt_ends_with_the_cube_on_the_step() {
     let (plan, v) = plan_viewed("4l4c-step-first-cube.toml", "tilt");
+    // The step (x ≥ 7d, height d) is drawn, up to 3d beyond the parts.
+    let d = 0.06;
+    let terrain = v["terrain"].as_array().unwrap();
+    assert_eq!(terrain.len(), 1, "{terrain:?}");
+    let corner = |k: usize, i: usize| terrain[0][k][i].as_f64().unwrap();
+    assert!((corner(0, 0) - 7.0 * d).abs() < 1e-12 && corner(0, 2) == 0.0);
+    assert!((corner(1, 2) - d).abs() < 1e-12 && corner(1, 0) > 9.0 * d);
     let tilt = &plan["tilt"]["move"];
     let t_f = plan["total_duration"].as_f64().unwrap() + tilt["duration"].as_f64().unwrap();
     assert!((v["t_f"].as_f64().unwrap() - t_f).abs() < 1e-9);

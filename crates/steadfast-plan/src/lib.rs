@@ -13,7 +13,8 @@
 //! runs of the plan's rotations are merged into simultaneous moves
 //! ([`mod@simultaneous`]) or the plan ends with a compensated tilt off the
 //! lattice ([`mod@tilt`]): no search module imports this one or another
-//! search. Design notes: docs/planning.md.
+//! search. A plan's motions in the order they run ([`mod@motions`]) are what
+//! its export, its view and the studio share. Design notes: docs/planning.md.
 //!
 //! The planner is its own crate on top of the `steadfast` engine: it uses
 //! the engine's I-Cubes catalogue, dynamics and motion analysis, and the
@@ -25,6 +26,7 @@ pub mod constraints;
 pub mod forward;
 pub mod lattice;
 pub mod margins;
+pub mod motions;
 pub mod moves;
 pub mod parity;
 pub mod planned;
@@ -40,6 +42,7 @@ pub use certify::{
 pub use constraints::Joint;
 pub use lattice::{Cell, Configuration, Link, Step, Terrain};
 pub use margins::{com_depth, margins, ComDepth, Margins};
+pub use motions::{motions, PlanMotion};
 pub use moves::{apply, successors, Move, Rotation};
 pub use problem::{Goal, Limits, Objective, PlanProblem};
 pub use search::{Outcome, PlanResult, PlannedMove, SearchStats};

@@ -226,10 +226,13 @@ fn xyz(p: [f64; 3]) -> String {
 /// at p = ±90° the roll is taken as 0.
 fn rpy(g: &[[f64; 3]; 3]) -> [f64; 3] {
     let sp = (-g[2][0]).clamp(-1.0, 1.0);
-    if sp.abs() > 1.0 - 1e-12 {
-        return [0.0, sp.asin(), (-g[0][1]).atan2(g[1][1])];
-    }
-    [g[2][1].atan2(g[2][2]), sp.asin(), g[1][0].atan2(g[0][0])]
+    let r = if sp.abs() > 1.0 - 1e-12 {
+        [0.0, sp.asin(), (-g[0][1]).atan2(g[1][1])]
+    } else {
+        [g[2][1].atan2(g[2][2]), sp.asin(), g[1][0].atan2(g[0][0])]
+    };
+    // No "-0" in the file.
+    r.map(|v| v + 0.0)
 }
 
 /// One body as a link of its own on a fixed joint to `parent` (a URDF link

@@ -11,8 +11,8 @@ use serde::Serialize;
 use serde_json::json;
 use steadfast::icubes::{convex_hull, BodyInertia};
 use steadfast_plan::{
-    certify, configuration_bodies, motion_scenario, plan, successors, Configuration, Move,
-    PlanProblem, Rotation, StabilitySummary,
+    certify, configuration_bodies, motion_scenario, motions, plan, successors, Configuration, Move,
+    PlanMotion, PlanProblem, Rotation, StabilitySummary,
 };
 
 use serde_json::Value;
@@ -209,8 +209,11 @@ fn scenario_of_rotation(
 
 /// Runs the planner on the page's problem (`steadfast plan`, its search
 /// limits; the μ and T margins are not bisected here, `plan` reports them):
-/// `{"ok": true, "result": … (as `plan --format json`), "scenarios": [the
-/// motion scenario of each rotation, in order]}`.
+/// `{"ok": true, "result": … (as `plan --format json`), "motions": [{"index",
+/// "name", "scenario", "urdf"}, …]}`, the plan's motions in the order they
+/// run ([`steadfast_plan::motions()`]): a rotation's I-Cubes scenario, or a
+/// simultaneous move's or the tilt's URDF scenario with `urdf` = `{"name":
+/// the file its scenario names, "text"}` (`null` for a rotation).
 pub fn plan_lattice(state: &str) -> String {
     let mut p = match problem_of(state) {
         Ok(p) => p,
@@ -219,8 +222,19 @@ pub fn plan_lattice(state: &str) -> String {
     p.margins = false;
     match plan(&p) {
         Ok(r) => {
-            let scenarios: Vec<_> = r.moves.iter().filter_map(|m| m.scenario.clone()).collect();
-            json!({"ok": true, "result": r, "scenarios": scenarios}).to_string()
+            let motions: Vec<Value> = motions(&p.start, &r)
+                .into_iter()
+                .map(|s| match s.motion {
+                    PlanMotion::Chain { scenario, .. } => json!({
+                        "index": s.index, "name": s.label, "scenario": scenario, "urdf": null,
+                    }),
+                    PlanMotion::Tree { scenario, urdf } => json!({
+                        "index": s.index, "name": s.label, "scenario": scenario,
+                        "urdf": {"name": scenario.robot.urdf, "text": urdf},
+                    }),
+                })
+                .collect();
+            json!({"ok": true, "result": r, "motions": motions}).to_string()
         }
         Err(e) => engine_error(&e),
     }
@@ -229,7 +243,7 @@ pub fn plan_lattice(state: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{analyze_motion, export, parse};
+    use crate::{analyze_motion, analyze_urdf, export, parse};
 
     const TRANSLATE: &str = include_str!("../../../scenarios/planning/3l3c-translate.toml");
 
@@ -266,6 +280,42 @@ mod tests {
             motion["report"]["executable"], moves[k]["stability"]["executable"],
             "{motion}"
         );
+    }
+
+    /// A plan whose only motion is the tilt that ends it (the start is the
+    /// raised pivot of `4l4c-step-first-cube.toml`): played as a URDF
+    /// scenario with its URDF, which the page's analysis finds executable,
+    /// its bodies drawn as their boxes.
+    #[test]
+    fn a_plan_ending_with_a_tilt_plays_it_as_a_urdf_motion_with_its_boxes() {
+        const FIRST_CUBE: &str =
+            include_str!("../../../scenarios/planning/4l4c-step-first-cube.toml");
+        let v: Value = serde_json::from_str(&parse(FIRST_CUBE, "p.toml")).unwrap();
+        let mut state = v["scenario"].clone();
+        state["start"] = state["goal"]["configuration"].clone();
+        let r: Value = serde_json::from_str(&plan_lattice(&state.to_string())).unwrap();
+        assert_eq!(r["ok"], true, "{r}");
+        let motions = r["motions"].as_array().unwrap();
+        assert_eq!(motions.len(), 1, "{r}");
+        let tilt = &motions[0];
+        let name = tilt["name"].as_str().unwrap();
+        assert!(
+            name.starts_with("tilt: link") && name.contains("_J1 -30°, link"),
+            "{name}"
+        );
+        assert!(name.ends_with("_J3 +30°"), "{name}");
+        let urdf = &tilt["urdf"];
+        assert_eq!(urdf["name"], tilt["scenario"]["robot"]["urdf"]);
+        let a: Value = serde_json::from_str(&analyze_urdf(
+            &tilt["scenario"].to_string(),
+            urdf["text"].as_str().unwrap(),
+        ))
+        .unwrap();
+        assert_eq!(a["ok"], true, "{a}");
+        assert_eq!(a["report"]["executable"], true);
+        let bodies = a["bodies"].as_array().unwrap();
+        assert_eq!(bodies.len(), 4 + 2 * 4);
+        assert!(bodies.iter().all(|b| b["dims"].is_array()), "{bodies:?}");
     }
 
     #[test]
