@@ -17,18 +17,22 @@
 //! μ ≤ max(C, fmin_F, fmin_B, gmin_F + gmin_B), C the smaller top
 //! priority; the same maximum is the proved lower bound when a limit stops
 //! it (attach and detach cost 0, so ε = 0).
+//!
+//! The search itself (`meet`) is generic over its edges: single moves here,
+//! single and simultaneous moves under the objective `time`
+//! ([`crate::timed`]), each with its own costs and certification.
 
-use std::collections::{BTreeMap, BinaryHeap, HashMap};
+use std::collections::{BinaryHeap, HashMap};
 use web_time::Instant;
 
 use steadfast::error::Result;
 
-use crate::lattice::{CanonicalKey, Configuration};
+use crate::lattice::{CanonicalKey, Cell, Configuration};
 use crate::moves::{apply, rotation, successors, Move};
-use crate::problem::{Goal, Objective, PlanProblem};
+use crate::problem::{Goal, Limits, Objective, PlanProblem};
 use crate::search::{
-    cell_deficit, planned_move, reach_per_turn, result, turns_bound, Checker, Entry, Outcome,
-    PlanResult, SearchStats,
+    cell_deficit, planned_move, reach_per_turn, result, turns_bound, Checker, Entry, Multiset,
+    Outcome, PlanResult, SearchStats,
 };
 
 /// The single goal configuration, when the bidirectional search applies:
@@ -44,69 +48,71 @@ pub fn goal_configuration(p: &PlanProblem) -> Option<Configuration> {
     }
 }
 
-/// A multiset of non-negative f64 values (by their bit patterns, which
-/// sort like the values).
-#[derive(Default)]
-struct Multiset(BTreeMap<u64, usize>);
-
-impl Multiset {
-    fn insert(&mut self, v: f64) {
-        *self.0.entry(v.to_bits()).or_default() += 1;
-    }
-    fn remove(&mut self, v: f64) {
-        let k = v.to_bits();
-        if let Some(n) = self.0.get_mut(&k) {
-            *n -= 1;
-            if *n == 0 {
-                self.0.remove(&k);
-            }
-        }
-    }
-    fn min(&self) -> f64 {
-        self.0
-            .keys()
-            .next()
-            .map_or(f64::INFINITY, |&k| f64::from_bits(k))
-    }
+/// One closed configuration of a side, with the edge that reached it.
+pub(crate) struct Node<E> {
+    pub(crate) config: Configuration,
+    pub(crate) g: f64,
+    /// (parent node, the edge from the parent, its cost)
+    pub(crate) parent: Option<(usize, E, f64)>,
 }
 
-struct Node {
-    config: Configuration,
-    g: f64,
-    /// (parent node, move from the parent, cost)
-    parent: Option<(usize, Move, f64)>,
-}
-
-/// One direction: its closed nodes and open entries (priority in `f`).
-struct Side {
-    nodes: Vec<Node>,
+/// One direction: its closed nodes and open entries (priority in `f`,
+/// g + h in `duration`), the multisets of open g and g + h, and the cells
+/// the other end has its cubes in (the heuristic's goal).
+struct Side<E> {
+    nodes: Vec<Node<E>>,
     index: HashMap<CanonicalKey, usize>,
-    open: BinaryHeap<Entry>,
+    open: BinaryHeap<Entry<E>>,
     gs: Multiset,
     fs: Multiset,
-    /// The cells the other end has its cubes in (the heuristic's goal).
-    toward: Vec<[i32; 3]>,
+    toward: Vec<Cell>,
 }
 
-/// Plans a target or translation goal by bidirectional search.
-pub fn plan_bidirectional(problem: &PlanProblem, goal: &Configuration) -> Result<PlanResult> {
-    let settings = problem.settings()?;
-    let t = problem.duration_set()?[0];
-    let terrain = problem.terrain;
-    let started = Instant::now();
-    let mut stats = SearchStats::default();
-    let mut checker = Checker::new(terrain, settings);
-    let per_turn = reach_per_turn(&problem.start);
-    let h = |c: &Configuration, toward: &[[i32; 3]]| {
-        turns_bound(problem, cell_deficit(c, toward), per_turn, t)
-    };
-    let cost = |m: &Move| match problem.objective {
-        Objective::Moves => 1.0,
-        _ => m.rotations() as f64,
-    };
-    let mut sides = [problem.start.clone(), goal.clone()].map(|c| Side {
+/// What the search from both ends ended with.
+pub(crate) struct Meeting<E> {
+    pub(crate) outcome: Outcome,
+    /// The cheapest meeting: (cost, forward node, backward node, the cost
+    /// of the edge between them, `None` when they are one configuration).
+    pub(crate) best: Option<(f64, usize, usize, Option<f64>)>,
+    /// max(C, fmin_F, fmin_B, gmin_F + gmin_B) when it stopped (module docs).
+    pub(crate) bound: f64,
+    /// The closed nodes of the forward side, then the backward side's.
+    pub(crate) nodes: [Vec<Node<E>>; 2],
+}
+
+/// How the search from both ends expands and certifies its edges.
+pub(crate) struct Edges<S, R, C> {
+    /// The edges from a configuration: (edge, cost, the configuration it
+    /// reaches), not yet certified.
+    pub(crate) from: S,
+    /// The configuration an edge reaches, when the move set admits it.
+    pub(crate) reach: R,
+    /// Whether an edge the move set admits is executable.
+    pub(crate) certified: C,
+}
+
+/// The MM search (module docs) between `ends[0]` and `ends[1]`, over any
+/// edges whose inverses are as executable: `h(c, toward)` the admissible
+/// front-to-end bound toward the other end's cubes; no meeting at `cap` or
+/// above (a plan in hand: an empty list then proves it optimal).
+pub(crate) fn meet<E, S, R, C>(
+    ends: [&Configuration; 2],
+    limits: &Limits,
+    cap: f64,
+    started: Instant,
+    stats: &mut SearchStats,
+    edges: &mut Edges<S, R, C>,
+    h: impl Fn(&Configuration, &[Cell]) -> f64,
+) -> Result<Meeting<E>>
+where
+    E: Clone + PartialEq,
+    S: FnMut(&Configuration) -> Vec<(E, f64, Configuration)>,
+    R: FnMut(&Configuration, &E) -> Option<Configuration>,
+    C: FnMut(&Configuration, &E, &mut SearchStats) -> Result<bool>,
+{
+    let mut sides = ends.map(|c| Side {
         nodes: vec![Node {
-            config: c,
+            config: c.clone(),
             g: 0.0,
             parent: None,
         }],
@@ -116,14 +122,12 @@ pub fn plan_bidirectional(problem: &PlanProblem, goal: &Configuration) -> Result
         fs: Multiset::default(),
         toward: Vec::new(),
     });
-    sides[0].toward = goal.cubes.clone();
-    sides[1].toward = problem.start.cubes.clone();
+    sides[0].toward = ends[1].cubes.clone();
+    sides[1].toward = ends[0].cubes.clone();
     for s in sides.iter_mut() {
         let k = s.nodes[0].config.canonical();
         s.index.insert(k, 0);
     }
-    // μ: the cheapest meeting, (cost, forward node, backward node, cost of
-    // the edge between them, None when they are one configuration).
     let mut best: Option<(f64, usize, usize, Option<f64>)> = None;
     if sides[0].nodes[0].config.canonical() == sides[1].nodes[0].config.canonical() {
         best = Some((0.0, 0, 0, None));
@@ -139,46 +143,34 @@ pub fn plan_bidirectional(problem: &PlanProblem, goal: &Configuration) -> Result
                 stats.nodes_expanded += 1;
                 let here = sides[d].nodes[idx].config.clone();
                 let g = sides[d].nodes[idx].g;
-                for (m, next, _) in successors(&here, &terrain, problem.max_turns) {
+                for (m, c, next) in (edges.from)(&here) {
                     let key = next.canonical();
-                    let gn = g + cost(&m);
+                    let gn = g + c;
                     if sides[d].index.contains_key(&key) {
                         continue;
                     }
+                    let limit = best.as_ref().map_or(cap, |b| b.0.min(cap));
                     if let Some(&o) = sides[1 - d].index.get(&key) {
-                        // A meeting across one edge: certify it now (the
-                        // backward move's inverse is as executable).
+                        // A meeting across one edge: certified now (the
+                        // backward edge's inverse is as executable).
                         let total = gn + sides[1 - d].nodes[o].g;
-                        if best.as_ref().is_none_or(|b| total < b.0) {
-                            let ok = match rotation(&here, &m) {
-                                Some(r) => {
-                                    let s = checker.check(&here, &r, t, &mut stats)?;
-                                    if !s.executable {
-                                        stats.rejected_unstable += 1;
-                                    }
-                                    s.executable
-                                }
-                                None => true,
-                            };
-                            if ok {
-                                let (fw, bw) = if d == 0 { (idx, o) } else { (o, idx) };
-                                best = Some((total, fw, bw, Some(cost(&m))));
-                            }
+                        if total < limit && (edges.certified)(&here, &m, stats)? {
+                            let (fw, bw) = if d == 0 { (idx, o) } else { (o, idx) };
+                            best = Some((total, fw, bw, Some(c)));
                         }
                         continue;
                     }
                     let hn = h(&next, &sides[d].toward);
-                    if best.as_ref().is_some_and(|b| gn + hn >= b.0) {
+                    if gn + hn >= limit {
                         continue;
                     }
-                    if sides[0].open.len() + sides[1].open.len() >= problem.limits.max_open {
+                    if sides[0].open.len() + sides[1].open.len() >= limits.max_open {
                         outcome = Outcome::OpenLimit;
                         break;
                     }
                     seq += 1;
-                    let pr = (gn + hn).max(2.0 * gn);
                     sides[d].open.push(Entry {
-                        f: pr,
+                        f: (gn + hn).max(2.0 * gn),
                         g: gn,
                         seq,
                         parent: idx,
@@ -188,6 +180,9 @@ pub fn plan_bidirectional(problem: &PlanProblem, goal: &Configuration) -> Result
                     sides[d].gs.insert(gn);
                     sides[d].fs.insert(gn + hn);
                     stats.nodes_generated += 1;
+                }
+                if outcome == Outcome::OpenLimit {
+                    break;
                 }
             }
         }
@@ -208,14 +203,15 @@ pub fn plan_bidirectional(problem: &PlanProblem, goal: &Configuration) -> Result
                 break;
             }
         }
-        if pr[0].is_infinite() && pr[1].is_infinite() {
+        // Nothing left that could beat the plan in hand.
+        if bound >= cap || (pr[0].is_infinite() && pr[1].is_infinite()) {
             break;
         }
-        if stats.nodes_expanded >= problem.limits.max_nodes {
+        if stats.nodes_expanded >= limits.max_nodes {
             outcome = Outcome::NodeLimit;
             break;
         }
-        if started.elapsed().as_secs_f64() >= problem.limits.max_seconds {
+        if started.elapsed().as_secs_f64() >= limits.max_seconds {
             outcome = Outcome::TimeLimit;
             break;
         }
@@ -224,25 +220,19 @@ pub fn plan_bidirectional(problem: &PlanProblem, goal: &Configuration) -> Result
         sides[d].gs.remove(e.g);
         sides[d].fs.remove(e.duration);
         let from = sides[d].nodes[e.parent].config.clone();
-        let Some(next) = apply(&from, &e.step) else {
+        let Some(next) = (edges.reach)(&from, &e.step) else {
             continue;
         };
         let key = next.canonical();
-        if sides[d].index.contains_key(&key) {
+        if sides[d].index.contains_key(&key) || !(edges.certified)(&from, &e.step, stats)? {
             continue;
         }
-        if let Some(r) = rotation(&from, &e.step) {
-            let s = checker.check(&from, &r, t, &mut stats)?;
-            if !s.executable {
-                stats.rejected_unstable += 1;
-                continue;
-            }
-        }
         let idx = sides[d].nodes.len();
+        let c = e.g - sides[d].nodes[e.parent].g;
         sides[d].nodes.push(Node {
             config: next,
             g: e.g,
-            parent: Some((e.parent, e.step, cost(&e.step))),
+            parent: Some((e.parent, e.step, c)),
         });
         sides[d].index.insert(key.clone(), idx);
         if let Some(&o) = sides[1 - d].index.get(&key) {
@@ -257,6 +247,64 @@ pub fn plan_bidirectional(problem: &PlanProblem, goal: &Configuration) -> Result
         }
         pending[d].push(idx);
     }
+    let [f, b] = sides;
+    Ok(Meeting {
+        outcome,
+        best,
+        bound,
+        nodes: [f.nodes, b.nodes],
+    })
+}
+
+/// Plans a target or translation goal by bidirectional search.
+pub fn plan_bidirectional(problem: &PlanProblem, goal: &Configuration) -> Result<PlanResult> {
+    let settings = problem.settings()?;
+    let t = problem.duration_set()?[0];
+    let terrain = problem.terrain;
+    let started = Instant::now();
+    let mut stats = SearchStats::default();
+    let mut checker = Checker::new(terrain, settings);
+    let per_turn = reach_per_turn(&problem.start);
+    let h = |c: &Configuration, toward: &[[i32; 3]]| {
+        turns_bound(problem, cell_deficit(c, toward), per_turn, t)
+    };
+    let cost = |m: &Move| match problem.objective {
+        Objective::Moves => 1.0,
+        _ => m.rotations() as f64,
+    };
+    let mut edges = Edges {
+        from: |c: &Configuration| {
+            successors(c, &terrain, problem.max_turns)
+                .into_iter()
+                .map(|(m, next, _)| (m, cost(&m), next))
+                .collect()
+        },
+        reach: |c: &Configuration, m: &Move| apply(c, m),
+        certified: |c: &Configuration, m: &Move, stats: &mut SearchStats| match rotation(c, m) {
+            Some(r) => {
+                let s = checker.check(c, &r, t, stats)?;
+                if !s.executable {
+                    stats.rejected_unstable += 1;
+                }
+                Ok(s.executable)
+            }
+            None => Ok(true),
+        },
+    };
+    let Meeting {
+        outcome,
+        best,
+        bound,
+        nodes: sides,
+    } = meet(
+        [&problem.start, goal],
+        &problem.limits,
+        f64::INFINITY,
+        started,
+        &mut stats,
+        &mut edges,
+        h,
+    )?;
     stats.total_seconds = started.elapsed().as_secs_f64();
     if outcome != Outcome::Solved {
         let lb = match outcome {
@@ -278,7 +326,7 @@ pub fn plan_bidirectional(problem: &PlanProblem, goal: &Configuration) -> Result
     // Forward half: parents back to the start.
     let mut chain = Vec::new();
     let mut i = f;
-    while let Some((p, m, _)) = sides[0].nodes[i].parent {
+    while let Some((p, m, _)) = sides[0][i].parent {
         chain.push((p, m, i));
         i = p;
     }
@@ -286,8 +334,8 @@ pub fn plan_bidirectional(problem: &PlanProblem, goal: &Configuration) -> Result
     let mut moves = Vec::new();
     let mut here = problem.start.clone();
     for (p, m, i) in chain {
-        let from = sides[0].nodes[p].config.clone();
-        let after = sides[0].nodes[i].config.clone();
+        let from = sides[0][p].config.clone();
+        let after = sides[0][i].config.clone();
         moves.push(forward_move(
             &mut checker,
             &from,
@@ -297,17 +345,17 @@ pub fn plan_bidirectional(problem: &PlanProblem, goal: &Configuration) -> Result
             problem,
             &mut stats,
         )?);
-        here = sides[0].nodes[i].config.clone();
+        here = sides[0][i].config.clone();
     }
     // The meeting edge, then the backward half: each backward edge found
     // again as a forward move from the current configuration, re-analyzed.
     let mut hops = Vec::new();
     if let Some(c) = bridge {
-        hops.push((sides[1].nodes[b].config.canonical(), c));
+        hops.push((sides[1][b].config.canonical(), c));
     }
     let mut i = b;
-    while let Some((p, _, c)) = sides[1].nodes[i].parent {
-        hops.push((sides[1].nodes[p].config.canonical(), c));
+    while let Some((p, _, c)) = sides[1][i].parent {
+        hops.push((sides[1][p].config.canonical(), c));
         i = p;
     }
     let mut consistent = true;

@@ -134,21 +134,22 @@ pub struct PlanResult {
     pub tilt: Option<crate::tilt::TiltFinish>,
 }
 
-/// An open-list entry: an edge not yet certified. `f` orders the list
-/// (the bidirectional search puts its priority there and g + h in
-/// `duration`, its T being fixed).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Entry {
+/// An open-list entry: an edge not yet certified (one move, or under the
+/// objective `time` the rotations of a simultaneous move). `f` orders the
+/// list (the bidirectional searches put their priority there and g + h in
+/// `duration`, their T being fixed).
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct Entry<E = Move> {
     pub(crate) f: f64,
     pub(crate) g: f64,
     pub(crate) seq: usize,
     pub(crate) parent: usize,
-    pub(crate) step: Move,
+    pub(crate) step: E,
     pub(crate) duration: f64,
 }
 
-impl Eq for Entry {}
-impl Ord for Entry {
+impl<E: PartialEq> Eq for Entry<E> {}
+impl<E: PartialEq> Ord for Entry<E> {
     fn cmp(&self, o: &Self) -> Ordering {
         // Smallest f first, then deepest g, then oldest.
         o.f.total_cmp(&self.f)
@@ -156,9 +157,36 @@ impl Ord for Entry {
             .then(o.seq.cmp(&self.seq))
     }
 }
-impl PartialOrd for Entry {
+impl<E: PartialEq> PartialOrd for Entry<E> {
     fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
         Some(self.cmp(o))
+    }
+}
+
+/// A multiset of non-negative f64 values (by their bit patterns, which
+/// sort like the values): the open g and g + h of a bidirectional side.
+#[derive(Default)]
+pub(crate) struct Multiset(std::collections::BTreeMap<u64, usize>);
+
+impl Multiset {
+    pub(crate) fn insert(&mut self, v: f64) {
+        *self.0.entry(v.to_bits()).or_default() += 1;
+    }
+    pub(crate) fn remove(&mut self, v: f64) {
+        let k = v.to_bits();
+        if let Some(n) = self.0.get_mut(&k) {
+            *n -= 1;
+            if *n == 0 {
+                self.0.remove(&k);
+            }
+        }
+    }
+    /// The least value (∞ when empty).
+    pub(crate) fn min(&self) -> f64 {
+        self.0
+            .keys()
+            .next()
+            .map_or(f64::INFINITY, |&k| f64::from_bits(k))
     }
 }
 

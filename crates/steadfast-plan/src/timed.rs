@@ -28,6 +28,7 @@ use web_time::Instant;
 
 use steadfast::error::Result;
 
+use crate::bidirectional::{meet, Edges, Meeting};
 use crate::certify::{certify_model, MoveSettings, StabilitySummary};
 use crate::constraints::{has_cube, has_section};
 use crate::lattice::{CanonicalKey, Cell, Configuration, Terrain};
@@ -35,7 +36,7 @@ use crate::moves::{apply, rotation, successors, Move};
 use crate::problem::{Goal, PlanProblem};
 use crate::search::{
     cell_deficit, deficit, goal_cubes, is_goal, local_parts, reach_per_turn, turns_bound, Checker,
-    Outcome, SearchStats,
+    Entry, Outcome, SearchStats,
 };
 use crate::simultaneous::{combine, scenario, together_successors, urdf, Together};
 
@@ -53,33 +54,6 @@ pub fn timed_heuristic(problem: &PlanProblem, deficit: i32) -> Result<f64> {
     let t_min = problem.duration_set()?[0];
     let reach = TOGETHER as i32 * reach_per_turn(&problem.start);
     Ok(turns_bound(problem, deficit, reach, t_min))
-}
-
-/// An open-list entry: the moves of one edge (one move, or the rotations
-/// of a simultaneous move), not yet certified.
-#[derive(Clone, Debug, PartialEq)]
-struct Entry {
-    f: f64,
-    g: f64,
-    seq: usize,
-    parent: usize,
-    moves: Vec<Move>,
-    duration: f64,
-}
-
-impl Eq for Entry {}
-impl Ord for Entry {
-    fn cmp(&self, o: &Self) -> std::cmp::Ordering {
-        // Smallest f first, then deepest g, then oldest.
-        o.f.total_cmp(&self.f)
-            .then(self.g.total_cmp(&o.g))
-            .then(o.seq.cmp(&self.seq))
-    }
-}
-impl PartialOrd for Entry {
-    fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
-        Some(self.cmp(o))
-    }
 }
 
 /// The cache key of a simultaneous move: every part with the set of
@@ -271,7 +245,7 @@ pub(crate) fn plan_timed(problem: &PlanProblem, upper: Option<f64>) -> Result<Fo
 
     let mut closed: Vec<(Configuration, Option<Arrival>)> = Vec::new();
     let mut closed_keys: HashSet<CanonicalKey> = HashSet::new();
-    let mut open: BinaryHeap<Entry> = BinaryHeap::new();
+    let mut open: BinaryHeap<Entry<Vec<Move>>> = BinaryHeap::new();
     let mut seq = 0usize;
     let mut pending = Some((problem.start.clone(), None, 0.0));
     let mut outcome = Outcome::NoPlan;
@@ -283,10 +257,10 @@ pub(crate) fn plan_timed(problem: &PlanProblem, upper: Option<f64>) -> Result<Fo
             None => {
                 let Some(e) = open.pop() else { break };
                 let from = &closed[e.parent].0;
-                let Some(next) = cert.reach(from, &e.moves, e.duration, &mut stats)? else {
+                let Some(next) = cert.reach(from, &e.step, e.duration, &mut stats)? else {
                     continue;
                 };
-                (next, Some((e.parent, e.moves, e.duration)), e.g)
+                (next, Some((e.parent, e.step, e.duration)), e.g)
             }
         };
         let key = config.canonical();
@@ -335,7 +309,7 @@ pub(crate) fn plan_timed(problem: &PlanProblem, upper: Option<f64>) -> Result<Fo
                     g: gn,
                     seq,
                     parent: idx,
-                    moves: moves.clone(),
+                    step: moves.clone(),
                     duration: t,
                 });
                 stats.nodes_generated += 1;
@@ -371,45 +345,6 @@ pub(crate) fn plan_timed(problem: &PlanProblem, upper: Option<f64>) -> Result<Fo
     })
 }
 
-/// A closed node of one direction of [`plan_timed_bidirectional`].
-struct Node {
-    config: Configuration,
-    g: f64,
-    /// (parent node, the edge's cost)
-    parent: Option<(usize, f64)>,
-}
-
-/// One direction: closed nodes, open entries (priority in `f`, g + h in
-/// `duration`'s place: T is one value here), the multisets of open g and
-/// g + h, the cells of the other end.
-struct Side {
-    nodes: Vec<Node>,
-    index: HashMap<CanonicalKey, usize>,
-    open: BinaryHeap<Entry>,
-    gs: std::collections::BTreeMap<u64, usize>,
-    fs: std::collections::BTreeMap<u64, usize>,
-    toward: Vec<Cell>,
-}
-
-fn ms_insert(m: &mut std::collections::BTreeMap<u64, usize>, v: f64) {
-    *m.entry(v.to_bits()).or_default() += 1;
-}
-
-fn ms_remove(m: &mut std::collections::BTreeMap<u64, usize>, v: f64) {
-    if let Some(n) = m.get_mut(&v.to_bits()) {
-        *n -= 1;
-        if *n == 0 {
-            m.remove(&v.to_bits());
-        }
-    }
-}
-
-fn ms_min(m: &std::collections::BTreeMap<u64, usize>) -> f64 {
-    m.keys()
-        .next()
-        .map_or(f64::INFINITY, |&k| f64::from_bits(k))
-}
-
 /// Bidirectional A* with the MM rule (as [`crate::bidirectional`]) over
 /// the edges of [`timed_successors`], for a goal that is one configuration
 /// and one T per 90°. Backward search is sound: a simultaneous move whose
@@ -439,145 +374,35 @@ pub(crate) fn plan_timed_bidirectional(
         turns_bound(problem, cell_deficit(c, toward), reach, t)
     };
     let cap = upper.map_or(f64::INFINITY, |u| u - 1e-9);
-    let mut sides = [problem.start.clone(), goal.clone()].map(|c| Side {
-        nodes: vec![Node {
-            config: c,
-            g: 0.0,
-            parent: None,
-        }],
-        index: HashMap::new(),
-        open: BinaryHeap::new(),
-        gs: Default::default(),
-        fs: Default::default(),
-        toward: Vec::new(),
-    });
-    sides[0].toward = goal.cubes.clone();
-    sides[1].toward = problem.start.cubes.clone();
-    for s in sides.iter_mut() {
-        let k = s.nodes[0].config.canonical();
-        s.index.insert(k, 0);
-    }
-    // The cheapest meeting: (cost, forward node, backward node, the cost
-    // of the edge between them, None when they are one configuration).
-    let mut best: Option<(f64, usize, usize, Option<f64>)> = None;
-    if sides[0].nodes[0].config.canonical() == sides[1].nodes[0].config.canonical() {
-        best = Some((0.0, 0, 0, None));
-    }
-    let mut pending: [Vec<usize>; 2] = [vec![0], vec![0]];
-    let mut seq = 0usize;
-    let mut outcome = Outcome::NoPlan;
-    let mut bound = 0.0f64;
-    loop {
-        for d in 0..2 {
-            while let Some(idx) = pending[d].pop() {
-                stats.nodes_expanded += 1;
-                let here = sides[d].nodes[idx].config.clone();
-                let g = sides[d].nodes[idx].g;
-                for (moves, turns, next) in timed_successors(&here, &terrain, problem.max_turns) {
-                    let key = next.canonical();
-                    let c = turns as f64 * t;
-                    let gn = g + c;
-                    if sides[d].index.contains_key(&key) {
-                        continue;
-                    }
-                    let limit = best.as_ref().map_or(cap, |b| b.0.min(cap));
-                    if let Some(&o) = sides[1 - d].index.get(&key) {
-                        // A meeting across one edge: certified now (a
-                        // backward edge's inverse is as executable).
-                        let total = gn + sides[1 - d].nodes[o].g;
-                        if total < limit && cert.reach(&here, &moves, t, &mut stats)?.is_some() {
-                            let (fw, bw) = if d == 0 { (idx, o) } else { (o, idx) };
-                            best = Some((total, fw, bw, Some(c)));
-                        }
-                        continue;
-                    }
-                    let hn = h(&next, &sides[d].toward);
-                    if gn + hn >= limit {
-                        continue;
-                    }
-                    if sides[0].open.len() + sides[1].open.len() >= problem.limits.max_open {
-                        outcome = Outcome::OpenLimit;
-                        break;
-                    }
-                    seq += 1;
-                    sides[d].open.push(Entry {
-                        f: (gn + hn).max(2.0 * gn),
-                        g: gn,
-                        seq,
-                        parent: idx,
-                        moves,
-                        duration: gn + hn,
-                    });
-                    ms_insert(&mut sides[d].gs, gn);
-                    ms_insert(&mut sides[d].fs, gn + hn);
-                    stats.nodes_generated += 1;
-                }
-                if outcome == Outcome::OpenLimit {
-                    break;
-                }
-            }
-        }
-        if outcome == Outcome::OpenLimit {
-            break;
-        }
-        let pr = [0, 1].map(|d| sides[d].open.peek().map_or(f64::INFINITY, |e| e.f));
-        bound = bound.max(
-            pr[0]
-                .min(pr[1])
-                .max(ms_min(&sides[0].fs))
-                .max(ms_min(&sides[1].fs))
-                .max(ms_min(&sides[0].gs) + ms_min(&sides[1].gs)),
-        );
-        if let Some(b) = &best {
-            if b.0 <= bound {
-                outcome = Outcome::Solved;
-                break;
-            }
-        }
-        // Nothing left that could beat the plan in hand.
-        if bound >= cap || (pr[0].is_infinite() && pr[1].is_infinite()) {
-            break;
-        }
-        if stats.nodes_expanded >= problem.limits.max_nodes {
-            outcome = Outcome::NodeLimit;
-            break;
-        }
-        if started.elapsed().as_secs_f64() >= problem.limits.max_seconds {
-            outcome = Outcome::TimeLimit;
-            break;
-        }
-        let d = if pr[0] <= pr[1] { 0 } else { 1 };
-        let e = sides[d].open.pop().expect("a finite priority");
-        ms_remove(&mut sides[d].gs, e.g);
-        ms_remove(&mut sides[d].fs, e.duration);
-        let from = sides[d].nodes[e.parent].config.clone();
-        let Some(next) = cert.reach(&from, &e.moves, t, &mut stats)? else {
-            continue;
-        };
-        let key = next.canonical();
-        if sides[d].index.contains_key(&key) {
-            continue;
-        }
-        let idx = sides[d].nodes.len();
-        let c = e.g - sides[d].nodes[e.parent].g;
-        sides[d].nodes.push(Node {
-            config: next,
-            g: e.g,
-            parent: Some((e.parent, c)),
-        });
-        sides[d].index.insert(key.clone(), idx);
-        if let Some(&o) = sides[1 - d].index.get(&key) {
-            let total = e.g + sides[1 - d].nodes[o].g;
-            if best.as_ref().is_none_or(|b| total < b.0) {
-                best = Some(if d == 0 {
-                    (total, idx, o, None)
-                } else {
-                    (total, o, idx, None)
-                });
-            }
-        }
-        pending[d].push(idx);
-    }
+    let mut edges = Edges {
+        from: |c: &Configuration| {
+            timed_successors(c, &terrain, problem.max_turns)
+                .into_iter()
+                .map(|(moves, turns, next)| (moves, turns as f64 * t, next))
+                .collect()
+        },
+        reach: |c: &Configuration, moves: &Vec<Move>| match moves.as_slice() {
+            [m] => apply(c, m),
+            _ => combine(c, &terrain, moves).map(|t| t.after),
+        },
+        certified: |c: &Configuration, moves: &Vec<Move>, stats: &mut SearchStats| {
+            Ok(cert.reach(c, moves, t, stats)?.is_some())
+        },
+    };
+    let Meeting {
+        outcome,
+        best,
+        bound,
+        nodes: sides,
+    } = meet(
+        [&problem.start, goal],
+        &problem.limits,
+        cap,
+        started,
+        &mut stats,
+        &mut edges,
+        h,
+    )?;
     let last_f = best.as_ref().map_or(bound, |b| bound.min(b.0));
     let Some((total, f, b, bridge)) = best.filter(|_| outcome == Outcome::Solved) else {
         stats.total_seconds = started.elapsed().as_secs_f64();
@@ -593,7 +418,7 @@ pub(crate) fn plan_timed_bidirectional(
     // same cost from the configuration reached.
     let mut chain = Vec::new();
     let mut i = f;
-    while let Some((p, _)) = sides[0].nodes[i].parent {
+    while let Some((p, _, _)) = sides[0][i].parent {
         chain.push((p, i));
         i = p;
     }
@@ -601,16 +426,16 @@ pub(crate) fn plan_timed_bidirectional(
     let mut hops: Vec<(CanonicalKey, f64)> = chain
         .iter()
         .map(|&(_, i)| {
-            let n = &sides[0].nodes[i];
-            (n.config.canonical(), n.parent.expect("a child").1)
+            let n = &sides[0][i];
+            (n.config.canonical(), n.parent.as_ref().expect("a child").2)
         })
         .collect();
     if let Some(c) = bridge {
-        hops.push((sides[1].nodes[b].config.canonical(), c));
+        hops.push((sides[1][b].config.canonical(), c));
     }
     let mut i = b;
-    while let Some((p, c)) = sides[1].nodes[i].parent {
-        hops.push((sides[1].nodes[p].config.canonical(), c));
+    while let Some((p, _, c)) = sides[1][i].parent {
+        hops.push((sides[1][p].config.canonical(), c));
         i = p;
     }
     let mut edges = Vec::new();
