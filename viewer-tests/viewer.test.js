@@ -6,9 +6,8 @@
 const { test, before, after } = require('node:test');
 const assert = require('node:assert/strict');
 const fs = require('node:fs');
-const os = require('node:os');
 const path = require('node:path');
-const { chromium } = require('playwright-core');
+const { launch, open: openPage } = require('./browser');
 
 const ROOT = path.resolve(__dirname, '..');
 const CASE3 = process.env.SFV_CASE3 || path.join(ROOT, 'target/viewer-tests/case3.html');
@@ -17,43 +16,15 @@ const REPORT = process.env.SFV_REPORT || path.join(ROOT, 'target/viewer-tests/re
 const PLAN = process.env.SFV_PLAN || path.join(ROOT, 'target/viewer-tests/plan-first-cube.html');
 const SHOTS = process.env.SFV_SHOTS;
 
-let browser, context, profile;
+let context, closeBrowser;
 before(async () => {
-  profile = fs.mkdtempSync(path.join(os.tmpdir(), 'sfv-chromium-'));
-  context = await chromium.launchPersistentContext(profile, {
-    executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
-    headless: true,
-    viewport: { width: 1100, height: 900 },
-    args: ['--headless', '--no-sandbox', '--use-gl=angle', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
-      '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
-  });
-  browser = context;
+  ({ context, close: closeBrowser } = await launch());
 });
 after(async () => {
-  if (browser) await browser.close();
-  if (profile) fs.rmSync(profile, { recursive: true, force: true });
+  if (closeBrowser) await closeBrowser();
 });
 
-// Opens a page with the network shut: returns the page, its console errors
-// and the requests it attempted beyond file: and data:.
-async function open(file) {
-  assert.ok(fs.existsSync(file), file + ' missing: run scripts/test.d/viewer.sh');
-  const page = await context.newPage();
-  const errors = [];
-  const attempted = [];
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-  page.on('pageerror', (e) => errors.push(String(e)));
-  page.on('request', (r) => { if (!/^(file|data|blob):/.test(r.url())) attempted.push(r.url()); });
-  await page.route('**', (route) => {
-    const url = route.request().url();
-    if (/^(file|data|blob):/.test(url)) return route.continue();
-    attempted.push(url);
-    return route.abort();
-  });
-  await page.goto('file://' + file);
-  await page.waitForFunction(() => window.steadfastViewer && window.steadfastViewer.state.ready, null, { timeout: 30000 });
-  return { page, errors, attempted };
-}
+const open = (file) => openPage(context, file);
 
 // Median RGB of a (2r+1)² patch of the WebGL canvas around canvas pixel (x, y).
 function patch(page, x, y, r) {
