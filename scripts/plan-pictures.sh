@@ -8,11 +8,7 @@
 # docs/img).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-need=()
-command -v chromium >/dev/null 2>&1 || need+=(chromium)
-command -v npm >/dev/null 2>&1 || need+=(nodejs npm)
-[ "${#need[@]}" -eq 0 ] || scripts/apt-install.sh "${need[@]}"
-(cd viewer-tests && npm ci --no-audit --no-fund --loglevel=error)
+scripts/browser-suite.sh viewer-tests
 cargo build --release --locked -p steadfast-cli
 bin=${CARGO_TARGET_DIR:-$PWD/target}/release/steadfast
 out=${OUT:-$PWD/docs/img}

@@ -10,11 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 rustup target list --installed | grep -qx wasm32-unknown-unknown ||
   rustup target add wasm32-unknown-unknown
-need=()
-command -v chromium >/dev/null 2>&1 || need+=(chromium)
-command -v npm >/dev/null 2>&1 || need+=(nodejs npm)
-[ "${#need[@]}" -eq 0 ] || scripts/apt-install.sh "${need[@]}"
-(cd studio-tests && npm ci --no-audit --no-fund --loglevel=error)
+scripts/browser-suite.sh studio-tests
 # The CLI as scripts/test.sh builds it (`cargo test --workspace`, same
 # profile and features, so its dependencies are reused; the engine optimised
 # for the CLI's checks of the exports), plus the studio feature: only the

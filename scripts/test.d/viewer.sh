@@ -4,11 +4,7 @@
 # Installs chromium (apt) and the npm packages itself; idempotent.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-need=()
-command -v chromium >/dev/null 2>&1 || need+=(chromium)
-command -v npm >/dev/null 2>&1 || need+=(nodejs npm)
-[ "${#need[@]}" -eq 0 ] || scripts/apt-install.sh "${need[@]}"
-(cd viewer-tests && npm ci --no-audit --no-fund --loglevel=error)
+scripts/browser-suite.sh viewer-tests
 # The debug binary: `cargo test --workspace` has just built it (with the
 # test profile; a `cargo build` here would rebuild everything in dev).
 target=${CARGO_TARGET_DIR:-$PWD/target}
