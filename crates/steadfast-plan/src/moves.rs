@@ -191,6 +191,43 @@ pub fn within_range(bend: i32, m: &Move) -> bool {
     }
 }
 
+/// Every rotation of `link` that may be tried from `c`, with the side it
+/// turns: each joint that splits the assembly in two, each side whose
+/// passive rest still stands on something, every turn up to `max_turns`
+/// either way that J2's range allows. Nothing else is checked here.
+pub(crate) fn rotation_candidates(
+    c: &Configuration,
+    terrain: &Terrain,
+    max_turns: i32,
+    link: usize,
+    mut visit: impl FnMut(Move, &[bool]),
+) {
+    let bend = c.links[link].bend().unwrap_or(0);
+    for joint in [Joint::J1, Joint::J2, Joint::J3] {
+        let Some(sides) = split(c, link, joint) else {
+            continue;
+        };
+        for (side, moving) in sides.iter().enumerate() {
+            if !passive_supported(c, terrain, moving) {
+                continue;
+            }
+            for t in 1..=max_turns {
+                for turns in [t, -t] {
+                    let m = Move::Rotate {
+                        link,
+                        joint,
+                        turns,
+                        side,
+                    };
+                    if within_range(bend, &m) {
+                        visit(m, moving);
+                    }
+                }
+            }
+        }
+    }
+}
+
 /// Every geometrically admissible move from `c`, with its result: the
 /// passive side stands on the ground, the swept volume is clear, the new
 /// configuration is a valid lattice configuration, and the assembly stays
@@ -202,39 +239,16 @@ pub fn successors(
 ) -> Vec<(Move, Configuration, Option<Rotation>)> {
     let mut out = Vec::new();
     for (link, k) in c.links.iter().enumerate() {
-        let bend = k.bend().unwrap_or(0);
-        for joint in [Joint::J1, Joint::J2, Joint::J3] {
-            let Some(sides) = split(c, link, joint) else {
-                continue;
-            };
-            for (side, moving) in sides.iter().enumerate() {
-                if !passive_supported(c, terrain, moving) {
-                    continue;
-                }
-                for t in 1..=max_turns {
-                    for turns in [t, -t] {
-                        let m = Move::Rotate {
-                            link,
-                            joint,
-                            turns,
-                            side,
-                        };
-                        if !within_range(bend, &m) {
-                            continue;
-                        }
-                        let Some(next) = apply(c, &m) else { continue };
-                        if !lattice_ok(&next, terrain) {
-                            continue;
-                        }
-                        let r = rotation(c, &m).expect("a rotation that applied");
-                        if !sweep_clear(c, terrain, &r.moving, r.centre, r.axis, r.angle()) {
-                            continue;
-                        }
-                        out.push((m, next, Some(r)));
-                    }
-                }
+        rotation_candidates(c, terrain, max_turns, link, |m, _| {
+            let Some(next) = apply(c, &m) else { return };
+            if !lattice_ok(&next, terrain) {
+                return;
             }
-        }
+            let r = rotation(c, &m).expect("a rotation that applied");
+            if sweep_clear(c, terrain, &r.moving, r.centre, r.axis, r.angle()) {
+                out.push((m, next, Some(r)));
+            }
+        });
         for end in 0..2 {
             let m = if k.attached[end] {
                 Move::Detach { link, end }

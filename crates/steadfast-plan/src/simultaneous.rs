@@ -38,10 +38,11 @@ use crate::certify::{certify, motion_scenario};
 use crate::certify::{
     certify_model, configuration_bodies, passive_contacts, MoveSettings, StabilitySummary,
 };
-use crate::constraints::{connected, lattice_ok, split, sweep_clear_together, Joint, TurningGroup};
+use crate::constraints::{connected, lattice_ok, sweep_clear_together, Joint, TurningGroup};
 use crate::lattice::{Cell, Configuration, Terrain};
 use crate::moves::{
-    apply, lock_move, passive_supported, rotation, turned, within_range, Move, Rotation,
+    apply, lock_move, passive_supported, rotation, rotation_candidates, turned, within_range, Move,
+    Rotation,
 };
 use crate::planned::PlannedMove;
 use crate::problem::PlanProblem;
@@ -788,25 +789,10 @@ pub fn schedule(problem: &PlanProblem, plan: &[PlannedMove]) -> Result<Schedule>
     for m in &plan[next_plan..] {
         moves.push(lock_step(&m.step, m.after.clone()));
     }
-    let total_time: f64 = moves.iter().map(|m| m.duration).sum();
     let sequential_time: f64 = plan.iter().map(|m| m.duration).sum();
     Ok(Schedule {
-        simultaneous_moves: moves
-            .iter()
-            .filter(|m| m.kind == StepKind::Simultaneous)
-            .count(),
-        executable: moves
-            .iter()
-            .all(|m| m.stability.as_ref().is_none_or(|s| s.executable)),
-        saving: if sequential_time > 0.0 {
-            1.0 - total_time / sequential_time
-        } else {
-            0.0
-        },
-        moves,
-        total_time,
-        sequential_time,
         merges_tried: tried,
+        ..schedule_of(moves, sequential_time)
     })
 }
 
@@ -825,31 +811,10 @@ pub fn together_successors(
     most: usize,
 ) -> Vec<Together> {
     let mut cands: Vec<(Move, Vec<bool>)> = Vec::new();
-    for (link, k) in c.links.iter().enumerate() {
-        let bend = k.bend().unwrap_or(0);
-        for joint in [Joint::J1, Joint::J2, Joint::J3] {
-            let Some(sides) = split(c, link, joint) else {
-                continue;
-            };
-            for (side, moving) in sides.into_iter().enumerate() {
-                if !passive_supported(c, terrain, &moving) {
-                    continue;
-                }
-                for t in 1..=max_turns {
-                    for turns in [t, -t] {
-                        let m = Move::Rotate {
-                            link,
-                            joint,
-                            turns,
-                            side,
-                        };
-                        if within_range(bend, &m) {
-                            cands.push((m, moving.clone()));
-                        }
-                    }
-                }
-            }
-        }
+    for link in 0..c.links.len() {
+        rotation_candidates(c, terrain, max_turns, link, |m, moving| {
+            cands.push((m, moving.to_vec()));
+        });
     }
     // Two sides may run together when disjoint or strictly nested, and
     // not on the same joint.
