@@ -141,8 +141,7 @@ const baseName = (p) => String(p).split(/[\\/]/).pop();
 function motionAnswer(text) {
   const file = state.robot.urdf;
   if (file === undefined) return analyze_motion(text);
-  const base = baseName;
-  if (!urdf || base(urdf.name) !== base(file)) {
+  if (!urdf || baseName(urdf.name) !== baseName(file)) {
     const reason = 'open the URDF file ' + file + ' with the scenario (both files at once)';
     return JSON.stringify({ ok: false, error: { field: 'robot.urdf', reason, message: 'robot.urdf: ' + reason } });
   }

@@ -171,9 +171,11 @@ fn tree_files(
     ])
 }
 
-/// Writes each rotation of `result` as `PLAN-move-NN.toml` in `dir` (of
-/// its schedule when it has one, a simultaneous move with its
-/// `PLAN-move-NN.urdf`), replacing a previous export there whole.
+/// Writes each motion of `result` ([`steadfast_plan::motions()`]: its
+/// schedule's when it has one, then the tilt that ends it) as
+/// `PLAN-move-NN.toml` in `dir`, NN its move's number, a simultaneous move
+/// or the tilt with its `PLAN-move-NN.urdf`, replacing a previous export
+/// there whole.
 fn export(
     problem: &PlanProblem,
     result: &PlanResult,

@@ -75,6 +75,9 @@ fn step_box(terrain: &Terrain, frames: &[crate::view::Frame]) -> Option<[[f64; 3
         lo_y = lo_y.min(p[1]);
         hi_y = hi_y.max(p[1]);
     }
+    if lo_y > hi_y {
+        return None; // no frame: nothing to draw it beside
+    }
     let x0 = f64::from(s.x) * d;
     Some([
         [x0, lo_y - 2.0 * d, 0.0],

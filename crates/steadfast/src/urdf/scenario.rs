@@ -386,7 +386,8 @@ impl UrdfMotionScenario {
             .map(|k| {
                 match k
                     .checked_sub(offset)
-                    .map(|i| robot.collisions[i].as_slice())
+                    .and_then(|i| robot.collisions.get(i))
+                    .map(Vec::as_slice)
                 {
                     Some([c]) => match c.geometry {
                         Shape::Box(dims) => Some((c.rotation, c.translation, dims)),
