@@ -27,12 +27,16 @@
 use std::collections::BTreeMap;
 use std::fmt::Write;
 
+use nalgebra::{Matrix3, Vector3};
 use serde::Serialize;
 use steadfast::dynamics::TrajectorySpec;
 use steadfast::error::{Error, Result};
 use steadfast::icubes::{box_centroidal_inertia, Body, BodyInertia};
 use steadfast::motion::DiscretisationSpec;
-use steadfast::urdf::{UrdfContactsSpec, UrdfMotionScenario, UrdfRobotSpec};
+use steadfast::urdf::{
+    CollisionShape, JointKind, Shape, TreeJoint as UrdfJoint, TreeLink, UrdfContactsSpec,
+    UrdfMotionScenario, UrdfRobot, UrdfRobotSpec,
+};
 
 use crate::certify::{certify, motion_scenario};
 use crate::certify::{
@@ -84,6 +88,22 @@ pub struct Together {
 }
 
 impl Together {
+    /// The joints of its tree, named as the URDF names them.
+    fn joints(&self) -> Vec<TreeJoint> {
+        self.moves
+            .iter()
+            .zip(&self.rotations)
+            .zip(&self.parents)
+            .map(|((m, r), &parent)| TreeJoint {
+                name: joint_name(m),
+                centre: r.centre,
+                axis: r.axis,
+                moving: r.moving.clone(),
+                parent,
+            })
+            .collect()
+    }
+
     /// Membership of each part in some turning side.
     fn moving(&self) -> Vec<bool> {
         let n = self.rotations.first().map_or(0, |r| r.moving.len());
@@ -218,11 +238,6 @@ pub fn link_joint_name(link: usize, joint: Joint) -> String {
     format!("link{}_{}", link + 1, joint.label())
 }
 
-/// `<origin xyz=…/>` with every number in its round-trip form.
-fn xyz(p: [f64; 3]) -> String {
-    format!(r#"<origin xyz="{:?} {:?} {:?}"/>"#, p[0], p[1], p[2])
-}
-
 /// URDF roll, pitch, yaw of the rotation `g` (rows), g = Rz(y) Ry(p) Rx(r);
 /// at p = ±90° the roll is taken as 0.
 fn rpy(g: &[[f64; 3]; 3]) -> [f64; 3] {
@@ -236,44 +251,119 @@ fn rpy(g: &[[f64; 3]; 3]) -> [f64; 3] {
     r.map(|v| v + 0.0)
 }
 
-/// One body as a link of its own on a fixed joint to `parent` (a URDF link
-/// has one inertial): its mass centre relative to the parent's frame,
+/// One body as a link of its own on a fixed joint to link `parent` (a URDF
+/// link has one inertial): its mass centre relative to the parent's frame,
 /// whose axes are F_0's, and its inertia tensor there, Γ J Γᵀ (eq. 5.3's
 /// box inertia turned into the world axes; the bodies' Γ are signed
 /// permutations, so the tensor is exact). Its box is its collision
 /// geometry, centred on the mass centre with the body's axes, so that a
 /// URDF tool (and `steadfast view`) shows the move's parts.
-fn body_link(out: &mut String, name: &str, parent: &str, origin: [f64; 3], b: &Body) -> Result<()> {
+fn body_link(
+    name: &str,
+    parent: usize,
+    origin: [f64; 3],
+    b: &Body,
+) -> Result<(TreeLink, CollisionShape)> {
     let (j, dims) = match &b.inertia {
         BodyInertia::Box { dims } => (box_centroidal_inertia(name, b.mass, *dims)?, *dims),
         _ => return Err(Error::invalid(name, "the I-Cubes bodies have box inertias")),
     };
     let g = &b.orientation;
-    let t = |r: usize, s: usize| (0..3).map(|k| g[r][k] * j[k] * g[s][k]).sum::<f64>();
-    let com: [f64; 3] = std::array::from_fn(|i| b.center_of_mass[i] - origin[i]);
-    let r = rpy(g);
-    let _ = write!(
-        out,
-        "  <joint name=\"{name}_fixed\" type=\"fixed\">\n    <parent link=\"{parent}\"/>\n    <child link=\"{name}\"/>\n  </joint>\n  <link name=\"{name}\">\n    <inertial>\n      {}\n      <mass value=\"{:?}\"/>\n      <inertia ixx=\"{:?}\" ixy=\"{:?}\" ixz=\"{:?}\" iyy=\"{:?}\" iyz=\"{:?}\" izz=\"{:?}\"/>\n    </inertial>\n    <collision>\n      <origin xyz=\"{:?} {:?} {:?}\" rpy=\"{:?} {:?} {:?}\"/>\n      <geometry><box size=\"{:?} {:?} {:?}\"/></geometry>\n    </collision>\n  </link>\n",
-        xyz(com),
-        b.mass,
-        t(0, 0),
-        t(0, 1),
-        t(0, 2),
-        t(1, 1),
-        t(1, 2),
-        t(2, 2),
-        com[0],
-        com[1],
-        com[2],
-        r[0],
-        r[1],
-        r[2],
-        dims[0],
-        dims[1],
-        dims[2]
+    let com = Vector3::from_fn(|i, _| b.center_of_mass[i] - origin[i]);
+    let link = TreeLink {
+        name: name.to_string(),
+        joint: Some(UrdfJoint {
+            name: format!("{name}_fixed"),
+            kind: JointKind::Fixed,
+            parent,
+            rotation: Matrix3::identity(),
+            translation: Vector3::zeros(),
+            axis: Vector3::z(),
+            coordinate: None,
+        }),
+        mass: b.mass,
+        com,
+        inertia: Matrix3::from_fn(|r, s| (0..3).map(|k| g[r][k] * j[k] * g[s][k]).sum()),
+    };
+    let shape = CollisionShape {
+        rotation: Matrix3::from_fn(|r, s| g[r][s]),
+        translation: com,
+        geometry: Shape::Box(dims),
+    };
+    Ok((link, shape))
+}
+
+/// The robot as URDF text, every number written to round trip: read back,
+/// it is the same robot (links in the same order).
+fn urdf_text(robot: &UrdfRobot, comment: &str) -> String {
+    let v = |x: &Vector3<f64>| format!("{:?} {:?} {:?}", x[0], x[1], x[2]);
+    let rows = |m: &Matrix3<f64>| std::array::from_fn(|i| std::array::from_fn(|j| m[(i, j)]));
+    let mut out = format!(
+        "<?xml version=\"1.0\"?>\n<!-- {comment} -->\n<robot name=\"{}\">\n",
+        robot.name
     );
-    Ok(())
+    for (l, shapes) in robot.links.iter().zip(&robot.collisions) {
+        if let Some(j) = &l.joint {
+            let r = rpy(&rows(&j.rotation));
+            let (kind, axis) = match j.kind {
+                JointKind::Fixed => ("fixed", String::new()),
+                _ => (
+                    "continuous",
+                    format!("\n    <axis xyz=\"{}\"/>", v(&j.axis)),
+                ),
+            };
+            let _ = write!(
+                out,
+                "  <joint name=\"{}\" type=\"{kind}\">\n    <origin xyz=\"{}\" rpy=\"{:?} {:?} {:?}\"/>\n    <parent link=\"{}\"/>\n    <child link=\"{}\"/>{axis}\n  </joint>\n",
+                j.name,
+                v(&j.translation),
+                r[0],
+                r[1],
+                r[2],
+                robot.links[j.parent].name,
+                l.name
+            );
+        }
+        if l.mass == 0.0 && shapes.is_empty() {
+            let _ = writeln!(out, "  <link name=\"{}\"/>", l.name);
+            continue;
+        }
+        let _ = writeln!(out, "  <link name=\"{}\">", l.name);
+        if l.mass > 0.0 {
+            let i = &l.inertia;
+            let _ = write!(
+                out,
+                "    <inertial>\n      <origin xyz=\"{}\"/>\n      <mass value=\"{:?}\"/>\n      <inertia ixx=\"{:?}\" ixy=\"{:?}\" ixz=\"{:?}\" iyy=\"{:?}\" iyz=\"{:?}\" izz=\"{:?}\"/>\n    </inertial>\n",
+                v(&l.com),
+                l.mass,
+                i[(0, 0)],
+                i[(0, 1)],
+                i[(0, 2)],
+                i[(1, 1)],
+                i[(1, 2)],
+                i[(2, 2)]
+            );
+        }
+        for c in shapes {
+            if let Shape::Box(d) = c.geometry {
+                let r = rpy(&rows(&c.rotation));
+                let _ = write!(
+                    out,
+                    "    <collision>\n      <origin xyz=\"{}\" rpy=\"{:?} {:?} {:?}\"/>\n      <geometry><box size=\"{:?} {:?} {:?}\"/></geometry>\n    </collision>\n",
+                    v(&c.translation),
+                    r[0],
+                    r[1],
+                    r[2],
+                    d[0],
+                    d[1],
+                    d[2]
+                );
+            }
+        }
+        out.push_str("  </link>\n");
+    }
+    out.push_str("</robot>\n");
+    out
 }
 
 /// The kinematic tree of a move `t` from `c`, as URDF: base link
@@ -285,20 +375,13 @@ fn body_link(out: &mut String, name: &str, parent: &str, origin: [f64; 3], b: &B
 /// [`configuration_bodies`] (cube i, then sub-links), each named by its
 /// part.
 pub fn urdf(c: &Configuration, t: &Together) -> Result<String> {
-    let joints: Vec<TreeJoint> = t
-        .moves
-        .iter()
-        .zip(&t.rotations)
-        .zip(&t.parents)
-        .map(|((m, r), &parent)| TreeJoint {
-            name: joint_name(m),
-            centre: r.centre,
-            axis: r.axis,
-            moving: r.moving.clone(),
-            parent,
-        })
-        .collect();
-    tree_urdf(c, &joints)
+    tree_urdf(c, &t.joints())
+}
+
+/// The robot [`urdf`] writes, built directly ([`tree_robot`]): what a
+/// move is certified on.
+pub fn robot(c: &Configuration, t: &Together) -> Result<UrdfRobot> {
+    tree_robot(c, &t.joints())
 }
 
 /// One revolute joint of a move's kinematic tree.
@@ -322,6 +405,16 @@ pub struct TreeJoint {
 /// [`urdf`]): any angles, since the joints are continuous; a compensated
 /// tilt ([`crate::tilt`]) is written with it too.
 pub fn tree_urdf(c: &Configuration, joints: &[TreeJoint]) -> Result<String> {
+    Ok(urdf_text(
+        &tree_robot(c, joints)?,
+        "A simultaneous I-Cubes move written by `steadfast plan`: the passive bodies on the base, each turning side on its joint.",
+    ))
+}
+
+/// The robot [`tree_urdf`] writes, built directly: what the planner
+/// certifies ([`UrdfMotionScenario::build_robot`]), the same model as read
+/// from the text (`tests/simultaneous.rs` checks that).
+pub fn tree_robot(c: &Configuration, joints: &[TreeJoint]) -> Result<UrdfRobot> {
     let bodies = configuration_bodies(c);
     let nc = c.cubes.len();
     let part = |p: usize| {
@@ -331,50 +424,66 @@ pub fn tree_urdf(c: &Configuration, joints: &[TreeJoint]) -> Result<String> {
             format!("link{}_section{}", (p - nc) / 2 + 1, (p - nc) % 2 + 1)
         }
     };
-    let side = |i: usize| format!("{}_side", joints[i].name);
     // The joint a part turns with directly: the smallest side holding it.
     let innermost = |p: usize| {
         (0..joints.len())
             .filter(|&i| joints[i].moving[p])
             .min_by_key(|&i| parts(&joints[i].moving))
     };
-    let mut out = String::from(
-        "<?xml version=\"1.0\"?>\n<!-- A simultaneous I-Cubes move written by `steadfast plan`: the passive bodies on the base, each turning side on its joint. -->\n<robot name=\"simultaneous_move\">\n  <link name=\"passive\"/>\n",
-    );
+    let massless = |name: String, joint: Option<UrdfJoint>| TreeLink {
+        name,
+        joint,
+        mass: 0.0,
+        com: Vector3::zeros(),
+        inertia: Matrix3::zeros(),
+    };
+    // Each link with its collision shapes (a body's box; none for the
+    // base and the joints' side links).
+    let mut links = vec![(massless("passive".to_string(), None), Vec::new())];
     for (p, b) in bodies.iter().enumerate() {
         if innermost(p).is_none() {
-            body_link(&mut out, &part(p), "passive", [0.0; 3], b)?;
+            let (l, c) = body_link(&part(p), 0, [0.0; 3], b)?;
+            links.push((l, vec![c]));
         }
     }
     // Carriers before the joints they carry: the larger side first.
     let mut order: Vec<usize> = (0..joints.len()).collect();
     order.sort_by_key(|&i| std::cmp::Reverse(parts(&joints[i].moving)));
+    let mut side_link = vec![0; joints.len()];
     for i in order {
         let r = &joints[i];
         let o = crate::constraints::world(r.centre);
         let (parent, at) = match r.parent {
-            Some(j) => (side(j), crate::constraints::world(joints[j].centre)),
-            None => ("passive".to_string(), [0.0; 3]),
+            Some(j) => (side_link[j], crate::constraints::world(joints[j].centre)),
+            None => (0, [0.0; 3]),
         };
-        let _ = write!(
-            out,
-            "  <joint name=\"{}\" type=\"continuous\">\n    {}\n    <parent link=\"{parent}\"/>\n    <child link=\"{}\"/>\n    <axis xyz=\"{} {} {}\"/>\n  </joint>\n  <link name=\"{}\"/>\n",
-            r.name,
-            xyz(std::array::from_fn(|k| o[k] - at[k])),
-            side(i),
-            r.axis[0],
-            r.axis[1],
-            r.axis[2],
-            side(i)
-        );
+        side_link[i] = links.len();
+        let joint = UrdfJoint {
+            name: r.name.clone(),
+            kind: JointKind::Continuous,
+            parent,
+            rotation: Matrix3::identity(),
+            translation: Vector3::from_fn(|k, _| o[k] - at[k]),
+            axis: Vector3::from_fn(|k, _| f64::from(r.axis[k])),
+            coordinate: None,
+        };
+        links.push((
+            massless(format!("{}_side", r.name), Some(joint)),
+            Vec::new(),
+        ));
         for (p, b) in bodies.iter().enumerate() {
             if innermost(p) == Some(i) {
-                body_link(&mut out, &part(p), &side(i), o, b)?;
+                let (l, c) = body_link(&part(p), side_link[i], o, b)?;
+                links.push((l, vec![c]));
             }
         }
     }
-    out.push_str("</robot>\n");
-    Ok(out)
+    let (links, collisions) = links.into_iter().unzip();
+    Ok(UrdfRobot {
+        name: "simultaneous_move".to_string(),
+        links,
+        collisions,
+    })
 }
 
 /// The motion scenario of move `t` from `c`, to go with [`urdf`] (named
@@ -672,13 +781,13 @@ fn merge(
             continue;
         }
         let sc = scenario(start, &problem.terrain, &together, t, &settings, "");
-        let text = urdf(start, &together)?;
         *tried += 1;
-        let stability = certify_model(&sc.build(&text)?)?;
+        let stability = certify_model(&sc.build_robot(robot(start, &together)?)?)?;
         if !stability.executable {
             // Another order of the locks may leave other parts passive.
             continue;
         }
+        let text = urdf(start, &together)?;
         let joints: Vec<JointTurn> = rotations.iter().map(|m| turn_of(m, t)).collect();
         let duration = joints.iter().map(|j| j.duration).fold(0.0, f64::max);
         return Ok(Some(Merged {
@@ -912,8 +1021,8 @@ pub fn certified_step(
                 return Ok(None);
             };
             let sc = scenario(c, terrain, &together, t, settings, "");
+            let stability = certify_model(&sc.build_robot(robot(c, &together)?)?)?;
             let text = urdf(c, &together)?;
-            let stability = certify_model(&sc.build(&text)?)?;
             let joints: Vec<JointTurn> = moves.iter().map(|m| turn_of(m, t)).collect();
             let duration = joints.iter().map(|j| j.duration).fold(0.0, f64::max);
             Ok(Some(ScheduledMove {

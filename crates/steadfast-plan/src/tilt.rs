@@ -35,7 +35,7 @@ use crate::constraints::{has_cube, rotate_vec, split, sweep_clear_together, Join
 use crate::lattice::{cross, sub, Cell, Configuration, Terrain};
 use crate::moves::passive_supported;
 use crate::problem::PlanProblem;
-use crate::simultaneous::{link_joint_name, tree_scenario, tree_urdf, TreeJoint};
+use crate::simultaneous::{link_joint_name, tree_robot, tree_scenario, tree_urdf, TreeJoint};
 
 /// A compensated tilt of one straight link.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -282,7 +282,7 @@ pub fn tilt_move(
         settings,
         passive_contacts(c, terrain, turning),
     );
-    let stability = certify_model(&scenario.build(&urdf)?)?;
+    let stability = certify_model(&scenario.build_robot(tree_robot(c, &tree)?)?)?;
     Ok(Some(TiltMove {
         tilt: *tilt,
         joints: names,

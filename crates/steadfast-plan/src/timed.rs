@@ -38,7 +38,7 @@ use crate::search::{
     cell_deficit, deficit, goal_cubes, is_goal, local_parts, reach_per_turn, turns_bound, Checker,
     Entry, Outcome, SearchStats,
 };
-use crate::simultaneous::{combine, scenario, together_successors, urdf, Together};
+use crate::simultaneous::{combine, robot, scenario, together_successors, Together};
 
 /// The most joints one move of the search turns: pairs. Larger sets
 /// ([`crate::simultaneous::MAX_TOGETHER`]) multiply the branching and
@@ -163,7 +163,7 @@ impl Certifier {
             None => {
                 let t0 = Instant::now();
                 let sc = scenario(from, &self.terrain, &together, t, &self.settings, "");
-                let s = certify_model(&sc.build(&urdf(from, &together)?)?)?;
+                let s = certify_model(&sc.build_robot(robot(from, &together)?)?)?;
                 stats.check_seconds += t0.elapsed().as_secs_f64();
                 stats.stability_checks += 1;
                 self.pairs.insert(k, s.clone());

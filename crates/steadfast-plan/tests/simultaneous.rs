@@ -686,3 +686,61 @@ fn the_forward_least_time_search_plans_the_detour_with_two_durations() {
         }
     }
 }
+
+/// The robot a simultaneous move is certified on, built directly
+/// (`simultaneous::robot`), is the robot its URDF text reads back as: on
+/// every pair of rotations from the configurations of a random walk of
+/// 3L3C, the ground loads at every grid instant agree to 1e-12 of the
+/// weight and the verdicts are the same.
+#[test]
+fn a_move_certified_on_its_robot_built_directly_is_its_urdf_text_read_back() {
+    use steadfast_plan::certify::{certify_model, MoveSettings};
+    use steadfast_plan::simultaneous::{robot, together_successors};
+    let p = load("3l3c-translate.toml");
+    let settings: MoveSettings = p.settings().unwrap();
+    let mut rng = 29u64.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1;
+    let mut c = p.start.clone();
+    let (mut checked, mut executable) = (0, 0);
+    for _ in 0..8 {
+        let together = together_successors(&c, &p.terrain, 2, 2);
+        for t in &together {
+            let sc = scenario(&c, &p.terrain, t, 2.0, &settings, "robot.urdf");
+            let from_text = sc.build(&urdf(&c, t).unwrap()).unwrap();
+            let direct = sc.build_robot(robot(&c, t).unwrap()).unwrap();
+            let (mut wa, mut wb) = (from_text.workspace(), direct.workspace());
+            let times: Vec<f64> = from_text.grid().times().collect();
+            assert_eq!(times, direct.grid().times().collect::<Vec<_>>());
+            for &time in &times {
+                let a = from_text.ground_reaction(&mut wa, time).unwrap();
+                let b = direct.ground_reaction(&mut wb, time).unwrap();
+                let w = a.force[2].abs().max(1.0);
+                for k in 0..3 {
+                    assert!(
+                        (a.force[k] - b.force[k]).abs() <= 1e-12 * w,
+                        "{:?} at {time}",
+                        t.moves
+                    );
+                    assert!(
+                        (a.moment[k] - b.moment[k]).abs() <= 1e-12 * w,
+                        "{:?} at {time}",
+                        t.moves
+                    );
+                }
+            }
+            let (va, vb) = (
+                certify_model(&from_text).unwrap(),
+                certify_model(&direct).unwrap(),
+            );
+            assert_eq!(va, vb, "{:?}", t.moves);
+            executable += usize::from(va.executable);
+            checked += 1;
+        }
+        let singles = steadfast_plan::successors(&c, &p.terrain, 2);
+        let k = (next(&mut rng) % singles.len() as u64) as usize;
+        c = singles[k].1.clone();
+    }
+    assert!(
+        checked > 100 && executable > 0,
+        "{checked} pairs, {executable} executable"
+    );
+}

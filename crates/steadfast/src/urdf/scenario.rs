@@ -248,6 +248,12 @@ impl UrdfMotionScenario {
             }
             e => under("robot.urdf: ", e),
         })?;
+        self.tree_of(robot)
+    }
+
+    /// As [`Self::tree`], for a robot given as [`UrdfRobot`] rather than as
+    /// text (links in topological order, base first).
+    pub fn tree_of(&self, robot: UrdfRobot) -> Result<(UrdfRobot, KinematicTree)> {
         let r = &self.robot;
         let xyz = bounded3("robot.base_xyz", r.base_xyz, MAX_LENGTH, " m")?;
         let rpy = finite3("robot.base_rpy", r.base_rpy)?;
@@ -280,6 +286,21 @@ impl UrdfMotionScenario {
     /// of the file `robot.urdf`.
     pub fn build(&self, urdf: &str) -> Result<MotionModel> {
         let (robot, tree) = self.tree(urdf)?;
+        self.model(urdf, robot, tree)
+    }
+
+    /// As [`Self::build`], for a robot given as [`UrdfRobot`]: the same
+    /// model as from the text that writes it, without reading text (errors
+    /// name no URDF line). For callers that make many robots in code, such
+    /// as a planner certifying its moves.
+    pub fn build_robot(&self, robot: UrdfRobot) -> Result<MotionModel> {
+        let (robot, tree) = self.tree_of(robot)?;
+        self.model("", robot, tree)
+    }
+
+    /// The motion model of `tree` (built from `robot`, read from the text
+    /// `urdf`, which only names lines in errors).
+    fn model(&self, urdf: &str, robot: UrdfRobot, tree: KinematicTree) -> Result<MotionModel> {
         let names = tree.joint_names().to_vec();
         let floating = self.robot.base.kind == BaseKind::Trajectory;
         self.check_posture(urdf, &tree, &names)?;
