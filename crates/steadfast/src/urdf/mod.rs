@@ -15,6 +15,7 @@
 //! The library reads no files: [`UrdfMotionScenario::build`] takes the URDF
 //! text.
 
+mod floating_base;
 pub mod ground_contacts;
 pub mod parse;
 pub mod scenario;

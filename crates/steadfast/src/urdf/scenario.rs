@@ -12,14 +12,14 @@ use serde::ser::Serializer;
 use serde::{Deserialize, Serialize};
 
 use crate::contact::{Contact, ContactSet, FrictionModel};
-use crate::dynamics::kinematic_tree::{
-    rpy_rotation, JointKind, KinematicTree, TreeJoint, TreeLink,
-};
+use crate::dynamics::kinematic_tree::{rpy_rotation, KinematicTree};
 use crate::dynamics::{Discretisation, TimeGrid, Trajectory, TrajectorySpec, THESIS_GRAVITY};
 use crate::error::{bounded, bounded3, finite, finite3, Error, Result, MAX_GRAVITY, MAX_LENGTH};
 use crate::motion::{
     DiscretisationSpec, MotionModel, RobotDynamics, Stance, StanceContact, DEFAULT_STANCE_TOLERANCE,
 };
+use crate::urdf::floating_base::floating_base;
+pub use crate::urdf::floating_base::BASE_COORDINATES;
 use crate::urdf::ground_contacts::{ground_contacts, ground_features, lowest_features};
 use crate::urdf::parse::{line_of, Shape, UrdfRobot};
 
@@ -91,19 +91,6 @@ pub enum BaseKind {
     /// the whole robot's rate of change of momentum minus gravity.
     Trajectory,
 }
-
-/// The coordinates of a moving base, as `motion` names them, in the order
-/// of the virtual joints that carry the base: translations along x, y, z of
-/// F_0 (m), then the URDF roll–pitch–yaw angles applied as
-/// Rz(yaw) Ry(pitch) Rx(roll) (rad).
-pub const BASE_COORDINATES: [&str; 6] = [
-    "base_x",
-    "base_y",
-    "base_z",
-    "base_yaw",
-    "base_pitch",
-    "base_roll",
-];
 
 /// The contacts of a URDF motion scenario.
 #[derive(Clone, Debug, PartialEq)]
@@ -581,87 +568,4 @@ fn under_field(field: String, e: Error) -> Error {
     match e {
         Error::Invalid { reason, .. } => Error::invalid(field, reason),
     }
-}
-
-/// The URDF links behind six massless virtual links that carry a moving
-/// base ([`BASE_COORDINATES`]): prismatic along x, y, z from `xyz`, then
-/// revolute about z, y, x from the fixed rotations of `rpy`, so that at
-/// offsets (dx, dy, dz, dψ, dθ, dφ) the base frame is at xyz + (dx, dy, dz)
-/// with rotation Rz(ψ + dψ) Ry(θ + dθ) Rx(φ + dφ), the URDF convention.
-fn floating_base(robot: &UrdfRobot, xyz: [f64; 3], rpy: [f64; 3]) -> Result<Vec<TreeLink>> {
-    let n = BASE_COORDINATES.len();
-    if let Some(j) = robot
-        .links
-        .iter()
-        .filter_map(|l| l.joint.as_ref())
-        .find(|j| BASE_COORDINATES.contains(&j.name.as_str()))
-    {
-        return Err(Error::invalid(
-            format!("robot.urdf: joint \"{}\"", j.name),
-            "its name is that of a base coordinate of a moving base: rename it",
-        ));
-    }
-    let axes = [
-        Vector3::x(),
-        Vector3::y(),
-        Vector3::z(),
-        Vector3::z(),
-        Vector3::y(),
-        Vector3::x(),
-    ];
-    let fixed = [
-        Matrix3::identity(),
-        Matrix3::identity(),
-        Matrix3::identity(),
-        rpy_rotation([0.0, 0.0, rpy[2]]),
-        rpy_rotation([0.0, rpy[1], 0.0]),
-        rpy_rotation([rpy[0], 0.0, 0.0]),
-    ];
-    let joint = |k: usize| TreeJoint {
-        name: BASE_COORDINATES[k].to_string(),
-        kind: if k < 3 {
-            JointKind::Prismatic
-        } else {
-            JointKind::Continuous
-        },
-        parent: k,
-        rotation: fixed[k],
-        translation: if k == 0 {
-            Vector3::from(xyz)
-        } else {
-            Vector3::zeros()
-        },
-        axis: axes[k],
-        coordinate: None,
-    };
-    let massless = |name: String, joint: Option<TreeJoint>| TreeLink {
-        name,
-        joint,
-        mass: 0.0,
-        com: Vector3::zeros(),
-        inertia: Matrix3::zeros(),
-    };
-    let mut links = Vec::with_capacity(robot.links.len() + n);
-    links.push(massless("world".into(), None));
-    for (k, name) in BASE_COORDINATES[..n - 1].iter().enumerate() {
-        links.push(massless(format!("({name})"), Some(joint(k))));
-    }
-    for (i, l) in robot.links.iter().enumerate() {
-        let mut l = l.clone();
-        l.joint = Some(match l.joint {
-            None if i == 0 => joint(n - 1),
-            Some(mut j) => {
-                j.parent += n;
-                j
-            }
-            None => {
-                return Err(Error::invalid(
-                    "robot.urdf",
-                    "a link other than the base has no joint",
-                ))
-            }
-        });
-        links.push(l);
-    }
-    Ok(links)
 }
