@@ -80,6 +80,40 @@ pub(crate) struct Meeting<E> {
     pub(crate) nodes: [Vec<Node<E>>; 2],
 }
 
+/// The forward half of a meeting at forward node `f`, from the start: per
+/// edge, (parent node, edge, node).
+pub(crate) fn forward_half<E: Clone>(nodes: &[Node<E>], f: usize) -> Vec<(usize, E, usize)> {
+    let mut chain = Vec::new();
+    let mut i = f;
+    while let Some((p, e, _)) = &nodes[i].parent {
+        chain.push((*p, e.clone(), i));
+        i = *p;
+    }
+    chain.reverse();
+    chain
+}
+
+/// The way on from a meeting at backward node `b`: the meeting edge (of
+/// cost `bridge`, when the two nodes differ), then the backward half to
+/// the goal, each as the configuration it reaches and its cost (to be
+/// found again as forward edges: the backward ones are their inverses).
+pub(crate) fn backward_hops<E>(
+    nodes: &[Node<E>],
+    b: usize,
+    bridge: Option<f64>,
+) -> Vec<(CanonicalKey, f64)> {
+    let mut hops = Vec::new();
+    if let Some(c) = bridge {
+        hops.push((nodes[b].config.canonical(), c));
+    }
+    let mut i = b;
+    while let Some((p, _, c)) = &nodes[i].parent {
+        hops.push((nodes[*p].config.canonical(), *c));
+        i = *p;
+    }
+    hops
+}
+
 /// How the search from both ends expands and certifies its edges.
 pub(crate) struct Edges<S, R, C> {
     /// The edges from a configuration: (edge, cost, the configuration it
@@ -323,14 +357,7 @@ pub fn plan_bidirectional(problem: &PlanProblem, goal: &Configuration) -> Result
     let Some((total, f, b, bridge)) = best else {
         unreachable!("solved only with a meeting")
     };
-    // Forward half: parents back to the start.
-    let mut chain = Vec::new();
-    let mut i = f;
-    while let Some((p, m, _)) = sides[0][i].parent {
-        chain.push((p, m, i));
-        i = p;
-    }
-    chain.reverse();
+    let chain = forward_half(&sides[0], f);
     let mut moves = Vec::new();
     let mut here = problem.start.clone();
     for (p, m, i) in chain {
@@ -349,15 +376,7 @@ pub fn plan_bidirectional(problem: &PlanProblem, goal: &Configuration) -> Result
     }
     // The meeting edge, then the backward half: each backward edge found
     // again as a forward move from the current configuration, re-analyzed.
-    let mut hops = Vec::new();
-    if let Some(c) = bridge {
-        hops.push((sides[1][b].config.canonical(), c));
-    }
-    let mut i = b;
-    while let Some((p, _, c)) = sides[1][i].parent {
-        hops.push((sides[1][p].config.canonical(), c));
-        i = p;
-    }
+    let hops = backward_hops(&sides[1], b, bridge);
     let mut consistent = true;
     for (want, c) in hops {
         let mut found = None;

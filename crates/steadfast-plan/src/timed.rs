@@ -28,7 +28,7 @@ use web_time::Instant;
 
 use steadfast::error::Result;
 
-use crate::bidirectional::{meet, Edges, Meeting};
+use crate::bidirectional::{backward_hops, forward_half, meet, Edges, Meeting};
 use crate::certify::{certify_model, MoveSettings, StabilitySummary};
 use crate::constraints::{has_cube, has_section};
 use crate::lattice::{CanonicalKey, Cell, Configuration, Terrain};
@@ -416,28 +416,14 @@ pub(crate) fn plan_timed_bidirectional(
     // The forward half, parents back to the start; then the meeting edge
     // and the backward half, each found again as a forward edge of the
     // same cost from the configuration reached.
-    let mut chain = Vec::new();
-    let mut i = f;
-    while let Some((p, _, _)) = sides[0][i].parent {
-        chain.push((p, i));
-        i = p;
-    }
-    chain.reverse();
-    let mut hops: Vec<(CanonicalKey, f64)> = chain
-        .iter()
-        .map(|&(_, i)| {
+    let mut hops: Vec<(CanonicalKey, f64)> = forward_half(&sides[0], f)
+        .into_iter()
+        .map(|(_, _, i)| {
             let n = &sides[0][i];
             (n.config.canonical(), n.parent.as_ref().expect("a child").2)
         })
         .collect();
-    if let Some(c) = bridge {
-        hops.push((sides[1][b].config.canonical(), c));
-    }
-    let mut i = b;
-    while let Some((p, _, c)) = sides[1][i].parent {
-        hops.push((sides[1][p].config.canonical(), c));
-        i = p;
-    }
+    hops.extend(backward_hops(&sides[1], b, bridge));
     let mut edges = Vec::new();
     let mut here = problem.start.clone();
     for (want, c) in hops {
