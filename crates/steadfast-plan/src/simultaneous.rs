@@ -405,10 +405,16 @@ pub struct TreeJoint {
 /// [`urdf`]): any angles, since the joints are continuous; a compensated
 /// tilt ([`crate::tilt`]) is written with it too.
 pub fn tree_urdf(c: &Configuration, joints: &[TreeJoint]) -> Result<String> {
-    Ok(urdf_text(
-        &tree_robot(c, joints)?,
+    Ok(tree_text(&tree_robot(c, joints)?))
+}
+
+/// The URDF text of a move's robot ([`tree_robot`], [`robot`]): what is
+/// exported beside its scenario, the robot it was certified on written out.
+pub fn tree_text(robot: &UrdfRobot) -> String {
+    urdf_text(
+        robot,
         "A simultaneous I-Cubes move written by `steadfast plan`: the passive bodies on the base, each turning side on its joint.",
-    ))
+    )
 }
 
 /// The robot [`tree_urdf`] writes, built directly: what the planner
@@ -782,12 +788,13 @@ fn merge(
         }
         let sc = scenario(start, &problem.terrain, &together, t, &settings, "");
         *tried += 1;
-        let stability = certify_model(&sc.build_robot(robot(start, &together)?)?)?;
+        let r = robot(start, &together)?;
+        let text = tree_text(&r);
+        let stability = certify_model(&sc.build_robot(r)?)?;
         if !stability.executable {
             // Another order of the locks may leave other parts passive.
             continue;
         }
-        let text = urdf(start, &together)?;
         let joints: Vec<JointTurn> = rotations.iter().map(|m| turn_of(m, t)).collect();
         let duration = joints.iter().map(|j| j.duration).fold(0.0, f64::max);
         return Ok(Some(Merged {
@@ -1021,8 +1028,9 @@ pub fn certified_step(
                 return Ok(None);
             };
             let sc = scenario(c, terrain, &together, t, settings, "");
-            let stability = certify_model(&sc.build_robot(robot(c, &together)?)?)?;
-            let text = urdf(c, &together)?;
+            let r = robot(c, &together)?;
+            let text = tree_text(&r);
+            let stability = certify_model(&sc.build_robot(r)?)?;
             let joints: Vec<JointTurn> = moves.iter().map(|m| turn_of(m, t)).collect();
             let duration = joints.iter().map(|j| j.duration).fold(0.0, f64::max);
             Ok(Some(ScheduledMove {

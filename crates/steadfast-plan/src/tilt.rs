@@ -35,7 +35,7 @@ use crate::constraints::{has_cube, rotate_vec, split, sweep_clear_together, Join
 use crate::lattice::{cross, sub, Cell, Configuration, Terrain};
 use crate::moves::passive_supported;
 use crate::problem::PlanProblem;
-use crate::simultaneous::{link_joint_name, tree_robot, tree_scenario, tree_urdf, TreeJoint};
+use crate::simultaneous::{link_joint_name, tree_robot, tree_scenario, tree_text, TreeJoint};
 
 /// A compensated tilt of one straight link.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -258,7 +258,8 @@ pub fn tilt_move(
     if !sweep_clear_together(c, terrain, &groups) {
         return Ok(None);
     }
-    let urdf = tree_urdf(c, &tree)?;
+    let robot = tree_robot(c, &tree)?;
+    let urdf = tree_text(&robot);
     let names = tree.clone().map(|j| j.name);
     let t_f = duration * tilt.angle.abs() / FRAC_PI_2;
     let motion: BTreeMap<String, TrajectorySpec> = names
@@ -282,7 +283,7 @@ pub fn tilt_move(
         settings,
         passive_contacts(c, terrain, turning),
     );
-    let stability = certify_model(&scenario.build_robot(tree_robot(c, &tree)?)?)?;
+    let stability = certify_model(&scenario.build_robot(robot)?)?;
     Ok(Some(TiltMove {
         tilt: *tilt,
         joints: names,

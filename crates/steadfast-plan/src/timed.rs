@@ -8,7 +8,7 @@
 //! T·max |turns|. Edges are certified lazily, when their entry leaves the
 //! open list: a single rotation by the chain analysis of [`mod@crate::certify`]
 //! (the search's stability cache), a pair by the analysis of its URDF
-//! tree ([`crate::simultaneous::urdf`]), cached under the pair's local
+//! tree ([`crate::simultaneous::robot`]), cached under the pair's local
 //! geometry; unknown counts as not executable.
 //!
 //! Heuristic: a move of k joints, each of at most |turns| quarter turns,
