@@ -6,6 +6,7 @@ use std::path::Path;
 
 use clap::Args;
 use steadfast_plan::lattice::UP;
+use steadfast_plan::pose_moves::PoseMove;
 use steadfast_plan::simultaneous::StepKind;
 use steadfast_plan::{plan, Move, PlanMotion, PlanProblem, PlanResult};
 
@@ -236,10 +237,83 @@ fn view(problem: &PlanProblem, result: &PlanResult, out: &str) -> Result<(), Fai
     crate::output::write_atomic(std::path::Path::new(out), page.as_bytes())
 }
 
+/// The table of a plan off the lattice: every move with the joints it
+/// turns and its analysis, then the totals and the search figures.
+fn render_off_lattice(out: &mut String, p: &steadfast_plan::pose_search::PosePlan) {
+    let mut rows = vec![vec![
+        "#".to_string(),
+        "move".into(),
+        "joints".into(),
+        "duration (s)".into(),
+        "stability".into(),
+    ]];
+    for (i, m) in p.moves.iter().enumerate() {
+        let (kind, what) = match m.step {
+            PoseMove::Turn { link, .. } => ("turn", format!("link {}", link + 1)),
+            PoseMove::Tilt { link, .. } => ("tilt", format!("link {}", link + 1)),
+            PoseMove::Swing { link, .. } => ("swing + attach", format!("link {}", link + 1)),
+            PoseMove::Attach { link, end } => ("attach", format!("link {} end {}", link + 1, end)),
+            PoseMove::Detach { link, end } => ("detach", format!("link {} end {}", link + 1, end)),
+        };
+        let joints = if m.joints.is_empty() {
+            what
+        } else {
+            m.joints
+                .iter()
+                .map(|j| format!("{} {}°", j.name, num(j.to)))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let stab = m.stability.as_ref().map_or("-".to_string(), |s| {
+            format!(
+                "{} ({} instants, {} unstable, {} unknown)",
+                if s.executable {
+                    "executable"
+                } else {
+                    "NOT executable"
+                },
+                s.instants,
+                s.unstable_instants,
+                s.unknown_instants
+            )
+        });
+        rows.push(vec![
+            (i + 1).to_string(),
+            kind.into(),
+            joints,
+            num(m.duration),
+            stab,
+        ]);
+    }
+    out.push_str(&table(&rows));
+    let s = &p.search;
+    let _ = writeln!(out, "outcome: {}", p.outcome.label());
+    let _ = writeln!(
+        out,
+        "off the lattice: {} motions, total duration: {} s, executable: {} (a certified plan, not proved shortest)",
+        p.motions,
+        num(p.total_duration),
+        p.executable
+    );
+    let _ = writeln!(
+        out,
+        "search: {} expanded, {} generated, {} motion analyses ({} not executable), {} s",
+        s.nodes_expanded,
+        s.nodes_generated,
+        s.stability_checks,
+        s.rejected_unstable,
+        num(s.total_seconds)
+    );
+}
+
 fn render(problem: &PlanProblem, r: &PlanResult) -> String {
     let mut out = String::new();
     if let Some(name) = &problem.name {
         let _ = writeln!(out, "{name}");
+    }
+    if let Some(p) = &r.off_lattice {
+        render_off_lattice(&mut out, p);
+        return out;
     }
     let mut rows = vec![vec![
         "#".to_string(),

@@ -603,3 +603,53 @@ fn the_view_of_a_plan_ending_with_a_tilt_ends_with_the_cube_on_the_step() {
         .collect();
     last_frame_cubes_at(&v, end, &[(moved, [t[0], t[1], t[2]])]);
 }
+
+/// A plan off the lattice (a cube onto the step of height d): every motion
+/// exported with its URDF, and `steadfast analyze` finds each file
+/// executable on its own; the table names its outcome as the JSON does.
+#[test]
+fn an_off_lattice_plan_exports_moves_that_reanalyze_as_executable() {
+    let file = "scenarios/planning/4l4c-step-off-lattice.toml";
+    let dir = std::env::temp_dir().join(format!("steadfast-plan-off-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = steadfast()
+        .args(["plan", file, "--format", "json"])
+        .args(["--export", dir.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["outcome"], "solved");
+    assert_eq!(v["executable"], true);
+    let p = &v["off_lattice"];
+    let last = p["moves"].as_array().unwrap().last().unwrap()["after"]["cubes"]
+        .as_array()
+        .unwrap()
+        .clone();
+    let on_top = last
+        .iter()
+        .filter(|c| (c[2].as_f64().unwrap() - 1.0).abs() < 1e-9 && c[0].as_f64().unwrap() >= 7.0)
+        .count();
+    assert!(on_top >= 1, "{last:?}");
+    let files = exported_moves(&dir);
+    assert_eq!(files.len() as u64, p["motions"].as_u64().unwrap());
+    for f in &files {
+        assert!(f.with_extension("urdf").exists(), "{}", f.display());
+        let out = steadfast()
+            .args(["analyze", f.to_str().unwrap(), "--format", "json"])
+            .output()
+            .unwrap();
+        assert!(out.status.success(), "{}", f.display());
+        let a: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(a["executable"], true, "{}", f.display());
+    }
+    let table = steadfast().args(["plan", file]).output().unwrap();
+    let text = String::from_utf8(table.stdout).unwrap();
+    assert!(text.lines().any(|l| l == "outcome: solved"), "{text}");
+    assert!(text.contains("off the lattice:"), "{text}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

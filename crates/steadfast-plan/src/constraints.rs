@@ -240,17 +240,17 @@ pub fn lattice_ok(c: &Configuration, terrain: &Terrain) -> bool {
 
 /// An oriented box: centre, half-extents along its own axes, the axes.
 #[derive(Clone, Copy, Debug, PartialEq)]
-struct Obb {
-    c: [f64; 3],
-    h: [f64; 3],
-    u: [[f64; 3]; 3],
+pub(crate) struct Obb {
+    pub(crate) c: [f64; 3],
+    pub(crate) h: [f64; 3],
+    pub(crate) u: [[f64; 3]; 3],
 }
 
-fn fdot(a: [f64; 3], b: [f64; 3]) -> f64 {
+pub(crate) fn fdot(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
-fn fcross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+pub(crate) fn fcross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [
         a[1] * b[2] - a[2] * b[1],
         a[2] * b[0] - a[0] * b[2],
@@ -259,19 +259,19 @@ fn fcross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
 }
 
 impl Obb {
-    fn radius(&self, n: [f64; 3]) -> f64 {
+    pub(crate) fn radius(&self, n: [f64; 3]) -> f64 {
         (0..3).map(|i| self.h[i] * fdot(self.u[i], n).abs()).sum()
     }
 
-    fn bound(&self) -> f64 {
+    pub(crate) fn bound(&self) -> f64 {
         (self.h[0] * self.h[0] + self.h[1] * self.h[1] + self.h[2] * self.h[2]).sqrt()
     }
 
-    fn lowest(&self) -> f64 {
+    pub(crate) fn lowest(&self) -> f64 {
         self.c[2] - self.radius([0.0, 0.0, 1.0])
     }
 
-    fn turned(&self, o: [f64; 3], u: [f64; 3], q: f64) -> Self {
+    pub(crate) fn turned(&self, o: [f64; 3], u: [f64; 3], q: f64) -> Self {
         let r = |v: [f64; 3]| rotate_vec(v, u, q);
         let rel = [self.c[0] - o[0], self.c[1] - o[1], self.c[2] - o[2]];
         let rc = r(rel);
@@ -293,7 +293,7 @@ pub(crate) fn rotate_vec(v: [f64; 3], u: [f64; 3], q: f64) -> [f64; 3] {
 
 /// Separating-axis test (15 axes): true when the interiors overlap by
 /// more than `tol`.
-fn overlap(p: &Obb, q: &Obb, tol: f64) -> bool {
+pub(crate) fn overlap(p: &Obb, q: &Obb, tol: f64) -> bool {
     let d = [q.c[0] - p.c[0], q.c[1] - p.c[1], q.c[2] - p.c[2]];
     if fdot(d, d).sqrt() >= p.bound() + q.bound() {
         return false;
@@ -337,8 +337,14 @@ fn cube_box(q: Cell) -> Obb {
 /// axis 1 along the section, axis 3 along n (the thin d_l3 normal to the
 /// faceplate), axis 2 = axis 3 × axis 1 (Fig. 5.2, §5.1.2).
 pub(crate) fn section_axes(p: Cell, r: Cell, n: Cell) -> [[f64; 3]; 3] {
-    let s = unit(crate::lattice::sub(r, p));
-    let n = unit(n);
+    section_axes_of(unit(crate::lattice::sub(r, p)), unit(n))
+}
+
+/// [`section_axes`] of a section along `s` (any length) with connector
+/// side `n`, at any pose.
+pub(crate) fn section_axes_of(s: [f64; 3], n: [f64; 3]) -> [[f64; 3]; 3] {
+    let l = fdot(s, s).sqrt();
+    let s = s.map(|v| v / l);
     [s, fcross(n, s), n]
 }
 
@@ -351,7 +357,7 @@ fn section_box(p: Cell, r: Cell, n: Cell) -> Obb {
     }
 }
 
-fn terrain_boxes(terrain: &Terrain) -> Vec<Obb> {
+pub(crate) fn terrain_boxes(terrain: &Terrain) -> Vec<Obb> {
     let d = CUBE_EDGE;
     let far = 1.0e3 * d;
     let mut out = Vec::new();

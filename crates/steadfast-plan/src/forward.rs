@@ -217,7 +217,7 @@ fn pass(
     };
     let prio = |g: f64, c: &Configuration| -> f64 {
         match (order, &problem.goal) {
-            (Order::Guided(w), Goal::Height { height }) => {
+            (Order::Guided(w), Goal::Height { height, .. }) => {
                 g + w * guide(c, &terrain, *height) as f64
             }
             _ => g + h(c),

@@ -30,6 +30,9 @@ pub mod motions;
 pub mod moves;
 pub mod parity;
 pub mod planned;
+pub mod pose_moves;
+pub mod pose_search;
+pub mod poses;
 pub mod problem;
 pub mod search;
 pub mod simultaneous;
@@ -65,6 +68,9 @@ pub fn plan(problem: &PlanProblem) -> Result<PlanResult> {
 /// ([`PlanProblem::tracked`]): the parity certificate, the search, then
 /// what the problem asks of the plan found.
 fn solve(problem: &PlanProblem) -> Result<PlanResult> {
+    if problem.off_lattice {
+        return plan_off_lattice(problem);
+    }
     if let Some(why) = parity::unreachable(problem) {
         let mut r = search::result(
             Outcome::NoPlan,
@@ -104,6 +110,28 @@ fn solve(problem: &PlanProblem) -> Result<PlanResult> {
         let end = r.moves.last().map_or(&problem.start, |m| &m.after);
         r.tilt = Some(tilt::finish(problem, end)?);
     }
+    Ok(r)
+}
+
+/// The off-lattice search ([`pose_search`]): the lattice parity
+/// certificate does not apply to its moves. The result's `moves` stay
+/// empty; `off_lattice` holds the plan, `cost` its motions.
+fn plan_off_lattice(problem: &PlanProblem) -> Result<PlanResult> {
+    let p = pose_search::plan_poses(problem)?;
+    let stats = SearchStats {
+        nodes_expanded: p.search.nodes_expanded,
+        nodes_generated: p.search.nodes_generated,
+        stability_checks: p.search.stability_checks,
+        rejected_unstable: p.search.rejected_unstable,
+        total_seconds: p.search.total_seconds,
+        ..SearchStats::default()
+    };
+    let cost = p.executable.then_some(p.motions as f64);
+    let mut r = search::result(p.outcome, Vec::new(), cost, None, problem.objective, stats);
+    r.executable = p.executable;
+    r.optimal = false;
+    r.total_duration = p.total_duration;
+    r.off_lattice = Some(p);
     Ok(r)
 }
 

@@ -1,7 +1,7 @@
 //! A plan as it is run, motion by motion: its schedule when it has one (a
 //! simultaneous move is a URDF tree), otherwise its rotations, then the
-//! compensated tilt that ends it. Attach and detach take no time and are
-//! no motion. What `plan --export` writes, `plan --view` draws and the
+//! compensated tilt that ends it; or the moves of a plan off the lattice
+//! (each a URDF tree). Attach and detach take no time and are no motion. What `plan --export` writes, `plan --view` draws and the
 //! studio plays, in one order.
 
 use steadfast::motion::MotionScenario;
@@ -41,7 +41,9 @@ pub struct Step<'a> {
     pub index: usize,
     /// What it turns, in words ("link 2 J3 +90°"; every joint of a tree).
     pub label: String,
-    /// The configuration it starts from.
+    /// The configuration it starts from; for a move off the lattice, the
+    /// plan's start (the same parts in the same order: what a view needs
+    /// to name and size the bodies its tree poses).
     pub from: Configuration,
     /// The motion.
     pub motion: PlanMotion<'a>,
@@ -60,6 +62,28 @@ fn signed(angle: f64) -> String {
 pub fn motions<'a>(start: &Configuration, result: &'a PlanResult) -> Vec<Step<'a>> {
     let mut from = start.clone();
     let mut out = Vec::new();
+    if let Some(p) = &result.off_lattice {
+        for (index, m) in p.moves.iter().enumerate() {
+            if let Some(sc) = &m.scenario {
+                let label = m
+                    .joints
+                    .iter()
+                    .map(|j| format!("{} {}", j.name, signed(j.to)))
+                    .collect::<Vec<_>>()
+                    .join(", ");
+                out.push(Step {
+                    index,
+                    label,
+                    from: start.clone(),
+                    motion: PlanMotion::Tree {
+                        scenario: sc,
+                        urdf: &m.urdf,
+                    },
+                });
+            }
+        }
+        return out;
+    }
     let n = match &result.schedule {
         Some(schedule) => {
             for (index, m) in schedule.moves.iter().enumerate() {

@@ -43,7 +43,7 @@ pub fn unreachable(problem: &PlanProblem) -> Option<String> {
     let target = match &problem.goal {
         Goal::Translate { cells, rise } => Some(problem.start.translated(*cells, *rise)),
         Goal::Target { configuration } => Some(configuration.clone()),
-        Goal::Height { height } => return height_unreachable(problem, *height),
+        Goal::Height { height, .. } => return height_unreachable(problem, *height),
     };
     let t = signature(&target?);
     (t != start).then(|| {

@@ -37,10 +37,15 @@ pub enum Goal {
         /// The target.
         configuration: Configuration,
     },
-    /// Every cube's bottom face at height ≥ `height`·d (over a step).
+    /// Every cube's bottom face at height ≥ `height`·d (over a step); off
+    /// the lattice, the bottoms of `cubes` of them (default all) on the
+    /// step top.
     Height {
         /// h, in cells (units of d).
         height: i32,
+        /// How many cubes must get there (`off_lattice` only; default all).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        cubes: Option<usize>,
     },
 }
 
@@ -164,6 +169,12 @@ pub struct PlanProblem {
     /// collision-free and executable (the result's `tilt`; src/tilt.rs).
     #[serde(default)]
     pub finish_with_tilt: bool,
+    /// Whether to plan off the lattice (default false): lattice turns,
+    /// compensated tilts and swings by multiples of 30°, attach and detach,
+    /// on world poses, for a height goal onto the step (the result's
+    /// `off_lattice`; src/pose_search.rs).
+    #[serde(default)]
+    pub off_lattice: bool,
 }
 
 fn yes() -> bool {
@@ -286,6 +297,21 @@ impl PlanProblem {
             }
         }
         self.terrain.validate("terrain")?;
+        if self.off_lattice {
+            for (field, on) in [
+                ("simultaneous", self.simultaneous),
+                ("same_faces_up", self.same_faces_up),
+                ("finish_with_tilt", self.finish_with_tilt),
+                ("objective", self.objective == Objective::Time),
+            ] {
+                if on {
+                    return Err(Error::invalid(
+                        field,
+                        "not with off_lattice: the off-lattice search counts motions, one at a time",
+                    ));
+                }
+            }
+        }
         check_lattice(s, &self.terrain, "start")?;
         if !connected(s) {
             return Err(Error::invalid(
@@ -325,7 +351,19 @@ impl PlanProblem {
                     ));
                 }
             }
-            Goal::Height { height } => {
+            Goal::Height { height, cubes } => {
+                if cubes.is_some() && !self.off_lattice {
+                    return Err(Error::invalid(
+                        "goal.cubes",
+                        "only with off_lattice = true (the lattice searches bring every cube up)",
+                    ));
+                }
+                if cubes.is_some_and(|k| k == 0 || k > s.cubes.len()) {
+                    return Err(Error::invalid(
+                        "goal.cubes",
+                        "must be from 1 to the number of cubes",
+                    ));
+                }
                 if !(0..=1000).contains(height) {
                     return Err(Error::invalid("goal.height", "must be 0 to 1000 cells"));
                 }

@@ -132,6 +132,10 @@ pub struct PlanResult {
     /// for an executable plan).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tilt: Option<crate::tilt::TiltFinish>,
+    /// The plan off the lattice (with `off_lattice`): its moves, each
+    /// motion with its analysis.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub off_lattice: Option<crate::pose_search::PosePlan>,
 }
 
 /// An open-list entry: an edge not yet certified (one move, or under the
@@ -296,7 +300,7 @@ pub(crate) fn deficit(c: &Configuration, p: &PlanProblem, goal: &Option<Vec<Cell
 
 fn cells_deficit(c: &Configuration, p: &PlanProblem, goal: &Option<Vec<Cell>>) -> i32 {
     match (&p.goal, goal) {
-        (Goal::Height { height }, _) => c
+        (Goal::Height { height, .. }, _) => c
             .cubes
             .iter()
             .map(|q| (height - q[2]).max(0))
@@ -314,7 +318,7 @@ pub(crate) fn is_goal(
     target: &Option<CanonicalKey>,
 ) -> bool {
     match &p.goal {
-        Goal::Height { height } => c.faces_up() && c.cubes.iter().all(|q| q[2] >= *height),
+        Goal::Height { height, .. } => c.faces_up() && c.cubes.iter().all(|q| q[2] >= *height),
         _ => target.as_ref() == Some(key),
     }
 }
@@ -397,7 +401,7 @@ pub(crate) fn turns_bound(problem: &PlanProblem, deficit: i32, per_turn: i32, t_
 /// (turns are rounded up to moves subadditively). A maximum of
 /// consistent heuristics is consistent.
 pub fn height_heuristic(c: &Configuration, problem: &PlanProblem, t_min: f64) -> f64 {
-    let Goal::Height { height } = problem.goal else {
+    let Goal::Height { height, .. } = problem.goal else {
         return 0.0;
     };
     let per_turn = reach_per_turn(&problem.start);
@@ -500,5 +504,6 @@ pub(crate) fn result(
         margins: None,
         schedule: None,
         tilt: None,
+        off_lattice: None,
     }
 }

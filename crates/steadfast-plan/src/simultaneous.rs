@@ -421,8 +421,43 @@ pub fn tree_text(robot: &UrdfRobot) -> String {
 /// certifies ([`UrdfMotionScenario::build_robot`]), the same model as read
 /// from the text (`tests/simultaneous.rs` checks that).
 pub fn tree_robot(c: &Configuration, joints: &[TreeJoint]) -> Result<UrdfRobot> {
-    let bodies = configuration_bodies(c);
-    let nc = c.cubes.len();
+    let joints: Vec<WorldJoint> = joints
+        .iter()
+        .map(|j| WorldJoint {
+            name: &j.name,
+            centre: crate::constraints::world(j.centre),
+            axis: j.axis.map(f64::from),
+            moving: &j.moving,
+            parent: j.parent,
+        })
+        .collect();
+    tree_robot_of(&configuration_bodies(c), c.cubes.len(), &joints)
+}
+
+/// A revolute joint of a move's tree in world coordinates: what
+/// [`tree_robot_of`] takes, for moves on the lattice and off it alike.
+pub(crate) struct WorldJoint<'a> {
+    /// Its URDF name.
+    pub(crate) name: &'a str,
+    /// A point of its axis at the move's start, m.
+    pub(crate) centre: [f64; 3],
+    /// Its unit direction there.
+    pub(crate) axis: [f64; 3],
+    /// The parts that turn with it (cubes, then sections).
+    pub(crate) moving: &'a [bool],
+    /// The joint whose side carries this one.
+    pub(crate) parent: Option<usize>,
+}
+
+/// The kinematic tree of `joints` over `bodies` (the first `n_cubes` of
+/// them cubes, then two sections per link): the passive bodies on the
+/// base, each turning side hanging from its carrier by its joint.
+pub(crate) fn tree_robot_of(
+    bodies: &[Body],
+    n_cubes: usize,
+    joints: &[WorldJoint],
+) -> Result<UrdfRobot> {
+    let nc = n_cubes;
     let part = |p: usize| {
         if p < nc {
             format!("cube{}", p + 1)
@@ -434,7 +469,7 @@ pub fn tree_robot(c: &Configuration, joints: &[TreeJoint]) -> Result<UrdfRobot> 
     let innermost = |p: usize| {
         (0..joints.len())
             .filter(|&i| joints[i].moving[p])
-            .min_by_key(|&i| parts(&joints[i].moving))
+            .min_by_key(|&i| parts(joints[i].moving))
     };
     let massless = |name: String, joint: Option<UrdfJoint>| TreeLink {
         name,
@@ -454,23 +489,23 @@ pub fn tree_robot(c: &Configuration, joints: &[TreeJoint]) -> Result<UrdfRobot> 
     }
     // Carriers before the joints they carry: the larger side first.
     let mut order: Vec<usize> = (0..joints.len()).collect();
-    order.sort_by_key(|&i| std::cmp::Reverse(parts(&joints[i].moving)));
+    order.sort_by_key(|&i| std::cmp::Reverse(parts(joints[i].moving)));
     let mut side_link = vec![0; joints.len()];
     for i in order {
         let r = &joints[i];
-        let o = crate::constraints::world(r.centre);
+        let o = r.centre;
         let (parent, at) = match r.parent {
-            Some(j) => (side_link[j], crate::constraints::world(joints[j].centre)),
+            Some(j) => (side_link[j], joints[j].centre),
             None => (0, [0.0; 3]),
         };
         side_link[i] = links.len();
         let joint = UrdfJoint {
-            name: r.name.clone(),
+            name: r.name.to_string(),
             kind: JointKind::Continuous,
             parent,
             rotation: Matrix3::identity(),
             translation: Vector3::from_fn(|k, _| o[k] - at[k]),
-            axis: Vector3::from_fn(|k, _| f64::from(r.axis[k])),
+            axis: Vector3::from_fn(|k, _| r.axis[k]),
             coordinate: None,
         };
         links.push((

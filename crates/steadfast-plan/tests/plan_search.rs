@@ -472,7 +472,7 @@ height = 2
 fn guided_plans_and_their_proof_match_brute_force_on_height_goals() {
     for (text, horizon) in [(LAST_LEG_OF_THE_CLIMB, 3u32), (TINY_CLIMB, 6)] {
         let p: PlanProblem = toml::from_str(text).unwrap();
-        let Goal::Height { height } = p.goal else {
+        let Goal::Height { height, .. } = p.goal else {
             unreachable!()
         };
         let reach = brute_force(&p, true, horizon);
@@ -602,7 +602,7 @@ fn height_heuristic_never_exceeds_the_brute_force_optimum() {
     use steadfast_plan::search::height_heuristic;
     for (text, horizon) in [(LAST_LEG_OF_THE_CLIMB, 3u32), (TINY_CLIMB, 6)] {
         let p: PlanProblem = toml::from_str(text).unwrap();
-        let Goal::Height { height } = p.goal else {
+        let Goal::Height { height, .. } = p.goal else {
             unreachable!()
         };
         let t = p.duration.unwrap();

@@ -39,7 +39,7 @@ fn posed(model: &steadfast::motion::MotionModel, parts: &[usize], t: f64) -> Vec
 /// The plan's end `c` meets the goal of `p`.
 fn assert_goal(p: &PlanProblem, c: &Configuration) {
     match &p.goal {
-        Goal::Height { height } => assert!(c.cubes.iter().all(|q| q[2] >= *height)),
+        Goal::Height { height, .. } => assert!(c.cubes.iter().all(|q| q[2] >= *height)),
         Goal::Translate { cells, rise } => assert_eq!(
             c.canonical(),
             p.tracked().start.translated(*cells, *rise).canonical()

@@ -109,7 +109,24 @@ pub fn step_box(s: Step) -> Box3 {
 /// the ground or the step, and every end attached in `c` (the
 /// configuration the move starts from) sits on a cube face.
 pub fn check_pose(c: &Configuration, p: &PlanProblem, bodies: &[(usize, Box3)], what: &str) {
-    let nc = c.cubes.len();
+    let ends: Vec<(usize, usize)> = c
+        .links
+        .iter()
+        .enumerate()
+        .flat_map(|(l, k)| (0..2).filter(|&e| k.attached[e]).map(move |e| (l, e)))
+        .collect();
+    check_pose_ends(c.cubes.len(), &ends, p, bodies, what);
+}
+
+/// [`check_pose`] of `nc` cubes with the attached ends (link, end) `ends`,
+/// for configurations on the lattice and off it.
+pub fn check_pose_ends(
+    nc: usize,
+    ends: &[(usize, usize)],
+    p: &PlanProblem,
+    bodies: &[(usize, Box3)],
+    what: &str,
+) {
     let link_of = |part: usize| (part >= nc).then(|| (part - nc) / 2);
     let step = p.terrain.step.map(step_box);
     for (i, (pa, a)) in bodies.iter().enumerate() {
@@ -137,30 +154,25 @@ pub fn check_pose(c: &Configuration, p: &PlanProblem, bodies: &[(usize, Box3)], 
     // Each attached end on a cube face: J ± s·d/2 from its sub-link's
     // centre (s the section's axis 1, from J1 to J2 and from J2 to J3), the
     // cube's centre one d beyond along the connector (axis 3).
-    for (l, k) in c.links.iter().enumerate() {
-        for end in 0..2 {
-            if !k.attached[end] {
-                continue;
-            }
-            let sec = &bodies
-                .iter()
-                .find(|(q, _)| *q == nc + 2 * l + end)
-                .unwrap()
-                .1;
-            let sign = if end == 0 { -1.0 } else { 1.0 };
-            let n = sec.u[2];
-            let face_cube: [f64; 3] = std::array::from_fn(|i| {
-                sec.c[i] + sign * sec.u[0][i] * CUBE_EDGE / 2.0 + n[i] * CUBE_EDGE
-            });
-            let on = bodies[..nc].iter().any(|(_, q)| {
-                let gap = (0..3)
-                    .map(|i| (q.c[i] - face_cube[i]).powi(2))
-                    .sum::<f64>()
-                    .sqrt();
-                gap < EPS && q.u.iter().any(|&a| (dot(a, n).abs() - 1.0).abs() < 1e-6)
-            });
-            assert!(on, "{what}: link {} end {end} is on no cube face", l + 1);
-        }
+    for &(l, end) in ends {
+        let sec = &bodies
+            .iter()
+            .find(|(q, _)| *q == nc + 2 * l + end)
+            .unwrap()
+            .1;
+        let sign = if end == 0 { -1.0 } else { 1.0 };
+        let n = sec.u[2];
+        let face_cube: [f64; 3] = std::array::from_fn(|i| {
+            sec.c[i] + sign * sec.u[0][i] * CUBE_EDGE / 2.0 + n[i] * CUBE_EDGE
+        });
+        let on = bodies[..nc].iter().any(|(_, q)| {
+            let gap = (0..3)
+                .map(|i| (q.c[i] - face_cube[i]).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            gap < EPS && q.u.iter().any(|&a| (dot(a, n).abs() - 1.0).abs() < 1e-6)
+        });
+        assert!(on, "{what}: link {} end {end} is on no cube face", l + 1);
     }
 }
 
@@ -214,8 +226,17 @@ pub fn tree_poses(
     c: &Configuration,
     t: f64,
 ) -> Vec<(usize, Box3)> {
-    let start = configuration_bodies(c);
-    let nc = c.cubes.len();
+    tree_poses_of(model, &configuration_bodies(c), c.cubes.len(), t)
+}
+
+/// [`tree_poses`] of a tree written from the bodies `start` (the first
+/// `nc` of them cubes), on the lattice or off it.
+pub fn tree_poses_of(
+    model: &steadfast::motion::MotionModel,
+    start: &[steadfast::icubes::Body],
+    nc: usize,
+    t: f64,
+) -> Vec<(usize, Box3)> {
     let part = |name: &str| -> usize {
         if let Some(i) = name.strip_prefix("cube") {
             return i.parse::<usize>().unwrap() - 1;
