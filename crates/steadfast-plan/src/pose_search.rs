@@ -273,27 +273,73 @@ impl Ord for Entry {
 }
 
 /// The off-lattice plan of `problem` (validated): see the module
-/// documentation.
+/// documentation. The search runs in stages, one cube more on the step top
+/// each: stage k searches from the previous stage's end for k cubes there
+/// (h counting the next cube only), and the plan is the stages' moves in
+/// order. Greedy again: a stage's end may leave the next cube no way up.
 pub fn plan_poses(problem: &PlanProblem) -> Result<PosePlan> {
     let started = Instant::now();
-    let level = goal_level(problem)?;
+    let (top, wanted) = goal_level(problem)?;
+    let mut stats = PoseSearchStats::default();
+    let mut at = PoseConfiguration::from(&problem.start);
+    let mut moves: Vec<PoseStep> = Vec::new();
+    let on_top = |c: &PoseConfiguration| {
+        (0..c.cubes.len())
+            .filter(|&i| c.on_step_top(i, &problem.terrain))
+            .count()
+    };
+    let mut outcome = Outcome::Solved;
+    for k in on_top(&at) + 1..=wanted {
+        let (o, stage) = search_stage(problem, &at, (top, k), started, &mut stats)?;
+        if o != Outcome::Solved {
+            outcome = o;
+            moves.clear();
+            break;
+        }
+        if let Some(last) = stage.last() {
+            at = last.after.clone();
+        }
+        moves.extend(stage);
+        if on_top(&at) >= wanted {
+            break;
+        }
+    }
+    stats.total_seconds = started.elapsed().as_secs_f64();
+    Ok(PosePlan {
+        outcome,
+        motions: moves.iter().filter(|m| m.stability.is_some()).count(),
+        total_duration: moves.iter().map(|m| m.duration).sum(),
+        executable: outcome == Outcome::Solved,
+        moves,
+        search: stats,
+    })
+}
+
+/// One stage of [`plan_poses`]: weighted A* from `start` until `level.1`
+/// cubes rest on the step top, within the problem's limits (counted over
+/// all stages from `started`).
+fn search_stage(
+    problem: &PlanProblem,
+    start: &PoseConfiguration,
+    level: (i32, usize),
+    started: Instant,
+    stats: &mut PoseSearchStats,
+) -> Result<(Outcome, Vec<PoseStep>)> {
     let settings = problem.settings()?;
     let t = problem.duration_set()?[0];
     let terrain = &problem.terrain;
-    let start = PoseConfiguration::from(&problem.start);
-    let mut stats = PoseSearchStats::default();
     // Closed nodes: configuration, parent, the step that reached it.
     let mut nodes: Vec<(PoseConfiguration, usize, Option<PoseStep>)> = Vec::new();
     let mut closed: HashMap<PoseKey, usize> = HashMap::new();
     let mut best: HashMap<PoseKey, u32> = HashMap::new();
     let mut open = BinaryHeap::new();
     let root = Entry {
-        f: WEIGHT * heuristic(&start, problem, level),
+        f: WEIGHT * heuristic(start, problem, level),
         g: 0,
         seq: 0,
         parent: usize::MAX,
         step: PoseMove::Attach { link: 0, end: 0 },
-        end: start,
+        end: start.clone(),
     };
     open.push(root);
     let mut seq = 1;
@@ -374,13 +420,5 @@ pub fn plan_poses(problem: &PlanProblem) -> Result<PosePlan> {
         }
         moves.reverse();
     }
-    stats.total_seconds = started.elapsed().as_secs_f64();
-    Ok(PosePlan {
-        outcome,
-        motions: moves.iter().filter(|m| m.stability.is_some()).count(),
-        total_duration: moves.iter().map(|m| m.duration).sum(),
-        executable: outcome == Outcome::Solved,
-        moves,
-        search: stats,
-    })
+    Ok((outcome, moves))
 }
