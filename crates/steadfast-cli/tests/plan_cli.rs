@@ -235,12 +235,29 @@ fn the_table_names_the_outcome_and_the_search_figures() {
     assert!(text.contains("smallest μ"), "{text}");
 }
 
+/// `4l4c-step.toml` planned on the lattice (`off_lattice = false`), written
+/// in `dir`.
+fn step_on_the_lattice(dir: &std::path::Path) -> String {
+    let src = std::fs::read_to_string(root().join("scenarios/planning/4l4c-step.toml")).unwrap();
+    assert!(src.contains("\noff_lattice = true"));
+    std::fs::create_dir_all(dir).unwrap();
+    let file = dir.join("4l4c-step-lattice.toml");
+    std::fs::write(
+        &file,
+        src.replace("\noff_lattice = true", "\noff_lattice = false"),
+    )
+    .unwrap();
+    file.to_str().unwrap().to_string()
+}
+
 #[test]
 fn the_table_prints_the_outcome_in_the_words_of_the_json() {
+    let dir = std::env::temp_dir().join(format!("steadfast-plan-words-{}", std::process::id()));
     for file in [
-        "scenarios/planning/3l3c-detour.toml",
-        "scenarios/planning/4l4c-step.toml",
+        "scenarios/planning/3l3c-detour.toml".to_string(),
+        step_on_the_lattice(&dir),
     ] {
+        let file = file.as_str();
         let json = steadfast()
             .args(["plan", file, "--format", "json"])
             .output()
@@ -255,6 +272,7 @@ fn the_table_prints_the_outcome_in_the_words_of_the_json() {
             .unwrap_or_else(|| panic!("{text}"));
         assert_eq!(line, format!("outcome: {word}"), "{file}");
     }
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
@@ -363,14 +381,11 @@ fn the_climb_of_a_2d_step_exports_moves_that_reanalyze_as_executable() {
 }
 
 #[test]
-fn the_step_of_height_d_is_reported_unclimbable_with_its_proof() {
+fn the_step_of_height_d_is_reported_unclimbable_on_the_lattice_with_its_proof() {
+    let dir = std::env::temp_dir().join(format!("steadfast-plan-parity-{}", std::process::id()));
+    let file = step_on_the_lattice(&dir);
     let out = steadfast()
-        .args([
-            "plan",
-            "scenarios/planning/4l4c-step.toml",
-            "--format",
-            "json",
-        ])
+        .args(["plan", &file, "--format", "json"])
         .output()
         .unwrap();
     assert!(out.status.success());
@@ -378,6 +393,7 @@ fn the_step_of_height_d_is_reported_unclimbable_with_its_proof() {
     assert_eq!(v["outcome"], "no_plan");
     assert!(v["certificate"].as_str().unwrap().contains("parity"));
     assert!(v["lower_bound"].is_null());
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// The 3L3C translation with simultaneous moves
@@ -604,12 +620,12 @@ fn the_view_of_a_plan_ending_with_a_tilt_ends_with_the_cube_on_the_step() {
     last_frame_cubes_at(&v, end, &[(moved, [t[0], t[1], t[2]])]);
 }
 
-/// A plan off the lattice (a cube onto the step of height d): every motion
+/// The 4L4C climb of the step of height d, off the lattice: every motion
 /// exported with its URDF, and `steadfast analyze` finds each file
 /// executable on its own; the table names its outcome as the JSON does.
 #[test]
-fn an_off_lattice_plan_exports_moves_that_reanalyze_as_executable() {
-    let file = "scenarios/planning/4l4c-step-off-lattice.toml";
+fn the_climb_of_the_step_of_height_d_exports_moves_that_reanalyze_as_executable() {
+    let file = "scenarios/planning/4l4c-step.toml";
     let dir = std::env::temp_dir().join(format!("steadfast-plan-off-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let out = steadfast()
@@ -634,7 +650,7 @@ fn an_off_lattice_plan_exports_moves_that_reanalyze_as_executable() {
         .iter()
         .filter(|c| (c[2].as_f64().unwrap() - 1.0).abs() < 1e-9 && c[0].as_f64().unwrap() >= 7.0)
         .count();
-    assert!(on_top >= 1, "{last:?}");
+    assert_eq!(on_top, 4, "{last:?}");
     let files = exported_moves(&dir);
     assert_eq!(files.len() as u64, p["motions"].as_u64().unwrap());
     for f in &files {

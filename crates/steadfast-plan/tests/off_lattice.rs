@@ -44,17 +44,15 @@ fn assert_one_end_per_face(c: &PoseConfiguration, what: &str) {
     }
 }
 
-#[test]
-fn a_4l4c_cube_reaches_the_top_of_the_step_of_height_d_off_the_lattice() {
-    let p = load("4l4c-step-off-lattice.toml");
+/// The replay of the off-lattice plan of `file`; returns the cubes that
+/// end on the step top and the motions that are tilts.
+fn replay(file: &str) -> (usize, usize) {
+    let p = load(file);
     assert!(p.off_lattice);
-    let Goal::Height {
-        cubes: Some(wanted),
-        ..
-    } = p.goal
-    else {
-        panic!("a height goal with its cubes")
+    let Goal::Height { cubes, .. } = p.goal else {
+        panic!("a height goal")
     };
+    let wanted = cubes.unwrap_or(p.start.cubes.len());
     let r = plan(&p).unwrap();
     assert_eq!(r.outcome, Outcome::Solved);
     assert!(r.executable);
@@ -112,14 +110,28 @@ fn a_4l4c_cube_reaches_the_top_of_the_step_of_height_d_off_the_lattice() {
                 && b.c[0] - b.h[0] >= f64::from(s.x) * CUBE_EDGE - EPS
         })
         .count();
-    assert!(on_top >= wanted, "{on_top} cubes on the step top");
-    // A tilt leaves the lattice: without one no cube reaches z = 1.
-    assert!(tilts > 0);
-    assert!(checked > 100, "{checked} poses checked");
+    assert!(on_top >= wanted, "{file}: {on_top} cubes on the step top");
+    assert!(checked > 100, "{file}: {checked} poses checked");
     assert_eq!(
         pl.motions,
         pl.moves.iter().filter(|m| m.scenario.is_some()).count()
     );
+    (on_top, tilts)
+}
+
+#[test]
+fn the_4l4c_group_climbs_the_step_of_height_d_off_the_lattice() {
+    let (on_top, tilts) = replay("4l4c-step.toml");
+    assert_eq!(on_top, 4);
+    // A tilt leaves the lattice: without one no cube reaches z = 1.
+    assert!(tilts >= 4, "{tilts} tilts");
+}
+
+#[test]
+fn a_4l4c_cube_reaches_the_top_of_the_step_of_height_d_off_the_lattice() {
+    let (on_top, tilts) = replay("4l4c-step-off-lattice.toml");
+    assert!(on_top >= 1);
+    assert!(tilts >= 1);
 }
 
 #[test]
@@ -140,7 +152,7 @@ fn off_lattice_refuses_what_it_does_not_plan_naming_the_field() {
         ("same_faces_up", |p| p.same_faces_up = true),
         ("finish_with_tilt", |p| p.finish_with_tilt = true),
     ] {
-        let mut p = load("4l4c-step-off-lattice.toml");
+        let mut p = load("4l4c-step.toml");
         set(&mut p);
         let e = plan(&p).unwrap_err().to_string();
         assert!(e.contains(field), "{e}");

@@ -383,8 +383,10 @@ fn every_move_keeps_each_cubes_cell_parity() {
 }
 
 #[test]
-fn a_step_of_odd_height_is_proved_unclimbable_without_search() {
-    let p = load("4l4c-step.toml");
+fn a_step_of_odd_height_is_proved_unclimbable_on_the_lattice_without_search() {
+    // On the lattice; off it the same step is climbed (tests/off_lattice.rs).
+    let mut p = load("4l4c-step.toml");
+    p.off_lattice = false;
     let r = plan(&p).unwrap();
     assert_eq!(r.outcome, Outcome::NoPlan);
     assert_eq!(r.lower_bound, None);
