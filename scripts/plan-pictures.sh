@@ -4,7 +4,7 @@
 # saves it drawn at a chosen instant with the viewer tests' headless
 # chromium (viewer-tests/picture.js). Installs what it needs, as
 # scripts/test.d/viewer.sh does. Not part of the test command: it takes
-# about a minute of planning. OUT=DIR writes the pictures there (default
+# about two minutes of planning. OUT=DIR writes the pictures there (default
 # docs/img).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,4 +22,5 @@ while read -r name problem at; do
 done <<'LIST'
 viewer-plan-climb-2d-faces-up 4l4c-step-2d-faces-up.toml
 viewer-plan-translate-time 3l3c-translate-time.toml 7
+viewer-plan-climb-d 4l4c-step.toml
 LIST

@@ -318,6 +318,30 @@ mod tests {
         assert!(bodies.iter().all(|b| b["dims"].is_array()), "{bodies:?}");
     }
 
+    /// A plan off the lattice (`4l4c-step-off-lattice.toml`: a cube onto
+    /// the step of height d) plays motion by motion, each a URDF scenario
+    /// with its URDF that the page's analysis finds executable.
+    #[test]
+    fn an_off_lattice_plan_plays_each_motion_as_a_urdf_motion() {
+        const OFF: &str = include_str!("../../../scenarios/planning/4l4c-step-off-lattice.toml");
+        let v: Value = serde_json::from_str(&parse(OFF, "p.toml")).unwrap();
+        let r: Value = serde_json::from_str(&plan_lattice(&v["scenario"].to_string())).unwrap();
+        assert_eq!(r["ok"], true, "{r}");
+        let motions = r["motions"].as_array().unwrap();
+        assert_eq!(
+            motions.len() as u64,
+            r["result"]["off_lattice"]["motions"].as_u64().unwrap()
+        );
+        for m in motions {
+            let a: Value = serde_json::from_str(&analyze_urdf(
+                &m["scenario"].to_string(),
+                m["urdf"]["text"].as_str().unwrap(),
+            ))
+            .unwrap();
+            assert_eq!(a["report"]["executable"], true, "{}", m["name"]);
+        }
+    }
+
     #[test]
     fn a_bad_group_is_named_and_a_move_out_of_range_refused() {
         let mut s: Value = serde_json::from_str(&lattice_state()).unwrap();
