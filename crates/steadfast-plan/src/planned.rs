@@ -1,7 +1,8 @@
 //! One move of a plan as the planner reports it: the move, its duration and
 //! its certificate (the motion analysis of Fig. 6.1), the configuration it
-//! leads to. Its own file so that the searches and the schedule of
-//! simultaneous moves both build on it without importing each other.
+//! leads to, and why a search stopped. Its own file so that the searches,
+//! the schedule of simultaneous moves and the off-lattice search build on
+//! it without importing each other.
 
 use serde::Serialize;
 use steadfast::motion::MotionScenario;
@@ -38,4 +39,41 @@ pub struct PlannedMove {
     /// The motion scenario of a rotation, as `steadfast analyze` reads it.
     #[serde(skip)]
     pub scenario: Option<MotionScenario>,
+}
+
+/// Why the search stopped.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
+#[serde(rename_all = "snake_case")]
+pub enum Outcome {
+    /// A goal was reached; the plan is optimal for the objective.
+    Solved,
+    /// Every reachable configuration was expanded: no plan exists in the
+    /// model.
+    NoPlan,
+    /// `limits.max_nodes` was reached.
+    NodeLimit,
+    /// `limits.max_open` was reached.
+    OpenLimit,
+    /// `limits.max_seconds` was reached.
+    TimeLimit,
+    /// A plan was found (by the guided pass of a height goal) but a limit
+    /// stopped the proof of its optimality: `lower_bound` is what was
+    /// proved, `stopped_by` names the limit.
+    Found,
+}
+
+impl Outcome {
+    /// "solved", "no_plan", "node_limit", "open_limit", "time_limit" or
+    /// "found", as in JSON.
+    pub fn label(&self) -> &'static str {
+        match self {
+            Outcome::Solved => "solved",
+            Outcome::NoPlan => "no_plan",
+            Outcome::NodeLimit => "node_limit",
+            Outcome::OpenLimit => "open_limit",
+            Outcome::TimeLimit => "time_limit",
+            Outcome::Found => "found",
+        }
+    }
 }

@@ -5,7 +5,7 @@
 //! The lattice parity invariant ([`crate::parity`]) no longer holds once a
 //! tilt by 30° moves a cube one cell up and √3 d along, so a height goal
 //! the lattice proves unreachable (4L4C onto a step of height d) is
-//! searched here. Each motion is a URDF tree ([`tree_robot_of`]): its
+//! searched here. Each motion is a URDF tree (as [`crate::tilt`] writes one): its
 //! joints' quintics (eq. 5.32) from 0 to their angles over T·|angle|/90°,
 //! the passive cubes' contacts (§5.6, clipped to the step top), analysed
 //! at every grid instant; a move is kept only when every instant is
@@ -29,10 +29,10 @@ use steadfast::urdf::UrdfMotionScenario;
 use web_time::Instant;
 
 use crate::certify::{certify_model, MoveSettings, StabilitySummary};
+use crate::planned::Outcome;
 use crate::pose_moves::{groups, successors, PoseMove};
 use crate::poses::{metres, PoseConfiguration, PoseKey};
 use crate::problem::{Goal, PlanProblem};
-use crate::search::Outcome;
 use crate::simultaneous::{link_joint_name, tree_robot_of, tree_scenario, tree_text, WorldJoint};
 
 /// The heuristic's weight (see the module documentation).

@@ -22,42 +22,7 @@ use crate::moves::{Move, Rotation};
 pub use crate::planned::PlannedMove;
 use crate::problem::{Goal, Objective, PlanProblem};
 
-/// Why the search stopped.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
-#[cfg_attr(feature = "schema", derive(schemars::JsonSchema))]
-#[serde(rename_all = "snake_case")]
-pub enum Outcome {
-    /// A goal was reached; the plan is optimal for the objective.
-    Solved,
-    /// Every reachable configuration was expanded: no plan exists in the
-    /// model.
-    NoPlan,
-    /// `limits.max_nodes` was reached.
-    NodeLimit,
-    /// `limits.max_open` was reached.
-    OpenLimit,
-    /// `limits.max_seconds` was reached.
-    TimeLimit,
-    /// A plan was found (by the guided pass of a height goal) but a limit
-    /// stopped the proof of its optimality: `lower_bound` is what was
-    /// proved, `stopped_by` names the limit.
-    Found,
-}
-
-impl Outcome {
-    /// "solved", "no_plan", "node_limit", "open_limit", "time_limit" or
-    /// "found", as in JSON.
-    pub fn label(&self) -> &'static str {
-        match self {
-            Outcome::Solved => "solved",
-            Outcome::NoPlan => "no_plan",
-            Outcome::NodeLimit => "node_limit",
-            Outcome::OpenLimit => "open_limit",
-            Outcome::TimeLimit => "time_limit",
-            Outcome::Found => "found",
-        }
-    }
-}
+pub use crate::planned::Outcome;
 
 /// Search statistics.
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
