@@ -237,6 +237,23 @@ fn view(problem: &PlanProblem, result: &PlanResult, out: &str) -> Result<(), Fai
     crate::output::write_atomic(std::path::Path::new(out), page.as_bytes())
 }
 
+/// A move's analysis in a table cell.
+fn stability_cell(s: Option<&steadfast_plan::StabilitySummary>) -> String {
+    s.map_or("-".to_string(), |s| {
+        format!(
+            "{} ({} instants, {} unstable, {} unknown)",
+            if s.executable {
+                "executable"
+            } else {
+                "NOT executable"
+            },
+            s.instants,
+            s.unstable_instants,
+            s.unknown_instants
+        )
+    })
+}
+
 /// The table of a plan off the lattice: every move with the joints it
 /// turns and its analysis, then the totals and the search figures.
 fn render_off_lattice(out: &mut String, p: &steadfast_plan::pose_search::PosePlan) {
@@ -252,8 +269,14 @@ fn render_off_lattice(out: &mut String, p: &steadfast_plan::pose_search::PosePla
             PoseMove::Turn { link, .. } => ("turn", format!("link {}", link + 1)),
             PoseMove::Tilt { link, .. } => ("tilt", format!("link {}", link + 1)),
             PoseMove::Swing { link, .. } => ("swing + attach", format!("link {}", link + 1)),
-            PoseMove::Attach { link, end } => ("attach", format!("link {} end {}", link + 1, end)),
-            PoseMove::Detach { link, end } => ("detach", format!("link {} end {}", link + 1, end)),
+            PoseMove::Attach { link, end } => (
+                "attach",
+                format!("link {} end {}", link + 1, ["a", "b"][end.min(1)]),
+            ),
+            PoseMove::Detach { link, end } => (
+                "detach",
+                format!("link {} end {}", link + 1, ["a", "b"][end.min(1)]),
+            ),
         };
         let joints = if m.joints.is_empty() {
             what
@@ -264,19 +287,7 @@ fn render_off_lattice(out: &mut String, p: &steadfast_plan::pose_search::PosePla
                 .collect::<Vec<_>>()
                 .join(", ")
         };
-        let stab = m.stability.as_ref().map_or("-".to_string(), |s| {
-            format!(
-                "{} ({} instants, {} unstable, {} unknown)",
-                if s.executable {
-                    "executable"
-                } else {
-                    "NOT executable"
-                },
-                s.instants,
-                s.unstable_instants,
-                s.unknown_instants
-            )
-        });
+        let stab = stability_cell(m.stability.as_ref());
         rows.push(vec![
             (i + 1).to_string(),
             kind.into(),
@@ -331,19 +342,7 @@ fn render(problem: &PlanProblem, r: &PlanResult) -> String {
                 format!("end {}", if end == 0 { "a" } else { "b" })
             }
         };
-        let stab = m.stability.as_ref().map_or("-".to_string(), |s| {
-            format!(
-                "{} ({} instants, {} unstable, {} unknown)",
-                if s.executable {
-                    "executable"
-                } else {
-                    "NOT executable"
-                },
-                s.instants,
-                s.unstable_instants,
-                s.unknown_instants
-            )
-        });
+        let stab = stability_cell(m.stability.as_ref());
         rows.push(vec![
             (i + 1).to_string(),
             m.step.label().into(),

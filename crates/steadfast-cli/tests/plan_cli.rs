@@ -655,14 +655,8 @@ fn the_climb_of_the_step_of_height_d_exports_moves_that_reanalyze_as_executable(
     assert_eq!(files.len() as u64, p["motions"].as_u64().unwrap());
     for f in &files {
         assert!(f.with_extension("urdf").exists(), "{}", f.display());
-        let out = steadfast()
-            .args(["analyze", f.to_str().unwrap(), "--format", "json"])
-            .output()
-            .unwrap();
-        assert!(out.status.success(), "{}", f.display());
-        let a: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-        assert_eq!(a["executable"], true, "{}", f.display());
     }
+    assert_each_reanalysed_executable(&files);
     let table = steadfast().args(["plan", file]).output().unwrap();
     let text = String::from_utf8(table.stdout).unwrap();
     assert!(text.lines().any(|l| l == "outcome: solved"), "{text}");

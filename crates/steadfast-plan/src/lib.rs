@@ -12,8 +12,10 @@
 //! search runs is decided here ([`plan`]), above the searches, and whether
 //! runs of the plan's rotations are merged into simultaneous moves
 //! ([`mod@simultaneous`]) or the plan ends with a compensated tilt off the
-//! lattice ([`mod@tilt`]): no search module imports this one or another
-//! search. A plan's motions in the order they run ([`mod@motions`]) are what
+//! lattice ([`mod@tilt`]), or whether the plan is searched off the lattice
+//! altogether ([`poses`], [`pose_moves`], [`pose_search`]: world poses,
+//! tilts and swings by multiples of 30°): no search module imports this one
+//! or another search. A plan's motions in the order they run ([`mod@motions`]) are what
 //! its export, its view and the studio share. Design notes: docs/planning.md.
 //!
 //! The planner is its own crate on top of the `steadfast` engine: it uses

@@ -1,8 +1,9 @@
 //! A plan as it is run, motion by motion: its schedule when it has one (a
 //! simultaneous move is a URDF tree), otherwise its rotations, then the
 //! compensated tilt that ends it; or the moves of a plan off the lattice
-//! (each a URDF tree). Attach and detach take no time and are no motion. What `plan --export` writes, `plan --view` draws and the
-//! studio plays, in one order.
+//! (each a URDF tree). Attach and detach take no time and are no motion.
+//! What `plan --export` writes, `plan --view` draws and the studio plays,
+//! in one order.
 
 use steadfast::motion::MotionScenario;
 use steadfast::urdf::UrdfMotionScenario;
