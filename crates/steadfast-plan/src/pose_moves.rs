@@ -97,6 +97,13 @@ pub enum PoseMove {
     },
 }
 
+impl PoseMove {
+    /// True for a move that turns joints (not an attach or a detach).
+    pub fn is_motion(&self) -> bool {
+        !matches!(self, PoseMove::Attach { .. } | PoseMove::Detach { .. })
+    }
+}
+
 /// One turning group of a move: its axis at the start (a point in units
 /// of d, a unit direction), its angle, the parts it carries (nested
 /// groups' included) and the group that carries its axis.

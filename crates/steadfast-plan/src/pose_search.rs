@@ -232,9 +232,7 @@ fn goal_level(problem: &PlanProblem) -> Result<(i32, usize)> {
 /// from the top's level / 2.
 fn heuristic(c: &PoseConfiguration, problem: &PlanProblem, (level, wanted): (i32, usize)) -> f64 {
     let x0 = problem.terrain.step.map_or(0.0, |s| f64::from(s.x));
-    let on = (0..c.cubes.len())
-        .filter(|&i| c.on_step_top(i, &problem.terrain))
-        .count();
+    let on = c.cubes_on_step_top(&problem.terrain);
     let mut off: Vec<f64> = (0..c.cubes.len())
         .filter(|&i| !c.on_step_top(i, &problem.terrain))
         .map(|i| {
@@ -253,6 +251,7 @@ struct Entry {
     parent: usize,
     step: PoseMove,
     end: PoseConfiguration,
+    key: PoseKey,
 }
 
 impl PartialEq for Entry {
@@ -283,13 +282,8 @@ pub fn plan_poses(problem: &PlanProblem) -> Result<PosePlan> {
     let mut stats = PoseSearchStats::default();
     let mut at = PoseConfiguration::from(&problem.start);
     let mut moves: Vec<PoseStep> = Vec::new();
-    let on_top = |c: &PoseConfiguration| {
-        (0..c.cubes.len())
-            .filter(|&i| c.on_step_top(i, &problem.terrain))
-            .count()
-    };
     let mut outcome = Outcome::Solved;
-    for k in on_top(&at) + 1..=wanted {
+    for k in at.cubes_on_step_top(&problem.terrain) + 1..=wanted {
         let (o, stage) = search_stage(problem, &at, (top, k), started, &mut stats)?;
         if o != Outcome::Solved {
             outcome = o;
@@ -300,7 +294,7 @@ pub fn plan_poses(problem: &PlanProblem) -> Result<PosePlan> {
             at = last.after.clone();
         }
         moves.extend(stage);
-        if on_top(&at) >= wanted {
+        if at.cubes_on_step_top(&problem.terrain) >= wanted {
             break;
         }
     }
@@ -340,6 +334,7 @@ fn search_stage(
         parent: usize::MAX,
         step: PoseMove::Attach { link: 0, end: 0 },
         end: start.clone(),
+        key: start.key(),
     };
     open.push(root);
     let mut seq = 1;
@@ -347,7 +342,7 @@ fn search_stage(
         let Some(e) = open.pop() else {
             break Outcome::NoPlan;
         };
-        let key = e.end.key();
+        let key = e.key;
         if closed.contains_key(&key) {
             continue;
         }
@@ -355,8 +350,7 @@ fn search_stage(
             None
         } else {
             let from = &nodes[e.parent].0;
-            let is_motion = !matches!(e.step, PoseMove::Attach { .. } | PoseMove::Detach { .. });
-            stats.stability_checks += usize::from(is_motion);
+            stats.stability_checks += usize::from(e.step.is_motion());
             let s = certify_pose_move(from, problem, &e.step, e.end.clone(), t, &settings)?
                 .ok_or_else(|| Error::invalid("off_lattice", "a generated move is no move"))?;
             if s.stability.as_ref().is_some_and(|r| !r.executable) {
@@ -371,11 +365,7 @@ fn search_stage(
         nodes.push((e.end, e.parent, step));
         stats.nodes_expanded += 1;
         let c = &nodes[id].0;
-        if (0..c.cubes.len())
-            .filter(|&i| c.on_step_top(i, terrain))
-            .count()
-            >= level.1
-        {
+        if c.cubes_on_step_top(terrain) >= level.1 {
             break Outcome::Solved;
         }
         if stats.nodes_expanded >= problem.limits.max_nodes {
@@ -389,15 +379,11 @@ fn search_stage(
         }
         for (m, end) in successors(c, terrain) {
             let k = end.key();
-            let cost = u32::from(!matches!(
-                m,
-                PoseMove::Attach { .. } | PoseMove::Detach { .. }
-            ));
-            let g = e.g + cost;
+            let g = e.g + u32::from(m.is_motion());
             if closed.contains_key(&k) || best.get(&k).is_some_and(|&b| b <= g) {
                 continue;
             }
-            best.insert(k, g);
+            best.insert(k.clone(), g);
             let f = f64::from(g) + WEIGHT * heuristic(&end, problem, level);
             open.push(Entry {
                 f,
@@ -406,6 +392,7 @@ fn search_stage(
                 parent: id,
                 step: m,
                 end,
+                key: k,
             });
             seq += 1;
             stats.nodes_generated += 1;

@@ -246,6 +246,13 @@ impl PoseConfiguration {
         })
     }
 
+    /// How many cubes rest with their bottoms on the step top, whole.
+    pub fn cubes_on_step_top(&self, terrain: &Terrain) -> usize {
+        (0..self.cubes.len())
+            .filter(|&i| self.on_step_top(i, terrain))
+            .count()
+    }
+
     /// The world bodies (cubes, then two sub-links per link), as
     /// [`crate::certify::configuration_bodies`].
     pub fn bodies(&self) -> Vec<Body> {
